@@ -1,10 +1,13 @@
-// `capkit analyse --model FILE [--posture NAME | --q "v1 v2 ..."] [--frame NAME] --out DIR`:
-// evaluates a model at a posture and writes DIR/result.json (posture, J, J6, M, gravity, joint
-// limits, muscles, l, N, F_min, F_max, dl_min, dl_max) plus a short readable summary on stdout.
+// `capkit analyse --model FILE [--posture NAME | --q "v1 v2 ..."] [--frame NAME] [--task-axes x,y,z]
+// --out DIR`: evaluates a model at a posture and writes DIR/result.json (posture, J, J6, M, gravity,
+// joint limits, muscles, l, N, F_min, F_max, dl_min, dl_max, the task space and the human metrics:
+// force, velocity, acceleration polytopes and ellipsoids, human_capacity.hpp) plus a short readable
+// summary on stdout. The task space is --task-axes, or automatic (a planar model's plane).
 //
 // The model kinds are dispatched on the file extension (load_analysis): .yaml/.yml are capkit
 // musculoskeletal models; another kind (e.g. .urdf) adds one branch there.
 #include <Eigen/Core>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -13,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "capkit/case_metrics.hpp"
 #include "capkit/command.hpp"
 #ifdef CAPKIT_WITH_ROBOTS
 #include "capkit/analyse_robot.hpp"
@@ -31,6 +35,7 @@ struct Arguments {
   std::filesystem::path model, out;
   std::string posture, frame;
   std::optional<Eigen::VectorXd> q;
+  std::optional<std::vector<int>> task_axes;
 };
 
 Eigen::VectorXd parse_q(const std::string& text) {
@@ -51,6 +56,27 @@ Eigen::VectorXd parse_q(const std::string& text) {
   return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
+// "x,y" -> {0, 1}: names x, y, z separated by commas (spaces allowed), each at most once.
+std::vector<int> parse_task_axes(const std::string& text) {
+  const std::string expected = "expected ground axis names x, y, z separated by commas (e.g. x,y)";
+  if (text.find_first_not_of(" \t") == std::string::npos) throw UsageError("--task-axes: is empty; " + expected);
+  std::vector<int> axes;
+  for (std::size_t begin = 0, end = 0; end != std::string::npos; begin = end + 1) {
+    end = text.find(',', begin);
+    std::string item = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    if (item.empty()) throw UsageError("--task-axes: '" + text + "' has an empty axis name; " + expected);
+    if (item != "x" && item != "y" && item != "z")
+      throw UsageError("--task-axes: unknown axis '" + item + "'; " + expected);
+    const int axis = item[0] - 'x';
+    if (std::find(axes.begin(), axes.end(), axis) != axes.end())
+      throw UsageError("--task-axes: axis '" + item + "' is given twice");
+    axes.push_back(axis);
+  }
+  return axes;
+}
+
 Arguments parse(const std::vector<std::string>& args) {
   Arguments a;
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -62,6 +88,7 @@ Arguments parse(const std::vector<std::string>& args) {
     else if (key == "--posture") a.posture = value;
     else if (key == "--frame") a.frame = value;
     else if (key == "--q") a.q = parse_q(value);
+    else if (key == "--task-axes") a.task_axes = parse_task_axes(value);
     else throw UsageError("unknown option '" + key + "'");
   }
   if (a.model.empty()) throw UsageError("--model is required");
@@ -70,28 +97,45 @@ Arguments parse(const std::vector<std::string>& args) {
   return a;
 }
 
-json matrix(const Eigen::Ref<const Eigen::MatrixXd>& m) {
-  json rows = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) {
-    json row = json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
-    rows.push_back(row);
-  }
-  return rows;
-}
-json vector(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  return json(std::vector<double>(v.data(), v.data() + v.size()));
+json ichm_report(const capkit::IchmReport& r) {
+  return {{"algorithm", "ichm"},
+          {"lp_count", r.lp_count},
+          {"tolerance_requested", r.tolerance_requested},
+          {"tolerance_reached", r.tolerance_reached},
+          {"converged", r.converged},
+          {"summary", r.summary()}};
 }
 
-json polytope(const capkit::IchmResult& r) {
-  json faces = json::array();
-  for (Eigen::Index i = 0; i < r.polytope.faces().rows(); ++i)
-    faces.push_back({r.polytope.faces()(i, 0), r.polytope.faces()(i, 1), r.polytope.faces()(i, 2)});
-  return {{"vertices", matrix(r.polytope.vertices())}, {"H", matrix(r.polytope.H())}, {"d", vector(r.polytope.d())},
-          {"faces", faces},
-          {"report", {{"lp_count", r.report.lp_count}, {"tolerance_requested", r.report.tolerance_requested},
-                      {"tolerance_reached", r.report.tolerance_reached}, {"converged", r.report.converged},
-                      {"summary", r.report.summary()}}}};
+// One set as in `capkit solve` (case_metrics.hpp's writer): a polytope's vertices, H, d, faces, or
+// an ellipsoid's center, radii, rotation; its report; the set in words.
+json to_json(const capkit::IchmResult& r) { return result_to_json({r.polytope, std::nullopt, ichm_report(r.report)}); }
+json to_json(const capkit::Ellipsoid& e) { return result_to_json({std::nullopt, e, {{"algorithm", "closed form"}}}); }
+
+std::string numbers(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(3);
+  for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? " " : "") << v(i);
+  return s.str();
+}
+
+// A line of the summary for each set: its extent along the task axes, or its radii and axes.
+std::string summary(const std::vector<int>& axes, const capkit::IchmResult& r) {
+  std::ostringstream s;
+  const Eigen::MatrixXd& V = r.polytope.vertices();
+  s << std::fixed << std::setprecision(3) << r.polytope.num_vertices() << " vertices, " << r.polytope.H().rows()
+    << " facets; range";
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    s << " " << msk::task_axes_name({axes[i]}) << " [" << V.row(row).minCoeff() << ", " << V.row(row).maxCoeff() << "]";
+  }
+  s << "; " << r.report.summary();
+  return s.str();
+}
+std::string summary(const std::vector<int>&, const capkit::Ellipsoid& e) {
+  std::ostringstream s;
+  s << "radii " << numbers(e.radii()) << " along";
+  for (Eigen::Index i = 0; i < e.dim(); ++i) s << (i ? ", (" : " (") << numbers(e.axes().col(i)) << ")";
+  return s.str();
 }
 
 // One model kind: a musculoskeletal YAML model.
@@ -113,45 +157,65 @@ int analyse_musculoskeletal(const Arguments& a) {
   const std::string frame = !a.frame.empty() ? a.frame : model.end_effector;
   if (frame.empty()) throw UsageError("model '" + model.name + "' names no end_effector: give --frame");
   const msk::Evaluation ev = msk::evaluate(evaluator, q, {frame});
+  const msk::TaskSpace task = msk::task_space(ev, a.task_axes);
 
   json result;
   result["format"] = "capkit-analysis/1";
   result["model"] = {{"file", a.model.string()}, {"name", model.name}, {"kind", "musculoskeletal"}};
-  result["posture"] = {{"name", posture_name}, {"coordinates", evaluator.coordinate_names()}, {"q", vector(q)}};
+  result["posture"] = {{"name", posture_name}, {"coordinates", evaluator.coordinate_names()}, {"q", vector_to_json(q)}};
   result["frame"] = frame;
-  result["position"] = vector(ev.position);
-  result["J"] = matrix(ev.J);
-  result["J6"] = matrix(ev.J6);
-  result["M"] = matrix(ev.M);
-  result["gravity"] = vector(ev.gravity);
-  result["q_min"] = vector(evaluator.q_min());
-  result["q_max"] = vector(evaluator.q_max());
+  result["position"] = vector_to_json(ev.position);
+  result["J"] = matrix_to_json(ev.J);
+  result["J6"] = matrix_to_json(ev.J6);
+  result["M"] = matrix_to_json(ev.M);
+  result["gravity"] = vector_to_json(ev.gravity);
+  result["q_min"] = vector_to_json(evaluator.q_min());
+  result["q_max"] = vector_to_json(evaluator.q_max());
   result["muscles"] = evaluator.muscle_names();
-  result["l"] = vector(ev.l);
-  result["N"] = matrix(ev.N);
-  result["F_min"] = vector(ev.F_min);
-  result["F_max"] = vector(ev.F_max);
-  result["dl_min"] = vector(ev.dl_min);
-  result["dl_max"] = vector(ev.dl_max);
+  result["l"] = vector_to_json(ev.l);
+  result["N"] = matrix_to_json(ev.N);
+  result["F_min"] = vector_to_json(ev.F_min);
+  result["F_max"] = vector_to_json(ev.F_max);
+  result["dl_min"] = vector_to_json(ev.dl_min);
+  result["dl_max"] = vector_to_json(ev.dl_max);
+  json axis_names = json::array();
+  for (const int axis : task.axes) axis_names.push_back(msk::task_axes_name({axis}));
+  result["task_space"] = {{"axes", axis_names}, {"automatic", task.automatic}, {"note", task.note}};
   result["conventions"] = {
       {"J6", "angular rows first, ground axes"},
       {"gravity", "dV/dq: the joint torque that holds the posture (M ddq + c + gravity = tau)"},
-      {"N", "moment arms n x L, N = -dl/dq^T; joint torques tau = N F"}};
+      {"N", "moment arms n x L, N = -dl/dq^T; joint torques tau = N F"},
+      {"metrics", "in the task space: J_t = the task_space.axes rows of J; polytopes by ICHM with gravity "
+                  "(tau_bias = gravity), ellipsoids centred at 0 without gravity (pycapacity's)"}};
 
-  // Human metrics (ICHM; gravity-biased force and acceleration sets); a failing metric records its error.
+  // Human metrics in the task space; a failing metric (e.g. a singular posture) records its error.
   json metrics = json::object();
-  const auto metric = [&](const char* name, const auto& compute) {
+  std::ostringstream lines;
+  const auto metric = [&](const char* name, const char* set, const auto& compute) {
     try {
-      metrics[name] = polytope(compute());
+      const auto value = compute();
+      metrics[name] = to_json(value);
+      lines << "  " << name << ": " << summary(task.axes, value) << "\n";
     } catch (const std::exception& ex) {
-      metrics[name] = {{"error", ex.what()}};
+      const std::string error = "posture '" + posture_name + "': " + ex.what();
+      metrics[name] = {{"error", error}};
+      lines << "  " << name << ": error: " << error << "\n";
     }
+    metrics[name]["set"] = set;
   };
   const msk::HumanCapacityOptions options;
-  metric("human.force_polytope", [&] { return capkit::ichm(msk::force_polytope_problem(ev, ev.gravity), options.force); });
-  metric("human.velocity_polytope", [&] { return capkit::ichm(msk::velocity_polytope_problem(ev), options.velocity); });
-  metric("human.acceleration_polytope",
-         [&] { return capkit::ichm(msk::acceleration_polytope_problem(ev, ev.gravity), options.acceleration); });
+  metric("human.force_polytope", "{f | J_t^T f = N F - gravity, F_min <= F <= F_max} [N]",
+         [&] { return msk::force_polytope(ev, task, ev.gravity, options.force); });
+  metric("human.velocity_polytope", "{J_t dq | dl_min <= -N^T dq <= dl_max} [m/s]",
+         [&] { return msk::velocity_polytope(ev, task, options.velocity); });
+  metric("human.acceleration_polytope", "{J_t ddq | M ddq = N F - gravity, F_min <= F <= F_max} [m/s^2]",
+         [&] { return msk::acceleration_polytope(ev, task, ev.gravity, options.acceleration); });
+  metric("human.force_ellipsoid", "{f | J_t^T f = N F, |F / F_max| <= 1} [N]",
+         [&] { return msk::force_ellipsoid(ev, task); });
+  metric("human.velocity_ellipsoid", "{J_t dq | |N^T dq / dl_max| <= 1} [m/s]",
+         [&] { return msk::velocity_ellipsoid(ev, task); });
+  metric("human.acceleration_ellipsoid", "{J_t M^-1 N F | |F / F_max| <= 1} [m/s^2]",
+         [&] { return msk::acceleration_ellipsoid(ev, task); });
   result["metrics"] = metrics;
 
   std::filesystem::create_directories(a.out);
@@ -170,7 +234,11 @@ int analyse_musculoskeletal(const Arguments& a) {
     std::cout << "  " << std::left << std::setw(20) << evaluator.coordinate_names()[static_cast<std::size_t>(j)]
               << std::right << std::setw(10) << q(j) << std::setw(16) << ev.gravity(j) << "   [" << tau_min(j)
               << ", " << tau_max(j) << "]\n";
-  std::cout << "  wrote " << file.string() << "\n";
+  std::cout << "  task space " << msk::task_axes_name(task.axes)
+            << (task.automatic ? " (automatic" + (task.note.empty() ? "" : ": " + task.note) + "; --task-axes to choose)"
+                               : " (--task-axes)")
+            << "; polytopes with gravity, ellipsoids without (N, m/s, m/s^2)\n"
+            << lines.str() << "  wrote " << file.string() << "\n";
   return 0;
 }
 
@@ -189,8 +257,9 @@ int run(const std::vector<std::string>& args) {
 const bool registered = register_command(
     {"analyse",
      "analyse --model FILE.yaml|ROBOT.urdf [--posture NAME | --q \"v1 v2 ...\"] [--frame NAME] "
-     "[--base LINK --tip LINK] --out DIR",
-     "evaluate a model at a posture: J, M, gravity, moment arms, muscle bounds -> DIR/result.json", &run});
+     "[--task-axes x,y,z] [--base LINK --tip LINK] --out DIR",
+     "evaluate a model at a posture: J, M, gravity, moment arms, muscle bounds, capacity polytopes and "
+     "ellipsoids -> DIR/result.json", &run});
 
 }  // namespace
 }  // namespace capkit::app

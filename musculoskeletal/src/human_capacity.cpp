@@ -1,29 +1,113 @@
 #include "capkit/musculoskeletal/human_capacity.hpp"
 
+#include <Eigen/SVD>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/human_metrics.hpp"
+#include "capkit/capacity/human_metrics_ichm.hpp"
+
 namespace capkit::musculoskeletal {
+namespace {
 
-IchmProblem force_polytope_problem(const Evaluation& e, const Eigen::Ref<const Eigen::VectorXd>& tau_bias) {
+constexpr const char* axis_names[] = {"x", "y", "z"};
+
+std::string vector_text(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  std::ostringstream s;
+  s << std::setprecision(4) << "(";
+  for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v(i);
+  s << ")";
+  return s.str();
+}
+
+TaskSpace select(const Evaluation& e, std::vector<int> axes) {
+  TaskSpace t;
+  t.J.resize(static_cast<Eigen::Index>(axes.size()), e.J.cols());
+  for (std::size_t i = 0; i < axes.size(); ++i) t.J.row(static_cast<Eigen::Index>(i)) = e.J.row(axes[i]);
+  t.axes = std::move(axes);
+  return t;
+}
+
+// The force sets are unbounded when J_t has rank < dim: a force in its left null space costs no
+// torque. Said here in the words of the posture (capacity/ would only name J's rank).
+void require_full_rank(const std::string& where, const Evaluation& e, const TaskSpace& task) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(task.J, Eigen::ComputeFullU);
+  const Eigen::VectorXd& s = svd.singularValues();
+  Eigen::Index rank = 0;
+  while (rank < s.size() && s(rank) > 1e-10 * s(0) && s(rank) > 0) ++rank;
+  const Eigen::Index dim = task.J.rows();
+  if (rank == dim) return;
+  // A force direction that costs no torque, printed without rounding noise and sign-normalised.
+  Eigen::VectorXd direction = svd.matrixU().col(dim - 1);
+  Eigen::Index largest = 0;
+  direction.cwiseAbs().maxCoeff(&largest);
+  if (direction(largest) < 0) direction = -direction;
+  direction = direction.unaryExpr([](double x) { return std::abs(x) < 1e-9 ? 0.0 : x; });
+  std::ostringstream m;
+  m << where << ": the posture q = " << vector_text(e.q) << " is singular in the task space "
+    << task_axes_name(task.axes) << ": J has rank " << rank << " < " << dim << " (singular values "
+    << vector_text(s) << "), so a hand force along " << vector_text(direction)
+    << " needs no joint torque and the force set is unbounded; use a non-singular posture or fewer "
+       "task axes (HumanCapacityOptions::task_axes, capkit analyse --task-axes)";
+  throw UnboundedSet(m.str());
+}
+
+}  // namespace
+
+std::string task_axes_name(const std::vector<int>& axes) {
+  std::string s;
+  for (const int a : axes) {
+    if (!s.empty()) s += ",";
+    s += (a >= 0 && a < 3) ? axis_names[a] : "?";
+  }
+  return s;
+}
+
+TaskSpace task_space(const Evaluation& e, const std::optional<std::vector<int>>& axes) {
+  const std::string where = "task_space";
+  if (axes) {
+    if (axes->empty() || axes->size() > 3)
+      checks::fail(where, "task_axes", "has " + std::to_string(axes->size()) +
+                                           " axes, expected 1 to 3 of 0 (x), 1 (y), 2 (z)");
+    for (std::size_t i = 0; i < axes->size(); ++i) {
+      const int a = (*axes)[i];
+      if (a < 0 || a > 2)
+        checks::fail(where, "task_axes", "holds " + std::to_string(a) + ", expected 0 (x), 1 (y) or 2 (z)");
+      for (std::size_t j = 0; j < i; ++j)
+        if ((*axes)[j] == a) checks::fail(where, "task_axes", "holds axis " + std::string(axis_names[a]) + " twice");
+    }
+    return select(e, *axes);
+  }
+  const double scale = e.J.norm();
+  std::vector<int> moving, still;
+  for (int a = 0; a < 3; ++a) (scale > 0 && e.J.row(a).norm() <= 1e-12 * scale ? still : moving).push_back(a);
+  if (moving.empty() || still.empty()) {
+    TaskSpace t = select(e, {0, 1, 2});
+    t.automatic = true;
+    return t;
+  }
+  TaskSpace t = select(e, moving);
+  t.automatic = true;
+  t.note = "the end effector cannot move along " + task_axes_name(still) + " (J's " + task_axes_name(still) +
+           (still.size() == 1 ? " row is" : " rows are") + " zero: a planar model), so the task space is " +
+           task_axes_name(moving);
+  return t;
+}
+
+IchmProblem force_polytope_problem(const Evaluation& e, const TaskSpace& task,
+                                   const Eigen::Ref<const Eigen::VectorXd>& tau_bias) {
   checks::size("force_polytope_problem", "tau_bias", tau_bias, e.J.cols(), "(the coordinates of J)");
-  IchmProblem p;
-  p.A = e.J.transpose();
-  p.B = e.N;
-  p.y_min = e.F_min;
-  p.y_max = e.F_max;
-  p.b = -tau_bias;
-  return p;
+  return human::force_polytope_problem(task.J, e.N, e.F_min, e.F_max, tau_bias);
 }
 
-IchmProblem velocity_polytope_problem(const Evaluation& e) {
-  IchmProblem p;
-  p.A = -e.N.transpose();
-  p.B = Eigen::MatrixXd::Identity(e.N.cols(), e.N.cols());
-  p.y_min = e.dl_min;
-  p.y_max = e.dl_max;
-  p.P = e.J;
-  return p;
+IchmProblem velocity_polytope_problem(const Evaluation& e, const TaskSpace& task) {
+  return human::velocity_polytope_problem(task.J, e.N, e.dl_min, e.dl_max);
 }
 
-IchmProblem acceleration_polytope_problem(const Evaluation& e, const Eigen::Ref<const Eigen::VectorXd>& tau_bias) {
+IchmProblem acceleration_polytope_problem(const Evaluation& e, const TaskSpace& task,
+                                          const Eigen::Ref<const Eigen::VectorXd>& tau_bias) {
   checks::size("acceleration_polytope_problem", "tau_bias", tau_bias, e.J.cols(), "(the coordinates of J)");
   IchmProblem p;
   p.A = e.M;
@@ -31,8 +115,36 @@ IchmProblem acceleration_polytope_problem(const Evaluation& e, const Eigen::Ref<
   p.y_min = e.F_min;
   p.y_max = e.F_max;
   p.b = -tau_bias;
-  p.P = e.J;
+  p.P = task.J;
   return p;
+}
+
+IchmResult force_polytope(const Evaluation& e, const TaskSpace& task, const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
+                          const IchmOptions& options) {
+  require_full_rank("force_polytope", e, task);
+  return ichm(force_polytope_problem(e, task, tau_bias), options);
+}
+
+IchmResult velocity_polytope(const Evaluation& e, const TaskSpace& task, const IchmOptions& options) {
+  return ichm(velocity_polytope_problem(e, task), options);
+}
+
+IchmResult acceleration_polytope(const Evaluation& e, const TaskSpace& task,
+                                 const Eigen::Ref<const Eigen::VectorXd>& tau_bias, const IchmOptions& options) {
+  return ichm(acceleration_polytope_problem(e, task, tau_bias), options);
+}
+
+Ellipsoid force_ellipsoid(const Evaluation& e, const TaskSpace& task) {
+  require_full_rank("force_ellipsoid", e, task);
+  return human::force_ellipsoid(task.J, e.N, e.F_max);
+}
+
+Ellipsoid velocity_ellipsoid(const Evaluation& e, const TaskSpace& task) {
+  return human::velocity_ellipsoid(task.J, e.N, e.dl_max);
+}
+
+Ellipsoid acceleration_ellipsoid(const Evaluation& e, const TaskSpace& task) {
+  return human::acceleration_ellipsoid(task.J, e.N, e.M, e.F_max);
 }
 
 HumanCapacity human_capacity(const Evaluator& evaluator, const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -40,11 +152,18 @@ HumanCapacity human_capacity(const Evaluator& evaluator, const Eigen::Ref<const 
   EvaluationOptions eval = options.evaluation;
   eval.mass_matrix = true;
   eval.muscles = true;
-  HumanCapacity out{evaluate(evaluator, q, end_effector, eval), {}, {}, {}, {}};
-  out.tau_bias = options.gravity_bias ? out.evaluation.gravity : Eigen::VectorXd::Zero(evaluator.dof());
-  out.force = ichm(force_polytope_problem(out.evaluation, out.tau_bias), options.force);
-  out.velocity = ichm(velocity_polytope_problem(out.evaluation), options.velocity);
-  out.acceleration = ichm(acceleration_polytope_problem(out.evaluation, out.tau_bias), options.acceleration);
+  HumanCapacity out;
+  out.evaluation = evaluate(evaluator, q, end_effector, eval);
+  const Evaluation& e = out.evaluation;
+  out.task = task_space(e, options.task_axes);
+  out.tau_bias = options.gravity_bias ? e.gravity : Eigen::VectorXd::Zero(evaluator.dof());
+  const HumanMetricSwitches& c = options.compute;
+  if (c.force_polytope) out.force = force_polytope(e, out.task, out.tau_bias, options.force);
+  if (c.velocity_polytope) out.velocity = velocity_polytope(e, out.task, options.velocity);
+  if (c.acceleration_polytope) out.acceleration = acceleration_polytope(e, out.task, out.tau_bias, options.acceleration);
+  if (c.force_ellipsoid) out.force_ellipsoid = force_ellipsoid(e, out.task);
+  if (c.velocity_ellipsoid) out.velocity_ellipsoid = velocity_ellipsoid(e, out.task);
+  if (c.acceleration_ellipsoid) out.acceleration_ellipsoid = acceleration_ellipsoid(e, out.task);
   return out;
 }
 

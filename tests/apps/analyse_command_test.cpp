@@ -1,5 +1,6 @@
-// `capkit analyse`: result.json holds the evaluator's quantities at the asked posture; bad command
-// lines are usage errors.
+// `capkit analyse`: result.json holds the evaluator's quantities at the asked posture and the human
+// metrics (polytopes and ellipsoids) in the task space; the planar arm is analysed in its plane; a
+// singular posture is reported per metric; bad command lines are usage errors naming the option.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,10 +9,43 @@
 
 #include "capkit/command.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
+#include "capkit/musculoskeletal/human_capacity.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "shared_data.hpp"
 
 namespace cm = capkit::musculoskeletal;
+
+namespace {
+
+const char* const kMetrics[] = {"human.force_polytope",  "human.velocity_polytope",  "human.acceleration_polytope",
+                                "human.force_ellipsoid", "human.velocity_ellipsoid", "human.acceleration_ellipsoid"};
+
+// Runs `capkit analyse ARGS` and returns (exit code, stdout, stderr).
+struct Outcome {
+  int code;
+  std::string out, err;
+};
+Outcome analyse(std::vector<std::string> args) {
+  args.insert(args.begin(), "analyse");
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
+  const int code = capkit::app::run_main(args);
+  std::string out = testing::internal::GetCapturedStdout();
+  return {code, out, testing::internal::GetCapturedStderr()};
+}
+
+Eigen::MatrixXd rows(const nlohmann::json& j) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(j.size()), j.empty() ? 0 : static_cast<Eigen::Index>(j[0].size()));
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index k = 0; k < m.cols(); ++k) m(i, k) = j[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)];
+  return m;
+}
+Eigen::VectorXd numbers(const nlohmann::json& j) {
+  const std::vector<double> v = j.get<std::vector<double>>();
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+}  // namespace
 
 TEST(AnalyseCommand, WritesTheEvaluationAtTheGivenPosture) {
   const auto model = capkit::testing::source_dir() / "tests/musculoskeletal/data/test_arm.yaml";
@@ -45,15 +79,132 @@ TEST(AnalyseCommand, WritesTheEvaluationAtTheGivenPosture) {
   }
   EXPECT_EQ(r["muscles"][1], "triceps");
   EXPECT_EQ(r["q_max"][2].get<double>(), 2.4);
-  for (const char* name : {"human.force_polytope", "human.velocity_polytope", "human.acceleration_polytope"}) {
+  // Every metric, each a set or an error; the 4-DOF test arm moves in 3-D: ellipsoids are 3-D.
+  EXPECT_EQ(r["task_space"]["axes"], nlohmann::json({"x", "y", "z"}));
+  for (const char* name : kMetrics) {
     ASSERT_TRUE(r["metrics"].contains(name)) << name;
     const auto& m = r["metrics"][name];
-    EXPECT_TRUE(m.contains("error") || (m.contains("vertices") && m.contains("H") && m.contains("d") &&
-                                        m.contains("faces") && m.contains("report")))
-        << name;
+    EXPECT_TRUE(m.contains("set")) << name;
+    if (std::string(name).find("ellipsoid") != std::string::npos)
+      EXPECT_TRUE(m.contains("error") || (m["center"].size() == 3u && m["radii"].size() == 3u &&
+                                          rows(m["rotation"]).rows() == 3 && rows(m["rotation"]).cols() == 3))
+          << name;
+    else
+      EXPECT_TRUE(m.contains("error") || (m.contains("vertices") && m.contains("H") && m.contains("d") &&
+                                          m.contains("faces") && m.contains("report")))
+          << name;
   }
   // The velocity set is bounded whatever the posture: its vertices are J dq at feasible dq.
   EXPECT_TRUE(r["metrics"]["human.velocity_polytope"].contains("vertices"));
+  // The ellipsoids are the library's at that posture.
+  const cm::TaskSpace task = cm::task_space(ev);
+  const capkit::Ellipsoid E = cm::velocity_ellipsoid(ev, task);
+  const auto& j = r["metrics"]["human.velocity_ellipsoid"];
+  ASSERT_FALSE(j.contains("error")) << j["error"];
+  EXPECT_TRUE(numbers(j["radii"]).isApprox(E.radii(), 1e-12));
+  EXPECT_TRUE(rows(j["rotation"]).isApprox(E.axes(), 1e-12));
+}
+
+// The bundled planar arm: the automatic task space is its x-y plane, every set is bounded and 2-D,
+// the polytopes' vertices satisfy the original constraints with J's x-y rows, and the ellipsoids are
+// the closed forms of human_capacity.hpp (sizes 2, 2, 2 × 2).
+TEST(AnalyseCommand, AnalysesThePlanarArmInItsPlane) {
+  const auto model = capkit::testing::source_dir() / "data/models/planar_arm.yaml";
+  const auto out = std::filesystem::temp_directory_path() / "capkit_analyse_test_planar";
+  std::filesystem::remove_all(out);
+  const Outcome run = analyse({"--model", model.string(), "--out", out.string()});
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.out.find("task space x,y (automatic: the end effector cannot move along z"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("human.force_ellipsoid: radii "), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("human.force_polytope: "), std::string::npos) << run.out;
+  EXPECT_EQ(run.out.find("error"), std::string::npos) << run.out;
+  const nlohmann::json r = nlohmann::json::parse(std::ifstream(out / "result.json"));
+  EXPECT_EQ(r["task_space"]["axes"], nlohmann::json({"x", "y"}));
+  EXPECT_EQ(r["task_space"]["automatic"], true);
+  const cm::Evaluator e(cm::load_model(model));
+  const cm::Evaluation ev = cm::evaluate(e, e.default_posture(), {"hand"});
+  const Eigen::MatrixXd Jt = ev.J.topRows(2);
+  for (const char* name : kMetrics) {
+    const auto& m = r["metrics"][name];
+    ASSERT_FALSE(m.contains("error")) << name << ": " << m["error"];
+    if (std::string(name).find("ellipsoid") != std::string::npos) {
+      EXPECT_EQ(m["center"].size(), 2u) << name;
+      EXPECT_EQ(m["radii"].size(), 2u) << name;
+      EXPECT_EQ(rows(m["rotation"]).rows(), 2) << name;
+      EXPECT_EQ(rows(m["rotation"]).cols(), 2) << name;
+    } else {
+      EXPECT_EQ(m["vertices"].size(), 2u) << name;  // dim × k
+      EXPECT_GE(m["vertices"][0].size(), 4u) << name;
+      EXPECT_EQ(m["H"][0].size(), 2u) << name;
+      EXPECT_TRUE(m["report"]["converged"].get<bool>()) << name;
+    }
+  }
+  // Force polytope vertices need the joint torque J_tᵀ f + g, which must lie within the maximal
+  // isometric torque range of each joint (a necessary condition; the library test has the LP oracle).
+  const Eigen::MatrixXd f = rows(r["metrics"]["human.force_polytope"]["vertices"]);
+  const Eigen::MatrixXd lo = ev.N.array().rowwise() * ev.F_min.transpose().array();
+  const Eigen::MatrixXd hi = ev.N.array().rowwise() * ev.F_max.transpose().array();
+  const Eigen::VectorXd tau_min = lo.cwiseMin(hi).rowwise().sum(), tau_max = lo.cwiseMax(hi).rowwise().sum();
+  for (Eigen::Index k = 0; k < f.cols(); ++k) {
+    const Eigen::VectorXd tau = Jt.transpose() * f.col(k) + ev.gravity;
+    EXPECT_TRUE((tau.array() >= tau_min.array() - 1e-6).all() && (tau.array() <= tau_max.array() + 1e-6).all());
+  }
+  // The force ellipsoid read back from the file: J_t is square, so the set is the image J_t⁻ᵀ N of
+  // the F ball and h(c) = ‖diag(F_max) Nᵀ J_t⁻¹ c‖.
+  const auto& fe = r["metrics"]["human.force_ellipsoid"];
+  const capkit::Ellipsoid E(numbers(fe["center"]), rows(fe["rotation"]), numbers(fe["radii"]));
+  for (const Eigen::Vector2d& c : {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(0.6, -0.8)}) {
+    const double image = (ev.F_max.asDiagonal() * ev.N.transpose() * Jt.lu().solve(c)).norm();
+    EXPECT_NEAR(capkit::support(E, c), image, 1e-9 * image);
+  }
+}
+
+// Task axes that make the planar arm singular (x, z: J's z row is zero) and a stretched elbow give
+// per-metric errors naming the posture and the singularity; the other sets are still written.
+TEST(AnalyseCommand, ReportsSingularPosturesPerMetric) {
+  const auto model = (capkit::testing::source_dir() / "data/models/planar_arm.yaml").string();
+  const auto out = std::filesystem::temp_directory_path() / "capkit_analyse_test_singular";
+  Outcome run = analyse({"--model", model, "--task-axes", "x, z", "--out", out.string()});
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_NE(run.out.find("task space x,z (--task-axes)"), std::string::npos) << run.out;
+  nlohmann::json r = nlohmann::json::parse(std::ifstream(out / "result.json"));
+  EXPECT_EQ(r["task_space"]["axes"], nlohmann::json({"x", "z"}));
+  EXPECT_EQ(r["task_space"]["automatic"], false);
+  for (const char* name : {"human.force_polytope", "human.force_ellipsoid"}) {
+    const std::string error = r["metrics"][name]["error"];
+    EXPECT_EQ(error.find("posture 'default': force_"), 0u) << error;
+    EXPECT_NE(error.find("is singular in the task space x,z: J has rank 1 < 2"), std::string::npos) << error;
+    EXPECT_NE(run.out.find(std::string(name) + ": error: posture 'default'"), std::string::npos) << run.out;
+  }
+  EXPECT_TRUE(r["metrics"]["human.velocity_polytope"].contains("vertices"));
+
+  run = analyse({"--model", model, "--q", "0.3 0", "--out", out.string()});
+  ASSERT_EQ(run.code, 0) << run.err;
+  r = nlohmann::json::parse(std::ifstream(out / "result.json"));
+  const std::string error = r["metrics"]["human.force_polytope"]["error"];
+  EXPECT_NE(error.find("posture 'q': force_polytope: the posture q = (0.3, 0) is singular in the task space x,y: "
+                       "J has rank 1 < 2"),
+            std::string::npos)
+      << error;
+  EXPECT_EQ(r["metrics"]["human.velocity_polytope"]["vertices"].size(), 2u);
+}
+
+TEST(AnalyseCommand, RejectsBadTaskAxesNamingTheOption) {
+  const std::string model = (capkit::testing::source_dir() / "data/models/planar_arm.yaml").string();
+  const std::string expected = "expected ground axis names x, y, z separated by commas (e.g. x,y)";
+  const std::pair<const char*, std::string> cases[] = {
+      {"", "--task-axes: is empty; " + expected},
+      {" ", "--task-axes: is empty; " + expected},
+      {"x,w", "--task-axes: unknown axis 'w'; " + expected},
+      {"X", "--task-axes: unknown axis 'X'; " + expected},
+      {"x,y,x", "--task-axes: axis 'x' is given twice"},
+      {"x,,y", "--task-axes: 'x,,y' has an empty axis name; " + expected},
+      {"x,", "--task-axes: 'x,' has an empty axis name; " + expected}};
+  for (const auto& [value, message] : cases) {
+    const Outcome run = analyse({"--model", model, "--task-axes", value, "--out", "/tmp/x"});
+    EXPECT_EQ(run.code, 2) << value;
+    EXPECT_EQ(run.err.rfind("capkit analyse: " + message + "\n", 0), 0u) << value << ": " << run.err;
+  }
 }
 
 TEST(AnalyseCommand, UsesNamedAndDefaultPostures) {

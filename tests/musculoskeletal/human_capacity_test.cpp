@@ -1,20 +1,56 @@
 // human_capacity(): the polytopes' vertices satisfy the original constraints with their muscle
-// forces / velocities, and the gravity bias shifts the force set.
+// forces / velocities, and the gravity bias shifts the force set; the planar arm's 2-D sets equal LP
+// (CLP) and NLP (Ipopt) solves of the original 3-D constraints restricted to the plane; the
+// ellipsoids equal their closed forms computed another way; task axes and singular postures are
+// reported with clear messages.
 #include "capkit/musculoskeletal/human_capacity.hpp"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <filesystem>
+#include <random>
 
+#include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/clp_solver.hpp"
+#include "capkit/capacity/support_check.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "shared_data.hpp"
 
 namespace cm = capkit::musculoskeletal;
 
+namespace {
+
+cm::Evaluator bundled(const std::string& name) {
+  return cm::Evaluator(cm::load_model(capkit::testing::source_dir() / "data/models" / name));
+}
+
+// Seeded unit directions in dim dimensions.
+Eigen::MatrixXd directions(Eigen::Index dim, int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  Eigen::MatrixXd C(dim, count);
+  for (int k = 0; k < count; ++k) {
+    for (Eigen::Index i = 0; i < dim; ++i) C(i, k) = g(rng);
+    C.col(k).normalize();
+  }
+  return C;
+}
+
+template <typename F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no exception)";
+}
+
+}  // namespace
+
 TEST(HumanCapacity, VerticesSatisfyTheConstraintsOfTheUpperLimb) {
-  const auto path = capkit::testing::source_dir() / "data/models/upper_limb_7dof.yaml";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "bundled model absent";
-  const cm::Evaluator e(cm::load_model(path));
+  const cm::Evaluator e = bundled("upper_limb_7dof.yaml");
   cm::HumanCapacityOptions options;
   options.force.tolerance = 10.0;
   options.velocity.tolerance = 0.05;
@@ -23,36 +59,225 @@ TEST(HumanCapacity, VerticesSatisfyTheConstraintsOfTheUpperLimb) {
   const cm::HumanCapacity h = cm::human_capacity(e, q, {"hand_point"}, options);
   const cm::Evaluation& ev = h.evaluation;
   EXPECT_EQ(h.tau_bias, ev.gravity);
+  EXPECT_EQ(h.task.axes, std::vector<int>({0, 1, 2}));  // a 3-D model keeps the three axes
+  EXPECT_TRUE(h.task.automatic);
+  EXPECT_TRUE(h.task.note.empty());
+  ASSERT_TRUE(h.force && h.velocity && h.acceleration && h.force_ellipsoid && h.velocity_ellipsoid &&
+              h.acceleration_ellipsoid);
   const double F_scale = ev.F_max.norm();
   // Force: J^T f = N F - g, F in its box.
-  const Eigen::MatrixXd& f = h.force.polytope.vertices();
+  const Eigen::MatrixXd& f = h.force->polytope.vertices();
   ASSERT_GT(f.cols(), 3);
   for (Eigen::Index k = 0; k < f.cols(); ++k) {
-    const Eigen::VectorXd F = h.force.y.col(k);
+    const Eigen::VectorXd F = h.force->y.col(k);
     EXPECT_LT((ev.J.transpose() * f.col(k) - (ev.N * F - ev.gravity)).norm(), 1e-6 * F_scale);
     EXPECT_TRUE((F.array() >= ev.F_min.array() - 1e-9 * F_scale).all());
     EXPECT_TRUE((F.array() <= ev.F_max.array() + 1e-9 * F_scale).all());
   }
-  EXPECT_TRUE(h.force.report.converged) << h.force.report.summary();
+  EXPECT_TRUE(h.force->report.converged) << h.force->report.summary();
   // Velocity: x = J dq with -N^T dq = dl in its box.
-  const Eigen::MatrixXd& v = h.velocity.polytope.vertices();
+  const Eigen::MatrixXd& v = h.velocity->polytope.vertices();
   for (Eigen::Index k = 0; k < v.cols(); ++k) {
-    const Eigen::VectorXd dq = h.velocity.z.col(k), dl = h.velocity.y.col(k);
+    const Eigen::VectorXd dq = h.velocity->z.col(k), dl = h.velocity->y.col(k);
     EXPECT_LT((v.col(k) - ev.J * dq).norm(), 1e-9 * std::max(1.0, v.col(k).norm()));
     EXPECT_LT((-ev.N.transpose() * dq - dl).norm(), 1e-9 * std::max(1.0, dl.norm()));
     EXPECT_TRUE((dl.array() >= ev.dl_min.array() - 1e-9).all() && (dl.array() <= ev.dl_max.array() + 1e-9).all());
   }
   // Acceleration: x = J ddq with M ddq = N F - g.
-  const Eigen::MatrixXd& a = h.acceleration.polytope.vertices();
+  const Eigen::MatrixXd& a = h.acceleration->polytope.vertices();
   for (Eigen::Index k = 0; k < a.cols(); ++k) {
-    const Eigen::VectorXd ddq = h.acceleration.z.col(k), F = h.acceleration.y.col(k);
+    const Eigen::VectorXd ddq = h.acceleration->z.col(k), F = h.acceleration->y.col(k);
     EXPECT_LT((a.col(k) - ev.J * ddq).norm(), 1e-9 * std::max(1.0, a.col(k).norm()));
     EXPECT_LT((ev.M * ddq - (ev.N * F - ev.gravity)).norm(), 1e-6 * F_scale);
   }
   // Without the bias the set differs (gravity costs force): the supports change.
   options.gravity_bias = false;
+  options.compute = {true, false, false, false, false, false};
   const cm::HumanCapacity free = cm::human_capacity(e, q, {"hand_point"}, options);
   EXPECT_TRUE(free.tau_bias.isZero());
   const Eigen::Vector3d up(0, 1, 0);
-  EXPECT_GT(capkit::support(free.force.polytope, up), capkit::support(h.force.polytope, up) + 1.0);
+  EXPECT_GT(capkit::support(free.force->polytope, up), capkit::support(h.force->polytope, up) + 1.0);
+}
+
+TEST(HumanCapacity, SwitchesComputeOnlyTheSetsAskedFor) {
+  const cm::Evaluator e = bundled("planar_arm.yaml");
+  cm::HumanCapacityOptions options;
+  options.compute = {false, true, false, true, false, true};
+  const cm::HumanCapacity h = cm::human_capacity(e, e.default_posture(), {"hand"}, options);
+  EXPECT_FALSE(h.force);
+  EXPECT_TRUE(h.velocity);
+  EXPECT_FALSE(h.acceleration);
+  EXPECT_TRUE(h.force_ellipsoid);
+  EXPECT_FALSE(h.velocity_ellipsoid);
+  EXPECT_TRUE(h.acceleration_ellipsoid);
+}
+
+// The force ellipsoid { f | J_tᵀ f = N F, ‖F / F_max‖ ≤ 1 }: its support equals
+// √(cᵀ (J_t K⁻¹ J_tᵀ)⁻¹ c), K = N diag(F_max)² Nᵀ (the least-norm F; here by linear solves, not the
+// eigen-decomposition the ellipsoid comes from); on the planar arm, where J_t is square and f = J_t⁻ᵀ N F,
+// it also equals max over the F ball of cᵀ J_t⁻ᵀ N F = ‖diag(F_max) Nᵀ J_t⁻¹ c‖.
+TEST(HumanCapacity, ForceEllipsoidSupportEqualsTheClosedFormFromJNAndTheForceBounds) {
+  for (const char* model : {"upper_limb_7dof.yaml", "planar_arm.yaml"}) {
+    const cm::Evaluator e = bundled(model);
+    const cm::Evaluation ev = cm::evaluate(e, e.default_posture(), {e.model().end_effector});
+    const cm::TaskSpace task = cm::task_space(ev);
+    const capkit::Ellipsoid E = cm::force_ellipsoid(ev, task);
+    ASSERT_EQ(E.dim(), task.J.rows()) << model;
+    EXPECT_TRUE(E.center().isZero());
+    const Eigen::MatrixXd K = ev.N * ev.F_max.array().square().matrix().asDiagonal() * ev.N.transpose();
+    const Eigen::MatrixXd S = task.J * K.ldlt().solve(task.J.transpose());
+    const Eigen::MatrixXd C = directions(task.J.rows(), 40, 7);
+    for (Eigen::Index k = 0; k < C.cols(); ++k) {
+      const Eigen::VectorXd c = C.col(k);
+      const double closed = std::sqrt(c.dot(S.ldlt().solve(c)));
+      EXPECT_NEAR(capkit::support(E, c), closed, 1e-9 * closed) << model;
+      if (task.J.rows() == task.J.cols()) {
+        const double image = (ev.F_max.asDiagonal() * ev.N.transpose() * task.J.lu().solve(c)).norm();
+        EXPECT_NEAR(capkit::support(E, c), image, 1e-9 * image) << model;
+      }
+    }
+  }
+}
+
+// The velocity ellipsoid { J_t q̇ | ‖diag(dl_max)⁻¹ Nᵀ q̇‖ ≤ 1 } is the image of the unit ball by
+// J_t K^{-1/2}, K = N diag(dl_max)⁻² Nᵀ: radii its singular values, axes its left singular vectors;
+// the acceleration ellipsoid's radii are the singular values of J_t M⁻¹ N diag(F_max).
+TEST(HumanCapacity, VelocityAndAccelerationEllipsoidRadiiAreSingularValues) {
+  for (const char* model : {"upper_limb_7dof.yaml", "planar_arm.yaml"}) {
+    const cm::Evaluator e = bundled(model);
+    const cm::Evaluation ev = cm::evaluate(e, e.default_posture(), {e.model().end_effector});
+    const cm::TaskSpace task = cm::task_space(ev);
+    const Eigen::MatrixXd K = ev.N * ev.dl_max.array().square().inverse().matrix().asDiagonal() * ev.N.transpose();
+    const Eigen::MatrixXd V = task.J * Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(K).operatorInverseSqrt();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> sv(V, Eigen::ComputeFullU);
+    const capkit::Ellipsoid Ev = cm::velocity_ellipsoid(ev, task);
+    ASSERT_EQ(Ev.dim(), task.J.rows());
+    for (Eigen::Index i = 0; i < Ev.dim(); ++i) {
+      EXPECT_NEAR(Ev.radii()(i), sv.singularValues()(i), 1e-9 * sv.singularValues()(0)) << model;
+      EXPECT_NEAR(std::abs(Ev.axes().col(i).dot(sv.matrixU().col(i))), 1.0, 1e-6) << model;
+    }
+    const Eigen::MatrixXd A = task.J * ev.M.ldlt().solve(ev.N * ev.F_max.asDiagonal());
+    const Eigen::VectorXd sa = Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues();
+    const capkit::Ellipsoid Ea = cm::acceleration_ellipsoid(ev, task);
+    for (Eigen::Index i = 0; i < Ea.dim(); ++i) EXPECT_NEAR(Ea.radii()(i), sa(i), 1e-9 * sa(0)) << model;
+  }
+}
+
+TEST(HumanCapacity, ThePlanarArmsAutomaticTaskSpaceIsItsPlane) {
+  const cm::Evaluator e = bundled("planar_arm.yaml");
+  const cm::Evaluation ev = cm::evaluate(e, e.default_posture(), {"hand"});
+  EXPECT_EQ(ev.J.row(2).norm(), 0.0);
+  const cm::TaskSpace t = cm::task_space(ev);
+  EXPECT_EQ(t.axes, std::vector<int>({0, 1}));
+  EXPECT_TRUE(t.automatic);
+  EXPECT_EQ(t.note, "the end effector cannot move along z (J's z row is zero: a planar model), so the task space is x,y");
+  EXPECT_EQ(t.J, ev.J.topRows(2));
+  const cm::TaskSpace given = cm::task_space(ev, std::vector<int>{2, 0});
+  EXPECT_FALSE(given.automatic);
+  EXPECT_EQ(given.J.row(0), ev.J.row(2));
+  EXPECT_EQ(given.J.row(1), ev.J.row(0));
+  EXPECT_EQ(cm::task_axes_name(given.axes), "z,x");
+}
+
+// The 2-D force polytope of the planar arm (exact: ICHM tolerance 0) against the original 3-D
+// constraints { f ∈ ℝ³ | Jᵀ f = N F − g, F_min ≤ F ≤ F_max } restricted to the plane f_z = 0, solved
+// by CLP for each direction, and against Ipopt on the 2-D constraint set (check_support). The
+// velocity and acceleration polytopes likewise against Ipopt, and the flat 3-D velocity polytope
+// (bounded without a task space) has the same support in the plane.
+TEST(HumanCapacity, PlanarArmPolytopesEqualSolvesOfTheOriginalConstraints) {
+  const cm::Evaluator e = bundled("planar_arm.yaml");
+  cm::HumanCapacityOptions options;
+  options.force.tolerance = options.velocity.tolerance = options.acceleration.tolerance = 0.0;
+  for (const char* posture : {"reference", "arm_horizontal_elbow_90"}) {
+    const cm::HumanCapacity h = cm::human_capacity(e, e.posture(posture), {"hand"}, options);
+    const cm::Evaluation& ev = h.evaluation;
+    ASSERT_EQ(h.force->polytope.dim(), 2);
+    const Eigen::Index n = ev.J.cols(), L = ev.N.cols();
+    // Variables (f ∈ ℝ³, F ∈ ℝᴸ): Jᵀ f − N F = −g, f_z = 0.
+    Eigen::MatrixXd A(n, 3 + L);
+    A << ev.J.transpose(), -ev.N;
+    Eigen::VectorXd lo(3 + L), hi(3 + L);
+    const double inf = std::numeric_limits<double>::infinity();
+    lo << -inf, -inf, 0.0, ev.F_min;
+    hi << inf, inf, 0.0, ev.F_max;
+    capkit::ClpSolver clp(capkit::LinearProgram(A, -ev.gravity, -ev.gravity, lo, hi));
+    const Eigen::MatrixXd C = directions(2, 60, 11);
+    const double scale = ev.F_max.maxCoeff() * ev.N.cwiseAbs().maxCoeff() / ev.J.norm();
+    for (Eigen::Index k = 0; k < C.cols(); ++k) {
+      Eigen::VectorXd c = Eigen::VectorXd::Zero(3 + L);
+      c.head(2) = C.col(k);
+      const capkit::LpResult r = clp.maximize(c);
+      ASSERT_TRUE(r.optimal()) << r.message;
+      EXPECT_NEAR(capkit::support(h.force->polytope, C.col(k)), r.objective, 1e-7 * scale) << posture;
+    }
+    const capkit::SupportCheckReport force = capkit::check_support(
+        cm::force_polytope_problem(ev, h.task, h.tau_bias), h.force->polytope, capkit::SupportCheckOptions{40, 3, 40});
+    EXPECT_EQ(force.ipopt_failures, 0);
+    EXPECT_GE(force.directions, 40 + 4);
+    EXPECT_LT(std::abs(force.max_inner_gap), 1e-6 * scale);
+    EXPECT_LT(std::abs(force.max_outer_violation), 1e-6 * scale);
+    for (const auto& [problem, polytope] :
+         {std::pair{cm::velocity_polytope_problem(ev, h.task), h.velocity->polytope},
+          std::pair{cm::acceleration_polytope_problem(ev, h.task, h.tau_bias), h.acceleration->polytope}}) {
+      const capkit::SupportCheckReport check = capkit::check_support(problem, polytope, capkit::SupportCheckOptions{40, 5, 40});
+      const double size = polytope.vertices().cwiseAbs().maxCoeff();
+      EXPECT_LT(std::abs(check.max_inner_gap), 1e-6 * size) << posture;
+      EXPECT_LT(std::abs(check.max_outer_violation), 1e-6 * size) << posture;
+    }
+    const capkit::IchmResult flat =
+        cm::velocity_polytope(ev, cm::task_space(ev, std::vector<int>{0, 1, 2}), capkit::IchmOptions{0.0});
+    EXPECT_EQ(flat.report.affine_dimension, 2);
+    for (Eigen::Index k = 0; k < C.cols(); ++k) {
+      const Eigen::Vector3d c(C(0, k), C(1, k), 0.0);
+      const double h2 = capkit::support(h.velocity->polytope, C.col(k));
+      EXPECT_NEAR(capkit::support(flat.polytope, c), h2, 1e-9 * std::max(1.0, std::abs(h2)));
+    }
+  }
+}
+
+TEST(HumanCapacity, SingularPosturesNameTheSingularity) {
+  const cm::Evaluator e = bundled("planar_arm.yaml");
+  // All three axes for a planar model: forces along z cost no torque.
+  const cm::Evaluation ev = cm::evaluate(e, e.default_posture(), {"hand"});
+  const cm::TaskSpace xyz = cm::task_space(ev, std::vector<int>{0, 1, 2});
+  const std::string m = message_of([&] { (void)cm::force_polytope(ev, xyz, ev.gravity); });
+  EXPECT_NE(m.find("force_polytope: the posture q = (0.7854, 1.571) is singular in the task space x,y,z: J has "
+                   "rank 2 < 3"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("a hand force along (0, 0, 1) needs no joint torque and the force set is unbounded"),
+            std::string::npos)
+      << m;
+  EXPECT_THROW((void)cm::force_polytope(ev, xyz, ev.gravity), capkit::UnboundedSet);
+  EXPECT_THROW((void)cm::force_ellipsoid(ev, xyz), capkit::UnboundedSet);
+  cm::HumanCapacityOptions options;
+  options.task_axes = std::vector<int>{0, 1, 2};
+  EXPECT_THROW((void)cm::human_capacity(e, e.default_posture(), {"hand"}, options), capkit::UnboundedSet);
+  // The stretched arm (elbow 0) is singular in its plane too; the velocity set stays bounded (flat).
+  const Eigen::Vector2d straight(0.5, 0.0);
+  const cm::Evaluation es = cm::evaluate(e, straight, {"hand"});
+  const cm::TaskSpace xy = cm::task_space(es);
+  const std::string ms = message_of([&] { (void)cm::force_ellipsoid(es, xy); });
+  EXPECT_NE(ms.find("force_ellipsoid: the posture q = (0.5, 0) is singular in the task space x,y: J has rank 1 < 2"),
+            std::string::npos)
+      << ms;
+  EXPECT_THROW((void)cm::force_polytope(es, xy, es.gravity), capkit::UnboundedSet);
+  EXPECT_EQ(cm::velocity_polytope(es, xy).report.affine_dimension, 1);
+}
+
+TEST(HumanCapacity, RejectsBadTaskAxes) {
+  const cm::Evaluator e = bundled("planar_arm.yaml");
+  const cm::Evaluation ev = cm::evaluate(e, e.default_posture(), {"hand"});
+  const auto axes = [&](std::vector<int> a) { return message_of([&] { (void)cm::task_space(ev, a); }); };
+  EXPECT_EQ(axes({}), "task_space: argument 'task_axes' has 0 axes, expected 1 to 3 of 0 (x), 1 (y), 2 (z)");
+  EXPECT_EQ(axes({0, 1, 2, 0}), "task_space: argument 'task_axes' has 4 axes, expected 1 to 3 of 0 (x), 1 (y), 2 (z)");
+  EXPECT_EQ(axes({0, 3}), "task_space: argument 'task_axes' holds 3, expected 0 (x), 1 (y) or 2 (z)");
+  EXPECT_EQ(axes({-1}), "task_space: argument 'task_axes' holds -1, expected 0 (x), 1 (y) or 2 (z)");
+  EXPECT_EQ(axes({1, 0, 1}), "task_space: argument 'task_axes' holds axis y twice");
+  EXPECT_THROW((void)cm::task_space(ev, std::vector<int>{}), capkit::InvalidArgument);
+  cm::HumanCapacityOptions options;
+  options.task_axes = std::vector<int>{0, 0};
+  EXPECT_THROW((void)cm::human_capacity(e, e.default_posture(), {"hand"}, options), capkit::InvalidArgument);
+  EXPECT_EQ(message_of([&] { (void)cm::force_polytope_problem(ev, cm::task_space(ev), Eigen::VectorXd::Zero(3)); }),
+            "force_polytope_problem: argument 'tau_bias' has size 3, expected 2 (the coordinates of J)");
 }

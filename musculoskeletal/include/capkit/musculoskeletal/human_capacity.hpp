@@ -1,27 +1,64 @@
 #pragma once
 /// @file
-/// The human capacity polytopes of a musculoskeletal model at a posture: the model layer
-/// (evaluator.hpp) assembles J, N, M, the gravity bias and the muscle bounds, and capacity/'s ICHM
-/// (Skuric et al. 2022, ichm.hpp) computes each set. With n independent coordinates, L muscles,
+/// The human capacity sets of a musculoskeletal model at a posture: the model layer
+/// (evaluator.hpp) assembles J, N, M, the gravity bias and the muscle bounds, and capacity/ computes
+/// each set — the polytopes by ICHM (Skuric et al. 2022, ichm.hpp), the ellipsoids in closed form
+/// (human_metrics.hpp). With n independent coordinates, L muscles, the task space the rows `axes`
+/// of the hand Jacobian (J_t = S J, dim = |axes| ≤ 3, S selecting ground axes x, y, z), and
 /// τ_bias = g(q) when `gravity_bias` (the joint torque the muscles must also supply to hold the
 /// posture: M q̈ + c + g = τ, docs/algorithms.md) and 0 otherwise:
 ///
-///   force        { f ∈ ℝ³ | Jᵀ f = N F − τ_bias,  F_min ≤ F ≤ F_max }          (N)
-///   velocity     { J q̇   | −Nᵀ q̇ = l̇,           dl_min ≤ l̇ ≤ dl_max }        (m/s)
-///   acceleration { J q̈   | M q̈ = N F − τ_bias,   F_min ≤ F ≤ F_max }          (m/s², at q̇ = 0)
+///   force polytope         { f ∈ ℝ^dim | J_tᵀ f = N F − τ_bias,  F_min ≤ F ≤ F_max }      (N)
+///   velocity polytope      { J_t q̇ | −Nᵀ q̇ = l̇,  dl_min ≤ l̇ ≤ dl_max }                  (m/s)
+///   acceleration polytope  { J_t q̈ | M q̈ = N F − τ_bias,  F_min ≤ F ≤ F_max }             (m/s², q̇ = 0)
+///   force ellipsoid        { f | J_tᵀ f = N F, ‖diag(F_max)⁻¹ F‖ ≤ 1 }                      (N)
+///   velocity ellipsoid     { J_t q̇ | ‖diag(dl_max)⁻¹ Nᵀ q̇‖ ≤ 1 }                          (m/s)
+///   acceleration ellipsoid { J_t M⁻¹ N F | ‖diag(F_max)⁻¹ F‖ ≤ 1 }                         (m/s²)
 ///
-/// Each result is ICHM's inner polytope with its report (tolerance reached, LPs) and the muscle
+/// The ellipsoids are pycapacity's: centred at 0, no gravity bias, symmetric bounds F_max, dl_max.
+/// Each polytope is ICHM's inner polytope with its report (tolerance reached, LPs) and the muscle
 /// forces / contraction velocities at its vertices.
+///
+/// Task space: a planar model (moving in the x–y plane, say) has a zero z row in J, so its 3-D
+/// force set is a prism unbounded along z; the automatic task space drops such rows (task_space).
+/// A rank-deficient J_t otherwise (a singular posture) makes the force sets unbounded: they throw
+/// UnboundedSet naming the posture, the rank and a force direction that costs no joint torque.
 
 #include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
 
+#include "capkit/capacity/ellipsoid.hpp"
 #include "capkit/capacity/ichm.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
 
 namespace capkit::musculoskeletal {
 
+/// The task space at a posture: the ground axes kept (0 = x, 1 = y, 2 = z; the outputs' coordinates
+/// in this order) and the hand Jacobian restricted to them.
+struct TaskSpace {
+  std::vector<int> axes;   ///< 1 to 3 distinct axes in 0…2
+  Eigen::MatrixXd J;       ///< |axes| × n: the rows `axes` of the evaluation's J
+  bool automatic = false;  ///< chosen by task_space() rather than given
+  std::string note;        ///< why axes were dropped automatically (one sentence), else empty
+};
+
+/// Which sets human_capacity() computes (all by default).
+struct HumanMetricSwitches {
+  bool force_polytope = true;
+  bool velocity_polytope = true;
+  bool acceleration_polytope = true;
+  bool force_ellipsoid = true;
+  bool velocity_ellipsoid = true;
+  bool acceleration_ellipsoid = true;
+};
+
 struct HumanCapacityOptions {
   bool gravity_bias = true;
+  /// The task-space axes (0 = x, 1 = y, 2 = z), or nullopt for the automatic choice (task_space).
+  std::optional<std::vector<int>> task_axes;
+  HumanMetricSwitches compute;
   IchmOptions force{1.0};             ///< tolerance in N
   IchmOptions velocity{0.01};         ///< tolerance in m/s
   IchmOptions acceleration{0.1};      ///< tolerance in m/s²
@@ -30,22 +67,58 @@ struct HumanCapacityOptions {
 
 struct HumanCapacity {
   Evaluation evaluation;    ///< J, N, M, gravity, bounds at the posture
+  TaskSpace task;           ///< the axes of every set below
   Eigen::VectorXd tau_bias; ///< n
-  IchmResult force;         ///< y = F at the vertices, z = f
-  IchmResult velocity;      ///< y = l̇, z = q̇
-  IchmResult acceleration;  ///< y = F, z = q̈
+  std::optional<IchmResult> force;         ///< y = F at the vertices, z = f
+  std::optional<IchmResult> velocity;      ///< y = l̇, z = q̇
+  std::optional<IchmResult> acceleration;  ///< y = F, z = q̈
+  std::optional<Ellipsoid> force_ellipsoid;
+  std::optional<Ellipsoid> velocity_ellipsoid;
+  std::optional<Ellipsoid> acceleration_ellipsoid;
 };
 
-/// The three ICHM problems of the file comment (exposed so callers can solve them their own way).
-[[nodiscard]] IchmProblem force_polytope_problem(const Evaluation& evaluation,
+/// "x", "y", "z" joined by commas, e.g. "x,y".
+[[nodiscard]] std::string task_axes_name(const std::vector<int>& axes);
+
+/// The task space of an evaluation.
+/// - axes given: checked and used as they are.
+/// - nullopt (automatic): every ground axis along which the end effector moves, i.e. whose row of J
+///   is not zero (‖J_i‖ > 1e-12 ‖J‖); for a model moving in the x–y plane, J's z row is zero at every
+///   posture and the task space is x, y (with a note saying so). A J that is zero altogether keeps
+///   all three axes (and the force sets throw UnboundedSet).
+/// @throws InvalidArgument "task_space: argument 'task_axes' ..." when the axes are empty, more
+///         than 3, outside 0…2 or repeated.
+[[nodiscard]] TaskSpace task_space(const Evaluation& evaluation,
+                                   const std::optional<std::vector<int>>& axes = std::nullopt);
+
+/// The three polytopes' constraint sets in ICHM's general form (for callers who solve or check
+/// them their own way, e.g. check_support). Sizes as in the file comment.
+/// @throws InvalidArgument naming 'tau_bias' (size n) or the matrices capacity/ checks.
+[[nodiscard]] IchmProblem force_polytope_problem(const Evaluation& evaluation, const TaskSpace& task,
                                                  const Eigen::Ref<const Eigen::VectorXd>& tau_bias);
-[[nodiscard]] IchmProblem velocity_polytope_problem(const Evaluation& evaluation);
-[[nodiscard]] IchmProblem acceleration_polytope_problem(const Evaluation& evaluation,
+[[nodiscard]] IchmProblem velocity_polytope_problem(const Evaluation& evaluation, const TaskSpace& task);
+[[nodiscard]] IchmProblem acceleration_polytope_problem(const Evaluation& evaluation, const TaskSpace& task,
                                                         const Eigen::Ref<const Eigen::VectorXd>& tau_bias);
 
-/// Evaluates the model at q and computes the three polytopes.
-/// @throws what evaluate() and ichm() throw: InvalidArgument, EmptySet (e.g. gravity beyond the
-///         muscles' reach), UnboundedSet (e.g. a force polytope with rank(J) < 3), SolverError.
+/// Each set of the file comment on its own (human_capacity() calls these).
+/// @throws UnboundedSet from the force sets when J_t has rank < dim ("... the posture q = (...) is
+///         singular in the task space x,y,z: J has rank 2 < 3 ... a hand force along (...) needs no
+///         joint torque ..."); EmptySet when no F in its box balances τ_bias; what ichm() and
+///         capacity/'s ellipsoids throw otherwise.
+[[nodiscard]] IchmResult force_polytope(const Evaluation& evaluation, const TaskSpace& task,
+                                        const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
+                                        const IchmOptions& options = IchmOptions{1.0});
+[[nodiscard]] IchmResult velocity_polytope(const Evaluation& evaluation, const TaskSpace& task,
+                                           const IchmOptions& options = IchmOptions{0.01});
+[[nodiscard]] IchmResult acceleration_polytope(const Evaluation& evaluation, const TaskSpace& task,
+                                               const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
+                                               const IchmOptions& options = IchmOptions{0.1});
+[[nodiscard]] Ellipsoid force_ellipsoid(const Evaluation& evaluation, const TaskSpace& task);
+[[nodiscard]] Ellipsoid velocity_ellipsoid(const Evaluation& evaluation, const TaskSpace& task);
+[[nodiscard]] Ellipsoid acceleration_ellipsoid(const Evaluation& evaluation, const TaskSpace& task);
+
+/// Evaluates the model at q and computes the sets switched on in options.compute.
+/// @throws what evaluate(), task_space() and the functions above throw (the first failing set).
 [[nodiscard]] HumanCapacity human_capacity(const Evaluator& evaluator,
                                            const Eigen::Ref<const Eigen::VectorXd>& q,
                                            const EndEffector& end_effector,
