@@ -11,8 +11,10 @@ description: >
   the joint angles. Segment lengths, masses, moments of inertia and the moment-arm matrix: Table 1 of
   J Neurosci 29(40):12606-12616 (2009), doi:10.1523/JNEUROSCI.2826-09.2009 (PMC2784227); centres of
   mass at de Leva P (1996) J Biomech 29:1223-1230 fractions. Maximal isometric forces and optimal
-  fibre lengths: the Holzbaur KRS, Murray WM, Delp SL (2005) Ann Biomed Eng 33:829-840 Table 1
-  values of the muscles each actuator lumps (sum of forces; optimal fibre length of the first);
+  fibre lengths: the MoBL-ARMS 2.4 values (Saul KR et al. 2015, Comput Methods Biomech Biomed Engin
+  18:1445-1458; the Holzbaur et al. 2005 model as distributed, verified for upper_limb_7dof.yaml,
+  docs/models.md section 2) of the muscles each actuator lumps (sum of forces; optimal fibre length
+  of the first);
   tendon slack lengths chosen so the fibres are at optimal length in the reference posture
   (shoulder 45 deg, elbow 90 deg); no pennation.
 gravity: [0, -9.80665, 0]
@@ -46,7 +48,7 @@ wrap_surfaces:   # pulleys centred on the joint axes: a wrapped path has a const
 
 muscles:
   - name: shoulder_flexor    # anterior deltoid + clavicular pectoralis major
-    max_isometric_force: 1507.0
+    max_isometric_force: 1663.2
     optimal_fiber_length: 0.0976
     tendon_slack_length: 0.140642111
     pennation_angle: 0
@@ -59,7 +61,7 @@ muscles:
     wraps:
       - {surface: shoulder_flexor_shoulder_pulley, range: [1, 2]}
   - name: shoulder_extensor    # posterior deltoid + latissimus dorsi
-    max_isometric_force: 1319.8
+    max_isometric_force: 998.6
     optimal_fiber_length: 0.1367
     tendon_slack_length: 0.169946038
     pennation_angle: 0
@@ -72,7 +74,7 @@ muscles:
     wraps:
       - {surface: shoulder_extensor_shoulder_pulley, range: [1, 2]}
   - name: elbow_flexor    # brachialis + brachioradialis
-    max_isometric_force: 1248.6
+    max_isometric_force: 1453.37
     optimal_fiber_length: 0.0858
     tendon_slack_length: 0.136400586
     pennation_angle: 0
@@ -85,7 +87,7 @@ muscles:
     wraps:
       - {surface: elbow_flexor_elbow_pulley, range: [1, 2]}
   - name: elbow_extensor    # triceps lateral + medial heads
-    max_isometric_force: 1248.6
+    max_isometric_force: 1435.0
     optimal_fiber_length: 0.1138
     tendon_slack_length: 0.174168752
     pennation_angle: 0
@@ -98,7 +100,7 @@ muscles:
     wraps:
       - {surface: elbow_extensor_elbow_pulley, range: [1, 2]}
   - name: biarticular_flexor    # biceps brachii long + short heads
-    max_isometric_force: 1059.9
+    max_isometric_force: 841.9
     optimal_fiber_length: 0.1157
     tendon_slack_length: 0.407877871
     pennation_angle: 0
@@ -114,7 +116,7 @@ muscles:
       - {surface: biarticular_flexor_shoulder_pulley, range: [1, 2]}
       - {surface: biarticular_flexor_elbow_pulley, range: [3, 4]}
   - name: biarticular_extensor    # triceps long head
-    max_isometric_force: 798.5
+    max_isometric_force: 771.8
     optimal_fiber_length: 0.1340
     tendon_slack_length: 0.504081991
     pennation_angle: 0

@@ -138,14 +138,14 @@ TEST_F(PlanarArm, FibresAtOptimalLengthInTheReferencePosture) {
   const Eigen::Vector2d q0 = evaluator_.posture("reference");
   const cm::Evaluation e = at(q0(0), q0(1));
   Eigen::VectorXd F0(6);
-  F0 << 1507.0, 1319.8, 1248.6, 1248.6, 1059.9, 798.5;
+  F0 << 1663.2, 998.6, 1453.37, 1435.0, 841.9, 771.8;
   EXPECT_LT((e.F_max - F0).cwiseAbs().maxCoeff(), 1e-6 * F0.maxCoeff()) << e.F_max.transpose();
   EXPECT_LT(e.F_min.cwiseAbs().maxCoeff(), 1e-3);  // passive force of a fibre at l_opt (+ file rounding)
   // Isometric joint torques = moment arms x forces of the agonists (hand-computed from Table 1).
-  EXPECT_NEAR(isometric_torque(e, evaluator_.muscle_names(), 0, +1), 0.0536 * 1507.0 + 0.0386 * 1059.9, 1e-4);
-  EXPECT_NEAR(isometric_torque(e, evaluator_.muscle_names(), 0, -1), -(0.0536 * 1319.8 + 0.0388 * 798.5), 1e-4);
-  EXPECT_NEAR(isometric_torque(e, evaluator_.muscle_names(), 1, +1), 0.0316 * 1248.6 + 0.0427 * 1059.9, 1e-4);
-  EXPECT_NEAR(isometric_torque(e, evaluator_.muscle_names(), 1, -1), -(0.0267 * 1248.6 + 0.0300 * 798.5), 1e-4);
+  EXPECT_NEAR(isometric_torque(e, evaluator_.muscle_names(), 0, +1), 0.0536 * 1663.2 + 0.0386 * 841.9, 1e-4);
+  EXPECT_NEAR(isometric_torque(e, evaluator_.muscle_names(), 0, -1), -(0.0536 * 998.6 + 0.0388 * 771.8), 1e-4);
+  EXPECT_NEAR(isometric_torque(e, evaluator_.muscle_names(), 1, +1), 0.0316 * 1453.37 + 0.0427 * 841.9, 1e-4);
+  EXPECT_NEAR(isometric_torque(e, evaluator_.muscle_names(), 1, -1), -(0.0267 * 1435.0 + 0.0300 * 771.8), 1e-4);
 }
 
 TEST_F(PlanarArm, MassMatrixGravityAndJacobianAreTheTwoLinkClosedForms) {
