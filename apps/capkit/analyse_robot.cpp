@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "capkit/case_metrics.hpp"
 #include "capkit/command.hpp"
 #include "capkit/robots/reachable_space.hpp"
 #include "capkit/robots/robot_metrics.hpp"
@@ -142,6 +143,16 @@ int analyse_robot(const std::vector<std::string>& args) {
          [&] { return to_json(robots::acceleration_polytope(robot, workspace, q).polytope); });
   record("force_polytope", "{f | J^T f + gravity = t, t_min <= t <= t_max}",
          [&] { return to_json(robots::force_polytope(robot, workspace, q).polytope); });
+  // Ellipsoids with the writer of `capkit solve` and the human branch (center, radii, rotation).
+  const auto ellipsoid = [](const Ellipsoid& E) {
+    return result_to_json({std::nullopt, E, {{"algorithm", "closed form"}}});
+  };
+  record("velocity_ellipsoid", "{J dq | |dq / dq_max| <= 1}",
+         [&] { return ellipsoid(capkit::robot::velocity_ellipsoid(e.J, l.dq_max)); });
+  record("acceleration_ellipsoid", "{J M^-1 t | |t / t_max| <= 1}",
+         [&] { return ellipsoid(capkit::robot::acceleration_ellipsoid(e.J, e.M, l.t_max)); });
+  record("force_ellipsoid", "{f | |J^T f / t_max| <= 1}",
+         [&] { return ellipsoid(capkit::robot::force_ellipsoid(e.J, l.t_max)); });
   const robots::NonlinearReachableSpace reach = robots::nonlinear_reachable_space(robot, q, nonlinear);
   metrics["nonlinear_reachable_space"] = to_json(reach.polytope);
   metrics["nonlinear_reachable_space"]["horizon"] = nonlinear.horizon;

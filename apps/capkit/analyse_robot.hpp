@@ -7,8 +7,9 @@
 // Prints a short summary and writes DIR/result.json: the posture (`coordinates`, `q`), the model
 // quantities at q (`position`, `J` 3 × n, `J6` 6 × n angular rows first, `M`, `gravity`), the limits
 // (`q_min`, `q_max`, `dq_min`, `dq_max`, `t_min`, `t_max`; ±∞ as null) and the robot metrics
-// (`metrics`: each a polytope with `vertices` dim × n, `H`, `d`, `faces` and its report). Matrices are
-// lists of rows. Without --q the robot's default posture is used.
+// (`metrics`: each a polytope with `vertices` dim × n, `H`, `d`, `faces` and its report, or an
+// ellipsoid with `center`, `radii`, `rotation` as `capkit solve` writes them). Matrices are lists of
+// rows. Without --q the robot's default posture is used.
 
 #include <string>
 #include <vector>

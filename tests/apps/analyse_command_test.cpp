@@ -3,6 +3,10 @@
 // singular posture is reported per metric; bad command lines are usage errors naming the option.
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
+#include <algorithm>
+#include <functional>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -230,3 +234,35 @@ TEST(AnalyseCommand, RejectsBadCommandLines) {
   EXPECT_EQ(capkit::app::run_main({"analyse", "--model", model, "--frame", "elbow", "--out", "/tmp/x"}), 1);
   EXPECT_EQ(capkit::app::run_main({"analyse", "--model", model, "--posture", "nope", "--out", "/tmp/x"}), 1);
 }
+
+#ifdef CAPKIT_WITH_ROBOTS
+// The URDF branch writes its ellipsoids with the same writer and fields as the human branch: the
+// velocity ellipsoid's radii are the singular values of J diag(dq_max), the force ellipsoid's the
+// inverses of those of diag(t_max)⁻¹ Jᵀ (from the file's own J and limits).
+TEST(AnalyseCommand, RobotEllipsoidsHaveTheHumanBranchFields) {
+  const auto model = (capkit::testing::source_dir() / "data/robots/panda.urdf").string();
+  const auto out = std::filesystem::temp_directory_path() / "capkit_analyse_test_robot";
+  const Outcome run = analyse({"--model", model, "--q", "0 -0.785398 0 -2.356194 0 1.570796 0.785398", "--out", out.string()});
+  ASSERT_EQ(run.code, 0) << run.err;
+  const nlohmann::json r = nlohmann::json::parse(std::ifstream(out / "result.json"));
+  const Eigen::MatrixXd J = rows(r["J"]);
+  for (const char* name : {"velocity_ellipsoid", "acceleration_ellipsoid", "force_ellipsoid"}) {
+    const auto& m = r["metrics"][name];
+    ASSERT_FALSE(m.contains("error")) << name << ": " << m["error"];
+    EXPECT_EQ(m["center"].size(), 3u) << name;
+    EXPECT_EQ(m["radii"].size(), 3u) << name;
+    EXPECT_EQ(rows(m["rotation"]).rows(), 3) << name;
+    EXPECT_EQ(rows(m["rotation"]).cols(), 3) << name;
+    EXPECT_TRUE(m.contains("set") && m.contains("report")) << name;
+  }
+  Eigen::VectorXd v = numbers(r["metrics"]["velocity_ellipsoid"]["radii"]);
+  std::sort(v.data(), v.data() + v.size(), std::greater<>());
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(J * numbers(r["dq_max"]).asDiagonal()).singularValues();
+  EXPECT_TRUE(v.isApprox(sv, 1e-9)) << v.transpose() << " vs " << sv.transpose();
+  Eigen::VectorXd f = numbers(r["metrics"]["force_ellipsoid"]["radii"]);
+  std::sort(f.data(), f.data() + f.size());
+  const Eigen::VectorXd sf =
+      Eigen::JacobiSVD<Eigen::MatrixXd>(numbers(r["t_max"]).cwiseInverse().asDiagonal() * J.transpose()).singularValues();
+  EXPECT_TRUE(f.isApprox(sf.cwiseInverse(), 1e-9)) << f.transpose() << " vs " << sf.cwiseInverse().transpose();
+}
+#endif
