@@ -136,7 +136,12 @@ IchmResult acceleration_polytope(const Evaluation& e, const TaskSpace& task,
 
 Ellipsoid force_ellipsoid(const Evaluation& e, const TaskSpace& task) {
   require_full_rank("force_ellipsoid", e, task);
-  return human::force_ellipsoid(task.J, e.N, e.F_max);
+  // A muscle with F_max = 0 (a fibre far from its optimal length) has F = 0 in the set: leave it out
+  // (the same set; capacity/'s closed form asks for F_max > 0 to scale by diag(F_max)⁻¹).
+  std::vector<Eigen::Index> active;
+  for (Eigen::Index i = 0; i < e.F_max.size(); ++i)
+    if (e.F_max(i) != 0) active.push_back(i);
+  return human::force_ellipsoid(task.J, e.N(Eigen::all, active), e.F_max(active));
 }
 
 Ellipsoid velocity_ellipsoid(const Evaluation& e, const TaskSpace& task) {

@@ -139,6 +139,27 @@ TEST(HumanCapacity, ForceEllipsoidSupportEqualsTheClosedFormFromJNAndTheForceBou
   }
 }
 
+// A muscle with F_max = 0 (a fibre out of its force–length range) is held at F = 0: the closed form
+// with the zero in diag(F_max) (K = N diag(F_max)² Nᵀ, and on the square planar J_t the image of the
+// F ball) still gives the support.
+TEST(HumanCapacity, ForceEllipsoidHoldsMusclesWithoutForceAtZero) {
+  const cm::Evaluator e = bundled("planar_arm.yaml");
+  cm::Evaluation ev = cm::evaluate(e, e.default_posture(), {"hand"});
+  ev.F_max(1) = 0.0;
+  ev.F_max(4) = 0.0;
+  const cm::TaskSpace task = cm::task_space(ev);
+  const capkit::Ellipsoid E = cm::force_ellipsoid(ev, task);
+  const Eigen::MatrixXd K = ev.N * ev.F_max.array().square().matrix().asDiagonal() * ev.N.transpose();
+  const Eigen::MatrixXd S = task.J * K.ldlt().solve(task.J.transpose());
+  const Eigen::MatrixXd C = directions(2, 20, 5);
+  for (Eigen::Index k = 0; k < C.cols(); ++k) {
+    const Eigen::VectorXd c = C.col(k);
+    const double image = (ev.F_max.asDiagonal() * ev.N.transpose() * task.J.lu().solve(c)).norm();
+    EXPECT_NEAR(capkit::support(E, c), image, 1e-9 * image);
+    EXPECT_NEAR(capkit::support(E, c), std::sqrt(c.dot(S.ldlt().solve(c))), 1e-9 * image);
+  }
+}
+
 // The velocity ellipsoid { J_t q̇ | ‖diag(dl_max)⁻¹ Nᵀ q̇‖ ≤ 1 } is the image of the unit ball by
 // J_t K^{-1/2}, K = N diag(dl_max)⁻² Nᵀ: radii its singular values, axes its left singular vectors;
 // the acceleration ellipsoid's radii are the singular values of J_t M⁻¹ N diag(F_max).

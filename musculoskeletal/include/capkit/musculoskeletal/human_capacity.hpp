@@ -15,7 +15,8 @@
 ///   velocity ellipsoid     { J_t q̇ | ‖diag(dl_max)⁻¹ Nᵀ q̇‖ ≤ 1 }                          (m/s)
 ///   acceleration ellipsoid { J_t M⁻¹ N F | ‖diag(F_max)⁻¹ F‖ ≤ 1 }                         (m/s²)
 ///
-/// The ellipsoids are pycapacity's: centred at 0, no gravity bias, symmetric bounds F_max, dl_max.
+/// The ellipsoids are pycapacity's: centred at 0, no gravity bias, symmetric bounds F_max, dl_max
+/// (muscles with F_max = 0 have F = 0 in the force ellipsoid).
 /// Each polytope is ICHM's inner polytope with its report (tolerance reached, LPs) and the muscle
 /// forces / contraction velocities at its vertices.
 ///
