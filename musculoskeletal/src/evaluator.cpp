@@ -4,6 +4,7 @@
 
 #include "simbody.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <queue>
@@ -19,15 +20,6 @@ SimTK::Transform to_simtk(const Eigen::Isometry3d& X) {
   const Eigen::Quaterniond q(X.linear());
   return SimTK::Transform(SimTK::Rotation(SimTK::Quaternion(q.w(), q.x(), q.y(), q.z())),
                           to_simtk(Eigen::Vector3d(X.translation())));
-}
-
-Eigen::Isometry3d to_eigen(const SimTK::Transform& X) {
-  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  const SimTK::Mat33& R = X.R();
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out.linear()(i, j) = R(i, j);
-  out.translation() = to_eigen(X.p());
-  return out;
 }
 
 // Elementary constant motion (rotation about / translation along a unit axis).
@@ -55,6 +47,11 @@ struct Evaluator::Impl {
     Function function;  // θ = function(q_coordinate)
     SimTK::QIndex q;
     SimTK::UIndex u;
+    int mobod = -1;     // the mobilized body it moves
+    int slot = -1;      // the independent coordinate it depends on (-1: locked)
+    bool rotation = true;           // Pin (about the M frame's z) or Slider (along its x)
+    Eigen::Vector3d axis_B;         // the joint axis in the mobod's body frame
+    Eigen::Vector3d point_B;        // the M frame's origin (on the axis) in the body frame
   };
   // Each model coordinate depends on at most one independent coordinate:
   // ∂q_c/∂q = factor · e_slot (slot -1: locked, no dependence).
@@ -88,6 +85,7 @@ struct Evaluator::Impl {
     int mobod;
     double mass;
     Eigen::Vector3d com;
+    Eigen::Matrix3d inertia;  // about the centre of mass, body axes
   };
   struct Target {
     int mobod;
@@ -109,6 +107,12 @@ struct Evaluator::Impl {
   std::vector<Mass> masses;
   std::map<std::string, Target> targets;    // bodies, frames, markers
   std::map<std::string, int> coordinate_index;
+  std::vector<int> coupler_independent;     // model coordinate index of each coupler's independent
+  std::vector<int> parent;                  // parent mobod of each mobod (-1 for ground)
+  std::vector<int> mobility_of;             // mobility index of each mobod (-1: weld or ground)
+  std::vector<int> muscle_body_slot;        // per mobod: its block in the muscle gradient (-1: none)
+  std::vector<int> muscle_bodies;           // the mobods carrying path points or wrap surfaces
+  std::size_t max_path_points = 0;
 
   const Target& target(const std::string& name) const {
     const auto it = targets.find(name);
@@ -191,14 +195,15 @@ Evaluator::Impl::Impl(const Model& m) : model(m) {
             current = SimTK::MobilizedBody::Pin(from, X_PF, on, X_BM).getMobilizedBodyIndex();
           else
             current = SimTK::MobilizedBody::Slider(from, X_PF, on, X_BM).getMobilizedBodyIndex();
-          mobilities.push_back({coordinate_index.at(mo.coordinate), mo.function, SimTK::QIndex(), SimTK::UIndex()});
+          mobilities.push_back({coordinate_index.at(mo.coordinate), mo.function, SimTK::QIndex(), SimTK::UIndex(), -1,
+                                -1, rotation, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
           X_acc = Eigen::Isometry3d::Identity();
         }
       }
       const int index = static_cast<int>(current);
       mobod_of[b.name] = index;
       targets[b.name] = {index, Eigen::Isometry3d::Identity()};
-      if (b.mass > 0.0) masses.push_back({index, b.mass, b.com});
+      if (b.mass > 0.0) masses.push_back({index, b.mass, b.com, b.inertia});
       todo.push(b.name);
     }
   }
@@ -212,15 +217,28 @@ Evaluator::Impl::Impl(const Model& m) : model(m) {
   system.setUseUniformBackground(true);
   default_state = system.realizeTopology();
   system.realizeModel(default_state);
-  // Mobilities were created in MobilizedBodyIndex order; one q and one u each.
+  // Mobilities were created in MobilizedBodyIndex order; one q and one u each. Parents come
+  // before their children in that order.
+  const int nb = matter.getNumBodies();
+  parent.assign(static_cast<std::size_t>(nb), -1);
+  mobility_of.assign(static_cast<std::size_t>(nb), -1);
   std::size_t k = 0;
-  for (SimTK::MobilizedBodyIndex b(1); b < matter.getNumBodies(); ++b) {
+  for (SimTK::MobilizedBodyIndex b(1); b < nb; ++b) {
     const SimTK::MobilizedBody& mb = matter.getMobilizedBody(b);
+    parent[b] = static_cast<int>(mb.getParentMobilizedBody().getMobilizedBodyIndex());
     if (mb.getNumQ(default_state) == 0) continue;
-    mobilities[k].q = mb.getFirstQIndex(default_state);
-    mobilities[k].u = mb.getFirstUIndex(default_state);
+    Mobility& mo = mobilities[k];
+    mo.q = mb.getFirstQIndex(default_state);
+    mo.u = mb.getFirstUIndex(default_state);
+    mo.mobod = static_cast<int>(b);
+    mo.slot = coordinates[static_cast<std::size_t>(mo.coordinate)].slot;
+    const SimTK::Transform X_BM = mb.getDefaultOutboardFrame();
+    mo.axis_B = to_eigen(X_BM.R() * (mo.rotation ? SimTK::Vec3(0, 0, 1) : SimTK::Vec3(1, 0, 0)));
+    mo.point_B = to_eigen(X_BM.p());
+    mobility_of[b] = static_cast<int>(k);
     ++k;
   }
+  for (const CoordinateCoupler& cp : model.couplers) coupler_independent.push_back(coordinate_index.at(cp.independent));
 
   std::map<std::string, int> object_index;
   for (const WrapObject& o : model.wrap_surfaces) {
@@ -240,31 +258,77 @@ Evaluator::Impl::Impl(const Model& m) : model(m) {
     for (const PathWrap& w : mu.wraps)
       cm.wraps.push_back({object_index.at(w.surface), w.first,
                           w.last < 0 ? static_cast<int>(mu.path.size()) - 1 : w.last});
+    max_path_points = std::max(max_path_points, cm.points.size());
     muscles.push_back(cm);
+  }
+  // The bodies a muscle can pull on: its path points' and its wrap surfaces' (ground excluded:
+  // it does not move).
+  muscle_body_slot.assign(static_cast<std::size_t>(nb), -1);
+  const auto use = [&](int mobod) {
+    if (mobod == 0 || muscle_body_slot[static_cast<std::size_t>(mobod)] >= 0) return;
+    muscle_body_slot[static_cast<std::size_t>(mobod)] = static_cast<int>(muscle_bodies.size());
+    muscle_bodies.push_back(mobod);
+  };
+  for (const CompiledMuscle& cm : muscles) {
+    for (const Point& p : cm.points) use(p.mobod);
+    for (const Wrap& w : cm.wraps) use(objects[static_cast<std::size_t>(w.object)].mobod);
   }
 }
 
 // ---------------------------------------------------------------------------------------------
+// ---------------------------------------------------------------------------------------------
+// Workspace: the Simbody State and every buffer an evaluation needs, sized once.
+struct WrapSegment {
+  int wrap = -1;
+  WrapResult result;
+};
+
 struct Workspace::Data {
   const Evaluator::Impl* owner = nullptr;
   SimTK::State state;
   Eigen::VectorXd q_all;
-  Eigen::VectorXd factor;  // ∂q_c/∂q_slot(c)
-  Eigen::MatrixXd C;       // mobilities × n
-  SimTK::Vector_<SimTK::SpatialVec> forces;
-  SimTK::Vector generalized;
+  Eigen::VectorXd factor;       // per model coordinate: ∂q_c/∂q_slot(c)
+  Eigen::VectorXd coefficient;  // per mobility m: ∂θ_m/∂q_slot(m), the one non-zero of C's row m
   std::vector<Eigen::Vector3d> origin;  // body origins in ground (posture cache)
   std::vector<Eigen::Matrix3d> rotation;
+  // Body Jacobians in the independent coordinates (J_θ C): rows 6b..6b+5 are mobod b's angular
+  // velocity and its origin's velocity, ground axes, per unit q̇.
+  Eigen::MatrixXd body_jacobian;
+  Eigen::Matrix3Xd scratch_linear, scratch_angular;  // 3 × n
+  // Muscles: per muscle the unit-tension spatial forces (∂l/∂x of its points as forces) on each
+  // muscle body, [moment about the body origin; force] (L × 6 muscle bodies), and those bodies'
+  // Jacobians gathered (6 muscle bodies × n): L = gradient · muscle_jacobian (+ moving points).
+  Eigen::MatrixXd gradient;
+  Eigen::MatrixXd muscle_jacobian;
+  std::vector<Eigen::Vector3d> position, grad;  // per path point
+  std::vector<int> active;
+  std::vector<WrapSegment> segments;
 };
 
 Workspace::Workspace(const Evaluator& evaluator) : data_(std::make_unique<Data>()) {
   const Evaluator::Impl& impl = evaluator.impl();
-  data_->owner = &impl;
-  data_->state = impl.default_state;
-  impl.system.realize(data_->state, SimTK::Stage::Instance);
-  data_->forces.resize(impl.matter.getNumBodies());
-  data_->origin.resize(static_cast<std::size_t>(impl.matter.getNumBodies()));
-  data_->rotation.resize(static_cast<std::size_t>(impl.matter.getNumBodies()));
+  Data& w = *data_;
+  w.owner = &impl;
+  w.state = impl.default_state;
+  impl.system.realize(w.state, SimTK::Stage::Instance);
+  const std::size_t nb = static_cast<std::size_t>(impl.matter.getNumBodies());
+  const Eigen::Index n = evaluator.dof();
+  const Eigen::Index nc = static_cast<Eigen::Index>(impl.coordinates.size());
+  w.q_all.setZero(nc);
+  w.factor.setZero(nc);
+  w.coefficient.setZero(static_cast<Eigen::Index>(impl.mobilities.size()));
+  w.origin.assign(nb, Eigen::Vector3d::Zero());
+  w.rotation.assign(nb, Eigen::Matrix3d::Identity());
+  w.body_jacobian.setZero(6 * static_cast<Eigen::Index>(nb), n);
+  w.scratch_linear.setZero(3, n);
+  w.scratch_angular.setZero(3, n);
+  const Eigen::Index nmb = 6 * static_cast<Eigen::Index>(impl.muscle_bodies.size());
+  w.gradient.setZero(static_cast<Eigen::Index>(impl.muscles.size()), nmb);
+  w.muscle_jacobian.setZero(nmb, n);
+  w.position.resize(impl.max_path_points);
+  w.grad.resize(impl.max_path_points);
+  w.active.resize(impl.max_path_points);
+  w.segments.resize(impl.max_path_points);
 }
 Workspace::~Workspace() = default;
 Workspace::Workspace(Workspace&&) noexcept = default;
@@ -314,6 +378,7 @@ Eigen::VectorXd Evaluator::q_max() const {
   return v;
 }
 
+
 namespace {
 
 using Impl = Evaluator::Impl;
@@ -325,11 +390,9 @@ void check_posture(const Impl& impl, const char* where, const Eigen::Ref<const E
   checks::finite(where, "q", q);
 }
 
-// q_all, factors, C; sets the Simbody q and realizes positions; caches body poses.
+// q_all, factors, the non-zeros of C; sets the Simbody q and realizes positions; caches body poses.
 void set_posture(const Impl& impl, Data& w, const Eigen::Ref<const Eigen::VectorXd>& q) {
   const std::size_t nc = impl.coordinates.size();
-  w.q_all.resize(static_cast<Eigen::Index>(nc));
-  w.factor.resize(static_cast<Eigen::Index>(nc));
   for (std::size_t c = 0; c < nc; ++c) {
     const auto& cm = impl.coordinates[c];
     const Eigen::Index ci = static_cast<Eigen::Index>(c);
@@ -341,62 +404,88 @@ void set_posture(const Impl& impl, Data& w, const Eigen::Ref<const Eigen::Vector
   for (std::size_t c = 0; c < nc; ++c) {
     const auto& cm = impl.coordinates[c];
     if (cm.coupler < 0) continue;
-    const CoordinateCoupler& k = impl.model.couplers[static_cast<std::size_t>(cm.coupler)];
-    const Eigen::Index i = impl.coordinate_index.at(k.independent);
-    w.q_all(static_cast<Eigen::Index>(c)) = k.function.value(w.q_all(i));
-    w.factor(static_cast<Eigen::Index>(c)) = k.function.derivative(w.q_all(i)) * w.factor(i);
+    const std::size_t k = static_cast<std::size_t>(cm.coupler);
+    const CoordinateCoupler& coupler = impl.model.couplers[k];
+    const Eigen::Index i = impl.coupler_independent[k];
+    w.q_all(static_cast<Eigen::Index>(c)) = coupler.function.value(w.q_all(i));
+    w.factor(static_cast<Eigen::Index>(c)) = coupler.function.derivative(w.q_all(i)) * w.factor(i);
   }
-  const Eigen::Index n = static_cast<Eigen::Index>(impl.independent.size());
-  w.C.setZero(static_cast<Eigen::Index>(impl.mobilities.size()), n);
   SimTK::Vector& Q = w.state.updQ();
   for (std::size_t m = 0; m < impl.mobilities.size(); ++m) {
     const auto& mo = impl.mobilities[m];
     const double qc = w.q_all(mo.coordinate);
     Q[mo.q] = mo.function.value(qc);
-    const int slot = impl.coordinates[static_cast<std::size_t>(mo.coordinate)].slot;
-    if (slot >= 0) w.C(static_cast<Eigen::Index>(m), slot) = mo.function.derivative(qc) * w.factor(mo.coordinate);
+    w.coefficient(static_cast<Eigen::Index>(m)) = mo.slot >= 0 ? mo.function.derivative(qc) * w.factor(mo.coordinate) : 0.0;
   }
   impl.system.realize(w.state, SimTK::Stage::Position);
   for (SimTK::MobilizedBodyIndex b(0); b < impl.matter.getNumBodies(); ++b) {
-    const Eigen::Isometry3d X = to_eigen(impl.matter.getMobilizedBody(b).getBodyTransform(w.state));
-    w.origin[b] = X.translation();
-    w.rotation[b] = X.linear();
+    const SimTK::Transform& X = impl.matter.getMobilizedBody(b).getBodyTransform(w.state);
+    const SimTK::Mat33& R = X.R();
+    Eigen::Matrix3d& out = w.rotation[b];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) out(i, j) = R(i, j);
+    w.origin[b] = to_eigen(X.p());
   }
 }
 
-// Generalized forces (mobility space) of the spatial forces in w.forces, then projected: Cᵀ f.
-Eigen::VectorXd project_forces(const Impl& impl, Data& w) {
-  impl.matter.multiplyBySystemJacobianTranspose(w.state, w.forces, w.generalized);
-  Eigen::VectorXd f(static_cast<Eigen::Index>(impl.mobilities.size()));
-  for (std::size_t m = 0; m < impl.mobilities.size(); ++m) f(static_cast<Eigen::Index>(m)) = w.generalized[impl.mobilities[m].u];
-  return w.C.transpose() * f;
+// The body Jacobians in the independent coordinates, from the body poses: each mobility adds
+// its joint axis (Pin: ω = a, v(o_B) = a × (o_B − axis point); Slider: v = a) times ∂θ/∂q to
+// every body outboard of it. The same mapping as Simbody's system Jacobian followed by C.
+void body_jacobians(const Impl& impl, Data& w) {
+  Eigen::MatrixXd& JB = w.body_jacobian;
+  const Eigen::Index n = JB.cols();
+  for (std::size_t b = 1; b < impl.parent.size(); ++b) {
+    const Eigen::Index rb = 6 * static_cast<Eigen::Index>(b);
+    const Eigen::Index rp = 6 * static_cast<Eigen::Index>(impl.parent[b]);
+    const Eigen::Vector3d r = w.origin[b] - w.origin[static_cast<std::size_t>(impl.parent[b])];
+    for (Eigen::Index s = 0; s < n; ++s) {
+      const Eigen::Vector3d omega = JB.block<3, 1>(rp, s);
+      JB.block<3, 1>(rb, s) = omega;
+      JB.block<3, 1>(rb + 3, s) = JB.block<3, 1>(rp + 3, s) + omega.cross(r);
+    }
+    const int m = impl.mobility_of[b];
+    if (m < 0) continue;
+    const Impl::Mobility& mo = impl.mobilities[static_cast<std::size_t>(m)];
+    if (mo.slot < 0) continue;
+    const double c = w.coefficient(m);
+    const Eigen::Vector3d a = w.rotation[b] * mo.axis_B;
+    if (mo.rotation) {
+      JB.block<3, 1>(rb, mo.slot) += c * a;
+      JB.block<3, 1>(rb + 3, mo.slot) -= c * a.cross(w.rotation[b] * mo.point_B);
+    } else {
+      JB.block<3, 1>(rb + 3, mo.slot) += c * a;
+    }
+  }
 }
 
-void add_force(Data& w, int mobod, const Eigen::Vector3d& point, const Eigen::Vector3d& force) {
-  SimTK::SpatialVec& F = w.forces[mobod];
-  F[0] += to_simtk(Eigen::Vector3d((point - w.origin[static_cast<std::size_t>(mobod)]).cross(force)));
-  F[1] += to_simtk(force);
+// Linear Jacobian (3 × n) of the point at ground offset r from body b's origin.
+void station_jacobian(const Data& w, std::size_t b, const Eigen::Vector3d& r, Eigen::Matrix3Xd& J) {
+  const Eigen::Index rb = 6 * static_cast<Eigen::Index>(b);
+  for (Eigen::Index s = 0; s < J.cols(); ++s)
+    J.col(s) = w.body_jacobian.block<3, 1>(rb + 3, s) + w.body_jacobian.block<3, 1>(rb, s).cross(r);
 }
 
-struct PathResult {
-  double length = 0.0;
-};
+// A unit-tension spatial force (`force` at ground `point`, on `mobod`) into muscle k's gradient row.
+void add_force(const Impl& impl, Data& w, Eigen::Index k, int mobod, const Eigen::Vector3d& point,
+               const Eigen::Vector3d& force) {
+  if (mobod == 0) return;  // ground does not move
+  const std::size_t b = static_cast<std::size_t>(mobod);
+  const Eigen::Index col = 6 * impl.muscle_body_slot[b];
+  w.gradient.block<1, 3>(k, col) += (point - w.origin[b]).cross(force).transpose();
+  w.gradient.block<1, 3>(k, col + 3) += force.transpose();
+}
 
-// Length of one muscle; when `gradient`, fills w.forces with the spatial "gradient forces"
-// (∂l/∂x at each point, as forces on its body) and `explicit_row` with the moving-point term.
+// Length of muscle k; when `gradient`, fills w.gradient's row k with the unit-tension spatial
+// forces (∂l/∂x at each point, as forces on its body; the wrap reactions on the surfaces' bodies)
+// and `explicit_row` with the moving-point term (∂l/∂q through the points' coordinates).
 double muscle_path(const Impl& impl, Data& w, std::size_t muscle, const WrapOptions& wrapping, bool gradient,
-                   Eigen::Ref<Eigen::RowVectorXd> explicit_row) {
+                   Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> explicit_row) {
   const Impl::CompiledMuscle& cm = impl.muscles[muscle];
+  const Eigen::Index row = static_cast<Eigen::Index>(muscle);
   const std::size_t np = cm.points.size();
+  std::vector<Eigen::Vector3d>& position = w.position;
+  std::vector<int>& active = w.active;
   // Active points and their positions in ground.
-  std::array<int, 64> fixed_buffer{};
-  std::vector<int> active_vec;
-  int* active = fixed_buffer.data();
-  if (np > fixed_buffer.size()) {
-    active_vec.resize(np);
-    active = active_vec.data();
-  }
-  std::vector<Eigen::Vector3d> position(np);
   std::size_t na = 0;
   for (std::size_t k = 0; k < np; ++k) {
     const Impl::Point& p = cm.points[k];
@@ -416,11 +505,8 @@ double muscle_path(const Impl& impl, Data& w, std::size_t muscle, const WrapOpti
     active[na++] = static_cast<int>(k);
   }
   // Wrap assignment: each wrap, in order, takes the first free segment in its range it wraps.
-  struct Segment {
-    int wrap = -1;
-    WrapResult result;
-  };
-  std::vector<Segment> segments(na > 0 ? na - 1 : 0);
+  std::vector<WrapSegment>& segments = w.segments;
+  for (std::size_t s = 0; s + 1 < na; ++s) segments[s].wrap = -1;
   for (std::size_t wi = 0; wi < cm.wraps.size(); ++wi) {
     const Impl::Wrap& wr = cm.wraps[wi];
     const Impl::Object& o = impl.objects[static_cast<std::size_t>(wr.object)];
@@ -435,13 +521,13 @@ double muscle_path(const Impl& impl, Data& w, std::size_t muscle, const WrapOpti
       if (!r.wrapped) continue;
       r.dlength_dP = R_GW * r.dlength_dP;  // to ground
       r.dlength_dS = R_GW * r.dlength_dS;
-      segments[s] = {static_cast<int>(wi), std::move(r)};
+      segments[s].wrap = static_cast<int>(wi);
+      segments[s].result = std::move(r);
       break;
     }
   }
-  if (gradient)
-    for (auto& F : w.forces) F = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
-  std::vector<Eigen::Vector3d> grad(np, Eigen::Vector3d::Zero());  // ∂l/∂(point in ground)
+  std::vector<Eigen::Vector3d>& grad = w.grad;  // ∂l/∂(point in ground)
+  for (std::size_t k = 0; k < na; ++k) grad[static_cast<std::size_t>(active[k])].setZero();
   double length = 0.0;
   for (std::size_t s = 0; s + 1 < na; ++s) {
     const std::size_t a = static_cast<std::size_t>(active[s]), b = static_cast<std::size_t>(active[s + 1]);
@@ -462,15 +548,15 @@ double muscle_path(const Impl& impl, Data& w, std::size_t muscle, const WrapOpti
     grad[b] += r.dlength_dS;
     // The surface moving rigidly moves P and S by −v_W: gradient −∂l/∂P at P, −∂l/∂S at S on W's body.
     const int wb = impl.objects[static_cast<std::size_t>(cm.wraps[static_cast<std::size_t>(segments[s].wrap)].object)].mobod;
-    add_force(w, wb, position[a], -r.dlength_dP);
-    add_force(w, wb, position[b], -r.dlength_dS);
+    add_force(impl, w, row, wb, position[a], -r.dlength_dP);
+    add_force(impl, w, row, wb, position[b], -r.dlength_dS);
   }
   if (gradient) {
     explicit_row.setZero();
     for (std::size_t k = 0; k < na; ++k) {
       const std::size_t pi = static_cast<std::size_t>(active[k]);
       const Impl::Point& p = cm.points[pi];
-      add_force(w, p.mobod, position[pi], grad[pi]);
+      add_force(impl, w, row, p.mobod, position[pi], grad[pi]);
       if (p.type != PathPoint::Type::moving) continue;
       const Eigen::Matrix3d& R = w.rotation[static_cast<std::size_t>(p.mobod)];
       for (int ax = 0; ax < 3; ++ax) {
@@ -510,51 +596,43 @@ Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Eige
   checks::finite("evaluate", "end_effector.offset", end_effector.offset);
   const Impl::Target& target = impl.target(end_effector.frame);
   set_posture(impl, w, q);
+  body_jacobians(impl, w);
   const Eigen::Index n = evaluator.dof();
-  const Eigen::Index nm = static_cast<Eigen::Index>(impl.mobilities.size());
 
   Evaluation out;
   out.q = q;
   // End effector: pose, J6 (angular rows first), J.
   const Eigen::Vector3d station = target.X_BF * end_effector.offset;
   const std::size_t tb = static_cast<std::size_t>(target.mobod);
-  out.position = w.origin[tb] + w.rotation[tb] * station;
+  const Eigen::Vector3d r_station = w.rotation[tb] * station;
+  out.position = w.origin[tb] + r_station;
   out.pose = Eigen::Isometry3d::Identity();
   out.pose.linear() = w.rotation[tb] * target.X_BF.linear();
   out.pose.translation() = out.position;
-  out.J6.setZero(6, n);
-  if (nm > 0) {
-    SimTK::Matrix JF;
-    impl.matter.calcFrameJacobian(w.state, SimTK::MobilizedBodyIndex(target.mobod), to_simtk(station), JF);
-    Eigen::MatrixXd J_theta(6, nm);
-    for (std::size_t m = 0; m < impl.mobilities.size(); ++m)
-      for (int r = 0; r < 6; ++r) J_theta(r, static_cast<Eigen::Index>(m)) = JF(r, impl.mobilities[m].u);
-    out.J6 = J_theta * w.C;
-  }
-  out.J = out.J6.bottomRows<3>();
+  out.J6.resize(6, n);
+  out.J6.topRows<3>() = w.body_jacobian.middleRows<3>(6 * static_cast<Eigen::Index>(tb));
+  station_jacobian(w, tb, r_station, w.scratch_linear);
+  out.J6.bottomRows<3>() = w.scratch_linear;
+  out.J = w.scratch_linear;
 
-  // Mass matrix.
-  if (options.mass_matrix) {
-    out.M.setZero(n, n);
-    if (nm > 0) {
-      SimTK::Matrix Ms;
-      impl.matter.calcM(w.state, Ms);
-      Eigen::MatrixXd M_theta(nm, nm);
-      for (std::size_t a = 0; a < impl.mobilities.size(); ++a)
-        for (std::size_t b = 0; b < impl.mobilities.size(); ++b)
-          M_theta(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) =
-              Ms(impl.mobilities[a].u, impl.mobilities[b].u);
-      out.M = w.C.transpose() * M_theta * w.C;
-    }
-  }
-
-  // Gravity torque g = ∂V/∂q = −(generalized force of gravity).
-  for (auto& F : w.forces) F = SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0));
+  // Gravity torque g = ∂V/∂q = −Σ J_cᵀ m g, and the mass matrix M = Σ m J_cᵀ J_c + J_ωᵀ I J_ω
+  // (J_c the Jacobian of the centre of mass, I the inertia about it in ground axes).
+  out.gravity.setZero(n);
+  if (options.mass_matrix) out.M.setZero(n, n);
   for (const Impl::Mass& m : impl.masses) {
     const std::size_t b = static_cast<std::size_t>(m.mobod);
-    add_force(w, m.mobod, w.origin[b] + w.rotation[b] * m.com, m.mass * impl.model.gravity);
+    const Eigen::Matrix3d& R = w.rotation[b];
+    station_jacobian(w, b, R * m.com, w.scratch_linear);
+    out.gravity.noalias() -= w.scratch_linear.transpose() * (m.mass * impl.model.gravity);
+    if (!options.mass_matrix) continue;
+    const Eigen::Index rb = 6 * static_cast<Eigen::Index>(b);
+    w.scratch_angular.noalias() = (R * m.inertia * R.transpose()) * w.body_jacobian.middleRows<3>(rb);
+    out.M.noalias() += m.mass * (w.scratch_linear.transpose() * w.scratch_linear);
+    out.M.noalias() += w.body_jacobian.middleRows<3>(rb).transpose() * w.scratch_angular;
   }
-  out.gravity = nm > 0 ? Eigen::VectorXd(-project_forces(impl, w)) : Eigen::VectorXd::Zero(n);
+  if (options.mass_matrix)  // exactly symmetric
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < i; ++j) out.M(i, j) = out.M(j, i) = 0.5 * (out.M(i, j) + out.M(j, i));
 
   // Muscles.
   if (options.muscles) {
@@ -562,12 +640,10 @@ Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Eige
     out.l.resize(L);
     out.L.resize(L, n);
     out.F_min.resize(L), out.F_max.resize(L), out.dl_min.resize(L), out.dl_max.resize(L);
-    Eigen::RowVectorXd explicit_row(n);
+    w.gradient.setZero();
     for (Eigen::Index k = 0; k < L; ++k) {
       const std::size_t uk = static_cast<std::size_t>(k);
-      out.l(k) = muscle_path(impl, w, uk, options.wrapping, true, explicit_row);
-      out.L.row(k) = explicit_row;
-      if (nm > 0) out.L.row(k) += project_forces(impl, w).transpose();
+      out.l(k) = muscle_path(impl, w, uk, options.wrapping, true, out.L.row(k));
       const MuscleParameters& p = impl.model.muscles[uk].parameters;
       const MuscleForceBounds fb = muscle_force_bounds(p, out.l(k), options.forces);
       out.F_min(k) = fb.F_min;
@@ -576,6 +652,10 @@ Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Eige
       out.dl_min(k) = vb.dl_min;
       out.dl_max(k) = vb.dl_max;
     }
+    for (std::size_t i = 0; i < impl.muscle_bodies.size(); ++i)
+      w.muscle_jacobian.middleRows<6>(6 * static_cast<Eigen::Index>(i)) =
+          w.body_jacobian.middleRows<6>(6 * static_cast<Eigen::Index>(impl.muscle_bodies[i]));
+    out.L.noalias() += w.gradient * w.muscle_jacobian;
     out.N = -out.L.transpose();
   }
   return out;
@@ -625,9 +705,11 @@ double kinetic_energy(const Evaluator& evaluator, const Eigen::Ref<const Eigen::
   Workspace workspace(evaluator);
   Data& w = workspace.data();
   set_posture(impl, w, q);
-  const Eigen::VectorXd u = w.C * dq;
   SimTK::Vector& U = w.state.updU();
-  for (std::size_t m = 0; m < impl.mobilities.size(); ++m) U[impl.mobilities[m].u] = u(static_cast<Eigen::Index>(m));
+  for (std::size_t m = 0; m < impl.mobilities.size(); ++m) {
+    const auto& mo = impl.mobilities[m];
+    U[mo.u] = mo.slot >= 0 ? w.coefficient(static_cast<Eigen::Index>(m)) * dq(mo.slot) : 0.0;
+  }
   impl.system.realize(w.state, SimTK::Stage::Velocity);
   return impl.matter.calcKineticEnergy(w.state);
 }

@@ -18,9 +18,12 @@
 ///   g  = Cᵀ g_θ = ∂V/∂q       (n; gravity torque: M q̈ + c + g = τ, the torque that holds the
 ///                              posture against gravity; V = −Σ mᵢ gᵀ pᵢ the potential energy)
 ///   l  = muscle–tendon path lengths (L muscles, m)
-///   L  = ∂l/∂q                (L × n), computed from unit-tension forces along the path — points
-///                              and wrap tangent geometry on their bodies — through Simbody's system
-///                              Jacobian transpose, plus the explicit term of moving path points
+///   L  = ∂l/∂q                (L × n), analytically: the unit-tension forces along the path —
+///                              at the points and the wrap tangent geometry, on their bodies — mapped
+///                              through the system Jacobian transpose, L_k = Σ_b [m_kb; f_kb]ᵀ J_b
+///                              (J_b = 6 × n body Jacobian, built once per posture from Simbody's body
+///                              transforms and the mobilizer axes; one dense product for all
+///                              muscles), plus the explicit term of moving path points
 ///   N  = −Lᵀ                  (n × L moment-arm matrix: joint torques τ = N F for tensions F)
 ///   F_min, F_max, dl_min, dl_max: muscle force and contraction-velocity bounds (muscle_model.hpp)
 /// Conditional path points switch at their range ends (l is continuous only if the point lies on
