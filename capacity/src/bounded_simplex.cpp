@@ -327,42 +327,89 @@ struct BoundedSimplex::Impl {
     r.message = s.str();
   }
 
+  // Row bounds for one solve only (see BoundedSimplex::maximize with row bounds).
+  struct RowBounds {
+    const Eigen::Ref<const Eigen::VectorXd>& lower;
+    const Eigen::Ref<const Eigen::VectorXd>& upper;
+  };
+
+  // The new bounds must keep the program's pattern of infinite entries, so that every basis of the
+  // program (and only those) fits them.
+  void check_row_bounds(const char* where, const RowBounds& rows) const {
+    checks::size(where, "row_lower", rows.lower, m, "(the rows of A)");
+    checks::size(where, "row_upper", rows.upper, m, "(the rows of A)");
+    auto check_pattern = [&](const char* name, double value, double own, Eigen::Index i) {
+      if (std::isnan(value) || std::isfinite(value) != std::isfinite(own) ||
+          (!std::isfinite(own) && value != own)) {
+        std::ostringstream s;
+        s << "has entry " << value << " at " << i << ", expected a finite number exactly where the "
+          << "program's " << name << " is finite";
+        checks::fail(where, name, s.str());
+      }
+    };
+    for (Eigen::Index i = 0; i < m; ++i) {
+      check_pattern("row_lower", rows.lower(i), program.row_lower()(i), i);
+      check_pattern("row_upper", rows.upper(i), program.row_upper()(i), i);
+      if (rows.lower(i) > rows.upper(i)) {
+        std::ostringstream s;
+        s << "is " << rows.upper(i) << " at index " << i << ", below 'row_lower' = " << rows.lower(i)
+          << "; expected row_lower <= row_upper (limits are never swapped)";
+        checks::fail(where, "row_upper", s.str());
+      }
+    }
+  }
+
   // Phase 1 if needed, then phase 2, from warm_start (else, or if that fails, phase 1's basis).
+  // With `rows`, the row bounds are replaced for this solve, and the fallback is phase 1 from the
+  // slack basis (the constructor's phase 1 was for the program's own bounds).
   LpResult solve(const char* where, const Eigen::Ref<const Eigen::VectorXd>& c, double sense,
-                 const LpBasis* warm_start) {
+                 const LpBasis* warm_start, const RowBounds* rows = nullptr) {
     lp_detail::check_objective(where, program, c);
+    if (rows != nullptr) check_row_bounds(where, *rows);
     if (warm_start != nullptr) lp_detail::check_basis(where, "warm_start", program, *warm_start);
     LpResult result;
-    if (phase_one_result.status != LpStatus::optimal) {
+    if (rows == nullptr && phase_one_result.status != LpStatus::optimal) {
       result.status = phase_one_result.status;
       result.x = phase_one_result.x;
       result.message = phase_one_result.message;
       return result;
+    }
+    if (rows != nullptr) {
+      lower.tail(m) = rows->lower.cwiseProduct(scaled.row_scale);
+      upper.tail(m) = rows->upper.cwiseProduct(scaled.row_scale);
     }
     cost.head(n) = -sense * scaled.objective(c);  // minimise cost · z
     cost.tail(m).setZero();
     std::string note;  // what happened to the warm start, if anything
     int iterations = 0;
     Outcome outcome = Outcome::singular;
-    // Attempt 0 from the warm start, attempt 1 from phase 1's basis.
+    bool empty = false;  // phase 1 from the slack basis found the (new) feasible set empty
+    // Attempt 0 from the warm start, attempt 1 from phase 1's basis (or the slack basis).
     for (int attempt = warm_start != nullptr ? 0 : 1; attempt < 2 && outcome == Outcome::singular;
          ++attempt) {
       const bool from_warm_start = attempt == 0;
-      load_basis(from_warm_start ? *warm_start : phase_one_result.basis);
+      if (from_warm_start)
+        load_basis(*warm_start);
+      else if (rows == nullptr)
+        load_basis(phase_one_result.basis);
+      else
+        load_slack_basis();
       if (!refactor()) {
         note += "the warm start basis is singular, started from the phase 1 basis; ";
         continue;
       }
       // A basis returned for this feasible set is feasible; phase 1 repairs a drifted or foreign
-      // one, and feasibility lost to round-off in phase 2.
+      // one (or one for other row bounds), and feasibility lost to round-off in phase 2.
       for (int round = 0; round < 3; ++round) {
-        outcome = primal_infeasibility() > options.primal_tolerance ? iterate(true, iterations)
-                                                                    : Outcome::optimal;
+        const bool start_infeasible = primal_infeasibility() > options.primal_tolerance;
+        outcome = start_infeasible ? iterate(true, iterations) : Outcome::optimal;
+        if (outcome == Outcome::infeasible && !from_warm_start && rows != nullptr && round == 0)
+          empty = true;  // phase 1 from the slack basis, as in the constructor
         if (outcome != Outcome::optimal) break;
         outcome = iterate(false, iterations);
         if (outcome != Outcome::infeasible) break;
       }
-      if (outcome == Outcome::infeasible) {
+      if (outcome == Outcome::infeasible && !empty) {
         note += (from_warm_start ? "feasibility could not be regained from the warm start, "
                                 "restarted from the phase 1 basis; "
                               : "feasibility could not be regained; ");
@@ -377,6 +424,12 @@ struct BoundedSimplex::Impl {
         result.status = LpStatus::optimal;
         result.objective = c.dot(result.x);
         result.message += "optimal after " + std::to_string(iterations) + " iterations";
+        break;
+      case Outcome::infeasible:
+        result.status = LpStatus::infeasible;
+        result.message += "the feasible set is empty for these row bounds (phase 1 from the slack "
+                          "basis leaves a bound violated by " +
+                          std::to_string(primal_infeasibility()) + " in scaled units)";
         break;
       case Outcome::unbounded:
         result.status = LpStatus::unbounded;
@@ -398,6 +451,10 @@ struct BoundedSimplex::Impl {
     if (outcome == Outcome::optimal || outcome == Outcome::unbounded ||
         outcome == Outcome::iteration_limit)
       result.basis = current_basis();
+    if (rows != nullptr) {  // the program's own bounds again
+      lower.tail(m) = scaled.row_lower;
+      upper.tail(m) = scaled.row_upper;
+    }
     return result;
   }
 };
@@ -433,6 +490,22 @@ LpResult BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
 LpResult BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
                                   const LpBasis* warm_start) {
   return impl_->solve("BoundedSimplex::minimize", c, -1.0, warm_start);
+}
+
+LpResult BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                                  const LpBasis* warm_start) {
+  const Impl::RowBounds rows{row_lower, row_upper};
+  return impl_->solve("BoundedSimplex::maximize", c, 1.0, warm_start, &rows);
+}
+
+LpResult BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                                  const LpBasis* warm_start) {
+  const Impl::RowBounds rows{row_lower, row_upper};
+  return impl_->solve("BoundedSimplex::minimize", c, -1.0, warm_start, &rows);
 }
 
 const LpResult& BoundedSimplex::phase_one() const { return impl_->phase_one_result; }

@@ -1,6 +1,7 @@
 #include "capkit/capacity/ichm.hpp"
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -128,20 +129,110 @@ void merge_inequalities(const Eigen::MatrixXd& G, const Eigen::VectorXd& h, Eige
   }
 }
 
-// x = C y + c0 and z = ZB y + Zb over the feasible set {y | row_lower <= rows y <= row_upper,
-// y_min <= y <= y_max}: z eliminated through the SVD of A.
+// A side of a ranged row lower ≤ g y ≤ upper that every y of the box satisfies (interval
+// arithmetic: min/max of g y over the box) is dropped (±∞); a row with no side left is removed.
+// Each removed row shrinks the simplex basis by one.
+void drop_sides_implied_by_the_box(const Eigen::VectorXd& y_min, const Eigen::VectorXd& y_max,
+                                   Eigen::MatrixXd& rows, Eigen::VectorXd& lower,
+                                   Eigen::VectorXd& upper) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+    const Eigen::RowVectorXd g = rows.row(i);
+    const double highest = g.cwiseMax(0.0).dot(y_max.transpose()) + g.cwiseMin(0.0).dot(y_min.transpose());
+    const double lowest = g.cwiseMax(0.0).dot(y_min.transpose()) + g.cwiseMin(0.0).dot(y_max.transpose());
+    if (highest <= upper(i)) upper(i) = inf;
+    if (lowest >= lower(i)) lower(i) = -inf;
+    if (std::isfinite(lower(i)) || std::isfinite(upper(i))) keep.push_back(i);
+  }
+  if (static_cast<Eigen::Index>(keep.size()) == rows.rows()) return;
+  Eigen::MatrixXd kept_rows(static_cast<Eigen::Index>(keep.size()), rows.cols());
+  Eigen::VectorXd kept_lower(kept_rows.rows()), kept_upper(kept_rows.rows());
+  for (std::size_t j = 0; j < keep.size(); ++j) {
+    const auto row = static_cast<Eigen::Index>(j);
+    kept_rows.row(row) = rows.row(keep[j]);
+    kept_lower(row) = lower(keep[j]);
+    kept_upper(row) = upper(keep[j]);
+  }
+  rows = std::move(kept_rows);
+  lower = std::move(kept_lower);
+  upper = std::move(kept_upper);
+}
+
+// The support LPs h_X(u) = max uᵀx in one of two forms (see the file comment of ichm.hpp):
+//  y-form: x = C y + c0, z = ZB y + Zb over {y | row_lower ≤ rows y ≤ row_upper, y in box},
+//          z eliminated through the SVD of A;
+//  z-form: (A and B of full column rank) y = Yz z + y0 is determined by z, x = P z over
+//          {z | R_lower ≤ R z ≤ R_upper}, z free; each LP is solved as its dual
+//          min costᵀλ s.t. D λ = Pᵀu, λ ≥ 0 (free where the row is an equality), D = [±Rᵢᵀ].
 struct Reduction {
-  Eigen::MatrixXd C, Z, ZB;
+  bool z_form = false;
+  Eigen::Index dim = 0;
+  // y-form
+  Eigen::MatrixXd C, ZB;
   Eigen::VectorXd c0, Zb;
   Eigen::MatrixXd rows;
   Eigen::VectorXd row_lower, row_upper, y_min, y_max;
+  // z-form
+  Eigen::MatrixXd P, Yz, D;
+  Eigen::VectorXd y0, dual_cost, dual_lower, dual_upper;
 };
+
+// Rows of lower ≤ R z ≤ upper that vanish must admit z = 0, else the set is empty; the rest are
+// kept, with the two columns of the dual for each: λ⁺ (cost upper) and λ⁻ (cost −lower), or one
+// free multiplier for an equality row.
+void build_dual(const Eigen::MatrixXd& R, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                Reduction& r) {
+  const Eigen::Index m = R.cols();
+  const double scale = std::max(1.0, R.cwiseAbs().maxCoeff());
+  std::vector<Eigen::VectorXd> columns;
+  std::vector<double> cost, col_lower, col_upper;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  auto add = [&](const Eigen::VectorXd& column, double c, double low) {
+    columns.push_back(column);
+    cost.push_back(c);
+    col_lower.push_back(low);
+    col_upper.push_back(inf);
+  };
+  for (Eigen::Index i = 0; i < R.rows(); ++i) {
+    const double row_norm = R.row(i).cwiseAbs().maxCoeff();
+    if (row_norm <= 1e-12 * scale) {
+      const double slack = 1e-9 * std::max({1.0, std::abs(lower(i)), std::abs(upper(i))});
+      if (lower(i) > slack || upper(i) < -slack) {
+        std::ostringstream s;
+        s << "ichm: the constraint set is empty: a constraint on y that z cannot move requires "
+          << lower(i) << " <= 0 <= " << upper(i);
+        throw EmptySet(s.str());
+      }
+      continue;
+    }
+    if (lower(i) == upper(i)) {
+      add(R.row(i).transpose(), upper(i), -inf);
+      continue;
+    }
+    if (std::isfinite(upper(i))) add(R.row(i).transpose(), upper(i), 0.0);
+    if (std::isfinite(lower(i))) add(-R.row(i).transpose(), -lower(i), 0.0);
+  }
+  const auto n = static_cast<Eigen::Index>(columns.size());
+  r.D.resize(m, n);
+  r.dual_cost.resize(n);
+  r.dual_lower.resize(n);
+  r.dual_upper.resize(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    r.D.col(j) = columns[u];
+    r.dual_cost(j) = cost[u];
+    r.dual_lower(j) = col_lower[u];
+    r.dual_upper(j) = col_upper[u];
+  }
+}
 
 Reduction reduce(const IchmProblem& p) {
   const Eigen::Index k = p.A.rows(), m = p.A.cols(), L = p.B.cols();
   const Eigen::MatrixXd P = p.P.size() > 0 ? p.P : Eigen::MatrixXd::Identity(m, m);
   const Eigen::VectorXd b = p.b.size() > 0 ? p.b : Eigen::VectorXd::Zero(k);
   Reduction r;
+  r.dim = P.rows();
   Eigen::Index rank = 0;
   Eigen::MatrixXd V1(m, 0), U1(k, 0), U2 = Eigen::MatrixXd::Identity(k, k);
   Eigen::VectorXd sigma;
@@ -164,12 +255,60 @@ Reduction reduce(const IchmProblem& p) {
   } else if (P.norm() > 0) {
     throw UnboundedSet("ichm: the set is unbounded: A has no rows, so z (and x = P z) is free");
   }
+  Eigen::MatrixXd in_rows;
+  Eigen::VectorXd in_lower, in_upper;
+  merge_inequalities(p.G_in, p.h_in, in_rows, in_lower, in_upper);
+  drop_sides_implied_by_the_box(p.y_min, p.y_max, in_rows, in_lower, in_upper);
+
+  // The z-form when its basis (m rows) is smaller than the y-form's (the equality and ranged
+  // rows on y) and y is determined by z.
+  const Eigen::Index y_form_rows = (k - rank) + p.G_eq.rows() + in_rows.rows();
+  if (rank == m && m < y_form_rows) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd_b(p.B, Eigen::ComputeFullU | Eigen::ComputeThinV);
+    const Eigen::VectorXd sb = svd_b.singularValues();
+    Eigen::Index rank_b = 0;
+    while (rank_b < sb.size() && sb(rank_b) > 1e-10 * sb(0) && sb(rank_b) > 0) ++rank_b;
+    if (rank_b == L) {
+      r.z_form = true;
+      r.P = P;
+      // y = B⁺(A z − b), and A z − b must lie in the range of B: U_B2ᵀ(A z − b) = 0.
+      const Eigen::MatrixXd B_pinv = svd_b.matrixV() * sb.cwiseInverse().asDiagonal() *
+                                     svd_b.matrixU().leftCols(L).transpose();
+      r.Yz = B_pinv * p.A;
+      r.y0 = -B_pinv * b;
+      const Eigen::MatrixXd UB2 = svd_b.matrixU().rightCols(k - L);
+      const Eigen::Index s = p.G_eq.rows(), q = in_rows.rows();
+      Eigen::MatrixXd R(L + (k - L) + s + q, m);
+      Eigen::VectorXd lower(R.rows()), upper(R.rows());
+      R.topRows(L) = r.Yz;
+      lower.head(L) = p.y_min - r.y0;
+      upper.head(L) = p.y_max - r.y0;
+      if (k > L) {
+        R.middleRows(L, k - L) = UB2.transpose() * p.A;
+        lower.segment(L, k - L) = upper.segment(L, k - L) = UB2.transpose() * b;
+      }
+      if (s > 0) {
+        R.middleRows(k, s) = p.G_eq * r.Yz;
+        lower.segment(k, s) = upper.segment(k, s) = p.h_eq - p.G_eq * r.y0;
+      }
+      if (q > 0) {
+        R.bottomRows(q) = in_rows * r.Yz;
+        lower.tail(q) = in_lower - in_rows * r.y0;
+        upper.tail(q) = in_upper - in_rows * r.y0;
+      }
+      build_dual(R, lower, upper, r);
+      r.y_min = p.y_min;
+      r.y_max = p.y_max;
+      return r;
+    }
+  }
+
   // z = V1 Σ⁻¹ U1ᵀ (B y + b)
-  r.Z = V1 * sigma.head(rank).cwiseInverse().asDiagonal() * U1.transpose();
-  r.C = P * r.Z * p.B;
-  r.c0 = P * r.Z * b;
-  r.ZB = r.Z * p.B;
-  r.Zb = r.Z * b;
+  const Eigen::MatrixXd Z = V1 * sigma.head(rank).cwiseInverse().asDiagonal() * U1.transpose();
+  r.C = P * Z * p.B;
+  r.c0 = P * Z * b;
+  r.ZB = Z * p.B;
+  r.Zb = Z * b;
   // LP rows: U2ᵀ B y = −U2ᵀ b, G_eq y = h_eq, then the (merged) G_in rows.
   Eigen::MatrixXd eq(U2.cols() + p.G_eq.rows(), L);
   Eigen::VectorXd eq_rhs(eq.rows());
@@ -200,9 +339,6 @@ Reduction reduce(const IchmProblem& p) {
       throw EmptySet(s.str());
     }
   }
-  Eigen::MatrixXd in_rows;
-  Eigen::VectorXd in_lower, in_upper;
-  merge_inequalities(p.G_in, p.h_in, in_rows, in_lower, in_upper);
   const Eigen::Index n_eq = static_cast<Eigen::Index>(live.size());
   r.rows.resize(n_eq + in_rows.rows(), L);
   r.row_lower.resize(r.rows.rows());
@@ -226,41 +362,28 @@ Reduction reduce(const IchmProblem& p) {
 // ------------------------------------------------------------------------------------------------
 
 struct Optimum {
-  Eigen::VectorXd x, y;
+  Eigen::VectorXd x, y, z;
   double value = 0;  // uᵀx
   int basis = -1;    // index into SupportSolver::bases (-1: no basis, the LP has no rows)
 };
 
 class SupportSolver {
  public:
-  explicit SupportSolver(const Reduction& r) : r_(r), has_rows_(r.rows.rows() > 0) {
-    if (has_rows_)
+  explicit SupportSolver(const Reduction& r) : r_(r) {
+    if (r.z_form) {
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(r.D.rows());
+      solver_ = std::make_unique<LpEngine>(LinearProgram(r.D, zero, zero, r.dual_lower, r.dual_upper));
+      lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(r.D.rows());
+    } else if (r.rows.rows() > 0) {
       solver_ = std::make_unique<LpEngine>(LinearProgram(r.rows, r.row_lower, r.row_upper, r.y_min,
                                                          r.y_max));
+    }
   }
 
   // The LP in direction u (dim), warm-started from bases[warm] when warm >= 0.
   Optimum maximize(const Eigen::VectorXd& u, int warm) {
     ++lp_count;
-    Optimum o;
-    const Eigen::VectorXd cost = r_.C.transpose() * u;
-    if (!has_rows_) {  // a box: the optimum is a corner, no simplex needed
-      o.y = (cost.array() >= 0).select(r_.y_max, r_.y_min);
-    } else {
-      const LpBasis* start = warm >= 0 ? &bases[static_cast<std::size_t>(warm)] : nullptr;
-      LpResult result = solver_->maximize(cost, start);
-      simplex_iterations += result.iterations;
-      if (result.status == LpStatus::infeasible)
-        throw EmptySet("ichm: the constraint set is empty (the LP over y is infeasible: " +
-                       result.message + ")");
-      if (!result.optimal())
-        throw SolverError("ichm: an LP failed with status " + to_string(result.status) + ": " +
-                          result.message);
-      o.y = std::move(result.x);
-      bases.push_back(std::move(result.basis));
-      o.basis = static_cast<int>(bases.size()) - 1;
-    }
-    o.x = r_.C * o.y + r_.c0;
+    Optimum o = r_.z_form ? maximize_z(u, warm) : maximize_y(u, warm);
     o.value = u.dot(o.x);
     return o;
   }
@@ -270,9 +393,73 @@ class SupportSolver {
   std::vector<LpBasis> bases;
 
  private:
+  const LpBasis* warm_start(int warm) const {
+    return warm >= 0 ? &bases[static_cast<std::size_t>(warm)] : nullptr;
+  }
+  int keep(LpBasis&& basis) {
+    bases.push_back(std::move(basis));
+    return static_cast<int>(bases.size()) - 1;
+  }
+
+  Optimum maximize_y(const Eigen::VectorXd& u, int warm) {
+    Optimum o;
+    const Eigen::VectorXd cost = r_.C.transpose() * u;
+    if (!solver_) {  // a box: the optimum is a corner, no simplex needed
+      o.y = (cost.array() >= 0).select(r_.y_max, r_.y_min);
+    } else {
+      LpResult result = solver_->maximize(cost, warm_start(warm));
+      simplex_iterations += result.iterations;
+      if (result.status == LpStatus::infeasible)
+        throw EmptySet("ichm: the constraint set is empty (the LP over y is infeasible: " +
+                       result.message + ")");
+      if (!result.optimal())
+        throw SolverError("ichm: an LP failed with status " + to_string(result.status) + ": " +
+                          result.message);
+      o.y = std::move(result.x);
+      o.basis = keep(std::move(result.basis));
+    }
+    o.x = r_.C * o.y + r_.c0;
+    o.z = r_.ZB * o.y + r_.Zb;
+    return o;
+  }
+
+  // The dual min costᵀλ, D λ = w = Pᵀu; z is its row multiplier, from the optimal basis: every
+  // basic λⱼ makes its row active (Dⱼᵀ z = costⱼ), every basic row slack has zero multiplier.
+  Optimum maximize_z(const Eigen::VectorXd& u, int warm) {
+    const Eigen::VectorXd w = r_.P.transpose() * u;
+    LpResult result = solver_->minimize(r_.dual_cost, w, w, warm_start(warm));
+    simplex_iterations += result.iterations;
+    if (result.status == LpStatus::unbounded)
+      throw EmptySet("ichm: the constraint set is empty (the LP over z is infeasible: its dual is "
+                     "unbounded)");
+    if (!result.optimal())
+      throw SolverError("ichm: an LP (the dual of the LP over z) failed with status " +
+                        to_string(result.status) + ": " + result.message);
+    const Eigen::Index m = r_.D.rows();
+    Eigen::MatrixXd& E = system_;
+    E.setZero(m, m);
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(m);
+    Eigen::Index row = 0;
+    for (std::size_t j = 0; j < result.basis.columns.size(); ++j)
+      if (result.basis.columns[j] == VariableStatus::basic) {
+        E.row(row) = r_.D.col(static_cast<Eigen::Index>(j)).transpose();
+        e(row++) = r_.dual_cost(static_cast<Eigen::Index>(j));
+      }
+    for (std::size_t i = 0; i < result.basis.rows.size(); ++i)
+      if (result.basis.rows[i] == VariableStatus::basic) E(row++, static_cast<Eigen::Index>(i)) = 1;
+    lu_.compute(E);
+    Optimum o;
+    o.z = lu_.solve(e);
+    o.y = r_.Yz * o.z + r_.y0;
+    o.x = r_.P * o.z;
+    o.basis = keep(std::move(result.basis));
+    return o;
+  }
+
   const Reduction& r_;
-  bool has_rows_;
   std::unique_ptr<LpEngine> solver_;
+  Eigen::MatrixXd system_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
 
 // ------------------------------------------------------------------------------------------------
@@ -442,7 +629,9 @@ std::string IchmReport::summary() const {
     s << "NOT converged: a facet gap of up to " << tolerance_reached << " remains (asked "
       << tolerance_requested << ", exceeded by " << tolerance_reached - tolerance_requested << ")"
       << (lp_budget_exhausted ? ", the LP budget ran out" : "");
-  s << "; " << lp_count << " LPs, " << simplex_iterations << " simplex iterations, "
+  s << "; " << lp_count
+    << (formulation == IchmFormulation::dual_in_z ? " LPs (duals of the LPs in z), " : " LPs (in y), ")
+    << simplex_iterations << " simplex iterations, "
     << hull_computations << " hulls";
   return s.str();
 }
@@ -451,7 +640,7 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
   validate(problem, kWhere);
   check_options(options);
   const Reduction r = reduce(problem);
-  const Eigen::Index dim = r.C.rows();
+  const Eigen::Index dim = r.dim;
   SupportSolver lp(r);
   IchmReport report;
   report.tolerance_requested = options.tolerance;
@@ -592,11 +781,12 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
   // 3. The result.
   IchmResult result;
   const Eigen::Index n = static_cast<Eigen::Index>(final_vertices.size());
-  Eigen::MatrixXd V(dim, n), Y(r.y_min.size(), n);
+  Eigen::MatrixXd V(dim, n), Y(r.y_min.size(), n), Z(problem.A.cols(), n);
   for (Eigen::Index j = 0; j < n; ++j) {
     const Optimum& o = points[static_cast<std::size_t>(final_vertices[static_cast<std::size_t>(j)])];
     V.col(j) = o.x;
     Y.col(j) = o.y;
+    Z.col(j) = o.z;
   }
   result.y = Y;
   if (kdim == dim && dim >= 2) {
@@ -631,15 +821,17 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
   } else {  // lower-dimensional (or 1-D): the geometry layer represents it in its affine hull
     result.polytope = Polytope::from_vertices(V, HullOptions{options.relative_tolerance});
     const Eigen::MatrixXd& W = result.polytope.vertices();  // its order; match y and z to it
-    Eigen::MatrixXd Yw(Y.rows(), W.cols());
+    Eigen::MatrixXd Yw(Y.rows(), W.cols()), Zw(Z.rows(), W.cols());
     for (Eigen::Index j = 0; j < W.cols(); ++j) {
       Eigen::Index nearest = 0;
       static_cast<void>((V.colwise() - W.col(j)).colwise().squaredNorm().minCoeff(&nearest));
       Yw.col(j) = Y.col(nearest);
+      Zw.col(j) = Z.col(nearest);
     }
     result.y = Yw;
+    Z = Zw;
   }
-  result.z = (r.ZB * result.y).colwise() + r.Zb;
+  result.z = Z;
   if (options.compute_outer) {
     Eigen::MatrixXd Ho(static_cast<Eigen::Index>(directions.size()), dim);
     Eigen::VectorXd dout(Ho.rows());
@@ -649,6 +841,7 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
     }
     result.outer = Polytope::from_halfspaces(Ho, dout, HullOptions{options.relative_tolerance});
   }
+  report.formulation = r.z_form ? IchmFormulation::dual_in_z : IchmFormulation::eliminate_z;
   report.lp_count = lp.lp_count;
   report.simplex_iterations = lp.simplex_iterations;
   report.tolerance_reached = std::max(0.0, reached);

@@ -286,6 +286,77 @@ TEST(BoundedSimplex, RepairsAForeignInfeasibleWarmStart) {
   EXPECT_GT(repaired, 20);  // the start was often infeasible for the new set
 }
 
+TEST(BoundedSimplex, RowBoundsForOneSolveEqualAFreshProgram) {
+  // maximize/minimize with row bounds replaced for one solve = CLP on the program with those
+  // bounds, from a warm start of the old bounds or from none; the instance's own bounds return.
+  std::mt19937 rng(31);
+  int repaired = 0, empty = 0;
+  for (int p = 0; p < 100; ++p) {
+    const LinearProgram a = testing::random_feasible_program(rng, 20, 5);
+    const Eigen::VectorXd shift = (p % 4 == 0 ? 3.0 : 0.5) * testing::random_direction(rng, 5);
+    const Eigen::VectorXd lower = a.row_lower() + shift, upper = a.row_upper() + shift;
+    const LinearProgram b(a.A(), lower, upper, a.col_lower(), a.col_upper());
+    BoundedSimplex on_a(a);
+    ClpSolver oracle(b), oracle_a(a);
+    const Eigen::VectorXd c = testing::random_direction(rng, 20);
+    const LpResult own = on_a.maximize(c);
+    ASSERT_TRUE(own.optimal());
+    const LpResult expected = oracle.maximize(c);
+    for (const LpBasis* warm : {&own.basis, static_cast<const LpBasis*>(nullptr)}) {
+      const LpResult r = on_a.maximize(c, lower, upper, warm);
+      ASSERT_EQ(r.status, expected.status) << r.message;
+      if (!r.optimal()) {
+        EXPECT_NE(r.message.find("the feasible set is empty for these row bounds"), std::string::npos)
+            << r.message;
+        continue;
+      }
+      EXPECT_NEAR(r.objective, expected.objective, 1e-8 * (1 + objective_scale(b, c, r.x)));
+      EXPECT_LE(scaled_violation(b, r.x), 1e-8);
+      const LpResult low = on_a.minimize(c, lower, upper, warm);
+      ASSERT_TRUE(low.optimal()) << low.message;
+      EXPECT_NEAR(low.objective, oracle.minimize(c).objective, 1e-8 * (1 + objective_scale(b, c, low.x)));
+    }
+    empty += !expected.optimal();
+    repaired += expected.optimal() && b.max_relative_violation(own.x) > 1e-6;
+    // The instance's own bounds are back: the same optimum as before, for another objective too.
+    const Eigen::VectorXd c2 = testing::random_direction(rng, 20);
+    const LpResult again = on_a.maximize(c2, &own.basis);
+    ASSERT_TRUE(again.optimal());
+    EXPECT_NEAR(again.objective, oracle_a.maximize(c2).objective, 1e-8 * (1 + objective_scale(a, c2, again.x)));
+    EXPECT_EQ(on_a.phase_one().status, LpStatus::optimal);
+  }
+  EXPECT_GT(repaired, 20);  // the warm start was often infeasible for the new bounds
+  EXPECT_GT(empty, 3);      // and some new bounds leave the set empty
+}
+
+TEST(BoundedSimplex, RowBoundsForOneSolveAreChecked) {
+  Eigen::MatrixXd A(2, 2);
+  A << 1, 1, 1, -1;
+  const LinearProgram lp(A, Eigen::Vector2d(0, -kInf), Eigen::Vector2d(1, 1), Eigen::Vector2d::Zero(),
+                         Eigen::Vector2d::Ones());
+  BoundedSimplex simplex(lp);
+  const Eigen::Vector2d c(1, 1);
+  EXPECT_EQ(invalid_argument_message([&] {
+              (void)simplex.maximize(c, Eigen::Vector3d(0, 0, 0), Eigen::Vector2d(1, 1));
+            }),
+            "BoundedSimplex::maximize: argument 'row_lower' has size 3, expected 2 (the rows of A)");
+  EXPECT_EQ(invalid_argument_message([&] {
+              (void)simplex.minimize(c, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1));
+            }),
+            "BoundedSimplex::minimize: argument 'row_lower' has entry 0 at 1, expected a finite "
+            "number exactly where the program's row_lower is finite");
+  EXPECT_EQ(invalid_argument_message([&] {
+              (void)simplex.maximize(c, Eigen::Vector2d(0, -kInf), Eigen::Vector2d(std::nan(""), 1));
+            }),
+            "BoundedSimplex::maximize: argument 'row_upper' has entry nan at 0, expected a finite "
+            "number exactly where the program's row_upper is finite");
+  EXPECT_EQ(invalid_argument_message([&] {
+              (void)simplex.maximize(c, Eigen::Vector2d(2, -kInf), Eigen::Vector2d(1, 1));
+            }),
+            "BoundedSimplex::maximize: argument 'row_upper' is 1 at index 0, below 'row_lower' = 2; "
+            "expected row_lower <= row_upper (limits are never swapped)");
+}
+
 TEST(BoundedSimplex, ScaledDataGivesScaledAnswers) {
   std::mt19937 rng(9);
   for (int p = 0; p < 20; ++p) {

@@ -9,8 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace capkit {
@@ -281,6 +283,156 @@ TEST(Ichm, BadInput) {
   EXPECT_NE(message_of([&] { static_cast<void>(ichm(unbounded)); })
                 .find("ichm: the set is unbounded: A has rank 2 < 3"),
             std::string::npos);
+}
+
+// {P z | y = A z, y in box} with A L × m of full column rank and 0 inside the box: the shape of
+// the human velocity polytope (A = −Nᵀ, B = I), posed in z (the dual form).
+IchmProblem random_velocity_problem(Eigen::Index dim, Eigen::Index m, Eigen::Index L, std::mt19937& rng) {
+  IchmProblem p;
+  p.A = random_matrix(L, m, rng);
+  p.B = Eigen::MatrixXd::Identity(L, L);
+  p.P = random_matrix(dim, m, rng);
+  p.y_min = -random_matrix(L, 1, rng, 0.2, 1.0);
+  p.y_max = random_matrix(L, 1, rng, 0.2, 1.5);
+  return p;
+}
+
+// All vertices of {z | l <= R z <= u} (R of full column rank m): every choice of m rows, each at
+// either bound, kept when feasible.
+Eigen::MatrixXd ranged_rows_vertices(const Eigen::MatrixXd& R, const Eigen::VectorXd& l,
+                                     const Eigen::VectorXd& u) {
+  const int rows = static_cast<int>(R.rows()), m = static_cast<int>(R.cols());
+  std::vector<Eigen::VectorXd> found;
+  std::vector<int> pick(static_cast<std::size_t>(m));
+  std::function<void(int, int)> choose = [&](int from, int depth) {
+    if (depth == m) {
+      Eigen::MatrixXd Rb(m, m);
+      for (int i = 0; i < m; ++i) Rb.row(i) = R.row(pick[static_cast<std::size_t>(i)]);
+      Eigen::FullPivLU<Eigen::MatrixXd> lu(Rb);
+      if (lu.rank() < m) return;
+      for (long mask = 0; mask < (1L << m); ++mask) {
+        Eigen::VectorXd rhs(m);
+        for (int i = 0; i < m; ++i) {
+          const int r = pick[static_cast<std::size_t>(i)];
+          rhs(i) = (mask >> i) & 1 ? u(r) : l(r);
+        }
+        const Eigen::VectorXd z = lu.solve(rhs);
+        const Eigen::VectorXd a = R * z;
+        if (((l - a).array() <= 1e-9).all() && ((a - u).array() <= 1e-9).all()) found.push_back(z);
+      }
+      return;
+    }
+    for (int i = from; i < rows; ++i) {
+      pick[static_cast<std::size_t>(depth)] = i;
+      choose(i + 1, depth + 1);
+    }
+  };
+  choose(0, 0);
+  Eigen::MatrixXd Z(m, static_cast<Eigen::Index>(found.size()));
+  for (std::size_t j = 0; j < found.size(); ++j) Z.col(static_cast<Eigen::Index>(j)) = found[j];
+  return Z;
+}
+
+TEST(Ichm, DualInZEqualsClpOnTheOriginalLp) {
+  // Velocity-shaped problems, with a bias b, an inequality budget, an equality row, and a tall B
+  // (k > L: A z − b must lie in B's range): all posed as the dual in z, all checked facet by facet
+  // by CLP on the un-reduced LP in (z, y), every vertex's (y, z) against the original constraints.
+  std::mt19937 rng(21);
+  for (int trial = 0; trial < 8; ++trial) {
+    IchmProblem p = random_velocity_problem(3, 4, 14, rng);
+    const Eigen::VectorXd z0 = 0.1 * random_matrix(4, 1, rng);  // a point of the set
+    if (trial % 4 == 1) p.b = p.A * z0;                           // y = A z − b, 0 still feasible
+    if (trial % 4 == 2) {
+      p.G_in = random_matrix(2, 14, rng, 0, 1);
+      p.h_in = 0.5 * (p.G_in.cwiseMax(0) * p.y_max).rowwise().sum();
+      p.G_eq = random_matrix(1, 14, rng);
+      p.h_eq = Eigen::VectorXd::Zero(1);
+    }
+    if (trial % 4 == 3) {  // B tall (16 × 14) of full column rank, A 16 × 4
+      const Eigen::MatrixXd B = random_matrix(16, 14, rng);
+      const Eigen::MatrixXd A = random_matrix(16, 4, rng);
+      p.A = A;
+      p.B = B;
+      const Eigen::VectorXd y0 = 0.5 * (p.y_min + p.y_max);
+      p.b = A * z0 - B * y0;  // (z0, y0) is a point of the set
+    }
+    const IchmResult probe = ichm(p, IchmOptions{0.0, 100000});
+    EXPECT_EQ(probe.report.formulation, IchmFormulation::dual_in_z) << trial;
+    const double tol = 0.02 * extent_of(probe.polytope);
+    const IchmResult r = ichm(p, IchmOptions{tol, 100000});
+    ASSERT_TRUE(r.report.converged) << trial << ": " << r.report.summary();
+    EXPECT_NE(r.report.summary().find("duals of the LPs in z"), std::string::npos);
+    EXPECT_LT(max_constraint_violation(p, r), 1e-9) << trial;
+    EXPECT_LT(max_constraint_violation(p, probe), 1e-9) << trial;
+    const double eps = 1e-8 * extent_of(r.polytope);
+    EXPECT_NEAR(independent_max_facet_gap(p, r.polytope), r.report.tolerance_reached, eps) << trial;
+    EXPECT_LE(independent_max_facet_gap(p, probe.polytope), eps) << trial;
+  }
+}
+
+TEST(Ichm, DualInZToleranceZeroIsTheExactPolytope) {
+  // X = P · {z | y_min <= A z <= y_max}: brute force over the vertices of the z-polytope.
+  std::mt19937 rng(22);
+  for (int trial = 0; trial < 4; ++trial) {
+    const IchmProblem p = random_velocity_problem(trial < 2 ? 3 : 2, 3, 7, rng);
+    const IchmResult r = ichm(p, IchmOptions{0.0, 100000});
+    EXPECT_EQ(r.report.formulation, IchmFormulation::dual_in_z);
+    ASSERT_TRUE(r.report.converged) << r.report.summary();
+    const Eigen::MatrixXd Zv = ranged_rows_vertices(p.A, p.y_min, p.y_max);
+    const Polytope exact = Polytope::from_vertices(p.P * Zv);
+    EXPECT_LT(vertex_set_distance(r.polytope.vertices(), exact.vertices()),
+              1e-8 * extent_of(exact))
+        << trial;
+    EXPECT_LT(max_constraint_violation(p, r), 1e-9);
+  }
+}
+
+TEST(Ichm, DualInZOnlyWhereItsBasisIsSmaller) {
+  std::mt19937 rng(23);
+  // The force polytope (B = N wide: y not determined by z) stays in y.
+  EXPECT_EQ(ichm(random_force_problem(3, 5, 12, rng), IchmOptions{0.01, 100000}).report.formulation,
+            IchmFormulation::eliminate_z);
+  // A square (4 × 4) with B = I: the y-form has no rows at all (a box), the z-form would have 4.
+  IchmProblem square = random_velocity_problem(3, 4, 4, rng);
+  EXPECT_EQ(ichm(square, IchmOptions{0.01, 100000}).report.formulation, IchmFormulation::eliminate_z);
+  // Both forms give the same polytope where both apply: the velocity shape posed as a box in y
+  // with the A rows as G_in (eliminate_z: 14 ranged rows) against the dual in z (4 rows).
+  const IchmProblem tall = random_velocity_problem(3, 4, 14, rng);
+  IchmProblem as_rows;
+  as_rows.A = Eigen::MatrixXd::Identity(4, 4);
+  as_rows.B = as_rows.A;
+  as_rows.P = tall.P;
+  as_rows.y_min = Eigen::VectorXd::Constant(4, -100);  // a box that never binds
+  as_rows.y_max = Eigen::VectorXd::Constant(4, 100);
+  as_rows.G_in.resize(28, 4);
+  as_rows.G_in << tall.A, -tall.A;
+  as_rows.h_in.resize(28);
+  as_rows.h_in << tall.y_max, -tall.y_min;
+  const IchmResult in_z = ichm(tall, IchmOptions{0.0, 100000});
+  const IchmResult in_y = ichm(as_rows, IchmOptions{0.0, 100000});
+  EXPECT_EQ(in_z.report.formulation, IchmFormulation::dual_in_z);
+  EXPECT_EQ(in_y.report.formulation, IchmFormulation::dual_in_z);  // y = z: 4 rows beat 14
+  EXPECT_LT(vertex_set_distance(in_z.polytope.vertices(), in_y.polytope.vertices()),
+            1e-8 * extent_of(in_z.polytope));
+}
+
+TEST(Ichm, DualInZReportsAnEmptySet) {
+  // Two rows of A equal, their boxes disjoint: a z = y₀ ∈ [1, 2] and a z = y₁ ∈ [3, 4].
+  std::mt19937 rng(24);
+  IchmProblem p = random_velocity_problem(3, 4, 14, rng);
+  p.A.row(1) = p.A.row(0);
+  p.y_min.head(2) << 1, 3;
+  p.y_max.head(2) << 2, 4;
+  EXPECT_EQ(message_of([&] { static_cast<void>(ichm(p)); }),
+            "ichm: the constraint set is empty (the LP over z is infeasible: its dual is unbounded)");
+  // A zero row of A whose y box excludes 0: no z can satisfy it.
+  IchmProblem zero_row = random_velocity_problem(3, 4, 14, rng);
+  zero_row.A.row(3).setZero();
+  zero_row.y_min(3) = 0.5;
+  zero_row.y_max(3) = 1.0;
+  EXPECT_EQ(message_of([&] { static_cast<void>(ichm(zero_row)); }),
+            "ichm: the constraint set is empty: a constraint on y that z cannot move requires 0.5 "
+            "<= 0 <= 1");
 }
 
 // ../shared/bench-cases: our polytope against the reference peer's (pycapacity 2.1.7).

@@ -53,6 +53,26 @@ class BoundedSimplex {
   [[nodiscard]] LpResult minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
                                   const LpBasis* warm_start = nullptr);
 
+  /// max cᵀx over P with its row bounds replaced, for this solve only, by row_lower ≤ A x ≤
+  /// row_upper (A and the column bounds unchanged): for LPs that differ in their right-hand side,
+  /// e.g. the duals of support LPs max uᵀz over one set in many directions u. The new bounds must
+  /// be finite exactly where the program's are, so every basis of the program fits them. A warm
+  /// start infeasible for the new bounds (typically the optimal basis of a nearby right-hand side,
+  /// which stays dual feasible) is repaired by phase 1 from it; without one, or when that fails,
+  /// phase 1 starts from the slack basis. Status infeasible if the new set is empty. The
+  /// instance's own bounds (and phase_one()) are unchanged afterwards.
+  /// @throws InvalidArgument naming row_lower / row_upper on a wrong size, NaN, a changed pattern of
+  ///         infinite entries or row_lower > row_upper, and as maximize() otherwise.
+  [[nodiscard]] LpResult maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                                  const LpBasis* warm_start = nullptr);
+  /// min cᵀx with replaced row bounds; as the maximize() above.
+  [[nodiscard]] LpResult minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                                  const LpBasis* warm_start = nullptr);
+
   /// Phase 1's outcome: status optimal when a feasible point was found (x, basis: that point and
   /// its basis; objective 0), infeasible when P is empty, iteration_limit or numerical_failure.
   [[nodiscard]] const LpResult& phase_one() const;

@@ -9,15 +9,29 @@
 /// with A k × m, B k × L, y ∈ ℝᴸ, z ∈ ℝᵐ, P dim × m (default: the identity, then dim = m),
 /// b ∈ ℝᵏ (default 0), G_in r × L, G_eq s × L (default: no rows). Output dimension 1 … 6.
 ///
-/// The algorithm: z is eliminated (z = A⁺(B y + b) with the constraint that B y + b lies in the
-/// range of A — the rows Uᵀ₂(B y + b) = 0 of the SVD of A), so every support value
-/// h_X(c) = max cᵀx is one LP in y. The affine hull of X is found first (lower-dimensional sets,
-/// e.g. a velocity polytope of a rank-deficient J, come out flat); an initial simplex of LP optima
+/// The algorithm: every support value h_X(c) = max cᵀx is one LP, in whichever of two forms has
+/// the smaller simplex basis (IchmReport::formulation says which):
+///  - IchmFormulation::eliminate_z (the general one): z is eliminated (z = A⁺(B y + b) with the
+///    constraint that B y + b lies in the range of A — the rows U₂ᵀ(B y + b) = 0 of the SVD of
+///    A), leaving an LP in y with (k − rank A) + s + r' rows (r' = the G_in rows after pairs
+///    g, −g are merged into ranged rows); its basis is that many rows square.
+///  - IchmFormulation::dual_in_z, when A has full column rank m and B full column rank L (y is
+///    then determined by z: y = B⁺(A z − b), with A z − b in the range of B) and m is smaller
+///    than the row count above: the LP max (Pᵀc)ᵀz over {z | lᵢ ≤ Rᵢ z ≤ uᵢ} (the box, G_in, G_eq
+///    and range rows expressed in z, z free) is solved as its dual
+///    min Σ uᵢλᵢ⁺ − lᵢλᵢ⁻  s.t.  Σ Rᵢᵀ(λᵢ⁺ − λᵢ⁻) = Pᵀc,  λ ≥ 0   (one free λᵢ for an equality row),
+///    an LP of m equality rows (an m × m basis) whose right-hand side is the direction; z is its
+///    row multiplier, read from the optimal basis (every basic λᵢ makes its row active). The
+///    human velocity polytope {J q̇ | l̇_min ≤ −Nᵀq̇ ≤ l̇_max} (A = −Nᵀ 50 × 7, B = I) is the case
+///    in point: 7 rows instead of 43.
+/// The affine hull of X is found first (lower-dimensional sets, e.g. a velocity polytope of a
+/// rank-deficient J, come out flat); an initial simplex of LP optima
 /// is then refined: every facet of the current inner hull (Qhull) whose true support along its
 /// outer normal exceeds its offset by more than the tolerance gets the LP optimum in that normal
 /// added as a vertex, until every facet's gap is at most the tolerance. The LPs, all over one
 /// feasible set, are solved by capkit's dense bounded-variable simplex, each warm-started from the
-/// optimal basis of one of the facet's vertices.
+/// optimal basis of one of the facet's vertices (in the dual form that basis stays dual feasible:
+/// phase 1 repairs its primal feasibility for the new right-hand side).
 ///
 /// Guarantees (see IchmReport): every returned vertex is a point of X (an LP optimum, with its y
 /// and z); the inner polytope is ⊆ X; the outer polytope (the supporting half-spaces found) is
@@ -64,8 +78,15 @@ struct IchmOptions {
   bool compute_outer = false;
 };
 
+/// How ICHM's support LPs are posed (see the file comment).
+enum class IchmFormulation {
+  eliminate_z,  ///< LPs in y, z eliminated through the SVD of A
+  dual_in_z,    ///< the dual of the LP in z (y determined by z), one equality row per entry of z
+};
+
 /// What ICHM did, and what it guarantees.
 struct IchmReport {
+  IchmFormulation formulation = IchmFormulation::eliminate_z;  ///< how the LPs were posed
   int lp_count = 0;                 ///< LPs solved
   long simplex_iterations = 0;      ///< simplex pivots over all LPs
   int hull_computations = 0;        ///< Qhull runs
