@@ -39,6 +39,7 @@ struct BoundedSimplex::Impl {
   Eigen::VectorXd z;                    // values of every z
   Eigen::MatrixXd Binv;                 // inverse of the basis matrix W(:, head)
   int updates = 0;                      // product-form updates since the last LU
+  bool fresh = false;                   // basic values recomputed since the last move
   Eigen::VectorXd may_increase, may_decrease, score;  // pricing masks and scores
   Eigen::VectorXd cost, cost_basic, dual, reduced, alpha, rhs, basic_values;
   Eigen::MatrixXd basis_matrix;
@@ -138,16 +139,27 @@ struct BoundedSimplex::Impl {
     updates = 0;
     for (Eigen::Index k = 0; k < N; ++k)
       z(k) = status_of(k) == VariableStatus::basic ? 0.0 : nonbasic_value(k);
-    if (m == 0) return true;  // a box: no basis
+    if (m == 0) {  // a box: no basis
+      fresh = true;
+      return true;
+    }
     for (Eigen::Index i = 0; i < m; ++i) basis_matrix.col(i) = W.col(head_of(i));
     lu.setThreshold(1e-11);
     lu.compute(basis_matrix);
     if (lu.rank() < m) return false;
     Binv = lu.inverse();
-    rhs.noalias() = -(W * z);  // the basic entries of z are 0 here
+    recompute_basic_values();
+    return true;
+  }
+
+  // The basic values from the nonbasic ones through the current inverse: removes the drift of
+  // the incremental updates (the inverse itself is refreshed by refactor()).
+  void recompute_basic_values() {
+    for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = 0.0;
+    rhs.noalias() = -(W * z);
     basic_values.noalias() = Binv * rhs;
     for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = basic_values(i);
-    return true;
+    fresh = true;
   }
 
   // Largest violation of a bound by a basic variable.
@@ -173,8 +185,8 @@ struct BoundedSimplex::Impl {
           infeasible = infeasible || cost_basic(i) != 0.0;
         }
         if (!infeasible) {
-          if (updates == 0) return Outcome::optimal;
-          if (!refactor()) return Outcome::singular;
+          if (fresh) return Outcome::optimal;
+          recompute_basic_values();  // confirm on fresh values
           continue;
         }
       } else {
@@ -196,9 +208,9 @@ struct BoundedSimplex::Impl {
       }
       if (entering < 0) {
         // Optimal on fresh values; phase 2 reports lost feasibility (drift) as infeasible.
-        if (updates == 0)
+        if (fresh)
           return phase1 || primal_infeasibility() > ptol ? Outcome::infeasible : Outcome::optimal;
-        if (!refactor()) return Outcome::singular;  // confirm on fresh values
+        recompute_basic_values();  // confirm on fresh values
         continue;
       }
       if (iterations >= options.max_iterations) return Outcome::iteration_limit;
@@ -251,6 +263,7 @@ struct BoundedSimplex::Impl {
       // Move: z_entering += direction · step, z_B += rate · step.
       for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) -= direction * alpha(i) * step;
       z(entering) += direction * step;
+      fresh = false;
       const double largest_alpha = m > 0 ? alpha.cwiseAbs().maxCoeff() : 0.0;
       degenerate_run = step * (1.0 + largest_alpha) <= 1e-12 ? degenerate_run + 1 : 0;
       if (leaving_row < 0) {

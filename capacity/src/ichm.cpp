@@ -467,11 +467,15 @@ class SupportSolver {
 // is never rebuilt. Qhull's messages go to a memory stream and into the exception text.
 // ------------------------------------------------------------------------------------------------
 
+// A vector of the (≤ 6-D) hull coordinates, kept off the heap: the hull is read every round.
+using HullVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
 struct HullFacet {
   unsigned id = 0;            // Qhull's facet id (never reused)
-  Eigen::VectorXd normal;     // unit, outward
+  HullVector normal;          // unit, outward
   double offset = 0;          // normalᵀξ <= offset
-  std::vector<int> vertices;  // point indices, sorted (only the first one unless detailed)
+  int first_vertex = -1;      // a point index of one of its vertices
+  std::vector<int> vertices;  // point indices, sorted (only when detailed)
   std::vector<int> ring;      // 3-D: the vertices in order around the facet
 };
 
@@ -533,10 +537,11 @@ class IncrementalHull {
     return status == 1;
   }
 
-  // The current facets; `detailed` adds the sorted vertex lists and (3-D) the ordered rings,
-  // otherwise only the first vertex is listed (enough for a warm start).
+  // The current facets; `detailed` adds the sorted vertex lists and (3-D) the ordered rings
+  // (otherwise first_vertex is enough: it gives the warm start).
   [[nodiscard]] std::vector<HullFacet> facets(bool detailed) const {
     std::vector<HullFacet> out;
+    out.reserve(static_cast<std::size_t>(qh_->num_facets));
     facetT* facet;
     vertexT *vertex, **vertexp;
     FORALLfacet_(qh_->facet_list) {
@@ -544,10 +549,9 @@ class IncrementalHull {
       HullFacet f;
       f.id = facet->id;
       f.normal = Eigen::Map<const Eigen::VectorXd>(facet->normal, k_);
+      f.first_vertex = id(SETfirstt_(facet->vertices, vertexT)->point);
       f.offset = -facet->offset;
-      if (!detailed) {
-        f.vertices.push_back(id(SETfirstt_(facet->vertices, vertexT)->point));
-      } else {
+      if (detailed) {
         FOREACHvertex_(facet->vertices) f.vertices.push_back(id(vertex->point));
         std::sort(f.vertices.begin(), f.vertices.end());
         if (k_ == 3) {
@@ -590,7 +594,7 @@ class IncrementalHull {
 };
 
 struct MeasuredFacet {
-  Eigen::VectorXd normal;
+  HullVector normal;
   double offset = 0;
   double gap = 0;  // h_X(normal) − offset
 };
@@ -738,7 +742,7 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
           continue;
         }
         const Eigen::VectorXd u = Q * facet.normal;
-        const int warm = points[static_cast<std::size_t>(facet.vertices.front())].basis;
+        const int warm = points[static_cast<std::size_t>(facet.first_vertex)].basis;
         const Optimum& o = solve(u, warm);
         const double gap = o.value - u.dot(origin) - facet.offset;
         final_gaps[f] = gap;

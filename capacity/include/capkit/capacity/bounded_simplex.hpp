@@ -9,8 +9,9 @@
 /// rows, one objective per facet normal). The rows get slacks s = A x, bounded by the row bounds,
 /// so the basis is always m × m and never singular for lack of rows: redundant equality rows keep
 /// their fixed slack basic, zero-width boxes are fixed nonbasics. The basis inverse is kept
-/// explicitly (product-form updates, fresh LU every LpOptions::refactorization_interval pivots and
-/// before declaring optimality). Pricing is Dantzig's largest reduced cost; the ratio test is
+/// explicitly (product-form updates, fresh LU every LpOptions::refactorization_interval pivots or
+/// after a small pivot); before optimality (or infeasibility) is declared, the basic values are
+/// recomputed from the nonbasic ones through that inverse and the pricing repeated. Pricing is Dantzig's largest reduced cost; the ratio test is
 /// Harris's two-pass test; after a run of degenerate pivots, Bland's rule takes over until a pivot
 /// makes progress (anti-cycling). Tolerances apply to the internally scaled problem (see
 /// LpOptions), hence are relative to the data.
