@@ -110,7 +110,7 @@ QhullHull run_qhull(const std::string& where, const Eigen::Ref<const Eigen::Matr
 }
 
 Polytope hull_of_points(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& points,
-                        double tolerance) {
+                        double tolerance, std::vector<Eigen::Index>* vertex_columns) {
   const AffineFrame frame = frame_of(points, tolerance);
   const Eigen::Index k = frame.basis.cols();
   const Eigen::MatrixXd T =
@@ -145,6 +145,7 @@ Polytope hull_of_points(const std::string& where, const Eigen::Ref<const Eigen::
       local.facet_vertices.push_back(std::move(ids));
     }
   }
+  if (vertex_columns) *vertex_columns = kept;
   if (k < points.rows()) return embed(frame, std::move(local));
   // Full-dimensional: the vertices are the input points themselves, exactly.
   Eigen::MatrixXd exact(points.rows(), static_cast<Eigen::Index>(kept.size()));

@@ -88,9 +88,19 @@ struct FramePolytope {
 Polytope embed(const AffineFrame& frame, FramePolytope local,
                const Eigen::Ref<const Eigen::MatrixXd>& exact_vertices = Eigen::MatrixXd());
 
-/// Convex hull of the columns of `points` (checked by the caller).
+/// Convex hull of the columns of `points` (checked by the caller). With `vertex_columns`, also the
+/// column of `points` each vertex comes from (in the order of vertices()).
 Polytope hull_of_points(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& points,
-                        double tolerance);
+                        double tolerance, std::vector<Eigen::Index>* vertex_columns = nullptr);
+
+/// P ⊕ Q (see minkowski_sum.hpp) with, for each of its vertices k, the vertices of P and Q it is the
+/// sum of: polytope.vertices().col(k) ≈ P.vertices().col(pairs(0, k)) + Q.vertices().col(pairs(1, k)).
+struct VertexSum {
+  Polytope polytope;
+  Eigen::Matrix<Eigen::Index, 2, Eigen::Dynamic> pairs;
+};
+VertexSum minkowski_sum_pairs(const std::string& where, const Polytope& P, const Polytope& Q,
+                              double tolerance);
 
 /// {x | H x <= d} for unit-norm rows H (checked by the caller). @throws EmptySet, UnboundedSet,
 /// SolverError naming `where`.

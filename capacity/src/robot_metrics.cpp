@@ -1,12 +1,12 @@
 #include "capkit/capacity/robot_metrics.hpp"
 
 #include <Eigen/Dense>
-#include <map>
 #include <sstream>
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
 #include "metrics_internal.hpp"
+#include "polytope_internal.hpp"
 
 namespace capkit::robot {
 namespace {
@@ -105,33 +105,17 @@ TwoArmForcePolytopeResult force_polytope_sum(
   }
   const Vepoli2Result p = force_section(where, J1.transpose(), a1.lo, a1.hi, "argument 'J1'", options);
   const Vepoli2Result q = force_section(where, J2.transpose(), a2.lo, a2.hi, "argument 'J2'", options);
-  // the sum is the hull of the pairwise vertex sums; Qhull keeps the input coordinates of the
-  // points it returns, so each vertex is found back among the candidates exactly
-  const Eigen::Index np = p.polytope.num_vertices(), nq = q.polytope.num_vertices();
-  const Eigen::Index dim = J1.rows();
-  Eigen::MatrixXd sums(dim, np * nq);
-  for (Eigen::Index i = 0; i < np; ++i)
-    for (Eigen::Index j = 0; j < nq; ++j)
-      sums.col(i * nq + j) = p.polytope.vertices().col(i) + q.polytope.vertices().col(j);
+  // the sum with the vertex pair of each of its vertices: the torques of each arm there
+  geometry_detail::VertexSum sum = geometry_detail::minkowski_sum_pairs(where, p.polytope, q.polytope,
+                                                                        HullOptions{}.tolerance);
   TwoArmForcePolytopeResult r;
-  r.polytope = Polytope::from_vertices(sums);
-  std::map<std::vector<double>, Eigen::Index> index;
-  for (Eigen::Index c = 0; c < sums.cols(); ++c)
-    index.emplace(std::vector<double>(sums.col(c).data(), sums.col(c).data() + dim), c);
+  r.polytope = std::move(sum.polytope);
   const Eigen::Index k = r.polytope.num_vertices();
   r.joint_torques_1.resize(J1.cols(), k);
   r.joint_torques_2.resize(J2.cols(), k);
   for (Eigen::Index v = 0; v < k; ++v) {
-    const Eigen::VectorXd x = r.polytope.vertices().col(v);
-    auto it = index.find(std::vector<double>(x.data(), x.data() + dim));
-    Eigen::Index c = 0;
-    if (it != index.end()) {
-      c = it->second;
-    } else {  // a hull that moved its points: nearest candidate
-      (sums.colwise() - x).colwise().squaredNorm().minCoeff(&c);
-    }
-    r.joint_torques_1.col(v) = p.b.col(c / nq) + a1.bias;
-    r.joint_torques_2.col(v) = q.b.col(c % nq) + a2.bias;
+    r.joint_torques_1.col(v) = p.b.col(sum.pairs(0, v)) + a1.bias;
+    r.joint_torques_2.col(v) = q.b.col(sum.pairs(1, v)) + a2.bias;
   }
   return r;
 }

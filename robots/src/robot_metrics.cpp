@@ -29,7 +29,37 @@ void check_limits(const Robot& robot, const std::string& where, bool velocity, b
   if (position) require_finite(where, robot, l.q_min, l.q_max, "position");
 }
 
+robot::ReachableSpaceResult reachable_space_at(const Robot& robot, const musculoskeletal::Evaluation& e,
+                                               const RobotMetricOptions& options) {
+  const RobotLimits& l = robot.limits();
+  robot::ReachableSpaceProblem p;
+  p.J = e.J;
+  p.M = e.M;
+  p.q0 = e.q;
+  p.x0 = e.position;
+  p.horizon = options.horizon;
+  p.t_min = l.t_min;
+  p.t_max = l.t_max;
+  p.t_bias = bias(e, options);
+  p.dq_min = l.dq_min;
+  p.dq_max = l.dq_max;
+  // Unlimited joints: q ± dq_max·h is implied by the velocity limit (|Δq| ≤ |dq| h / 2).
+  const Eigen::VectorXd reach = options.horizon * l.dq_min.cwiseAbs().cwiseMax(l.dq_max.cwiseAbs());
+  p.q_min = l.q_min.array().isFinite().select(l.q_min, e.q - reach);
+  p.q_max = l.q_max.array().isFinite().select(l.q_max, e.q + reach);
+  p.A_x = options.cartesian_A;
+  p.b_x = options.cartesian_b;
+  return robot::reachable_space_approximation(p, options.reachable_space);
+}
+
 }  // namespace
+
+robot::ReachableSpaceResult reachable_space(const Robot& robot, musculoskeletal::Workspace& workspace,
+                                            const Eigen::Ref<const Eigen::VectorXd>& q,
+                                            const RobotMetricOptions& options) {
+  check_limits(robot, "reachable_space", true, true, false);
+  return reachable_space_at(robot, robot.evaluate(workspace, q), options);
+}
 
 robot::JointPolytopeResult velocity_polytope(const Robot& robot, musculoskeletal::Workspace& workspace,
                                              const Eigen::Ref<const Eigen::VectorXd>& q,
@@ -70,8 +100,9 @@ RobotMetrics robot_metrics(const Robot& robot, musculoskeletal::Workspace& works
   Ellipsoid ve = robot::velocity_ellipsoid(e.J, l.dq_max);
   Ellipsoid ae = robot::acceleration_ellipsoid(e.J, e.M, l.t_max);
   Ellipsoid fe = robot::force_ellipsoid(e.J, l.t_max);
+  robot::ReachableSpaceResult reach = reachable_space_at(robot, e, options);
   return RobotMetrics{std::move(e),  std::move(velocity), std::move(acceleration), std::move(force),
-                      std::move(ve), std::move(ae),       std::move(fe)};
+                      std::move(ve), std::move(ae),       std::move(fe),           std::move(reach)};
 }
 
 namespace {

@@ -14,9 +14,12 @@
 #include "capkit/case_metrics.hpp"
 #include "capkit/command.hpp"
 #include "shared_data.hpp"
+#include "error_message.hpp"
 
 namespace capkit::app {
 namespace {
+
+using capkit::testing::message_of;
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
@@ -55,49 +58,39 @@ int run_capturing(const std::vector<std::string>& args, std::string& out) {
   return code;
 }
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no exception";
-}
-
 TEST(CaseFile, ErrorsNameTheFileAndTheField) {
   const fs::path dir = scratch("errors");
   nlohmann::json c = force_case(0);
   c["inputs"]["J"][1] = {1, 2, 3};
   write(dir / "a.json", c);
-  EXPECT_EQ(message_of([&] { (void)CaseFile::read(dir / "a.json"); }),
+  EXPECT_EQ(message_of<CaseError>([&] { (void)CaseFile::read(dir / "a.json"); }),
             (dir / "a.json").string() + ": field 'inputs.J' row 1 has 3 entries, expected 4");
   c = force_case(0);
   c["inputs"]["t_min"][2] = "x";
   write(dir / "b.json", c);
-  EXPECT_EQ(message_of([&] { (void)CaseFile::read(dir / "b.json"); }),
+  EXPECT_EQ(message_of<CaseError>([&] { (void)CaseFile::read(dir / "b.json"); }),
             (dir / "b.json").string() + ": field 'inputs.t_min' entry 2 is a string, expected a number");
   c = force_case(0);
   c["format"] = "capkit-case/2";
   write(dir / "c.json", c);
-  EXPECT_EQ(message_of([&] { (void)CaseFile::read(dir / "c.json"); }),
+  EXPECT_EQ(message_of<CaseError>([&] { (void)CaseFile::read(dir / "c.json"); }),
             (dir / "c.json").string() + ": field 'format' is 'capkit-case/2', expected 'capkit-case/1'");
   std::ofstream(dir / "d.json") << "{\"format\": \n \"capkit-case/1\",, }";
-  const std::string syntax = message_of([&] { (void)CaseFile::read(dir / "d.json"); });
+  const std::string syntax = message_of<CaseError>([&] { (void)CaseFile::read(dir / "d.json"); });
   EXPECT_NE(syntax.find((dir / "d.json").string() + ": not valid JSON: "), std::string::npos) << syntax;
   EXPECT_NE(syntax.find("line 2"), std::string::npos) << syntax;
   c = force_case(0);
   c["inputs"].erase("t_max");
   write(dir / "e.json", c);
-  EXPECT_EQ(message_of([&] { (void)solve_case(CaseFile::read(dir / "e.json")); }),
+  EXPECT_EQ(message_of<CaseError>([&] { (void)solve_case(CaseFile::read(dir / "e.json")); }),
             (dir / "e.json").string() + ": field 'inputs.t_max' is missing (metric robot.force_polytope)");
   c = force_case(0);
   c["metric"] = "robot.nonsense";
   write(dir / "f.json", c);
-  EXPECT_NE(message_of([&] { (void)solve_case(CaseFile::read(dir / "f.json")); })
+  EXPECT_NE(message_of<CaseError>([&] { (void)solve_case(CaseFile::read(dir / "f.json")); })
                 .find(": field 'metric' is 'robot.nonsense', which capkit does not know; known metrics: hpsm"),
             std::string::npos);
-  EXPECT_EQ(message_of([&] { (void)CaseFile::read(dir / "missing.json"); }),
+  EXPECT_EQ(message_of<CaseError>([&] { (void)CaseFile::read(dir / "missing.json"); }),
             (dir / "missing.json").string() + ": cannot open the file");
 }
 

@@ -45,6 +45,13 @@ void BM_PandaAllMetrics(benchmark::State& state) {
 }
 BENCHMARK(BM_PandaAllMetrics)->Unit(benchmark::kMicrosecond);
 
+void BM_PandaReachableSpace(benchmark::State& state) {  // posture → ICHM, horizon 0.2 s, 1 mm
+  capkit::musculoskeletal::Workspace workspace(panda().evaluator());
+  const Eigen::VectorXd q = ready();
+  for (auto _ : state) benchmark::DoNotOptimize(capkit::robots::reachable_space(panda(), workspace, q));
+}
+BENCHMARK(BM_PandaReachableSpace)->Unit(benchmark::kMicrosecond);
+
 void BM_PandaNonlinearReachableSpace(benchmark::State& state) {  // 1 024 samples (edges, 4/joint)
   capkit::robots::NonlinearReachableOptions options;
   options.samples_per_dim = 4;

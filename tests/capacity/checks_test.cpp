@@ -3,19 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include "error_message.hpp"
 
 namespace capkit {
 namespace {
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using capkit::testing::message_of;
+
 
 TEST(Checks, BoundsNameTheArgumentAndNeverSwap) {
   Eigen::VectorXd lo(3), hi(3);

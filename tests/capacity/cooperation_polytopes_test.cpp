@@ -9,21 +9,15 @@
 #include <random>
 
 #include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/volume.hpp"
+#include "error_message.hpp"
 
 namespace capkit {
 namespace {
 
 using Eigen::MatrixXd;
 
-template <typename F>
-void expect_message(F&& f, const std::string& text) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one containing: " << text;
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-  }
-}
+using capkit::testing::expect_message;
 
 MatrixXd cube(double half) {
   MatrixXd V(3, 8);
@@ -74,7 +68,7 @@ TEST(CooperationPolytopes, VolumesInOneTwoAndThreeDimensions) {
   // A tetrahedron: volume 1/6 (oracle for the face orientation).
   MatrixXd tet(3, 4);
   tet << 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1;
-  EXPECT_NEAR(polytope_volume(Polytope::from_vertices(tet)), 1.0 / 6.0, 1e-12);
+  EXPECT_NEAR(volume(Polytope::from_vertices(tet)), 1.0 / 6.0, 1e-12);
 }
 
 TEST(CooperationPolytopes, PolytopeArgumentsAreChecked) {
@@ -88,10 +82,6 @@ TEST(CooperationPolytopes, PolytopeArgumentsAreChecked) {
   expect_message([&] { (void)cooperative_force_polytopes(c, c, {}, 10); },
                  "cooperative_force_polytopes: argument 'robot' has 8 vertices: 8 x 8 vertex sums "
                  "exceed max_vertex_pairs = 10");
-  expect_message([&] { (void)polytope_volume(Polytope()); },
-                 "polytope_volume: argument 'P' is a placeholder");
-  expect_message([&] { (void)polytope_volume(Polytope::from_vertices(MatrixXd::Identity(4, 4) * 1.0)); },
-                 "polytope_volume: argument 'P' has dimension 4, expected 1, 2 or 3");
 }
 
 }  // namespace

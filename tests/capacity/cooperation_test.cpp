@@ -9,6 +9,7 @@
 #include <random>
 
 #include "capkit/capacity/checks.hpp"
+#include "error_message.hpp"
 
 namespace capkit {
 namespace {
@@ -29,15 +30,7 @@ ArmForceModel box_arm(double half, const VectorXd& bias = VectorXd::Zero(3)) {
                               VectorXd::Constant(3, half), bias);
 }
 
-template <typename F>
-void expect_message(F&& f, const std::string& text) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one containing: " << text;
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-  }
-}
+using capkit::testing::expect_message;
 
 TEST(Cooperation, MaxForceAlongBoxesByHand) {
   const ArmForceModel human = box_arm(10), robot = box_arm(5);

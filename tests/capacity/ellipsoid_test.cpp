@@ -9,19 +9,13 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include "error_message.hpp"
 
 namespace capkit {
 namespace {
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using capkit::testing::message_of;
+
 
 Eigen::MatrixXd random_rotation(Eigen::Index n, std::mt19937& rng) {
   std::normal_distribution<double> g;

@@ -12,18 +12,9 @@
 #include <random>
 #include <string>
 
-namespace capkit::testing {
+#include "error_message.hpp"
 
-/// The message of the exception of type E thrown by f, or "(no exception)".
-template <class E, class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const E& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+namespace capkit::testing {
 
 inline Eigen::VectorXd random_unit(Eigen::Index dim, std::mt19937& rng) {
   std::normal_distribution<double> g;

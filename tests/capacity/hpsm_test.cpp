@@ -7,18 +7,14 @@
 
 #include "capkit/capacity/checks.hpp"
 #include "zonotope_oracles.hpp"
+#include "random_matrix.hpp"
 
 namespace capkit {
 namespace {
+
+using capkit::testing::random_matrix;
 using testing::zonotope_support;
 
-Eigen::MatrixXd random_matrix(std::mt19937& rng, Eigen::Index r, Eigen::Index c) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  Eigen::MatrixXd M(r, c);
-  for (Eigen::Index j = 0; j < c; ++j)
-    for (Eigen::Index i = 0; i < r; ++i) M(i, j) = u(rng);
-  return M;
-}
 
 Eigen::VectorXd random_unit(std::mt19937& rng, Eigen::Index n) {
   std::normal_distribution<double> g;

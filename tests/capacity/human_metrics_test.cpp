@@ -7,26 +7,15 @@
 
 #include "capkit/capacity/checks.hpp"
 #include "zonotope_oracles.hpp"
+#include "random_matrix.hpp"
+#include "error_message.hpp"
 
 namespace capkit::human {
 namespace {
 
-Eigen::MatrixXd random_matrix(std::mt19937& rng, Eigen::Index r, Eigen::Index c) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  Eigen::MatrixXd M(r, c);
-  for (Eigen::Index j = 0; j < c; ++j)
-    for (Eigen::Index i = 0; i < r; ++i) M(i, j) = u(rng);
-  return M;
-}
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+using capkit::testing::random_matrix;
+using capkit::testing::message_of;
+
 
 struct Arm {
   Eigen::MatrixXd J, N, M;
@@ -98,14 +87,14 @@ TEST(HumanMetrics, EllipsoidBoundariesSatisfyTheirDefinitions) {
   // unbounded / bad input
   Eigen::MatrixXd N0 = a.N;
   N0.row(4).setZero();  // a joint no muscle crosses
-  EXPECT_EQ(message_of([&] { (void)velocity_ellipsoid(a.J, N0, dl_max); }),
+  EXPECT_EQ(message_of<UnboundedSet>([&] { (void)velocity_ellipsoid(a.J, N0, dl_max); }),
             "velocity_ellipsoid: the velocity ellipsoid is unbounded: argument 'N' has rank < 5 (its "
             "rows), so some joint velocity stretches no muscle");
   EXPECT_EQ(message_of([&] { (void)force_ellipsoid(a.J, N0, a.F_max); }),
             "force_ellipsoid: argument 'N' has rank < 5 (its rows): some joint torque no muscle produces");
   Eigen::MatrixXd Jr = a.J;
   Jr.row(1) = 2 * Jr.row(0);
-  EXPECT_EQ(message_of([&] { (void)force_ellipsoid(Jr, a.N, a.F_max); }),
+  EXPECT_EQ(message_of<UnboundedSet>([&] { (void)force_ellipsoid(Jr, a.N, a.F_max); }),
             "force_ellipsoid: the force ellipsoid is unbounded: argument 'J' has rank < 3 (its rows), "
             "so a force in its left null space costs no joint torque");
   EXPECT_EQ(message_of([&] { (void)force_ellipsoid(a.J, a.N, Eigen::VectorXd::Zero(10)); }),

@@ -1,9 +1,12 @@
 #include "capkit/capacity/minkowski_sum.hpp"
 
+#include "capkit/capacity/hausdorff_distance.hpp"
 #include "capkit/capacity/volume.hpp"
 #include "geometry_test_util.hpp"
 
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 
 namespace capkit {
 namespace {
@@ -57,10 +60,62 @@ TEST(MinkowskiSum, BoxesAddSidesAndSegmentsSweep) {
   EXPECT_NEAR(volume(prism), 2.0, 1e-12);
 }
 
+// The 3-D path keeps only the vertex sums the Gauss-map overlay allows: it must give the hull of
+// all n_P · n_Q sums (brute force) — on random hulls, on boxes and rotated boxes (parallel edges
+// and facets, the degenerate overlays) and on slab polytopes {f | lo ≤ Jᵀf ≤ hi} (robot force
+// polytopes).
+TEST(MinkowskiSum, ThreeDimensionalSumEqualsTheHullOfAllPairwiseSums) {
+  std::mt19937 rng(33);
+  const auto brute = [](const Polytope& P, const Polytope& Q) {
+    Eigen::MatrixXd sums(3, P.num_vertices() * Q.num_vertices());
+    for (Eigen::Index i = 0; i < P.num_vertices(); ++i)
+      for (Eigen::Index j = 0; j < Q.num_vertices(); ++j)
+        sums.col(i * Q.num_vertices() + j) = P.vertices().col(i) + Q.vertices().col(j);
+    return Polytope::from_vertices(sums);
+  };
+  const auto box = [](const Eigen::Matrix3d& R, const Eigen::Vector3d& half) {
+    Eigen::MatrixXd V(3, 8);
+    for (int k = 0; k < 8; ++k)
+      V.col(k) = R * Eigen::Vector3d((k & 1 ? 1 : -1) * half(0), (k & 2 ? 1 : -1) * half(1),
+                                     (k & 4 ? 1 : -1) * half(2));
+    return Polytope::from_vertices(V);
+  };
+  const auto slabs = [&](int n) {  // {f | −1 ≤ Jᵀ f ≤ 1 + r}
+    Eigen::MatrixXd H(2 * n, 3);
+    Eigen::VectorXd d(2 * n);
+    for (int k = 0; k < n; ++k) {
+      const Eigen::VectorXd j = random_unit(3, rng);
+      H.row(2 * k) = j.transpose();
+      H.row(2 * k + 1) = -j.transpose();
+      d(2 * k) = 1 + std::uniform_real_distribution<double>(0, 1)(rng);
+      d(2 * k + 1) = 1;
+    }
+    return Polytope::from_halfspaces(H, d);
+  };
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  std::vector<std::pair<Polytope, Polytope>> cases = {
+      {box(I, {1, 2, 3}), box(I, {0.5, 0.5, 2})},      // all edges parallel: a box
+      {box(I, {1, 2, 3}), box(R, {0.5, 1, 0.2})},      // a generic zonotope
+      {box(R, {1, 1, 1}), Polytope::from_vertices(sphere_points(3, 20, 0, rng))},
+      {slabs(7), slabs(7)},
+      {slabs(7), slabs(6)}};
+  for (int k = 0; k < 6; ++k)
+    cases.emplace_back(Polytope::from_vertices(sphere_points(3, 4 + 6 * k, 0, rng)),
+                       Polytope::from_vertices(0.4 * sphere_points(3, 30 - 4 * k, 0, rng)));
+  for (const auto& [P, Q] : cases) {
+    const Polytope S = minkowski_sum(P, Q), B = brute(P, Q);
+    EXPECT_EQ(S.num_vertices(), B.num_vertices());
+    EXPECT_EQ(S.H().rows(), B.H().rows());
+    EXPECT_LE(hausdorff_distance(S, B), 1e-9 * extent(B));
+    EXPECT_NEAR(volume(S), volume(B), 1e-9 * volume(B));
+  }
+}
+
 TEST(MinkowskiSum, LargeOperandsAreSummedInBlocks) {
   std::mt19937 rng(32);
-  const Polytope P = Polytope::from_vertices(sphere_points(3, 400, 0, rng));
-  const Polytope Q = Polytope::from_vertices(0.5 * sphere_points(3, 300, 0, rng));  // 120 000 sums
+  const Polytope P = Polytope::from_vertices(sphere_points(2, 400, 0, rng));
+  const Polytope Q = Polytope::from_vertices(0.5 * sphere_points(2, 300, 0, rng));  // 120 000 sums
   expect_support_is_sum(P, Q, minkowski_sum(P, Q), rng, false);
 }
 

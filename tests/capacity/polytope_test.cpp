@@ -7,19 +7,13 @@
 #include <Eigen/Geometry>
 
 #include <limits>
+#include "error_message.hpp"
 
 namespace capkit {
 namespace {
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
+using capkit::testing::message_of;
+
 
 // The cube [-1, 1]^3 in both forms.
 Eigen::MatrixXd cube_vertices() {

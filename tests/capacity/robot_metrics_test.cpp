@@ -9,17 +9,15 @@
 #include "capkit/capacity/clp_solver.hpp"
 #include "capkit/capacity/linear_program.hpp"
 #include "zonotope_oracles.hpp"
+#include "random_matrix.hpp"
+#include "error_message.hpp"
 
 namespace capkit::robot {
 namespace {
 
-Eigen::MatrixXd random_matrix(std::mt19937& rng, Eigen::Index r, Eigen::Index c) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  Eigen::MatrixXd M(r, c);
-  for (Eigen::Index j = 0; j < c; ++j)
-    for (Eigen::Index i = 0; i < r; ++i) M(i, j) = u(rng);
-  return M;
-}
+using capkit::testing::random_matrix;
+using capkit::testing::message_of;
+
 Eigen::MatrixXd random_inertia(std::mt19937& rng, Eigen::Index n) {
   const Eigen::MatrixXd A = random_matrix(rng, n, n);
   return A * A.transpose() + 0.5 * Eigen::MatrixXd::Identity(n, n);
@@ -29,15 +27,6 @@ Eigen::VectorXd random_direction(std::mt19937& rng, Eigen::Index n) {
   Eigen::VectorXd u(n);
   for (auto& x : u) x = g(rng);
   return u.normalized();
-}
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no exception";
 }
 
 /// max cᵀf over {f | lo <= A f <= hi} by CLP, the oracle on the original constraints.
@@ -80,7 +69,7 @@ TEST(RobotMetrics, RankDeficientJacobianGivesAFlatVelocityPolygon) {
   EXPECT_EQ(v.polytope.affine_dim(), 2);
   EXPECT_EQ(v.polytope.num_vertices(), 6);
   EXPECT_LE(v.polytope.vertices().row(2).cwiseAbs().maxCoeff(), 1e-15);
-  EXPECT_EQ(message_of([&] { (void)force_polytope(J, -Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones()); }),
+  EXPECT_EQ(message_of<UnboundedSet>([&] { (void)force_polytope(J, -Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones()); }),
             "force_polytope: the force set is unbounded: argument 'J' has rank < 3 (its rows), so a "
             "force in its left null space costs no joint torque");
 }
@@ -124,7 +113,7 @@ TEST(RobotMetrics, GravityBiasLeavesLessForceUpwardsThanDownwards) {
   EXPECT_LT(a.polytope.vertices()(0, 1), -a.polytope.vertices()(0, 0));
   // a bias no force can balance: τ₁ = f + 2, τ₂ = f − 2 in [−1, 1]²
   const Eigen::MatrixXd J2 = Eigen::MatrixXd::Ones(1, 2);
-  EXPECT_EQ(message_of([&] {
+  EXPECT_EQ(message_of<EmptySet>([&] {
               (void)force_polytope(J2, -Eigen::Vector2d::Ones(), Eigen::Vector2d::Ones(), Eigen::Vector2d(2, -2));
             }),
             "force_polytope: the force set is empty: no force f satisfies t_min <= J^T f + t_bias <= "
@@ -164,7 +153,7 @@ TEST(RobotMetrics, SumAndIntersectionOfTwoArms) {
   EXPECT_LE((J2.transpose() * x.polytope.vertices() - (x.joint_torques_2.colwise() - b2)).norm(), 1e-10);
   // disjoint arms: one can only push +x hard, the other only -x
   Eigen::MatrixXd K = Eigen::MatrixXd::Identity(3, 3);
-  EXPECT_EQ(message_of([&] {
+  EXPECT_EQ(message_of<EmptySet>([&] {
               (void)force_polytope_intersection(K, K, Eigen::Vector3d(1, -1, -1), Eigen::Vector3d(2, 1, 1),
                                                 Eigen::Vector3d(-2, -1, -1), Eigen::Vector3d(-1, 1, 1));
             }),
@@ -203,7 +192,7 @@ TEST(RobotMetrics, EllipsoidBoundariesSatisfyTheirDefinitions) {
             "force_ellipsoid: argument 't_max' is 0.000000 at index 0, expected torque limits > 0");
   Eigen::MatrixXd Jr = J;
   Jr.row(2) = Jr.row(0);
-  EXPECT_EQ(message_of([&] { (void)force_ellipsoid(Jr, limit); }),
+  EXPECT_EQ(message_of<UnboundedSet>([&] { (void)force_ellipsoid(Jr, limit); }),
             "force_ellipsoid: the force ellipsoid is unbounded: argument 'J' has rank < 3 (its rows), "
             "so a force in its left null space costs no joint torque");
 }

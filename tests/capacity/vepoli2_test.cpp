@@ -10,27 +10,16 @@
 #include "capkit/capacity/hpsm.hpp"
 #include "capkit/capacity/linear_program.hpp"
 #include "zonotope_oracles.hpp"
+#include "random_matrix.hpp"
+#include "error_message.hpp"
 
 namespace capkit {
 namespace {
 
-Eigen::MatrixXd random_matrix(std::mt19937& rng, Eigen::Index r, Eigen::Index c) {
-  std::uniform_real_distribution<double> u(-1, 1);
-  Eigen::MatrixXd M(r, c);
-  for (Eigen::Index j = 0; j < c; ++j)
-    for (Eigen::Index i = 0; i < r; ++i) M(i, j) = u(rng);
-  return M;
-}
+using capkit::testing::random_matrix;
+using capkit::testing::message_of;
 
-template <class F>
-std::string message_of(F&& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no exception";
-}
+
 
 /// Vertices equal the brute-force active-set enumeration; b = A x within the limits; the support
 /// in random directions equals CLP's maximum over the original constraints.
@@ -116,7 +105,7 @@ TEST(Vepoli2, ParallelRowsZeroRowsAndDegenerateVertices) {
   // a zero row whose limits exclude 0: empty
   Eigen::VectorXd lo2 = lo;
   lo2(5) = 0.5;
-  EXPECT_EQ(message_of([&] { (void)vepoli2(A, lo2, hi); }),
+  EXPECT_EQ(message_of<EmptySet>([&] { (void)vepoli2(A, lo2, hi); }),
             "vepoli2: the set {x | b_min <= A x <= b_max} is empty: row 5 of 'A' is zero, so b_5 = 0, "
             "outside [0.5, 1]");
   (void)rng;
@@ -156,7 +145,7 @@ TEST(Vepoli2, UnboundedEmptyAndBadInputAreReportedNamingTheArgument) {
   Eigen::MatrixXd A(4, 3);
   A << 1, 0, 0, 0, 1, 0, 1, 1, 0, 2, -1, 0;  // rank 2: x3 is free
   const Eigen::Vector4d lo = -Eigen::Vector4d::Ones(), hi = Eigen::Vector4d::Ones();
-  EXPECT_EQ(message_of([&] { (void)vepoli2(A, lo, hi); }),
+  EXPECT_EQ(message_of<UnboundedSet>([&] { (void)vepoli2(A, lo, hi); }),
             "vepoli2: the set {x | b_min <= A x <= b_max} is unbounded: argument 'A' (4x3) has rank "
             "2 < 3, so x can grow without bound along its null space without changing b");
   EXPECT_THROW((void)vepoli2(A, lo, hi), UnboundedSet);
@@ -166,7 +155,7 @@ TEST(Vepoli2, UnboundedEmptyAndBadInputAreReportedNamingTheArgument) {
   // empty: x1 >= 1 and x1 <= -1 through two rows
   Eigen::MatrixXd E(3, 2);
   E << 1, 0, -1, 0, 0, 1;
-  EXPECT_EQ(message_of([&] {
+  EXPECT_EQ(message_of<EmptySet>([&] {
               (void)vepoli2(E, Eigen::Vector3d(1, 1, -1), Eigen::Vector3d(2, 2, 1));
             }),
             "vepoli2: the set {x | b_min <= A x <= b_max} is empty: no x satisfies all 3 limits at "

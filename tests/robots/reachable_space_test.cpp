@@ -7,9 +7,10 @@
 
 #include <cmath>
 
-#include "capkit/capacity/cooperation.hpp"
+#include "capkit/capacity/volume.hpp"
 #include "capkit/robots/urdf.hpp"
 #include "shared_data.hpp"
+#include "error_message.hpp"
 
 namespace capkit::robots {
 namespace {
@@ -40,15 +41,7 @@ Robot cartesian() {
       "</robot>");
 }
 
-template <typename F>
-void expect_message(F&& f, const std::string& text) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one containing: " << text;
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-  }
-}
+using capkit::testing::expect_message;
 
 TEST(NonlinearReachableSpace, CartesianRobotGivesTheExactBox) {
   // x = q: the reachable set is the joint box itself, [−0.1, 0.1] (position limit) × [−0.2, 0.2]²
@@ -58,7 +51,7 @@ TEST(NonlinearReachableSpace, CartesianRobotGivesTheExactBox) {
   const NonlinearReachableSpace r = nonlinear_reachable_space(cartesian(), VectorXd::Zero(3), options);
   EXPECT_EQ(r.points.cols(), 8);
   EXPECT_EQ(r.polytope.num_vertices(), 8);
-  EXPECT_NEAR(polytope_volume(r.polytope), 0.2 * 0.4 * 0.4, 1e-12);
+  EXPECT_NEAR(volume(r.polytope), 0.2 * 0.4 * 0.4, 1e-12);
   EXPECT_NEAR(r.q_upper(0), 0.1, 1e-15);
   EXPECT_NEAR(r.q_lower(1), -0.2, 1e-15);
   EXPECT_NEAR(support(r.polytope, Eigen::Vector3d(1, 1, 1)), 0.5, 1e-12);

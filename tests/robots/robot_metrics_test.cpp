@@ -9,8 +9,10 @@
 #include <random>
 
 #include "capkit/capacity/cooperation.hpp"
+#include "capkit/capacity/support_check.hpp"
 #include "capkit/robots/urdf.hpp"
 #include "dh_oracle.hpp"
+#include "error_message.hpp"
 #include "shared_data.hpp"
 
 namespace capkit::robots {
@@ -79,7 +81,9 @@ TEST(RobotMetrics, AllMetricsMatchTheDenavitHartenbergModel) {
   }
 }
 
-TEST(RobotMetrics, GravityBiasLowersTheUpwardForce) {
+// Gravity pulls the tool down: with the gravity bias the arm pushes less hard up than down and than
+// without it, and its tool reaches less far up and further down over the horizon.
+TEST(RobotMetrics, GravityBiasLowersTheUpwardForceAndReach) {
   const Robot panda = load_urdf(capkit::testing::source_dir() / "data/robots/panda.urdf");
   musculoskeletal::Workspace ws(panda.evaluator());
   VectorXd q(7);
@@ -91,6 +95,20 @@ TEST(RobotMetrics, GravityBiasLowersTheUpwardForce) {
   const double up0 = support(force_polytope(panda, ws, q, without).polytope, Eigen::Vector3d::UnitZ());
   EXPECT_LT(up, up0);
   EXPECT_GT(down, up);
+  // Over 10 ms the torque limits bind (over 0.2 s the velocity limits would, whatever gravity does).
+  RobotMetricOptions short_horizon;
+  short_horizon.horizon = 0.01;
+  short_horizon.reachable_space.tolerance = 1e-7;
+  without.horizon = short_horizon.horizon;
+  without.reachable_space = short_horizon.reachable_space;
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  const robot::ReachableSpaceResult with_g = reachable_space(panda, ws, q, short_horizon);
+  const robot::ReachableSpaceResult no_g = reachable_space(panda, ws, q, without);
+  EXPECT_LT(support(with_g.polytope, z), support(no_g.polytope, z) - 1e-5);
+  EXPECT_GT(support(with_g.polytope, -z), support(no_g.polytope, -z) + 1e-5);
+  // robot_metrics carries the same set.
+  const RobotMetrics m = robot_metrics(panda, ws, q, short_horizon);
+  EXPECT_NEAR(support(m.reachable_space.polytope, z), support(with_g.polytope, z), 1e-12);
 }
 
 TEST(RobotMetrics, TwoArmsSumAndIntersection) {
@@ -121,6 +139,79 @@ TEST(RobotMetrics, TwoArmsSumAndIntersection) {
   }
 }
 
+// The reachable space from the robot against Ipopt on the original constraints built from the
+// independent DH model: the ICHM polytope is inside the set and every facet within 1 mm of it.
+TEST(RobotMetrics, ReachableSpaceMatchesIpoptOnTheDenavitHartenbergModel) {
+  std::mt19937 rng(11);
+  const dh::Arm arm = dh::panda();
+  const Robot robot = load_urdf(capkit::testing::source_dir() / "data/robots/panda.urdf");
+  musculoskeletal::Workspace ws(robot.evaluator());
+  const VectorXd q = posture(arm, rng);
+  robot::ReachableSpaceProblem p;
+  p.J = dh::flange_jacobian(arm, q).bottomRows(3);
+  p.M = dh::mass_matrix(arm, q);
+  p.q0 = q;
+  p.horizon = 0.2;
+  p.t_min = -arm.t_max;
+  p.t_max = arm.t_max;
+  p.t_bias = dh_gravity(arm, q);
+  p.dq_min = -arm.dq_max;
+  p.dq_max = arm.dq_max;
+  p.q_min = arm.q_min;
+  p.q_max = arm.q_max;
+  const robot::ReachableSpaceResult r = reachable_space(robot, ws, q);
+  EXPECT_TRUE(r.report.converged) << r.report.summary();
+  SupportCheckOptions check;
+  check.random_directions = 40;
+  check.max_facet_normals = 40;
+  // reachable_space_problem describes the displacements Δx: take the tool position x(q) off.
+  const Polytope displacements =
+      Polytope::from_vertices(r.polytope.vertices().colwise() - dh::flange_point(arm, q));
+  const SupportCheckReport s = check_support(robot::reachable_space_problem(p), displacements, check);
+  EXPECT_EQ(s.ipopt_failures, 0);
+  EXPECT_LT(s.max_outer_violation, 1e-6);       // inner approximation
+  EXPECT_LT(s.max_facet_gap, 1e-3 + 1e-6);      // the 1 mm tolerance, against Ipopt
+  EXPECT_GT(s.max_inner_gap, -1e-6);            // and it reaches the set
+  // Every vertex is a motion within the limits.
+  for (Eigen::Index k = 0; k < r.joint_displacements.cols(); ++k) {
+    const VectorXd qk = q + r.joint_displacements.col(k);
+    EXPECT_TRUE(((qk.array() >= arm.q_min.array() - 1e-9) && (qk.array() <= arm.q_max.array() + 1e-9)).all());
+    EXPECT_LE(r.joint_torques.col(k).cwiseAbs().maxCoeff(), arm.t_max.maxCoeff() + 1e-6);
+  }
+}
+
+// A continuous joint has no position limit; the stand-in q ± dq_max·h must not bind: the set equals
+// the one computed without any position limits.
+TEST(RobotMetrics, ReachableSpaceOfAContinuousJointIgnoresItsMissingPositionLimit) {
+  const Robot wheel = parse_urdf(
+      "<robot name=\"w\"><link name=\"base\"/><link name=\"a\"><inertial><origin xyz=\"0 0.2 0\"/>"
+      "<mass value=\"1\"/><inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/>"
+      "</inertial></link><joint name=\"c\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/>"
+      "<axis xyz=\"1 0 0\"/><limit effort=\"5\" velocity=\"2\"/></joint></robot>",
+      UrdfChainOptions{"", "a", Eigen::Vector3d(0, 0.5, 0)});
+  musculoskeletal::Workspace ws(wheel.evaluator());
+  const VectorXd q = VectorXd::Constant(1, 0.3);
+  RobotMetricOptions options;
+  options.horizon = 0.5;
+  const robot::ReachableSpaceResult r = reachable_space(wheel, ws, q, options);
+  const musculoskeletal::Evaluation e = wheel.evaluate(q);
+  robot::ReachableSpaceProblem p;
+  p.J = e.J;
+  p.M = e.M;
+  p.x0 = e.position;
+  p.horizon = 0.5;
+  p.t_min = wheel.limits().t_min;
+  p.t_max = wheel.limits().t_max;
+  p.t_bias = e.gravity;
+  p.dq_min = wheel.limits().dq_min;
+  p.dq_max = wheel.limits().dq_max;
+  const robot::ReachableSpaceResult free = robot::reachable_space_approximation(p, options.reachable_space);
+  for (int k = 0; k < 8; ++k) {
+    const VectorXd c = Eigen::Vector3d::Random().normalized();
+    EXPECT_NEAR(support(r.polytope, c), support(free.polytope, c), 1e-9);
+  }
+}
+
 TEST(RobotMetrics, UnlimitedJointsAreNamed) {
   const Robot spinning = parse_urdf(
       "<robot name=\"c\"><link name=\"base\"/><link name=\"a\"><inertial><mass value=\"1\"/><inertia "
@@ -128,13 +219,8 @@ TEST(RobotMetrics, UnlimitedJointsAreNamed) {
       "name=\"c\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/><axis xyz=\"1 0 0\"/>"
       "</joint></robot>");
   musculoskeletal::Workspace ws(spinning.evaluator());
-  const auto expect = [&](auto&& f, const std::string& text) {
-    try {
-      f();
-      ADD_FAILURE() << text;
-    } catch (const InvalidArgument& e) {
-      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
-    }
+  const auto expect = [](auto&& f, const std::string& text) {
+    capkit::testing::expect_message<InvalidArgument>(f, text);
   };
   const VectorXd q = VectorXd::Zero(1);
   expect([&] { (void)velocity_polytope(spinning, ws, q); },
@@ -145,6 +231,14 @@ TEST(RobotMetrics, UnlimitedJointsAreNamed) {
          "force_polytope: argument 'robot' has no finite torque limit for joint 'c'");
   expect([&] { (void)robot_metrics(spinning, ws, q); },
          "robot_metrics: argument 'robot' has no finite velocity limit for joint 'c'");
+  expect([&] { (void)reachable_space(spinning, ws, q); },
+         "reachable_space: argument 'robot' has no finite velocity limit for joint 'c'");
+  RobotMetricOptions bad;
+  bad.horizon = 0;
+  const Robot panda = load_urdf(capkit::testing::source_dir() / "data/robots/panda.urdf");
+  musculoskeletal::Workspace panda_ws(panda.evaluator());
+  expect([&] { (void)reachable_space(panda, panda_ws, panda.default_posture(), bad); },
+         "reachable_space_approximation: argument 'horizon' is 0, expected a finite horizon > 0 (s)");
 }
 
 }  // namespace

@@ -99,9 +99,8 @@ struct DirectionalForce {
     const ArmForceModel& human, const ArmForceModel& robot,
     const std::vector<NamedDirection>& directions, const LpOptions& options = {});
 
-/// The force polytopes of the human, the robot and the pair (F_h ⊕ F_r as the hull of all vertex
-/// sums), with their volumes (length, area or volume of a 1-, 2- or 3-D set; 0 when not
-/// full-dimensional).
+/// The force polytopes of the human, the robot and the pair (F_h ⊕ F_r, minkowski_sum.hpp), with
+/// their volumes (volume.hpp: length, area, volume … of the set; 0 when it is not full-dimensional).
 struct CooperativeForcePolytopes {
   Polytope human, robot, together;
   double human_volume = 0, robot_volume = 0, together_volume = 0;
@@ -110,15 +109,11 @@ struct CooperativeForcePolytopes {
 
 /// Combines two force polytopes computed in the same task frame (e.g. by the human and robot force
 /// polytope functions).
-/// @throws InvalidArgument if a polytope is a placeholder, the dimensions differ, the dimension is
-///         above 3 (volumes), or the vertex pairs exceed max_vertex_pairs; SolverError from Qhull.
+/// @throws InvalidArgument if a polytope is a placeholder, the dimensions differ, or the vertex pairs
+///         exceed max_vertex_pairs; SolverError from Qhull.
 [[nodiscard]] CooperativeForcePolytopes cooperative_force_polytopes(
     const Polytope& human, const Polytope& robot, const HullOptions& options = {},
     Eigen::Index max_vertex_pairs = 4'000'000);
-
-/// Length (1-D), area (2-D) or volume (3-D) of P; 0 when P is not full-dimensional.
-/// @throws InvalidArgument if P is a placeholder or of dimension above 3.
-[[nodiscard]] double polytope_volume(const Polytope& P);
 
 /// What the human, alone or helped by the robot, can do about one required task force.
 struct TaskForceAssessment {

@@ -11,13 +11,21 @@
 ///   ellipsoids             velocity { J dq | ‖diag(dq_max)⁻¹ dq‖ ≤ 1 }, acceleration
 ///                          { J M⁻¹ τ | ‖diag(t_max)⁻¹ τ‖ ≤ 1 }, force { f | ‖diag(t_max)⁻¹ Jᵀ f‖ ≤ 1 }
 ///   two arms               sum and intersection of two robots' force polytopes
+///   reachable space        { x(q) + J Δq | Δq = M⁻¹ (τ − t_bias) h²/2, t_min ≤ τ ≤ t_max,
+///                            dq_min ≤ M⁻¹ (τ − t_bias) h ≤ dq_max, q_min ≤ q + Δq ≤ q_max,
+///                            A_x x ≤ b_x }                                    (ICHM)
+///                          (capacity/reachable_space.hpp: at rest at q, a constant torque held for
+///                          the horizon h; x(q) the tool position, so the set is in the base frame)
 ///
 /// t_bias = g(q) when options.gravity (the default), else 0. Units SI (m/s, m/s², N, m).
+/// A joint without position limits (a continuous joint) gets none in the reachable space: its
+/// bounds are replaced by q ± dq_max·h, which the velocity limit already implies (|Δq| ≤ |dq| h / 2).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include "capkit/capacity/ellipsoid.hpp"
+#include "capkit/capacity/reachable_space.hpp"
 #include "capkit/capacity/robot_metrics.hpp"
 #include "capkit/robots/robot.hpp"
 
@@ -27,6 +35,13 @@ struct RobotMetricOptions {
   bool gravity = true;  ///< bias the torques by the gravity torques at q
   HpsmOptions hpsm;
   Vepoli2Options vepoli2;
+  double horizon = 0.2;  ///< reachable space: h > 0, s
+  /// reachable space: ICHM options; the tolerance is in metres (default 1 mm).
+  IchmOptions reachable_space;
+  /// reachable space: optional Cartesian constraints A_x x ≤ b_x on the tool position x (base frame);
+  /// both empty for none.
+  Eigen::MatrixXd cartesian_A;
+  Eigen::VectorXd cartesian_b;
 };
 
 /// Every robot metric at one posture.
@@ -34,6 +49,7 @@ struct RobotMetrics {
   musculoskeletal::Evaluation state;
   robot::JointPolytopeResult velocity_polytope, acceleration_polytope, force_polytope;
   Ellipsoid velocity_ellipsoid, acceleration_ellipsoid, force_ellipsoid;
+  robot::ReachableSpaceResult reachable_space;
 };
 
 /// @throws InvalidArgument (bad q; a joint without finite velocity or torque limits,
@@ -52,6 +68,13 @@ struct RobotMetrics {
 [[nodiscard]] robot::JointPolytopeResult force_polytope(const Robot& robot, musculoskeletal::Workspace& workspace,
                                                         const Eigen::Ref<const Eigen::VectorXd>& q,
                                                         const RobotMetricOptions& options = {});
+/// The reachable space over options.horizon (see the file comment), by ICHM to
+/// options.reachable_space.tolerance.
+/// @throws InvalidArgument (bad q or options; a joint without finite velocity or torque limits);
+///         EmptySet (q outside the position limits, gravity beyond the torque limits).
+[[nodiscard]] robot::ReachableSpaceResult reachable_space(const Robot& robot, musculoskeletal::Workspace& workspace,
+                                                          const Eigen::Ref<const Eigen::VectorXd>& q,
+                                                          const RobotMetricOptions& options = {});
 /// Force polytopes of two robots holding one object at postures q1, q2; R1, R2 rotate each base frame
 /// into the common task frame (x_task = R x_base). Their Minkowski sum, and their intersection.
 [[nodiscard]] robot::TwoArmForcePolytopeResult force_polytope_sum(
