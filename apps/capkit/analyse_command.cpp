@@ -97,18 +97,11 @@ Arguments parse(const std::vector<std::string>& args) {
   return a;
 }
 
-json ichm_report(const capkit::IchmReport& r) {
-  return {{"algorithm", "ichm"},
-          {"lp_count", r.lp_count},
-          {"tolerance_requested", r.tolerance_requested},
-          {"tolerance_reached", r.tolerance_reached},
-          {"converged", r.converged},
-          {"summary", r.summary()}};
-}
-
 // One set as in `capkit solve` (case_metrics.hpp's writer): a polytope's vertices, H, d, faces, or
 // an ellipsoid's center, radii, rotation; its report; the set in words.
-json to_json(const capkit::IchmResult& r) { return result_to_json({r.polytope, std::nullopt, ichm_report(r.report)}); }
+json to_json(const capkit::IchmResult& r) {
+  return result_to_json({r.polytope, std::nullopt, ichm_report(r.report, r.polytope)});
+}
 json to_json(const capkit::Ellipsoid& e) { return result_to_json({std::nullopt, e, {{"algorithm", "closed form"}}}); }
 
 std::string numbers(const Eigen::Ref<const Eigen::VectorXd>& v) {

@@ -153,6 +153,20 @@ int analyse_robot(const std::vector<std::string>& args) {
          [&] { return ellipsoid(capkit::robot::acceleration_ellipsoid(e.J, e.M, l.t_max)); });
   record("force_ellipsoid", "{f | |J^T f / t_max| <= 1}",
          [&] { return ellipsoid(capkit::robot::force_ellipsoid(e.J, l.t_max)); });
+  robots::RobotMetricOptions options;
+  options.horizon = nonlinear.horizon;
+  std::string linear_summary;
+  record("reachable_space",
+         "{x(q) + J dq | dq = M^-1 (t - gravity) h^2/2, t_min <= t <= t_max, "
+         "dq_min <= M^-1 (t - gravity) h <= dq_max, q_min <= q + dq <= q_max} (ICHM, 1 mm)",
+         [&] {
+           const robot::ReachableSpaceResult r = robots::reachable_space(robot, workspace, q, options);
+           linear_summary = std::to_string(r.polytope.num_vertices()) + " vertices, " + r.report.summary();
+           json out = result_to_json({r.polytope, std::nullopt, ichm_report(r.report, r.polytope)});
+           out["horizon"] = options.horizon;
+           return out;
+         });
+  if (linear_summary.empty()) linear_summary = metrics["reachable_space"]["error"].get<std::string>();
   const robots::NonlinearReachableSpace reach = robots::nonlinear_reachable_space(robot, q, nonlinear);
   metrics["nonlinear_reachable_space"] = to_json(reach.polytope);
   metrics["nonlinear_reachable_space"]["horizon"] = nonlinear.horizon;
@@ -164,8 +178,10 @@ int analyse_robot(const std::vector<std::string>& args) {
   std::ofstream(file) << result.dump(1) << "\n";
   std::cout << "robot " << robot.name() << " (" << model << "), " << robot.dof() << " joints, tool on "
             << robot.tool().frame << "\n  q = " << q.transpose() << "\n  tool position = "
-            << e.position.transpose() << " m\n  reachable space (" << nonlinear.horizon << " s, non-linear): "
-            << reach.polytope.num_vertices() << " vertices\n  wrote " << file.string() << "\n";
+            << e.position.transpose() << " m\n  reachable space (" << nonlinear.horizon
+            << " s, linearised, ICHM): " << linear_summary << "\n  reachable space (" << nonlinear.horizon
+            << " s, non-linear): " << reach.polytope.num_vertices() << " vertices\n  wrote " << file.string()
+            << "\n";
   return 0;
 }
 

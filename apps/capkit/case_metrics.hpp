@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "capkit/capacity/ellipsoid.hpp"
+#include "capkit/capacity/ichm.hpp"
 #include "capkit/capacity/polytope.hpp"
 #include "capkit/case_file.hpp"
 
@@ -49,6 +50,11 @@ bool register_case_metric(const std::string& name, CaseMetric metric);
 /// The result as JSON: polytope → "vertices" (dim × n, list of rows), "H", "d", "faces" (k × 3);
 /// ellipsoid → "center", "radii", "rotation" (columns are the axes); always "report".
 [[nodiscard]] nlohmann::json result_to_json(const CaseResult& result);
+
+/// An ICHM report as JSON ("algorithm": "ichm", "lp_count", "simplex_iterations",
+/// "tolerance_requested", "tolerance_reached", "converged", "lp_budget_exhausted", "summary",
+/// "vertices", "facets" of the polytope).
+[[nodiscard]] nlohmann::json ichm_report(const IchmReport& report, const Polytope& polytope);
 
 /// How far our result is from the file's reference, relative to the reference's size:
 /// polytopes: the exact Hausdorff distance (hausdorff_distance.hpp) to the Qhull hull of the

@@ -18,19 +18,6 @@ IchmOptions ichm_options(const CaseFile& c) {
   return o;
 }
 
-nlohmann::json ichm_report(const IchmReport& r, const Polytope& p) {
-  return {{"algorithm", "ichm"},
-          {"lp_count", r.lp_count},
-          {"simplex_iterations", r.simplex_iterations},
-          {"tolerance_requested", r.tolerance_requested},
-          {"tolerance_reached", r.tolerance_reached},
-          {"converged", r.converged},
-          {"lp_budget_exhausted", r.lp_budget_exhausted},
-          {"summary", r.summary()},
-          {"vertices", p.num_vertices()},
-          {"facets", p.H().rows()}};
-}
-
 template <class Result>
 CaseResult ichm_case_result(const Result& r) {
   CaseResult out;
@@ -99,4 +86,17 @@ const bool registered = [] {
 }();
 
 }  // namespace
+
+nlohmann::json ichm_report(const IchmReport& r, const Polytope& p) {
+  return {{"algorithm", "ichm"},
+          {"lp_count", r.lp_count},
+          {"simplex_iterations", r.simplex_iterations},
+          {"tolerance_requested", r.tolerance_requested},
+          {"tolerance_reached", r.tolerance_reached},
+          {"converged", r.converged},
+          {"lp_budget_exhausted", r.lp_budget_exhausted},
+          {"summary", r.summary()},
+          {"vertices", p.num_vertices()},
+          {"facets", p.H().rows()}};
+}
 }  // namespace capkit::app

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "capkit/command.hpp"
+#include "capkit/robots/robot_metrics.hpp"
 #include "capkit/robots/urdf.hpp"
 #include "shared_data.hpp"
 
@@ -49,6 +50,20 @@ TEST(AnalyseRobot, WritesTheRobotQuantitiesAndMetrics) {
   EXPECT_GT(v["vertices"][0].size(), 8u);
   EXPECT_EQ(v["H"].size(), v["d"].size());
   EXPECT_TRUE(r["metrics"].contains("nonlinear_reachable_space"));
+  // The linearised reachable space (ICHM) is the library's, with its report.
+  const auto& lin = r["metrics"]["reachable_space"];
+  ASSERT_FALSE(lin.contains("error")) << lin.dump();
+  musculoskeletal::Workspace ws(robot.evaluator());
+  const capkit::robot::ReachableSpaceResult expected = robots::reachable_space(robot, ws, qv);
+  ASSERT_EQ(lin["vertices"].size(), 3u);
+  ASSERT_EQ(lin["vertices"][0].size(), static_cast<std::size_t>(expected.polytope.num_vertices()));
+  for (int i = 0; i < 3; ++i)
+    for (Eigen::Index k = 0; k < expected.polytope.num_vertices(); ++k)
+      EXPECT_DOUBLE_EQ(lin["vertices"][i][k].get<double>(), expected.polytope.vertices()(i, k));
+  EXPECT_EQ(lin["horizon"], 0.2);
+  EXPECT_EQ(lin["report"]["algorithm"], "ichm");
+  EXPECT_TRUE(lin["report"]["converged"].get<bool>());
+  EXPECT_LE(lin["report"]["tolerance_reached"].get<double>(), 1e-3 * (1 + 1e-9));
   for (const char* name : {"velocity_polytope", "acceleration_polytope", "force_polytope"}) {
     ASSERT_TRUE(r["metrics"].contains(name)) << name;
     EXPECT_FALSE(r["metrics"][name].contains("error")) << name;
