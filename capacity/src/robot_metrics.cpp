@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
@@ -89,6 +90,25 @@ JointPolytopeResult force_polytope(const Eigen::Ref<const Eigen::MatrixXd>& J,
   return {std::move(r.polytope), r.b.colwise() + a.bias};
 }
 
+namespace {
+/// The checked limits of two arms acting in one task space (J1, J2 with the same rows).
+std::pair<ArmLimits, ArmLimits> two_arm_limits(
+    const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& J1,
+    const Eigen::Ref<const Eigen::MatrixXd>& J2, const Eigen::Ref<const Eigen::VectorXd>& t1_min,
+    const Eigen::Ref<const Eigen::VectorXd>& t1_max, const Eigen::Ref<const Eigen::VectorXd>& t2_min,
+    const Eigen::Ref<const Eigen::VectorXd>& t2_max, const Eigen::Ref<const Eigen::VectorXd>& t1_bias,
+    const Eigen::Ref<const Eigen::VectorXd>& t2_bias) {
+  ArmLimits a1 = arm_limits(where, J1, "J1", t1_min, "t1_min", t1_max, "t1_max", t1_bias, "t1_bias");
+  ArmLimits a2 = arm_limits(where, J2, "J2", t2_min, "t2_min", t2_max, "t2_max", t2_bias, "t2_bias");
+  if (J2.rows() != J1.rows()) {
+    std::ostringstream s;
+    s << "has " << J2.rows() << " rows, expected " << J1.rows() << " (the rows of J1)";
+    checks::fail(where, "J2", s.str());
+  }
+  return {std::move(a1), std::move(a2)};
+}
+}  // namespace
+
 TwoArmForcePolytopeResult force_polytope_sum(
     const Eigen::Ref<const Eigen::MatrixXd>& J1, const Eigen::Ref<const Eigen::MatrixXd>& J2,
     const Eigen::Ref<const Eigen::VectorXd>& t1_min, const Eigen::Ref<const Eigen::VectorXd>& t1_max,
@@ -96,13 +116,7 @@ TwoArmForcePolytopeResult force_polytope_sum(
     const Eigen::Ref<const Eigen::VectorXd>& t1_bias, const Eigen::Ref<const Eigen::VectorXd>& t2_bias,
     const Vepoli2Options& options) {
   const std::string where = "force_polytope_sum";
-  const ArmLimits a1 = arm_limits(where, J1, "J1", t1_min, "t1_min", t1_max, "t1_max", t1_bias, "t1_bias");
-  const ArmLimits a2 = arm_limits(where, J2, "J2", t2_min, "t2_min", t2_max, "t2_max", t2_bias, "t2_bias");
-  if (J2.rows() != J1.rows()) {
-    std::ostringstream s;
-    s << "has " << J2.rows() << " rows, expected " << J1.rows() << " (the rows of J1)";
-    checks::fail(where, "J2", s.str());
-  }
+  const auto [a1, a2] = two_arm_limits(where, J1, J2, t1_min, t1_max, t2_min, t2_max, t1_bias, t2_bias);
   const Vepoli2Result p = force_section(where, J1.transpose(), a1.lo, a1.hi, "argument 'J1'", options);
   const Vepoli2Result q = force_section(where, J2.transpose(), a2.lo, a2.hi, "argument 'J2'", options);
   // the sum with the vertex pair of each of its vertices: the torques of each arm there
@@ -127,13 +141,7 @@ TwoArmForcePolytopeResult force_polytope_intersection(
     const Eigen::Ref<const Eigen::VectorXd>& t1_bias, const Eigen::Ref<const Eigen::VectorXd>& t2_bias,
     const Vepoli2Options& options) {
   const std::string where = "force_polytope_intersection";
-  const ArmLimits a1 = arm_limits(where, J1, "J1", t1_min, "t1_min", t1_max, "t1_max", t1_bias, "t1_bias");
-  const ArmLimits a2 = arm_limits(where, J2, "J2", t2_min, "t2_min", t2_max, "t2_max", t2_bias, "t2_bias");
-  if (J2.rows() != J1.rows()) {
-    std::ostringstream s;
-    s << "has " << J2.rows() << " rows, expected " << J1.rows() << " (the rows of J1)";
-    checks::fail(where, "J2", s.str());
-  }
+  const auto [a1, a2] = two_arm_limits(where, J1, J2, t1_min, t1_max, t2_min, t2_max, t1_bias, t2_bias);
   const Eigen::Index n1 = J1.cols(), n2 = J2.cols();
   Eigen::MatrixXd A(n1 + n2, J1.rows());
   A << J1.transpose(), J2.transpose();
