@@ -401,43 +401,40 @@ Model read_model(Reader& r, const YAML::Node& root) {
     if (root[key]) r.remember(key, root[key]);
   read_bodies(r, list("bodies"), model);
   read_joints(r, list("joints"), model);
-  const YAML::Node couplers = list("couplers");
-  for (std::size_t i = 0; i < couplers.size(); ++i) {
-    const std::string f = idx("couplers", i);
-    r.map(couplers[i], f, {"dependent", "independent", "function"});
+  // Each entry of a top-level list: its field path, its fields checked against `fields`.
+  const auto each = [&](const char* key, std::initializer_list<const char*> fields, auto&& read) {
+    const YAML::Node items = list(key);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const std::string f = idx(key, i);
+      r.map(items[i], f, fields);
+      read(items[i], f);
+    }
+  };
+  each("couplers", {"dependent", "independent", "function"}, [&](const YAML::Node& n, const std::string& f) {
     CoordinateCoupler c;
-    c.dependent = r.text(r.required(couplers[i], f, "dependent"), f + ".dependent");
-    c.independent = r.text(r.required(couplers[i], f, "independent"), f + ".independent");
-    c.function = r.function(r.required(couplers[i], f, "function"), f + ".function");
+    c.dependent = r.text(r.required(n, f, "dependent"), f + ".dependent");
+    c.independent = r.text(r.required(n, f, "independent"), f + ".independent");
+    c.function = r.function(r.required(n, f, "function"), f + ".function");
     model.couplers.push_back(c);
-  }
-  const YAML::Node frames = list("frames");
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const std::string f = idx("frames", i);
-    r.map(frames[i], f, {"name", "body", "translation", "rotation"});
+  });
+  each("frames", {"name", "body", "translation", "rotation"}, [&](const YAML::Node& n, const std::string& f) {
     Frame fr;
-    fr.name = r.text(r.required(frames[i], f, "name"), f + ".name");
-    fr.body = r.text(r.required(frames[i], f, "body"), f + ".body");
-    fr.pose = r.pose(frames[i], f);
+    fr.name = r.text(r.required(n, f, "name"), f + ".name");
+    fr.body = r.text(r.required(n, f, "body"), f + ".body");
+    fr.pose = r.pose(n, f);
     model.frames.push_back(fr);
-  }
-  const YAML::Node markers = list("markers");
-  for (std::size_t i = 0; i < markers.size(); ++i) {
-    const std::string f = idx("markers", i);
-    r.map(markers[i], f, {"name", "body", "location"});
+  });
+  each("markers", {"name", "body", "location"}, [&](const YAML::Node& n, const std::string& f) {
     Marker mk;
-    mk.name = r.text(r.required(markers[i], f, "name"), f + ".name");
-    mk.body = r.text(r.required(markers[i], f, "body"), f + ".body");
-    mk.location = r.vec3(r.required(markers[i], f, "location"), f + ".location");
+    mk.name = r.text(r.required(n, f, "name"), f + ".name");
+    mk.body = r.text(r.required(n, f, "body"), f + ".body");
+    mk.location = r.vec3(r.required(n, f, "location"), f + ".location");
     model.markers.push_back(mk);
-  }
-  const YAML::Node postures = list("postures");
-  for (std::size_t i = 0; i < postures.size(); ++i) {
-    const std::string f = idx("postures", i);
-    r.map(postures[i], f, {"name", "coordinates"});
+  });
+  each("postures", {"name", "coordinates"}, [&](const YAML::Node& n, const std::string& f) {
     Posture p;
-    p.name = r.text(r.required(postures[i], f, "name"), f + ".name");
-    const YAML::Node cs = r.required(postures[i], f, "coordinates");
+    p.name = r.text(r.required(n, f, "name"), f + ".name");
+    const YAML::Node cs = r.required(n, f, "coordinates");
     if (!cs.IsMap()) r.fail(cs, f + ".coordinates", "expected a mapping {coordinate: value}");
     for (const auto& kv : cs) {
       const std::string name = kv.first.as<std::string>();
@@ -445,12 +442,9 @@ Model read_model(Reader& r, const YAML::Node& root) {
       p.values[name] = r.number(kv.second, f + ".coordinates." + name);
     }
     model.postures.push_back(p);
-  }
-  const YAML::Node surfaces = list("wrap_surfaces");
-  for (std::size_t i = 0; i < surfaces.size(); ++i) {
-    const YAML::Node n = surfaces[i];
-    const std::string f = idx("wrap_surfaces", i);
-    r.map(n, f, {"name", "body", "type", "translation", "rotation", "radius", "length", "radii", "quadrant"});
+  });
+  each("wrap_surfaces", {"name", "body", "type", "translation", "rotation", "radius", "length", "radii", "quadrant"},
+       [&](const YAML::Node& n, const std::string& f) {
     WrapObject s;
     s.name = r.text(r.required(n, f, "name"), f + ".name");
     s.body = r.text(r.required(n, f, "body"), f + ".body");
@@ -487,7 +481,7 @@ Model read_model(Reader& r, const YAML::Node& root) {
       r.fail(n, f, e.what());
     }
     model.wrap_surfaces.push_back(s);
-  }
+  });
   read_muscles(r, list("muscles"), model);
   return model;
 }
