@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "capkit/capacity/bounded_simplex.hpp"
@@ -73,17 +74,29 @@ void report(benchmark::State& state, long pivots) {
       benchmark::Counter(static_cast<double>(pivots), benchmark::Counter::kAvgIterations);
 }
 
-void BM_ClpWarmFromPreviousBasis(benchmark::State& state) {
+/// Re-solves the LP for direction after direction with one solver: pick(lp, i) gives the i-th
+/// objective and warm start (nullptr: the solver's own choice).
+template <class Solver, class Pick>
+void resolve(benchmark::State& state, Pick pick) {
   const ForceLp& lp = force_lp();
-  capkit::ClpSolver solver(lp.program);
+  Solver solver(lp.program);
   long pivots = 0;
   std::size_t k = 0;
   for (auto _ : state) {
-    const LpResult r = solver.maximize(lp.objectives[k++ % kDirections]);
+    const auto [c, basis] = pick(lp, k++ % kDirections);
+    const LpResult r = solver.maximize(*c, basis);
     pivots += r.iterations;
     benchmark::DoNotOptimize(r.objective);
   }
   report(state, pivots);
+}
+
+using Objective = std::pair<const Eigen::VectorXd*, const LpBasis*>;
+
+void BM_ClpWarmFromPreviousBasis(benchmark::State& state) {
+  resolve<capkit::ClpSolver>(state, [](const ForceLp& lp, std::size_t i) {
+    return Objective{&lp.objectives[i], nullptr};
+  });
 }
 BENCHMARK(BM_ClpWarmFromPreviousBasis);
 
@@ -102,61 +115,30 @@ void BM_BoundedSimplexBuildAndSolve(benchmark::State& state) {  // phase 1 inclu
 BENCHMARK(BM_BoundedSimplexBuildAndSolve);
 
 void BM_BoundedSimplexFromPhaseOneBasis(benchmark::State& state) {
-  const ForceLp& lp = force_lp();
-  capkit::BoundedSimplex simplex(lp.program);
-  long pivots = 0;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const LpResult r = simplex.maximize(lp.objectives[k++ % kDirections]);
-    pivots += r.iterations;
-    benchmark::DoNotOptimize(r.objective);
-  }
-  report(state, pivots);
+  resolve<capkit::BoundedSimplex>(state, [](const ForceLp& lp, std::size_t i) {
+    return Objective{&lp.objectives[i], nullptr};
+  });
 }
 BENCHMARK(BM_BoundedSimplexFromPhaseOneBasis);
 
 void BM_BoundedSimplexFromUnrelatedBasis(benchmark::State& state) {
-  const ForceLp& lp = force_lp();
-  capkit::BoundedSimplex simplex(lp.program);
-  long pivots = 0;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const std::size_t i = k++ % kDirections, j = (i * 97 + 31) % kDirections;  // j unrelated to i
-    const LpResult r = simplex.maximize(lp.objectives[i], &lp.bases[j]);
-    pivots += r.iterations;
-    benchmark::DoNotOptimize(r.objective);
-  }
-  report(state, pivots);
+  resolve<capkit::BoundedSimplex>(state, [](const ForceLp& lp, std::size_t i) {
+    return Objective{&lp.objectives[i], &lp.bases[(i * 97 + 31) % kDirections]};  // unrelated to i
+  });
 }
 BENCHMARK(BM_BoundedSimplexFromUnrelatedBasis);
 
 void BM_BoundedSimplexFromNearbyBasis(benchmark::State& state) {
-  const ForceLp& lp = force_lp();
-  capkit::BoundedSimplex simplex(lp.program);
-  long pivots = 0;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const std::size_t i = k++ % kDirections;
-    const LpResult r = simplex.maximize(lp.nearby[i], &lp.bases[i]);
-    pivots += r.iterations;
-    benchmark::DoNotOptimize(r.objective);
-  }
-  report(state, pivots);
+  resolve<capkit::BoundedSimplex>(state, [](const ForceLp& lp, std::size_t i) {
+    return Objective{&lp.nearby[i], &lp.bases[i]};
+  });
 }
 BENCHMARK(BM_BoundedSimplexFromNearbyBasis);
 
 void BM_ClpFromNearbyBasis(benchmark::State& state) {
-  const ForceLp& lp = force_lp();
-  capkit::ClpSolver solver(lp.program);
-  long pivots = 0;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const std::size_t i = k++ % kDirections;
-    const LpResult r = solver.maximize(lp.nearby[i], &lp.bases[i]);
-    pivots += r.iterations;
-    benchmark::DoNotOptimize(r.objective);
-  }
-  report(state, pivots);
+  resolve<capkit::ClpSolver>(state, [](const ForceLp& lp, std::size_t i) {
+    return Objective{&lp.nearby[i], &lp.bases[i]};
+  });
 }
 BENCHMARK(BM_ClpFromNearbyBasis);
 
