@@ -114,15 +114,7 @@ double distance(const Polytope& P, const Eigen::Ref<const Eigen::VectorXd>& x) {
 
 double hausdorff_distance(const Polytope& P, const Polytope& Q) {
   const std::string where = "hausdorff_distance";
-  if (P.num_vertices() == 0)
-    checks::fail(where, "P", "is a default-constructed placeholder, expected a polytope");
-  if (Q.num_vertices() == 0)
-    checks::fail(where, "Q", "is a default-constructed placeholder, expected a polytope");
-  if (P.dim() != Q.dim()) {
-    std::ostringstream s;
-    s << "has dimension " << Q.dim() << ", expected " << P.dim() << " (the dimension of P)";
-    checks::fail(where, "Q", s.str());
-  }
+  geometry_detail::check_operands(where, P, Q);
   return std::max(max_vertex_distance(P, Q, where), max_vertex_distance(Q, P, where));
 }
 

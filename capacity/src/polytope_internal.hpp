@@ -88,6 +88,10 @@ struct FramePolytope {
 Polytope embed(const AffineFrame& frame, FramePolytope local,
                const Eigen::Ref<const Eigen::MatrixXd>& exact_vertices = Eigen::MatrixXd());
 
+/// Checks two operands of a binary operation: neither a placeholder, the same dimension.
+/// @throws InvalidArgument naming 'P' or 'Q'.
+void check_operands(const std::string& where, const Polytope& P, const Polytope& Q);
+
 /// Convex hull of the columns of `points` (checked by the caller). With `vertex_columns`, also the
 /// column of `points` each vertex comes from (in the order of vertices()).
 Polytope hull_of_points(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& points,

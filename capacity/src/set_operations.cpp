@@ -15,10 +15,9 @@
 #include <vector>
 
 namespace capkit {
-namespace {
+namespace geometry_detail {
 
-void check_operands(const std::string& where, const Polytope& P, const Polytope& Q,
-                    const HullOptions& options) {
+void check_operands(const std::string& where, const Polytope& P, const Polytope& Q) {
   if (P.num_vertices() == 0)
     checks::fail(where, "P", "is a default-constructed placeholder, expected a polytope");
   if (Q.num_vertices() == 0)
@@ -28,6 +27,15 @@ void check_operands(const std::string& where, const Polytope& P, const Polytope&
     s << "has dimension " << Q.dim() << ", expected " << P.dim() << " (the dimension of P)";
     checks::fail(where, "Q", s.str());
   }
+}
+
+}  // namespace geometry_detail
+
+namespace {
+
+void check_operands(const std::string& where, const Polytope& P, const Polytope& Q,
+                    const HullOptions& options) {
+  geometry_detail::check_operands(where, P, Q);
   checks::non_negative(where, "options.tolerance", options.tolerance);
 }
 
