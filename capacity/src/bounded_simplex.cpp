@@ -43,7 +43,7 @@ struct BoundedSimplex::Impl {
   Eigen::VectorXd may_increase, may_decrease, score;  // pricing masks and scores
   Eigen::VectorXd cost, cost_basic, dual, reduced, alpha, rhs, basic_values;
   Eigen::MatrixXd basis_matrix;
-  Eigen::FullPivLU<Eigen::MatrixXd> lu;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
 
   Impl(LinearProgram p, LpOptions o)
       : program(std::move(p)),
@@ -74,7 +74,7 @@ struct BoundedSimplex::Impl {
     score.resize(N);
     rhs.resize(m);
     basic_values.resize(m);
-    lu = Eigen::FullPivLU<Eigen::MatrixXd>(m, m);
+    lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m);
     run_phase_one();
   }
 
@@ -144,10 +144,16 @@ struct BoundedSimplex::Impl {
       return true;
     }
     for (Eigen::Index i = 0; i < m; ++i) basis_matrix.col(i) = W.col(head_of(i));
-    lu.setThreshold(1e-11);
+    // Partial pivoting with a threshold test on the pivots, as simplex codes do: a basis whose
+    // smallest pivot is below 1e-11 of the largest is singular (the scaled data are of order 1).
     lu.compute(basis_matrix);
-    if (lu.rank() < m) return false;
-    Binv = lu.inverse();
+    const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+    if (!(pivots.minCoeff() > 1e-11 * pivots.maxCoeff())) return false;
+    if (m <= 16) {  // column by column: vector triangular solves beat the blocked ones here
+      for (Eigen::Index j = 0; j < m; ++j) Binv.col(j) = lu.solve(Eigen::VectorXd::Unit(m, j));
+    } else {
+      Binv = lu.inverse();
+    }
     recompute_basic_values();
     return true;
   }
@@ -431,12 +437,16 @@ struct BoundedSimplex::Impl {
     }
     result.iterations = iterations;
     result.x = z.head(n).cwiseProduct(scaled.col_scale);
-    result.message = note + "BoundedSimplex: ";
+    result.message.reserve(note.size() + 96);  // one allocation for the message
+    result.message += note;
+    result.message += "BoundedSimplex: ";
     switch (outcome) {
       case Outcome::optimal:
         result.status = LpStatus::optimal;
         result.objective = c.dot(result.x);
-        result.message += "optimal after " + std::to_string(iterations) + " iterations";
+        result.message += "optimal after ";
+        result.message += std::to_string(iterations);
+        result.message += " iterations";
         break;
       case Outcome::infeasible:
         result.status = LpStatus::infeasible;
