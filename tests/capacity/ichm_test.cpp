@@ -416,6 +416,34 @@ TEST(Ichm, DualInZOnlyWhereItsBasisIsSmaller) {
             1e-8 * extent_of(in_z.polytope));
 }
 
+TEST(Ichm, RowsImpliedByTheBoxChangeNothing) {
+  // G_in rows that no y of the box can violate (one side or both) are dropped before the LPs;
+  // the set, hence the exact polytope, is the same as with the binding row alone.
+  std::mt19937 rng(25);
+  const IchmProblem base = random_force_problem(3, 5, 10, rng);
+  IchmProblem with_rows = base;
+  const Eigen::VectorXd g = random_matrix(10, 1, rng);
+  const Eigen::VectorXd g_plus = g.cwiseMax(0.0), g_minus = g.cwiseMin(0.0);
+  const double high = g_plus.dot(base.y_max) + g_minus.dot(base.y_min);
+  const double low = g_plus.dot(base.y_min) + g_minus.dot(base.y_max);
+  with_rows.G_in.resize(3, 10);
+  with_rows.G_in << g.transpose(), -g.transpose(), g.transpose();
+  // g y <= high + 1 (implied), g y >= low − 1 (implied, merged with the first into one ranged
+  // row that disappears), g y <= 0.3 high (binding, 0 stays feasible: it stays).
+  with_rows.h_in = Eigen::Vector3d(high + 1, -(low - 1), 0.3 * high);
+  IchmProblem binding_only = base;
+  binding_only.G_in = g.transpose();
+  binding_only.h_in = Eigen::VectorXd::Constant(1, 0.3 * high);
+  const IchmResult a = ichm(with_rows, IchmOptions{0.0, 100000});
+  const IchmResult b = ichm(binding_only, IchmOptions{0.0, 100000});
+  ASSERT_TRUE(a.report.converged && b.report.converged);
+  EXPECT_LT(vertex_set_distance(a.polytope.vertices(), b.polytope.vertices()), 1e-9 * extent_of(b.polytope));
+  EXPECT_LT(max_constraint_violation(with_rows, a), 1e-9);
+  // And the binding row does cut: without it the polytope is larger.
+  const IchmResult free = ichm(base, IchmOptions{0.0, 100000});
+  EXPECT_GT(vertex_set_distance(free.polytope.vertices(), b.polytope.vertices()), 1e-3 * extent_of(b.polytope));
+}
+
 TEST(Ichm, DualInZReportsAnEmptySet) {
   // Two rows of A equal, their boxes disjoint: a z = y₀ ∈ [1, 2] and a z = y₁ ∈ [3, 4].
   std::mt19937 rng(24);
