@@ -30,6 +30,7 @@ struct BoundedSimplex::Impl {
   lp_detail::ScaledProgram scaled;
   Eigen::Index n, m, N;        // variables, rows, variables + slacks
   Eigen::MatrixXd W;           // [A' −I]: W z = 0 with z = (y, s)
+  Eigen::MatrixXd Wt;          // Wᵀ, stored: pricing Wᵀπ is then a column-major product
   Eigen::VectorXd lower, upper;  // bounds of z
   LpResult phase_one_result;
 
@@ -57,6 +58,7 @@ struct BoundedSimplex::Impl {
         upper(N) {
     W.leftCols(n) = scaled.A;
     W.rightCols(m) = -Eigen::MatrixXd::Identity(m, m);
+    Wt = W.transpose();
     lower << scaled.col_lower, scaled.row_lower;
     upper << scaled.col_upper, scaled.row_upper;
     head.resize(static_cast<std::size_t>(m));
@@ -199,7 +201,7 @@ struct BoundedSimplex::Impl {
         for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
       }
       dual.noalias() = Binv.transpose() * cost_basic;
-      reduced.noalias() = -(W.transpose() * dual);
+      reduced.noalias() = -(Wt * dual);
       if (!phase1) reduced += cost;
       // Entering variable: Dantzig's largest |d_j|, or Bland's smallest index after degeneracy.
       const bool bland = degenerate_run >= kDegenerateRunBeforeBland;
