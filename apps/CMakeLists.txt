@@ -2,8 +2,9 @@
 # itself with the command registry (command.hpp); the object library lets tests link the same code.
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capkit/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/capkit/main.cpp)
-if(NOT TARGET capkit::robots)  # the URDF branch of `capkit analyse` needs capkit::robots
-  list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/capkit/analyse_robot.cpp)
+if(NOT TARGET capkit::robots)  # the URDF branch of `capkit analyse` and `capkit compare` need capkit::robots
+  list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/capkit/analyse_robot.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/capkit/compare_command.cpp)
 endif()
 add_library(capkit_app_core OBJECT ${app_sources})
 target_include_directories(capkit_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "capkit/arguments.hpp"
 #include "capkit/case_metrics.hpp"
 #include "capkit/command.hpp"
 #ifdef CAPKIT_WITH_ROBOTS
@@ -37,24 +38,6 @@ struct Arguments {
   std::optional<Eigen::VectorXd> q;
   std::optional<std::vector<int>> task_axes;
 };
-
-Eigen::VectorXd parse_q(const std::string& text) {
-  std::istringstream in(text);
-  std::vector<double> values;
-  std::string token;
-  while (in >> token) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != token.size()) throw UsageError("--q: '" + token + "' is not a number");
-    values.push_back(v);
-  }
-  return Eigen::Map<Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
-}
 
 // "x,y" -> {0, 1}: names x, y, z separated by commas (spaces allowed), each at most once.
 std::vector<int> parse_task_axes(const std::string& text) {
@@ -87,7 +70,7 @@ Arguments parse(const std::vector<std::string>& args) {
     else if (key == "--out") a.out = value;
     else if (key == "--posture") a.posture = value;
     else if (key == "--frame") a.frame = value;
-    else if (key == "--q") a.q = parse_q(value);
+    else if (key == "--q") a.q = parse_vector("--q", value);
     else if (key == "--task-axes") a.task_axes = parse_task_axes(value);
     else throw UsageError("unknown option '" + key + "'");
   }

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "capkit/arguments.hpp"
 #include "capkit/case_metrics.hpp"
 #include "capkit/command.hpp"
 #include "capkit/robots/reachable_space.hpp"
@@ -41,22 +41,6 @@ json to_json(const Polytope& p) {
   return {{"vertices", rows(p.vertices())}, {"H", rows(p.H())}, {"d", to_json(p.d())}, {"faces", faces}};
 }
 
-std::vector<double> numbers(const std::string& option, const std::string& text) {
-  std::istringstream in(text);
-  std::vector<double> values;
-  std::string token;
-  while (in >> token) {
-    try {
-      std::size_t used = 0;
-      values.push_back(std::stod(token, &used));
-      if (used != token.size()) throw std::invalid_argument(token);
-    } catch (const std::exception&) {
-      throw UsageError(option + ": '" + token + "' is not a number");
-    }
-  }
-  return values;
-}
-
 }  // namespace
 
 bool is_urdf_model(const std::string& path) {
@@ -81,11 +65,11 @@ int analyse_robot(const std::vector<std::string>& args) {
     else if (a == "--tip") chain.tip_link = value();
     else if (a == "--out") out_dir = value();
     else if (a == "--tool") {
-      const std::vector<double> t = numbers("--tool", value());
+      const std::vector<double> t = parse_numbers("--tool", value());
       if (t.size() != 3) throw UsageError("--tool takes 3 numbers (x y z in the tip link, m)");
       chain.tool_offset = Eigen::Vector3d(t[0], t[1], t[2]);
     } else if (a == "--horizon") {
-      const std::vector<double> t = numbers("--horizon", value());
+      const std::vector<double> t = parse_numbers("--horizon", value());
       if (t.size() != 1 || !(t[0] > 0)) throw UsageError("--horizon takes one time > 0 (s)");
       nonlinear.horizon = t[0];
     } else {
@@ -98,7 +82,7 @@ int analyse_robot(const std::vector<std::string>& args) {
   const robots::Robot robot = robots::load_urdf(model, chain);
   Eigen::VectorXd q = robot.default_posture();
   if (!q_text.empty()) {
-    const std::vector<double> v = numbers("--q", q_text);
+    const std::vector<double> v = parse_numbers("--q", q_text);
     if (static_cast<Eigen::Index>(v.size()) != robot.dof())
       throw UsageError("--q has " + std::to_string(v.size()) + " values, the robot has " +
                        std::to_string(robot.dof()) + " joints");

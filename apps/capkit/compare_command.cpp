@@ -1,0 +1,173 @@
+// `capkit compare`: a human arm and a robot side by side in one task frame (robots/comparison.hpp,
+// docs/robots.md "Human and robot side by side").
+//
+//   capkit compare --human MODEL.yaml [--posture NAME | --q "v1 ..."] [--frame NAME]
+//                  [--human-rotation "r11 r12 ... r33"]
+//                  --robot ROBOT.urdf [--robot-q "v1 ..."] [--base LINK] [--tip LINK] [--tool "x y z"]
+//                  [--robot-rotation "r11 ... r33"] [--force "fx fy fz"]... [--tolerance N]
+//                  [--gravity on|off] --out DIR
+//
+// The rotations take each model's frame (human ground, robot base) into the task frame, 9 numbers row
+// by row (default identity; an OpenSim model, y up, into a z-up frame: "1 0 0 0 0 -1 0 1 0").
+// Writes DIR/result.json: both force polytopes and their Minkowski sum (vertices, H, d, faces,
+// report), their volumes and ratio, the maximal force of each and of both along ±x, ±y, ±z, and for
+// each --force whether the human alone, or the pair, can produce it and the smallest robot share.
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+
+#include "capkit/arguments.hpp"
+#include "capkit/case_file.hpp"
+#include "capkit/case_metrics.hpp"
+#include "capkit/command.hpp"
+#include "capkit/musculoskeletal/model_yaml.hpp"
+#include "capkit/robots/comparison.hpp"
+#include "capkit/robots/urdf.hpp"
+
+namespace capkit::app {
+namespace {
+
+namespace msk = capkit::musculoskeletal;
+using nlohmann::json;
+
+struct Arguments {
+  std::filesystem::path human, robot, out;
+  std::string posture, frame;
+  std::optional<Eigen::VectorXd> q, robot_q;
+  robots::UrdfChainOptions chain;
+  robots::ComparisonOptions options;
+  std::vector<Eigen::Vector3d> forces;
+};
+
+Arguments parse(const std::vector<std::string>& args) {
+  Arguments a;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& key = args[i];
+    if (i + 1 >= args.size()) throw UsageError("option '" + key + "' needs a value");
+    const std::string& value = args[++i];
+    if (key == "--human") a.human = value;
+    else if (key == "--robot") a.robot = value;
+    else if (key == "--out") a.out = value;
+    else if (key == "--posture") a.posture = value;
+    else if (key == "--frame") a.frame = value;
+    else if (key == "--q") a.q = parse_vector(key, value);
+    else if (key == "--robot-q") a.robot_q = parse_vector(key, value);
+    else if (key == "--base") a.chain.base_link = value;
+    else if (key == "--tip") a.chain.tip_link = value;
+    else if (key == "--tool") a.chain.tool_offset = parse_vector(key, value, 3);
+    else if (key == "--human-rotation") a.options.R_human = parse_rotation(key, value);
+    else if (key == "--robot-rotation") a.options.R_robot = parse_rotation(key, value);
+    else if (key == "--force") a.forces.emplace_back(parse_vector(key, value, 3));
+    else if (key == "--tolerance") {
+      const Eigen::VectorXd t = parse_vector(key, value, 1);
+      if (!(t(0) > 0)) throw UsageError("--tolerance takes one force > 0 (N)");
+      a.options.human_polytope.tolerance = t(0);
+    } else if (key == "--gravity") {
+      if (value != "on" && value != "off") throw UsageError("--gravity takes on or off, got '" + value + "'");
+      a.options.gravity = value == "on";
+    } else {
+      throw UsageError("unknown option '" + key + "'");
+    }
+  }
+  if (a.human.empty()) throw UsageError("--human is required");
+  if (a.robot.empty()) throw UsageError("--robot is required");
+  if (a.out.empty()) throw UsageError("--out is required");
+  if (a.q && !a.posture.empty()) throw UsageError("give --posture or --q, not both");
+  a.options.required_forces.resize(3, static_cast<Eigen::Index>(a.forces.size()));
+  for (std::size_t k = 0; k < a.forces.size(); ++k) a.options.required_forces.col(static_cast<Eigen::Index>(k)) = a.forces[k];
+  return a;
+}
+
+json polytope(const Polytope& p, json report) { return result_to_json({p, std::nullopt, std::move(report)}); }
+
+int run(const std::vector<std::string>& args) {
+  const Arguments a = parse(args);
+  const msk::Evaluator human(msk::load_model(a.human));
+  Eigen::VectorXd q = a.posture.empty() ? human.default_posture() : human.posture(a.posture);
+  if (a.q) {
+    if (a.q->size() != human.dof())
+      throw UsageError("--q has " + std::to_string(a.q->size()) + " values, the human model has " +
+                       std::to_string(human.dof()) + " independent coordinates");
+    q = *a.q;
+  }
+  const std::string frame = a.frame.empty() ? human.model().end_effector : a.frame;
+  if (frame.empty()) throw UsageError("model '" + human.model().name + "' names no end_effector: give --frame");
+  const robots::Robot robot = robots::load_urdf(a.robot, a.chain);
+  Eigen::VectorXd q_robot = robot.default_posture();
+  if (a.robot_q) {
+    if (a.robot_q->size() != robot.dof())
+      throw UsageError("--robot-q has " + std::to_string(a.robot_q->size()) + " values, the robot has " +
+                       std::to_string(robot.dof()) + " joints");
+    q_robot = *a.robot_q;
+  }
+  msk::Workspace workspace(robot.evaluator());
+  const robots::HumanRobotComparison c =
+      robots::compare_human_and_robot(msk::evaluate(human, q, {frame}), robot, workspace, q_robot, a.options);
+
+  json result;
+  result["format"] = "capkit-comparison/1";
+  result["human"] = {{"file", a.human.string()}, {"name", human.model().name}, {"frame", frame},
+                     {"coordinates", human.coordinate_names()}, {"q", vector_to_json(q)},
+                     {"R_task", matrix_to_json(a.options.R_human)}};
+  result["robot"] = {{"file", a.robot.string()}, {"name", robot.name()}, {"tip", robot.tool().frame},
+                     {"coordinates", robot.coordinate_names()}, {"q", vector_to_json(q_robot)},
+                     {"R_task", matrix_to_json(a.options.R_robot)}};
+  result["gravity"] = a.options.gravity;
+  result["polytopes"] = {
+      {"human", polytope(c.polytopes.human, ichm_report(c.human_polytope_report, c.polytopes.human))},
+      {"robot", polytope(c.polytopes.robot, {{"algorithm", "vepoli2"}})},
+      {"together", polytope(c.polytopes.together, {{"algorithm", "minkowski sum"}})}};
+  result["volumes"] = {{"human", c.polytopes.human_volume},
+                       {"robot", c.polytopes.robot_volume},
+                       {"together", c.polytopes.together_volume},
+                       {"ratio", c.polytopes.volume_ratio}};
+  json forces = json::array();
+  for (const DirectionalForce& f : c.max_forces)
+    forces.push_back({{"name", f.name}, {"direction", vector_to_json(f.direction)}, {"human", f.human},
+                      {"robot", f.robot}, {"together", f.together}});
+  result["max_forces"] = forces;
+  json tasks = json::array();
+  for (const TaskForceAssessment& t : c.tasks.forces)
+    tasks.push_back({{"required", vector_to_json(t.required)}, {"human_alone", t.human_alone},
+                     {"together", t.together}, {"robot_force", vector_to_json(t.robot_force)},
+                     {"robot_force_norm", t.robot_force_norm}, {"human_force", vector_to_json(t.human_force)}});
+  result["tasks"] = tasks;
+
+  std::filesystem::create_directories(a.out);
+  const std::filesystem::path file = a.out / "result.json";
+  std::ofstream(file) << result.dump(1) << "\n";
+
+  std::cout << "human " << human.model().name << " (" << frame << ") and robot " << robot.name() << " ("
+            << robot.tool().frame << "), gravity " << (a.options.gravity ? "on" : "off") << "\n"
+            << std::fixed << std::setprecision(1) << "  max force (N)   human   robot   together\n";
+  for (const DirectionalForce& f : c.max_forces)
+    std::cout << "  " << std::left << std::setw(12) << f.name << std::right << std::setw(9) << f.human
+              << std::setw(8) << f.robot << std::setw(11) << f.together << "\n";
+  std::cout << std::setprecision(3) << "  volume ratio human / robot: " << c.polytopes.volume_ratio
+            << "; human polytope: " << c.human_polytope_report.summary() << "\n";
+  for (const TaskForceAssessment& t : c.tasks.forces) {
+    std::cout << "  force (" << t.required.transpose().format(Eigen::IOFormat(1, Eigen::DontAlignCols, " ", " "))
+              << ") N: ";
+    if (t.human_alone) std::cout << "the human alone can produce it\n";
+    else if (t.together) std::cout << "needs the robot, at least " << t.robot_force_norm << " N (L1)\n";
+    else std::cout << "beyond the pair\n";
+  }
+  std::cout << "  wrote " << file.string() << "\n";
+  return 0;
+}
+
+const bool registered = register_command(
+    {"compare",
+     "compare --human MODEL.yaml [--posture NAME | --q \"...\"] [--frame NAME] [--human-rotation \"9 numbers\"] "
+     "--robot ROBOT.urdf [--robot-q \"...\"] [--base LINK --tip LINK] [--tool \"x y z\"] "
+     "[--robot-rotation \"9 numbers\"] [--force \"fx fy fz\"]... [--tolerance N] [--gravity on|off] --out DIR",
+     "a human arm and a robot side by side: force polytopes, their sum, maximal forces, required forces "
+     "-> DIR/result.json",
+     &run});
+
+}  // namespace
+}  // namespace capkit::app

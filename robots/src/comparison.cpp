@@ -1,0 +1,48 @@
+#include "capkit/robots/comparison.hpp"
+
+#include <Eigen/Dense>
+
+#include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/human_metrics_ichm.hpp"
+#include "capkit/capacity/robot_metrics.hpp"
+#include "capkit/robots/cooperation.hpp"
+
+namespace capkit::robots {
+
+std::vector<NamedDirection> ComparisonOptions::default_directions() {
+  std::vector<NamedDirection> out;
+  const char* axes = "xyz";
+  for (int a = 0; a < 3; ++a)
+    for (const double sign : {1.0, -1.0})
+      out.push_back({std::string(sign > 0 ? "+" : "-") + axes[a], sign * Eigen::Vector3d::Unit(a)});
+  return out;
+}
+
+HumanRobotComparison compare_human_and_robot(const musculoskeletal::Evaluation& human, const Robot& robot,
+                                             musculoskeletal::Workspace& robot_workspace,
+                                             const Eigen::Ref<const Eigen::VectorXd>& q_robot,
+                                             const ComparisonOptions& options) {
+  const std::string where = "compare_human_and_robot";
+  if (human.N.cols() == 0 || human.N.rows() != human.J.cols())
+    checks::fail(where, "human", "has no moment arms N, expected an evaluation with its muscles");
+  checks::finite(where, "options.R_human", options.R_human);
+  if (!(options.R_human.transpose() * options.R_human).isIdentity(1e-9) || options.R_human.determinant() < 0)
+    checks::fail(where, "options.R_human", "is not a rotation matrix (orthonormal, determinant +1)");
+  if (options.required_forces.size() > 0 && options.required_forces.rows() != 3)
+    checks::fail(where, "options.required_forces",
+                 "has " + std::to_string(options.required_forces.rows()) +
+                     " rows, expected 3 (one task-frame force per column)");
+  const Eigen::VectorXd g_h = options.gravity ? human.gravity : Eigen::VectorXd::Zero(human.J.cols());
+  const ArmForceModel h(options.R_human * human.J, human.N, human.F_min, human.F_max, g_h);
+  const ArmForceModel r = arm_force_model(robot, robot_workspace, q_robot, options.R_robot, options.gravity);
+
+  human::MusclePolytopeResult fh =
+      human::force_polytope(h.J(), h.N(), h.u_min(), h.u_max(), h.tau_bias(), options.human_polytope);
+  robot::JointPolytopeResult fr = robot::force_polytope(r.J(), r.u_min(), r.u_max(), r.tau_bias());
+  HumanRobotComparison out{h, r, cooperative_force_polytopes(fh.polytope, fr.polytope), fh.report,
+                           max_forces_along(h, r, options.directions), {}};
+  if (options.required_forces.cols() > 0) out.tasks = assess_task_forces(h, r, options.required_forces);
+  return out;
+}
+
+}  // namespace capkit::robots
