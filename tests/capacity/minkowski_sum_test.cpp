@@ -100,14 +100,28 @@ TEST(MinkowskiSum, ThreeDimensionalSumEqualsTheHullOfAllPairwiseSums) {
       {box(R, {1, 1, 1}), Polytope::from_vertices(sphere_points(3, 20, 0, rng))},
       {slabs(7), slabs(7)},
       {slabs(7), slabs(6)}};
+  // P ⊕ P (every facet and edge parallel to its twin), P ⊕ 2P, and P ⊕ P turned by tiny angles
+  // (nearly parallel facets, the numerically delicate overlay).
+  const Polytope S7 = slabs(7);
+  cases.emplace_back(S7, S7);
+  cases.emplace_back(S7, Polytope::from_vertices(2 * S7.vertices()));
+  for (const double angle : {1e-3, 1e-6, 1e-9}) {
+    const Eigen::Matrix3d T = Eigen::AngleAxisd(angle, Eigen::Vector3d(3, 1, 2).normalized()).toRotationMatrix();
+    cases.emplace_back(S7, Polytope::from_vertices(T * S7.vertices()));
+  }
   for (int k = 0; k < 6; ++k)
     cases.emplace_back(Polytope::from_vertices(sphere_points(3, 4 + 6 * k, 0, rng)),
                        Polytope::from_vertices(0.4 * sphere_points(3, 30 - 4 * k, 0, rng)));
   for (const auto& [P, Q] : cases) {
     const Polytope S = minkowski_sum(P, Q), B = brute(P, Q);
-    EXPECT_EQ(S.num_vertices(), B.num_vertices());
-    EXPECT_EQ(S.H().rows(), B.H().rows());
     EXPECT_LE(hausdorff_distance(S, B), 1e-9 * extent(B));
+    // The two forms of the sum describe one set: every vertex on or inside every facet, and the
+    // H-form's support (an LP) equals the vertices'.
+    EXPECT_LE(((S.H() * S.vertices()).colwise() - S.d()).maxCoeff(), 1e-9 * extent(B));
+    for (int k = 0; k < 5; ++k) {
+      const Eigen::VectorXd c = random_unit(3, rng);
+      EXPECT_NEAR(testing::lp_support(S.H(), S.d(), c), support(B, c), 1e-7 * extent(B));
+    }
     EXPECT_NEAR(volume(S), volume(B), 1e-9 * volume(B));
   }
 }
