@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "capkit/arguments.hpp"
+#include "capkit/case_file.hpp"
 #include "capkit/case_metrics.hpp"
 #include "capkit/command.hpp"
 #include "capkit/robots/reachable_space.hpp"
@@ -20,25 +20,9 @@ namespace {
 
 using nlohmann::json;
 
-json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-json to_json(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  json out = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(number(v(i)));
-  return out;
-}
-
-json rows(const Eigen::Ref<const Eigen::MatrixXd>& m) {
-  json out = json::array();
-  for (Eigen::Index i = 0; i < m.rows(); ++i) out.push_back(to_json(m.row(i).transpose()));
-  return out;
-}
-
-json to_json(const Polytope& p) {
-  json faces = json::array();
-  for (Eigen::Index i = 0; i < p.faces().rows(); ++i)
-    faces.push_back({p.faces()(i, 0), p.faces()(i, 1), p.faces()(i, 2)});
-  return {{"vertices", rows(p.vertices())}, {"H", rows(p.H())}, {"d", to_json(p.d())}, {"faces", faces}};
+// A polytope as in `capkit solve` (vertices, H, d, faces, report) with the algorithm that made it.
+json polytope(const Polytope& p, const std::string& algorithm) {
+  return result_to_json({p, std::nullopt, {{"algorithm", algorithm}}});
 }
 
 }  // namespace
@@ -96,20 +80,20 @@ int analyse_robot(const std::vector<std::string>& args) {
                  {"file", model},
                  {"kind", "robot"},
                  {"tip", robot.tool().frame},
-                 {"tool_offset", to_json(robot.tool().offset)},
+                 {"tool_offset", vector_to_json(robot.tool().offset)},
                  {"coordinates", robot.coordinate_names()},
-                 {"q", to_json(q)},
-                 {"position", to_json(e.position)},
-                 {"J", rows(e.J)},
-                 {"J6", rows(e.J6)},
-                 {"M", rows(e.M)},
-                 {"gravity", to_json(e.gravity)},
-                 {"q_min", to_json(l.q_min)},
-                 {"q_max", to_json(l.q_max)},
-                 {"dq_min", to_json(l.dq_min)},
-                 {"dq_max", to_json(l.dq_max)},
-                 {"t_min", to_json(l.t_min)},
-                 {"t_max", to_json(l.t_max)}};
+                 {"q", vector_to_json(q)},
+                 {"position", vector_to_json(e.position)},
+                 {"J", matrix_to_json(e.J)},
+                 {"J6", matrix_to_json(e.J6)},
+                 {"M", matrix_to_json(e.M)},
+                 {"gravity", vector_to_json(e.gravity)},
+                 {"q_min", vector_to_json(l.q_min)},
+                 {"q_max", vector_to_json(l.q_max)},
+                 {"dq_min", vector_to_json(l.dq_min)},
+                 {"dq_max", vector_to_json(l.dq_max)},
+                 {"t_min", vector_to_json(l.t_min)},
+                 {"t_max", vector_to_json(l.t_max)}};
 
   json metrics = json::object();
   // Each metric on its own: a singular posture (unbounded force set) is reported, not fatal.
@@ -122,11 +106,11 @@ int analyse_robot(const std::vector<std::string>& args) {
     }
   };
   record("velocity_polytope", "{J dq | dq_min <= dq <= dq_max}",
-         [&] { return to_json(robots::velocity_polytope(robot, workspace, q).polytope); });
+         [&] { return polytope(robots::velocity_polytope(robot, workspace, q).polytope, "hpsm"); });
   record("acceleration_polytope", "{J M^-1 (t - gravity) | t_min <= t <= t_max}",
-         [&] { return to_json(robots::acceleration_polytope(robot, workspace, q).polytope); });
+         [&] { return polytope(robots::acceleration_polytope(robot, workspace, q).polytope, "hpsm"); });
   record("force_polytope", "{f | J^T f + gravity = t, t_min <= t <= t_max}",
-         [&] { return to_json(robots::force_polytope(robot, workspace, q).polytope); });
+         [&] { return polytope(robots::force_polytope(robot, workspace, q).polytope, "vepoli2"); });
   // Ellipsoids with the writer of `capkit solve` and the human branch (center, radii, rotation).
   const auto ellipsoid = [](const Ellipsoid& E) {
     return result_to_json({std::nullopt, E, {{"algorithm", "closed form"}}});
@@ -152,7 +136,7 @@ int analyse_robot(const std::vector<std::string>& args) {
          });
   if (linear_summary.empty()) linear_summary = metrics["reachable_space"]["error"].get<std::string>();
   const robots::NonlinearReachableSpace reach = robots::nonlinear_reachable_space(robot, q, nonlinear);
-  metrics["nonlinear_reachable_space"] = to_json(reach.polytope);
+  metrics["nonlinear_reachable_space"] = polytope(reach.polytope, "convex hull of the sampled tool positions");
   metrics["nonlinear_reachable_space"]["horizon"] = nonlinear.horizon;
   metrics["nonlinear_reachable_space"]["samples"] = reach.points.cols();
   result["metrics"] = metrics;
