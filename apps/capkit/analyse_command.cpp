@@ -62,10 +62,7 @@ std::vector<int> parse_task_axes(const std::string& text) {
 
 Arguments parse(const std::vector<std::string>& args) {
   Arguments a;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& key = args[i];
-    if (i + 1 >= args.size()) throw UsageError("option '" + key + "' needs a value");
-    const std::string& value = args[++i];
+  for_each_option(args, [&](const std::string& key, const std::string& value) {
     if (key == "--model") a.model = value;
     else if (key == "--out") a.out = value;
     else if (key == "--posture") a.posture = value;
@@ -73,7 +70,7 @@ Arguments parse(const std::vector<std::string>& args) {
     else if (key == "--q") a.q = parse_vector("--q", value);
     else if (key == "--task-axes") a.task_axes = parse_task_axes(value);
     else throw UsageError("unknown option '" + key + "'");
-  }
+  });
   if (a.model.empty()) throw UsageError("--model is required");
   if (a.out.empty()) throw UsageError("--out is required");
   if (a.q && !a.posture.empty()) throw UsageError("give --posture or --q, not both");

@@ -1,11 +1,23 @@
 #pragma once
-// Values of command-line options shared by the subcommands: lists of numbers and rotations.
+// Command-line options shared by the subcommands: "--key value" pairs, lists of numbers, rotations.
 
 #include <Eigen/Core>
 #include <string>
 #include <vector>
 
+#include "capkit/command.hpp"
+
 namespace capkit::app {
+
+/// Calls option(key, value) for each "--key value" pair of args, in order.
+/// @throws UsageError "option '<key>' needs a value" for a last key without one.
+template <class Option>
+void for_each_option(const std::vector<std::string>& args, Option&& option) {
+  for (std::size_t i = 0; i < args.size(); i += 2) {
+    if (i + 1 >= args.size()) throw UsageError("option '" + args[i] + "' needs a value");
+    option(args[i], args[i + 1]);
+  }
+}
 
 /// The whitespace-separated numbers of `text`. @throws UsageError "<option>: '<token>' is not a number".
 [[nodiscard]] std::vector<double> parse_numbers(const std::string& option, const std::string& text);

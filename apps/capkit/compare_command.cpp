@@ -45,10 +45,7 @@ struct Arguments {
 
 Arguments parse(const std::vector<std::string>& args) {
   Arguments a;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& key = args[i];
-    if (i + 1 >= args.size()) throw UsageError("option '" + key + "' needs a value");
-    const std::string& value = args[++i];
+  for_each_option(args, [&](const std::string& key, const std::string& value) {
     if (key == "--human") a.human = value;
     else if (key == "--robot") a.robot = value;
     else if (key == "--out") a.out = value;
@@ -72,7 +69,7 @@ Arguments parse(const std::vector<std::string>& args) {
     } else {
       throw UsageError("unknown option '" + key + "'");
     }
-  }
+  });
   if (a.human.empty()) throw UsageError("--human is required");
   if (a.robot.empty()) throw UsageError("--robot is required");
   if (a.out.empty()) throw UsageError("--out is required");
