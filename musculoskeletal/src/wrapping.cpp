@@ -296,96 +296,185 @@ void perpendicular_basis(const Eigen::Vector3d& n, Eigen::Vector3d& a, Eigen::Ve
 }
 
 /// The billiard shot from P through the entry node x_0 = D t_0, t_0 = normalize(anchor + a u + b v)
-/// on the unit sphere (the affine image): unknowns (a, b), tangent offsets from a fixed anchor.
+/// on the unit sphere (the affine image): unknowns z = (a, b), tangent offsets from a fixed anchor.
 /// (Parametrising by the entry node keeps grazing shots accurate: the chord depth comes from the
-/// node and the direction, not from 1 − h².)
+/// node and the direction, not from 1 − h².) The shot is differentiated exactly (forward mode:
+/// every quantity carries its 3 × 2 derivative with respect to z).
 struct Billiard {
-  Eigen::Vector3d D, A, P, anchor, u, v;
+  Eigen::Vector3d D, A, P, S, anchor, u, v;
   int n;
 
-  Billiard(const Eigen::Vector3d& radii, const Eigen::Vector3d& from, const Eigen::Vector3d& at,
-           int nodes)
-      : D(radii), A(radii.cwiseProduct(radii).cwiseInverse()), P(from), anchor(at), n(nodes) {
+  Billiard(const Eigen::Vector3d& radii, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+           const Eigen::Vector3d& at, int nodes)
+      : D(radii), A(radii.cwiseProduct(radii).cwiseInverse()), P(from), S(to), anchor(at), n(nodes) {
     perpendicular_basis(anchor, u, v);
   }
 
-  /// Nodes x (n of them) and the last chord's direction. False if the line from P does not enter
-  /// the body at x_0 or a reflection does not move forward.
-  bool shoot(const Eigen::Vector2d& z, std::vector<Eigen::Vector3d>& x, Eigen::Vector3d& e) const {
-    x[0] = D.cwiseProduct((anchor + z(0) * u + z(1) * v).normalized());
-    e = (x[0] - P).normalized();
+  /// Nodes x (n of them), the last chord's direction e and the miss r = e × (S − x_{n−1}) (zero
+  /// when S lies on the last chord's line), with dr/dz in J. False if the line from P does not
+  /// enter the body at x_0, a reflection does not move forward, or S is behind the last node.
+  bool shoot(const Eigen::Vector2d& z, std::vector<Eigen::Vector3d>& x, Eigen::Vector3d& e,
+             Eigen::Vector3d& r, Eigen::Matrix<double, 3, 2>& J) const {
+    using M32 = Eigen::Matrix<double, 3, 2>;
+    const Eigen::Vector3d t = anchor + z(0) * u + z(1) * v;
+    const double nt = t.norm();
+    const Eigen::Vector3d th = t / nt;
+    M32 T;
+    T.col(0) = (u - th.dot(u) * th) / nt;
+    T.col(1) = (v - th.dot(v) * th) / nt;
+    x[0] = D.cwiseProduct(th);
+    M32 dx = D.asDiagonal() * T;
+    const Eigen::Vector3d w = x[0] - P;
+    const double nw = w.norm();
+    e = w / nw;
+    M32 de = (dx - e * (e.transpose() * dx)) / nw;
     for (int k = 0; k + 1 < n; ++k) {
-      const Eigen::Vector3d grad = A.cwiseProduct(x[k]);  // outward normal direction at x_k
-      if (k > 0) e -= (2.0 * e.dot(grad) / grad.squaredNorm()) * grad;  // reflect (x_0 transmits)
-      const double lambda = -2.0 * grad.dot(e) / e.dot(A.cwiseProduct(e));  // next intersection
+      const Eigen::Vector3d g = A.cwiseProduct(x[k]);  // outward normal direction at x_k
+      const M32 dg = A.asDiagonal() * dx;
+      if (k > 0) {  // reflect (x_0 transmits)
+        const double c = e.dot(g), igg = 1.0 / g.squaredNorm(), beta = 2.0 * c * igg;
+        const Eigen::RowVector2d dc = g.transpose() * de + e.transpose() * dg;
+        const Eigen::RowVector2d dgg = 2.0 * g.transpose() * dg;
+        const Eigen::RowVector2d dbeta = 2.0 * igg * (dc - (c * igg) * dgg);
+        e -= beta * g;
+        de -= g * dbeta + beta * dg;
+      }
+      const Eigen::Vector3d Ae = A.cwiseProduct(e);
+      const double ge = g.dot(e), iq = 1.0 / e.dot(Ae);
+      const double lambda = -2.0 * ge * iq;  // next intersection
       if (!(lambda > 0.0)) return false;
+      const Eigen::RowVector2d dge = e.transpose() * dg + g.transpose() * de;
+      const Eigen::RowVector2d dq = 2.0 * Ae.transpose() * de;
+      const Eigen::RowVector2d dlambda = -2.0 * iq * (dge - (ge * iq) * dq);
       x[k + 1] = x[k] + lambda * e;
+      dx += e * dlambda + lambda * de;
     }
-    return true;
+    const Eigen::Vector3d to_s = S - x.back();
+    r = e.cross(to_s);
+    for (int c = 0; c < 2; ++c)
+      J.col(c) = Eigen::Vector3d(de.col(c)).cross(to_s) - e.cross(Eigen::Vector3d(dx.col(c)));
+    return to_s.dot(e) >= 0.0;
   }
 };
 
-/// Residual of a shot: S must lie ahead on the last chord's line (e × (S − x_last), 0 when hit).
-bool miss(const Billiard& bil, const Eigen::Vector3d& S, const Eigen::Vector2d& z,
-          std::vector<Eigen::Vector3d>& x, Eigen::Vector3d& e, Eigen::Vector3d& r) {
-  if (!bil.shoot(z, x, e)) return false;
-  const Eigen::Vector3d to_s = S - x.back();
-  r = e.cross(to_s);
-  return to_s.dot(e) >= 0.0;
-}
-
-/// Forward-difference Jacobian of the miss with respect to the shot, with a step well below the
-/// first chord (the scale on which the shot changes). False if no valid shot is found around z.
-bool miss_jacobian(const Billiard& bil, const Eigen::Vector3d& S, const Eigen::Vector2d& z,
-                   const std::vector<Eigen::Vector3d>& x, const Eigen::Vector3d& r,
-                   std::vector<Eigen::Vector3d>& x_work, Eigen::Matrix<double, 3, 2>& J) {
-  const double dz = 1e-7 * std::min(1.0, (x[1] - x[0]).cwiseQuotient(bil.D).norm());
-  Eigen::Vector3d e, rc;
-  for (int c = 0; c < 2; ++c) {
-    Eigen::Vector2d zc = z;
-    zc(c) += dz;
-    if (miss(bil, S, zc, x_work, e, rc)) {
-      J.col(c) = (rc - r) / dz;
-      continue;
-    }
-    zc(c) = z(c) - dz;  // at the edge of valid shots: difference backwards
-    if (!miss(bil, S, zc, x_work, e, rc)) return false;
-    J.col(c) = (r - rc) / dz;
-  }
-  return true;
-}
-
-/// Gauss–Newton on the shot z until S is hit to `tol` (difference Jacobian at every iteration).
-/// Returns the final residual (inf if the shots left the valid set). `iterations` accumulates.
-double solve_shot(const Billiard& bil, const Eigen::Vector3d& S, double tol, int max_iterations,
+/// Gauss–Newton on the shot z until S is hit to `tol` (exact Jacobian), steps at most `trust`
+/// long on the unit sphere (the branch is followed, not jumped), halved until the miss shrinks.
+/// Returns the final residual (inf if the start is not a valid shot). `iterations` accumulates.
+double solve_shot(const Billiard& bil, double tol, int max_iterations, double trust,
                   Eigen::Vector2d& z, std::vector<Eigen::Vector3d>& x, Eigen::Vector3d& e,
-                  int& iterations) {
-  std::vector<Eigen::Vector3d> x_trial(x.size());
+                  std::vector<Eigen::Vector3d>& x_trial, int& iterations) {
   Eigen::Vector3d r, e_trial, r_trial;
-  if (!miss(bil, S, z, x, e, r)) return kInf;
+  Eigen::Matrix<double, 3, 2> J, J_trial;
+  if (!bil.shoot(z, x, e, r, J)) return kInf;
   double res = r.norm();
-  Eigen::Matrix<double, 3, 2> J;
   for (int it = 0; it < max_iterations && !(res <= tol); ++it, ++iterations) {
-    if (!miss_jacobian(bil, S, z, x, r, x_trial, J)) return kInf;
-    const Eigen::Vector2d step = -J.colPivHouseholderQr().solve(r);
-    // Trust region: at most 0.02 (on the unit sphere) per step, so that the shot stays on the
-    // branch it follows; then halve until S comes closer.
-    double t = std::min(1.0, 0.02 / std::max(step.norm(), 1e-300));
+    const Eigen::Matrix2d JtJ = J.transpose() * J;
+    const double det = JtJ.determinant();
+    if (!(std::abs(det) > 1e-300)) return res;
+    const Eigen::Matrix2d inv = (Eigen::Matrix2d() << JtJ(1, 1), -JtJ(0, 1), -JtJ(1, 0), JtJ(0, 0)).finished() / det;
+    const Eigen::Vector2d step = -(inv * (J.transpose() * r));
+    double t = std::min(1.0, trust / std::max(step.norm(), 1e-300));
     bool accepted = false;
     for (int ls = 0; ls < 30 && !accepted; ++ls, t *= 0.5) {
       const Eigen::Vector2d z_new = z + t * step;
-      if (miss(bil, S, z_new, x_trial, e_trial, r_trial) && r_trial.norm() < res) {
+      if (bil.shoot(z_new, x_trial, e_trial, r_trial, J_trial) && r_trial.norm() < res) {
         accepted = true;
         z = z_new;
         x.swap(x_trial);
         e = e_trial;
         r = r_trial;
+        J = J_trial;
         res = r.norm();
       }
     }
     if (!accepted) return res;
   }
   return res;
+}
+
+/// True if the nodes' images advance monotonically, in one sense about `normal`, by less than a
+/// full turn in all: the path goes once round the chosen way (no loop, no turning back).
+bool advances_once(const std::vector<Eigen::Vector3d>& x, const Eigen::Vector3d& D,
+                   const Eigen::Vector3d& normal) {
+  double total = 0.0;
+  for (std::size_t k = 0; k + 1 < x.size(); ++k) {
+    const Eigen::Vector3d a = x[k].cwiseQuotient(D), b = x[k + 1].cwiseQuotient(D);
+    const Eigen::Vector3d c = a.cross(b);
+    if (!(c.dot(normal) > 0.0)) return false;
+    total += std::atan2(c.norm(), a.dot(b));
+  }
+  return total < kTwoPi;
+}
+
+/// The entry node (on the unit sphere) of the exact billiard of n nodes around the unit sphere
+/// from p to s in the great circle through p̂ spanned by e1 = p̂ and e2, going the way `sense`
+/// through the arc angle beta: n − 1 equal chords of angle δ with
+/// acos(cos(δ/2)/|p|) + acos(cos(δ/2)/|s|) + (n − 2) δ = beta + acos(1/|p|) + acos(1/|s|).
+Eigen::Vector3d sphere_entry(const Eigen::Vector3d& p, const Eigen::Vector3d& s, const Eigen::Vector3d& e1,
+                             const Eigen::Vector3d& e2, double sense, double beta, int n) {
+  const double np = p.norm(), ns = s.norm();
+  const double a_p = std::acos(std::min(1.0, 1.0 / np)), a_s = std::acos(std::min(1.0, 1.0 / ns));
+  const double travelled = beta + a_p + a_s;
+  double delta = beta / (n - 2);
+  for (int k = 0; k < 50; ++k) {
+    const double c = std::cos(0.5 * delta), sn = std::sin(0.5 * delta);
+    const double F = std::acos(c / np) + std::acos(c / ns) + (n - 2) * delta - travelled;
+    const double dF = (n - 2) + 0.5 * sn / std::sqrt(std::max(1e-300, np * np - c * c)) +
+                      0.5 * sn / std::sqrt(std::max(1e-300, ns * ns - c * c));
+    const double next = std::clamp(delta - F / dF, 0.5 * delta, 2.0 * delta);
+    const bool done = std::abs(next - delta) <= 1e-15 * delta;
+    delta = next;
+    if (done) break;
+  }
+  // At angle acos(cos(δ/2)/|p|) − δ/2 from P's image, on the travel side.
+  const double theta0 = std::acos(std::cos(0.5 * delta) / np) - 0.5 * delta;
+  return std::cos(theta0) * e1 + sense * std::sin(theta0) * e2;
+}
+
+/// One discrete geodesic of n nodes around the ellipsoid of radii D from p to s (images, outside
+/// the unit sphere), shot from the entry node `anchor` (unit sphere) and required to advance
+/// about `normal`: Gauss–Newton directly on the ellipsoid and, if `continuation` and that fails,
+/// continued from the sphere through radii D^λ. False (res = the last miss) if S is not reached
+/// to `tol` by a valid path.
+bool solve_from(const Eigen::Vector3d& D, const Eigen::Vector3d& p, const Eigen::Vector3d& s,
+                const Eigen::Vector3d& anchor, const Eigen::Vector3d& normal, int n, double tol,
+                int max_iterations, bool continuation, std::vector<Eigen::Vector3d>& x,
+                Eigen::Vector3d& e, std::vector<Eigen::Vector3d>& work, int& iterations, double& res) {
+  x.resize(static_cast<std::size_t>(n));
+  work.resize(static_cast<std::size_t>(n));
+  const auto accept = [&](double r) { return r <= tol && advances_once(x, D, normal); };
+  // Direct (steps up to 0.25 on the unit sphere).
+  Eigen::Vector2d z = Eigen::Vector2d::Zero();
+  const Billiard direct(D, D.cwiseProduct(p), D.cwiseProduct(s), anchor, n);
+  res = solve_shot(direct, tol, max_iterations, 0.25, z, x, e, work, iterations);
+  if (accept(res)) return true;
+  if (!continuation) return false;
+  // Continuation from the sphere (λ = 0) to the ellipsoid (λ = 1) through radii D^λ with the
+  // points' images fixed, in steps that change the aspect ratio by at most 1.25 each, each step's
+  // shot moving at most 0.02: the branch is tracked from the sphere solution. If a step fails,
+  // twice as many steps.
+  const double aspect = D.maxCoeff() / D.minCoeff();
+  const int min_steps = std::max(1, int(std::ceil(std::log(aspect) / std::log(1.25) - 1e-12)));
+  for (int steps = min_steps; steps <= 64 * min_steps; steps *= 2) {
+    z.setZero();
+    for (int k = 1; k <= steps; ++k) {
+      const double lambda = double(k) / steps;
+      const Eigen::Vector3d D_l = D.array().pow(lambda);
+      const Billiard bil(D_l, D_l.cwiseProduct(p), D_l.cwiseProduct(s), anchor, n);
+      // Intermediate steps only need to stay on the branch.
+      const double tol_k = k == steps ? tol : 1e-4 * D_l.maxCoeff();
+      res = solve_shot(bil, tol_k, max_iterations, 0.02, z, x, e, work, iterations);
+      if (!(res <= tol_k)) break;
+    }
+    if (accept(res)) return true;
+  }
+  return false;
+}
+
+double polyline_length(const std::vector<Eigen::Vector3d>& x) {
+  double arc = 0.0;
+  for (std::size_t k = 0; k + 1 < x.size(); ++k) arc += (x[k + 1] - x[k]).norm();
+  return arc;
 }
 
 WrapResult wrap_ellipsoid(const WrapSurface& ell, const Eigen::Vector3d& P,
@@ -402,57 +491,61 @@ WrapResult wrap_ellipsoid(const WrapSurface& ell, const Eigen::Vector3d& P,
   if (p.norm() < kLift) p *= kLift / p.norm();
   if (s.norm() < kLift) s *= kLift / s.norm();
   const Eigen::Vector3d P_eff = D.cwiseProduct(p), S_eff = D.cwiseProduct(s);
-
-  // The exact billiard on the unit sphere (the image, in the great-circle plane): n − 1 equal chords
-  // of angle δ with acos(cos(δ/2)/|p|) + acos(cos(δ/2)/|s|) + (n − 2) δ = total angle travelled.
+  // A wrap this shallow is the straight line to within rounding (the excess is O(r δ³)): the
+  // sphere billiard's chord angle δ ≈ β / (n − 2) in the image.
   const int n = options.ellipsoid_nodes;
-  const double np = p.norm(), ns = s.norm();
-  const double a_p = std::acos(std::min(1.0, 1.0 / np)), a_s = std::acos(std::min(1.0, 1.0 / ns));
-  const double travelled = g.way.beta + a_p + a_s;
-  double delta = g.way.beta / (n - 2);
-  for (int k = 0; k < 50; ++k) {
-    const double c = std::cos(0.5 * delta), sn = std::sin(0.5 * delta);
-    const double F = std::acos(c / np) + std::acos(c / ns) + (n - 2) * delta - travelled;
-    const double dF = (n - 2) + 0.5 * sn / std::sqrt(std::max(1e-300, np * np - c * c)) +
-                      0.5 * sn / std::sqrt(std::max(1e-300, ns * ns - c * c));
-    const double next = std::clamp(delta - F / dF, 0.5 * delta, 2.0 * delta);
-    const bool done = std::abs(next - delta) <= 1e-15 * delta;
-    delta = next;
-    if (done) break;
-  }
-  // A wrap this shallow is the straight line to within rounding (the excess is O(r δ³)).
-  if (delta < 1e-9) return straight(P, S, WrapStatus::lifted_off);
-  // Its entry node, at angle acos(cos(δ/2)/|p|) − δ/2 from P's image, on the travel side.
-  const double theta0 = std::acos(std::cos(0.5 * delta) / np) - 0.5 * delta;
-  const Eigen::Vector3d anchor = std::cos(theta0) * g.e1 + g.way.sense * std::sin(theta0) * g.e2;
+  if (g.way.beta / (n - 2) < 1e-9) return straight(P, S, WrapStatus::lifted_off);
+  const double tol = options.ellipsoid_tolerance * std::max({D.maxCoeff(), P.norm(), S.norm()});
+  const auto total_length = [&](const std::vector<Eigen::Vector3d>& x) {
+    return (P_eff - x.front()).norm() + polyline_length(x) + (S_eff - x.back()).norm();
+  };
 
-  const double tol =
-      options.ellipsoid_tolerance * std::max({D.maxCoeff(), P.norm(), S.norm()});
-  std::vector<Eigen::Vector3d> x(n);
-  Eigen::Vector3d e = Eigen::Vector3d::Zero();
+  // Starts: the way chosen on the image, then the sphere billiards of great circles through P's
+  // image tilted about it by multiples of 60°, both senses; the shortest valid path wins. On a
+  // triaxial ellipsoid several geodesics of one way can join P and S, and the shortest can pass
+  // far from the image's great circle (random cases: the principal plane alone, both senses,
+  // misses the shortest path in 4.5 % of wrapped cases, by up to 13 mm on a 4:1 ellipsoid; these
+  // 6 starts find the same paths as 24 starts on 4 000 cases). A path of image length ℓ has a
+  // real length in [min D, max D] · ℓ: a start whose sphere path is longer than the best / min D
+  // is skipped. With a side constraint, a tilted start's path must keep its bisector (the mean of
+  // its nodes' images) on the allowed side.
+  constexpr int kTilts = 3, kTiltedIterations = 15;
+  const double a_p = std::acos(std::min(1.0, 1.0 / p.norm())), a_s = std::acos(std::min(1.0, 1.0 / s.norm()));
+  const double tangents = std::sqrt(std::max(0.0, p.squaredNorm() - 1.0)) + std::sqrt(std::max(0.0, s.squaredNorm() - 1.0));
+  const Eigen::Vector3d axis = quadrant_axis(ell.quadrant());
+  const Eigen::Vector3d plane_normal = g.e1.cross(g.e2);
+  std::vector<Eigen::Vector3d> x, work, best;
+  Eigen::Vector3d e = Eigen::Vector3d::Zero(), e_best = e;
   int it = 0;
-  double res = kInf;
-  // Continuation from the sphere (λ = 0) to the ellipsoid (λ = 1) through radii D^λ with the
-  // points' images fixed, in steps that change the aspect ratio by at most 1.25 each: the branch
-  // of solutions is tracked from the exact sphere solution, so the result is a smooth function of
-  // P and S (a direct shot can land on another billiard). If a step fails, twice as many steps.
-  const double aspect = D.maxCoeff() / D.minCoeff();
-  const int min_steps = std::max(1, int(std::ceil(std::log(aspect) / std::log(1.25) - 1e-12)));
-  Eigen::Vector2d z = Eigen::Vector2d::Zero();
-  for (int steps = min_steps; steps <= 64 * min_steps && !(res <= tol); steps *= 2) {
-    z.setZero();
-    for (int k = 1; k <= steps; ++k) {
-      const double lambda = double(k) / steps;
-      const Eigen::Vector3d D_l = D.array().pow(lambda);
-      const Billiard bil(D_l, D_l.cwiseProduct(p), anchor, n);
-      // Intermediate steps only need to stay on the branch.
-      const double tol_k = k == steps ? tol : 1e-4 * D_l.maxCoeff();
-      res = solve_shot(bil, D_l.cwiseProduct(s), tol_k, options.ellipsoid_max_iterations, z, x, e,
-                       it);
-      if (!(res <= tol_k)) break;
+  double res = kInf, best_length = kInf;
+  for (int start = 0; start < 2 * kTilts; ++start) {
+    const double psi = (start / 2) * (kPi / kTilts);
+    const Eigen::Vector3d e2 = std::cos(psi) * g.e2 + std::sin(psi) * plane_normal;
+    double phi = std::atan2(s.dot(e2), s.dot(g.e1));  // counter-clockwise from P's image
+    if (phi < 0.0) phi += kTwoPi;
+    const double sense = start % 2 == 0 ? g.way.sense : -g.way.sense;
+    const double beta = start == 0 ? g.way.beta : (sense > 0.0 ? phi : kTwoPi - phi) - a_p - a_s;
+    if (start > 0 && !(beta > 0.0 && D.minCoeff() * (tangents + beta) < best_length)) continue;
+    double r = kInf;
+    if (!solve_from(D, p, s, sphere_entry(p, s, g.e1, e2, sense, beta, n), sense * g.e1.cross(e2), n, tol,
+                    start == 0 ? options.ellipsoid_max_iterations : std::min(options.ellipsoid_max_iterations, kTiltedIterations),
+                    start == 0, x, e, work, it, r)) {
+      res = std::min(res, r);
+      continue;
+    }
+    if (start > 0 && axis.squaredNorm() > 0.0) {
+      Eigen::Vector3d b = Eigen::Vector3d::Zero();
+      for (const Eigen::Vector3d& xk : x) b += xk.cwiseQuotient(D);
+      if (!(b.dot(axis) > 0.0)) continue;
+    }
+    const double length = total_length(x);
+    if (length < best_length) {
+      best_length = length;
+      best.swap(x);
+      e_best = e;
     }
   }
-  if (!(res <= tol)) {
+  if (!(best_length < kInf)) {
     std::ostringstream msg;
     msg << "wrap_path: the ellipsoid geodesic (billiard shooting, " << n
         << " nodes) did not converge in " << it << " Gauss-Newton iterations: residual " << res
@@ -462,17 +555,18 @@ WrapResult wrap_ellipsoid(const WrapSurface& ell, const Eigen::Vector3d& P,
            "ellipsoid_tolerance";
     throw SolverError(msg.str());
   }
+  x.swap(best);
   WrapResult out;
   out.status = WrapStatus::wrapped;
   out.wrapped = true;
   out.iterations = it;
   out.tangent_in = x.front();
   out.tangent_out = x.back();
-  for (int k = 0; k + 1 < n; ++k) out.arc_length += (x[k + 1] - x[k]).norm();
-  out.length = (P_eff - x.front()).norm() + out.arc_length + (S_eff - x.back()).norm();
+  out.arc_length = polyline_length(x);
+  out.length = best_length;
   // P, x_0 and x_1 are collinear by construction; S lies on the last chord's line (to tol).
   out.dlength_dP = -(x[1] - x[0]).normalized();
-  out.dlength_dS = e;
+  out.dlength_dS = e_best;
   if (options.arc_samples > 0) {
     // The node polyline sampled uniformly in length, mapped radially (in the affine image) onto
     // the surface.

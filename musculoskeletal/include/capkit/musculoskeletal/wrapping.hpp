@@ -25,16 +25,20 @@
 ///   length is stationary with respect to every node. Stationarity at a node means equal tangential
 ///   parts of the incoming and outgoing directions (Fermat), so the chords between the nodes are a
 ///   billiard path inside the ellipsoid: the line from P enters at x_0, reflects at x_1 … x_{n−2},
-///   leaves at x_{n−1} towards S. It is found by shooting from P (two unknowns, Gauss–Newton), with
-///   a continuation from the affine-image sphere (radii (a, b, c)^λ, λ: 0 → 1). The length is
-///   short of the true geodesic path by O(1/n²): with the default 16 nodes, mean 1.5e-6 and worst
-///   4e-5 relative over random wrapped paths on ellipsoids of aspect up to 2.7 (docs/wrapping.md).
+///   leaves at x_{n−1} towards S. It is found by shooting from P (two unknowns, Gauss–Newton with
+///   the exact derivative of the shot) from 6 starts — the sphere solution of the affine image
+///   (continued from the sphere, radii (a, b, c)^λ, λ: 0 → 1, if the direct shot fails) and those
+///   of great circles through P's image tilted by 60° and 120°, both senses — and the shortest
+///   valid path (advancing once round, on the allowed side) is returned: where several geodesics
+///   join P and S (triaxial ellipsoids, deep wraps) it is the shortest of those found, and the
+///   length is continuous wherever that is the shortest of all (a kink where two exchange; not
+///   proven, but on 4 000 random cases 24 starts find no shorter path, and the model-level posture
+///   sweeps show no jump — docs/wrapping.md). The length is short of the true
+///   geodesic path by O(1/n²): with the default 16 nodes, mean 1.5e-6 and worst 4e-5 relative
+///   over random wrapped paths on ellipsoids of aspect up to 2.7 (docs/wrapping.md).
 ///   Because every node is stationary, the derivative facts below are exact for the returned
 ///   length (T1 = x_0, T2 = x_{n−1}; the straight parts continue the first and last chords, so
 ///   they dip into the surface by half a chord angle — the discretisation).
-///   Limitation: where several geodesics join the two sides (triaxial ellipsoids, near the vertex
-///   of the longest axis) the solver follows the branch continued from the sphere, which is not
-///   always the shortest; the length can jump where branches exchange (docs/wrapping.md).
 ///
 /// Side constraint (OpenSim's `quadrant`): the two topological ways of passing a surface are the
 /// two senses of going around it (for a sphere, the two great-circle arcs). The class of each is
@@ -129,8 +133,8 @@ struct WrapOptions {
   int ellipsoid_nodes = 16;
   /// The shot must pass S within this times max(largest radius, |P|, |S|).
   double ellipsoid_tolerance = 1e-11;
-  /// Gauss–Newton iterations allowed per continuation step before trying more steps (then
-  /// SolverError).
+  /// Gauss–Newton iterations allowed per ellipsoid start and continuation step (the tilted starts
+  /// take at most 15); SolverError when no start converges.
   int ellipsoid_max_iterations = 30;
 };
 

@@ -1,0 +1,139 @@
+// A muscle wrapping an ellipsoid, at model level: its length is continuous along fine posture
+// sweeps (no branch jumps: each step agrees with the trapezoid rule of the analytic moment arms),
+// it covers wrapped and lifted-off postures, and its moment arms equal central finite differences
+// of l(q).
+#include "capkit/musculoskeletal/evaluator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "capkit/musculoskeletal/model_yaml.hpp"
+#include "shared_data.hpp"
+
+namespace cm = capkit::musculoskeletal;
+
+namespace {
+
+// test_arm with one more muscle, from the ground over the humeral-head ellipsoid (radii 0.035,
+// 0.02, 0.025 on the upper arm) down to the upper arm. The head is rotated off the coordinate
+// axes so that the path meets the ellipsoid's three radii in general position.
+cm::Model ellipsoid_arm(cm::WrapQuadrant quadrant) {
+  cm::Model m = cm::load_model(capkit::testing::source_dir() / "tests/musculoskeletal/data/test_arm.yaml");
+  for (cm::WrapObject& o : m.wrap_surfaces)
+    if (o.name == "head_ellipsoid") {
+      o.surface = cm::WrapSurface::ellipsoid(o.surface.radii(), quadrant);
+      o.pose.linear() = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) *
+                         Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitX()))
+                            .toRotationMatrix();
+    }
+  cm::Muscle mu;
+  mu.name = "over_head";
+  mu.parameters.max_isometric_force = 500;
+  mu.parameters.optimal_fiber_length = 0.1;
+  mu.parameters.tendon_slack_length = 0.08;
+  cm::PathPoint origin, insertion;
+  origin.body = "ground";
+  origin.location = Eigen::Vector3d(0.0, 0.07, 0.035);
+  insertion.body = "upper";
+  insertion.location = Eigen::Vector3d(0.03, -0.09, -0.01);
+  mu.path = {origin, insertion};
+  mu.wraps = {cm::PathWrap{"head_ellipsoid", 0, -1}};
+  m.muscles.push_back(mu);
+  return m;
+}
+
+std::vector<Eigen::VectorXd> random_postures(const cm::Evaluator& e, int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.05, 0.95);
+  std::vector<Eigen::VectorXd> out;
+  for (int k = 0; k < count; ++k) {
+    Eigen::VectorXd q(e.dof());
+    for (Eigen::Index i = 0; i < e.dof(); ++i) q(i) = e.q_min()(i) + u(rng) * (e.q_max()(i) - e.q_min()(i));
+    out.push_back(q);
+  }
+  return out;
+}
+
+}  // namespace
+
+// Sweeps q(t) = a + t (b − a) in 2000 steps between random postures. Over a step h the length
+// change must match the trapezoid rule of the analytic derivative: |Δl − h (l'(t) + l'(t+h))/2|
+// ≤ 1e-6 m + h |l'(t+h) − l'(t)| (the smooth error is ~|l''| h³/12 ≈ 1e-10 m; the second term
+// allows a kink, where the shortest of two geodesics changes; a jump between geodesic branches of
+// more than a micrometre fails), and |Δl| ≤ 2 h max|l'| (Lipschitz). Quadrant "all": with a side
+// constraint the length jumps where the allowed side switches (documented in wrapping.hpp).
+TEST(EvaluatorEllipsoid, LengthsAreContinuousAlongPostureSweeps) {
+  {
+    const cm::WrapQuadrant quadrant = cm::WrapQuadrant::all;
+    const cm::Model model = ellipsoid_arm(quadrant);
+    const cm::Evaluator e(model);
+    const Eigen::Index k = static_cast<Eigen::Index>(model.muscles.size()) - 1;
+    cm::Model straight = model;
+    straight.muscles.back().wraps.clear();
+    const cm::Evaluator e_straight(straight);
+    cm::Workspace w(e), w_straight(e_straight);
+    const std::vector<Eigen::VectorXd> ends = random_postures(e, 12, 31);
+    int wrapped = 0, lifted = 0, steps = 0, kinks = 0;
+    double worst = 0.0;
+    for (std::size_t s = 0; s + 1 < ends.size(); s += 2) {
+      const Eigen::VectorXd& a = ends[s];
+      const Eigen::VectorXd d = ends[s + 1] - a;
+      constexpr int n = 2000;
+      const double h = 1.0 / n;
+      cm::Evaluation prev = cm::evaluate(e, w, a, {"hand_point"});
+      for (int i = 1; i <= n; ++i) {
+        const Eigen::VectorXd q = a + (i * h) * d;
+        const cm::Evaluation ev = cm::evaluate(e, w, q, {"hand_point"});
+        const double slope_prev = prev.L.row(k).dot(d), slope = ev.L.row(k).dot(d);
+        const double dl = ev.l(k) - prev.l(k);
+        const double defect = std::abs(dl - 0.5 * h * (slope_prev + slope));
+        worst = std::max(worst, defect);
+        if (defect > 1e-6) ++kinks;
+        EXPECT_LE(defect, 1e-6 + h * std::abs(slope - slope_prev))
+            << "quadrant " << cm::to_string(quadrant) << ", step " << i << " of sweep " << s / 2 << ": l "
+            << prev.l(k) << " -> " << ev.l(k) << ", slopes " << slope_prev << ", " << slope;
+        EXPECT_LE(std::abs(dl), 2.0 * h * std::max(std::abs(slope_prev), std::abs(slope)) + 1e-12);
+        const double l_straight = cm::evaluate(e_straight, w_straight, q, {"hand_point"}).l(k);
+        (ev.l(k) > l_straight + 1e-9 ? wrapped : lifted) += 1;
+        ++steps;
+        prev = ev;
+      }
+    }
+    // The sweeps cross between wrapped and lifted-off postures, both well represented.
+    EXPECT_GT(wrapped, steps / 10) << cm::to_string(quadrant);
+    EXPECT_GT(lifted, steps / 10) << cm::to_string(quadrant);
+    EXPECT_LT(kinks, 10);  // kinks are isolated (a kink costs one step)
+    RecordProperty("worst_trapezoid_defect", std::to_string(worst));
+  }
+}
+
+TEST(EvaluatorEllipsoid, MomentArmsMatchFiniteDifferencesOfLengths) {
+  for (const cm::WrapQuadrant quadrant : {cm::WrapQuadrant::all, cm::WrapQuadrant::positive_x}) {
+    const cm::Model model = ellipsoid_arm(quadrant);
+    const cm::Evaluator e(model);
+    const Eigen::Index k = static_cast<Eigen::Index>(model.muscles.size()) - 1;
+    cm::Model straight = model;
+    straight.muscles.back().wraps.clear();
+    const cm::Evaluator e_straight(straight);
+    cm::Workspace w(e);
+    int wrapped = 0;
+    for (const Eigen::VectorXd& q : random_postures(e, 40, 8)) {
+      const cm::Evaluation ev = cm::evaluate(e, w, q, {"hand_point"});
+      constexpr double h = 1e-6;
+      Eigen::RowVectorXd D(e.dof());
+      for (Eigen::Index i = 0; i < e.dof(); ++i) {
+        Eigen::VectorXd a = q, b = q;
+        a(i) += h;
+        b(i) -= h;
+        D(i) = (cm::muscle_lengths(e, a)(k) - cm::muscle_lengths(e, b)(k)) / (2 * h);
+      }
+      EXPECT_LT((ev.L.row(k) - D).norm(), 1e-6 * std::max(1e-12, D.norm()))
+          << cm::to_string(quadrant) << " at q = " << q.transpose() << "\nL  = " << ev.L.row(k) << "\nFD = " << D;
+      EXPECT_EQ(ev.N.col(k), -ev.L.row(k).transpose());
+      if (ev.l(k) > cm::muscle_lengths(e_straight, q)(k) + 1e-9) ++wrapped;
+    }
+    EXPECT_GT(wrapped, 5) << cm::to_string(quadrant);
+  }
+}
