@@ -42,7 +42,7 @@ struct BoundedSimplex::Impl {
   int updates = 0;                      // product-form updates since the last LU
   bool fresh = false;                   // basic values recomputed since the last move
   Eigen::VectorXd may_increase, may_decrease, score;  // pricing masks and scores
-  Eigen::VectorXd cost, cost_basic, dual, reduced, alpha, rhs, basic_values;
+  Eigen::VectorXd cost, cost_basic, dual, reduced, alpha, rhs, basic_values, row_alpha, rho;
   Eigen::MatrixXd basis_matrix;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
 
@@ -70,6 +70,8 @@ struct BoundedSimplex::Impl {
     dual.resize(m);
     reduced.resize(N);
     alpha.resize(m);
+    row_alpha.resize(N);
+    rho.resize(m);
     basis_matrix.resize(m, m);
     may_increase.resize(N);
     may_decrease.resize(N);
@@ -298,6 +300,92 @@ struct BoundedSimplex::Impl {
     }
   }
 
+  // Reduced costs of the phase 2 cost for the current basis; true if it is dual feasible (no
+  // nonbasic variable may move in an allowed direction with a reduced cost beyond the tolerance).
+  bool dual_feasible() {
+    for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
+    dual.noalias() = Binv.transpose() * cost_basic;
+    reduced.noalias() = -(Wt * dual);
+    reduced += cost;
+    score.noalias() = may_increase.cwiseProduct(-reduced).cwiseMax(may_decrease.cwiseProduct(reduced));
+    return N == 0 || score.maxCoeff() <= options.dual_tolerance;
+  }
+
+  // The dual simplex from a dual feasible basis (a warm start for other row bounds; `reduced`
+  // holds its reduced costs, see dual_feasible()): the basic variable with the largest bound
+  // violation leaves at that bound; the entering variable is the one whose reduced cost reaches
+  // zero first (Harris's two passes), so the basis stays dual feasible. Optimal when no bound is
+  // violated (on fresh values). Anything else — a row no variable can repair, a run of degenerate
+  // pivots, the iteration limit — returns singular and leaves the basis to the primal phase 1
+  // (which decides infeasibility).
+  Outcome dual_iterate(int& iterations) {
+    const double ptol = options.primal_tolerance, dtol = options.dual_tolerance;
+    int degenerate_run = 0;
+    while (true) {
+      Eigen::Index r = -1;
+      double worst = ptol, target = 0.0;
+      for (Eigen::Index i = 0; i < m; ++i) {
+        const Eigen::Index k = head_of(i);
+        if (lower(k) - z(k) > worst) worst = lower(k) - z(k), r = i, target = lower(k);
+        if (z(k) - upper(k) > worst) worst = z(k) - upper(k), r = i, target = upper(k);
+      }
+      if (r < 0) {
+        if (fresh) return Outcome::optimal;
+        recompute_basic_values();  // confirm on fresh values
+        continue;
+      }
+      if (iterations >= options.max_iterations || degenerate_run > 2 * kDegenerateRunBeforeBland)
+        return Outcome::singular;
+      const Eigen::Index leaving = head_of(r);
+      const double sense = target > z(leaving) ? 1.0 : -1.0;  // z_leaving must go up (+1) or down
+      rho = Binv.row(r).transpose();
+      row_alpha.noalias() = Wt * rho;  // row r of B⁻¹W: z_leaving changes by −α_rj per unit of z_j
+      // Variable j may enter moving in direction sign(−sense α_rj) (which moves z_leaving towards
+      // its target) if its status allows that direction; its dual slack is direction · d_j ≥ 0.
+      const auto rate = (-sense * row_alpha).array();
+      const auto magnitude = row_alpha.array().abs();
+      const auto allowed = (rate > kPivotTolerance).select(may_increase.array(), 0.0) +
+                           (rate < -kPivotTolerance).select(may_decrease.array(), 0.0);
+      const auto slack = (rate > 0).select(reduced.array(), -reduced.array()).max(0.0);
+      // Pass 1: the largest dual step keeping every reduced cost within dtol of its sign.
+      const double step_bound =
+          (allowed > 0).select((slack + dtol) / magnitude, kInf).minCoeff();
+      // Pass 2: among the ratios within the bound, the largest |α_rj|.
+      Eigen::Index entering = -1;
+      const double best_pivot =
+          (allowed > 0 && slack / magnitude <= step_bound).select(magnitude, -1.0).maxCoeff(&entering);
+      if (!(best_pivot > 0)) return Outcome::singular;  // no variable repairs row r: phase 1 decides
+      const double entering_direction = rate(entering) > 0 ? 1.0 : -1.0;
+      ++iterations;
+      alpha.noalias() = Binv * W.col(entering);
+      const double pivot = alpha(r);
+      if (std::abs(pivot - row_alpha(entering)) > 1e-7 * (1.0 + std::abs(pivot)))
+        return Outcome::singular;  // row and column disagree: phase 1 takes over
+      const double theta = reduced(entering) / row_alpha(entering);  // the dual step
+      degenerate_run = std::abs(theta) <= 1e-12 ? degenerate_run + 1 : 0;
+      reduced -= theta * row_alpha;
+      reduced(entering) = 0.0;
+      // Primal move: z_entering by direction · step brings z_leaving to its target.
+      const double step = (target - z(leaving)) / (-pivot * entering_direction);
+      for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) -= entering_direction * alpha(i) * step;
+      z(entering) += entering_direction * step;
+      fresh = false;
+      set_status(leaving, target == lower(leaving) ? VariableStatus::at_lower : VariableStatus::at_upper);
+      z(leaving) = target;
+      set_status(entering, VariableStatus::basic);
+      head_of(r) = entering;
+      const double largest_alpha = alpha.cwiseAbs().maxCoeff();
+      Binv.row(r) /= pivot;
+      for (Eigen::Index i = 0; i < m; ++i)
+        if (i != r && alpha(i) != 0.0) Binv.row(i) -= alpha(i) * Binv.row(r);
+      ++updates;
+      if (updates >= options.refactorization_interval || std::abs(pivot) < 1e-7 * largest_alpha) {
+        if (!refactor()) return Outcome::singular;
+        static_cast<void>(dual_feasible());  // fresh reduced costs for the new inverse
+      }
+    }
+  }
+
   // The bound basic variable k runs into when moving at `rate`: the bound ahead of it if it is
   // feasible; in phase 1 an infeasible variable moving towards its bounds stops at the first it
   // reaches, and one moving away never blocks. ±inf when nothing blocks.
@@ -419,8 +507,14 @@ struct BoundedSimplex::Impl {
         note += "the warm start basis is singular, started from the phase 1 basis; ";
         continue;
       }
-      // A basis returned for this feasible set is feasible; phase 1 repairs a drifted or foreign
-      // one (or one for other row bounds), and feasibility lost to round-off in phase 2.
+      // A basis returned for this feasible set is feasible. One optimal for other row bounds is
+      // still dual feasible: the dual simplex repairs it. Phase 1 repairs any other (drifted,
+      // foreign) one, whatever the dual simplex left, and feasibility lost to round-off in phase 2.
+      if (from_warm_start && primal_infeasibility() > options.primal_tolerance && dual_feasible() &&
+          dual_iterate(iterations) != Outcome::optimal && !refactor()) {
+        note += "the basis became singular in the dual simplex, started from the phase 1 basis; ";
+        continue;
+      }
       for (int round = 0; round < 3; ++round) {
         const bool start_infeasible = primal_infeasibility() > options.primal_tolerance;
         outcome = start_infeasible ? iterate(true, iterations) : Outcome::optimal;

@@ -329,6 +329,36 @@ TEST(BoundedSimplex, RowBoundsForOneSolveEqualAFreshProgram) {
   EXPECT_GT(empty, 3);      // and some new bounds leave the set empty
 }
 
+TEST(BoundedSimplex, DualSimplexRepairsDegenerateWarmStarts) {
+  // Degenerate programs (integer data, rows through vertices, parallel rows): the optimal basis
+  // for the objective, dual feasible for moved row bounds, is repaired by the dual simplex; the
+  // answers equal CLP's, infeasible moves included.
+  std::mt19937 rng(32);
+  std::uniform_int_distribution<int> move(-1, 1);
+  int compared = 0;
+  for (int p = 0; p < 300; ++p) {
+    const LinearProgram a = degenerate_program(rng, 6, 4);
+    Eigen::VectorXd shift(4);
+    for (Eigen::Index i = 0; i < 4; ++i) shift(i) = move(rng);
+    const Eigen::VectorXd lower = a.row_lower() + shift, upper = a.row_upper() + shift;
+    const LinearProgram b(a.A(), lower, upper, a.col_lower(), a.col_upper());
+    BoundedSimplex on_a(a);
+    if (!on_a.feasible()) continue;
+    ClpSolver oracle(b);
+    const Eigen::VectorXd c = testing::random_direction(rng, 6);
+    const LpResult own = on_a.maximize(c);
+    if (!own.optimal()) continue;
+    const LpResult r = on_a.maximize(c, lower, upper, &own.basis);
+    const LpResult expected = oracle.maximize(c);
+    ASSERT_EQ(r.status, expected.status) << p << ": " << r.message;
+    ++compared;
+    if (!r.optimal()) continue;
+    EXPECT_NEAR(r.objective, expected.objective, 1e-8 * (1 + objective_scale(b, c, r.x))) << p;
+    EXPECT_LE(scaled_violation(b, r.x), 1e-8) << p;
+  }
+  EXPECT_GT(compared, 150);
+}
+
 TEST(BoundedSimplex, RowBoundsForOneSolveAreChecked) {
   Eigen::MatrixXd A(2, 2);
   A << 1, 1, 1, -1;

@@ -21,7 +21,11 @@
 /// basis a capkit LP solver returned for this feasible set, e.g. that of a nearby objective, which
 /// is primal feasible and usually a few pivots from the new optimum — else from the phase 1 basis,
 /// so a result depends only on (c, warm_start), never on earlier calls. A warm start that is
-/// singular is replaced by the phase 1 basis (the message says so).
+/// singular is replaced by the phase 1 basis (the message says so). A warm start that is primal
+/// infeasible but dual feasible for c (the optimal basis for c of other row bounds) is repaired
+/// by the dual simplex (leaving row: the largest bound violation; entering column: Harris's
+/// two-pass ratio test on the reduced costs); any other infeasible one, or whatever the dual
+/// simplex cannot finish (a degenerate run, numerical doubt), by phase 1.
 ///
 /// Not thread-safe per instance (a solve uses the instance's workspace): copy the solver, one copy
 /// per thread. Tested against ClpSolver on 10⁵ random LPs and against vertex enumeration.
@@ -59,8 +63,8 @@ class BoundedSimplex {
   /// e.g. the duals of support LPs max uᵀz over one set in many directions u. The new bounds must
   /// be finite exactly where the program's are, so every basis of the program fits them. A warm
   /// start infeasible for the new bounds (typically the optimal basis of a nearby right-hand side,
-  /// which stays dual feasible) is repaired by phase 1 from it; without one, or when that fails,
-  /// phase 1 starts from the slack basis. Status infeasible if the new set is empty. The
+  /// which stays dual feasible) is repaired by the dual simplex, else phase 1, from it; without
+  /// one, or when that fails, phase 1 starts from the slack basis. Status infeasible if the new set is empty. The
   /// instance's own bounds (and phase_one()) are unchanged afterwards.
   /// @throws InvalidArgument naming row_lower / row_upper on a wrong size, NaN, a changed pattern of
   ///         infinite entries or row_lower > row_upper, and as maximize() otherwise.

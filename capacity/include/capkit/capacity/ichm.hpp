@@ -31,7 +31,7 @@
 /// added as a vertex, until every facet's gap is at most the tolerance. The LPs, all over one
 /// feasible set, are solved by capkit's dense bounded-variable simplex, each warm-started from the
 /// optimal basis of one of the facet's vertices (in the dual form that basis stays dual feasible:
-/// phase 1 repairs its primal feasibility for the new right-hand side).
+/// the dual simplex repairs its primal feasibility for the new right-hand side).
 ///
 /// Guarantees (see IchmReport): every returned vertex is a point of X (an LP optimum, with its y
 /// and z); the inner polytope is ⊆ X; the outer polytope (the supporting half-spaces found) is
