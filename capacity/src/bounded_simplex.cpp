@@ -166,7 +166,8 @@ struct BoundedSimplex::Impl {
   // the incremental updates (the inverse itself is refreshed by refactor()).
   void recompute_basic_values() {
     for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = 0.0;
-    rhs.noalias() = -(W * z);
+    rhs.noalias() = W * z;  // (negated below: −(W z) would evaluate into a temporary)
+    rhs = -rhs;
     basic_values.noalias() = Binv * rhs;
     for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = basic_values(i);
     fresh = true;
@@ -203,8 +204,11 @@ struct BoundedSimplex::Impl {
         for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
       }
       dual.noalias() = Binv.transpose() * cost_basic;
-      reduced.noalias() = -(Wt * dual);
-      if (!phase1) reduced += cost;
+      reduced.noalias() = Wt * dual;
+      if (phase1)
+        reduced = -reduced;
+      else
+        reduced = cost - reduced;
       // Entering variable: Dantzig's largest |d_j|, or Bland's smallest index after degeneracy.
       const bool bland = degenerate_run >= kDegenerateRunBeforeBland;
       score.noalias() = may_increase.cwiseProduct(-reduced).cwiseMax(may_decrease.cwiseProduct(reduced));
@@ -305,8 +309,8 @@ struct BoundedSimplex::Impl {
   bool dual_feasible() {
     for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
     dual.noalias() = Binv.transpose() * cost_basic;
-    reduced.noalias() = -(Wt * dual);
-    reduced += cost;
+    reduced.noalias() = Wt * dual;
+    reduced = cost - reduced;
     score.noalias() = may_increase.cwiseProduct(-reduced).cwiseMax(may_decrease.cwiseProduct(reduced));
     return N == 0 || score.maxCoeff() <= options.dual_tolerance;
   }
