@@ -3,9 +3,12 @@
 #include "capkit/capacity/checks.hpp"
 #include "error_message.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -500,6 +503,88 @@ TEST(Wrapping, EllipsoidSolverConvergesOnManyShapes) {
     }
   }
   EXPECT_EQ(solved, 400);
+}
+
+
+// --- the ellipsoid path is the shortest: against feasible paths in planes ----------------------
+
+/// Length of the shortest path from P to S around the ellipsoid's section by the plane through
+/// the line PS at angle psi about it (an independent upper bound of the shortest path when the
+/// section is replaced by a fine inscribed polygon: the convex hull of P, S and the polygon, the
+/// shorter of its two chains from P to S). Returns +inf if PS does not cross the section.
+double planar_path(const Eigen::Vector3d& D, const Eigen::Vector3d& P, const Eigen::Vector3d& S,
+                   double psi, int sides) {
+  const double d = (S - P).norm();
+  const Eigen::Vector3d u = (S - P) / d;
+  Eigen::Vector3d a = u.unitOrthogonal(), b = u.cross(a);
+  const Eigen::Vector3d w = std::cos(psi) * a + std::sin(psi) * b;
+  const Eigen::Vector3d A = D.cwiseProduct(D).cwiseInverse();
+  Eigen::Matrix2d M;
+  M << u.dot(A.cwiseProduct(u)), u.dot(A.cwiseProduct(w)), u.dot(A.cwiseProduct(w)), w.dot(A.cwiseProduct(w));
+  const Eigen::Vector2d bv(u.dot(A.cwiseProduct(P)), w.dot(A.cwiseProduct(P)));
+  const Eigen::Vector2d m = -M.inverse() * bv;
+  const double k = 1.0 - P.dot(A.cwiseProduct(P)) + bv.dot(M.inverse() * bv);
+  if (!(k > 0.0)) return std::numeric_limits<double>::infinity();
+  const Eigen::Matrix2d Linv_t = Eigen::Matrix2d(M.llt().matrixL()).inverse().transpose();
+  std::vector<Eigen::Vector2d> pts{Eigen::Vector2d(0, 0), Eigen::Vector2d(d, 0)};
+  for (int j = 0; j < sides; ++j) {
+    const double t = 2 * kPi * j / sides;
+    pts.push_back(m + std::sqrt(k) * Linv_t * Eigen::Vector2d(std::cos(t), std::sin(t)));
+  }
+  // Andrew's monotone chain (counter-clockwise hull), keeping the indices.
+  std::vector<int> order(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) order[i] = int(i);
+  std::sort(order.begin(), order.end(), [&](int i, int j) {
+    return pts[i].x() < pts[j].x() || (pts[i].x() == pts[j].x() && pts[i].y() < pts[j].y());
+  });
+  const auto cross = [&](int o, int p, int q) {
+    const Eigen::Vector2d a1 = pts[p] - pts[o], b1 = pts[q] - pts[o];
+    return a1.x() * b1.y() - a1.y() * b1.x();
+  };
+  std::vector<int> hull(2 * pts.size());
+  int h = 0;
+  for (int i : order) {
+    while (h >= 2 && cross(hull[h - 2], hull[h - 1], i) <= 0) --h;
+    hull[h++] = i;
+  }
+  for (int c = int(order.size()) - 2, lower = h + 1; c >= 0; --c) {
+    const int i = order[c];
+    while (h >= lower && cross(hull[h - 2], hull[h - 1], i) <= 0) --h;
+    hull[h++] = i;
+  }
+  hull.resize(h - 1);
+  const auto ip = std::find(hull.begin(), hull.end(), 0), is = std::find(hull.begin(), hull.end(), 1);
+  if (ip == hull.end() || is == hull.end()) return std::numeric_limits<double>::infinity();
+  double perimeter = 0, chain = 0;
+  const std::size_t n = hull.size(), from = std::size_t(ip - hull.begin()), to = std::size_t(is - hull.begin());
+  for (std::size_t i = 0; i < n; ++i) {
+    const double edge = (pts[hull[(i + 1) % n]] - pts[hull[i]]).norm();
+    perimeter += edge;
+    if ((i + n - from) % n < (to + n - from) % n) chain += edge;  // edges from P to S
+  }
+  return std::min(chain, perimeter - chain);
+}
+
+TEST(Wrapping, EllipsoidPathIsNoLongerThanAnyPlanarPath) {
+  // Every path in a plane through P and S around the section is feasible, so the shortest path
+  // (its discrete geodesic, short of it by < 1e-4 relative) is no longer than the best of them.
+  // A solver following one geodesic branch fails this where a shorter branch exists (deep wraps on
+  // triaxial ellipsoids: by up to 13 mm).
+  int tight = 0;
+  for (const Eigen::Vector3d& radii : {Eigen::Vector3d(0.035, 0.02, 0.025), Eigen::Vector3d(0.04, 0.01, 0.025),
+                                       Eigen::Vector3d(0.012, 0.035, 0.02)}) {
+    const WrapSurface e = WrapSurface::ellipsoid(radii);
+    for (const Case& c : wrapped_cases(e, 40, 23)) {
+      const WrapResult w = wrap_path(e, c.P, c.S);
+      double best = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < 90; ++j) best = std::min(best, planar_path(radii, c.P, c.S, kPi * j / 90, 1440));
+      ASSERT_LT(best, std::numeric_limits<double>::infinity());
+      EXPECT_LE(w.length, best * (1 + 1e-6)) << "radii " << radii.transpose() << ", P " << c.P.transpose()
+                                             << ", S " << c.S.transpose();
+      if (w.length > best * (1 - 1e-3)) ++tight;  // the bound is close: the test has teeth
+    }
+  }
+  EXPECT_GT(tight, 60);
 }
 
 }  // namespace
