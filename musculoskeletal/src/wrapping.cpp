@@ -435,10 +435,11 @@ Eigen::Vector3d sphere_entry(const Eigen::Vector3d& p, const Eigen::Vector3d& s,
 /// the unit sphere), shot from the entry node `anchor` (unit sphere) and required to advance
 /// about `normal`: Gauss–Newton directly on the ellipsoid and, if `continuation` and that fails,
 /// continued from the sphere through radii D^λ. False (res = the last miss) if S is not reached
-/// to `tol` by a valid path.
+/// to `tol` by a valid path. A finite `screen` abandons a direct shot not converged after 4
+/// iterations whose polyline P → x_0 … x_{n−1} → S is then longer than `screen`.
 bool solve_from(const Eigen::Vector3d& D, const Eigen::Vector3d& p, const Eigen::Vector3d& s,
                 const Eigen::Vector3d& anchor, const Eigen::Vector3d& normal, int n, double tol,
-                int max_iterations, bool continuation, std::vector<Eigen::Vector3d>& x,
+                int max_iterations, bool continuation, double screen, std::vector<Eigen::Vector3d>& x,
                 Eigen::Vector3d& e, std::vector<Eigen::Vector3d>& work, int& iterations, double& res) {
   x.resize(static_cast<std::size_t>(n));
   work.resize(static_cast<std::size_t>(n));
@@ -446,7 +447,18 @@ bool solve_from(const Eigen::Vector3d& D, const Eigen::Vector3d& p, const Eigen:
   // Direct (steps up to 0.25 on the unit sphere).
   Eigen::Vector2d z = Eigen::Vector2d::Zero();
   const Billiard direct(D, D.cwiseProduct(p), D.cwiseProduct(s), anchor, n);
-  res = solve_shot(direct, tol, max_iterations, 0.25, z, x, e, work, iterations);
+  if (screen < kInf) {
+    res = solve_shot(direct, tol, std::min(max_iterations, 4), 0.25, z, x, e, work, iterations);
+    if (!(res <= tol)) {
+      if (!(res < kInf)) return false;
+      double len = (D.cwiseProduct(p) - x.front()).norm() + (D.cwiseProduct(s) - x.back()).norm();
+      for (int k = 0; k + 1 < n; ++k) len += (x[k + 1] - x[k]).norm();
+      if (len > screen) return false;
+      res = solve_shot(direct, tol, max_iterations - 4, 0.25, z, x, e, work, iterations);
+    }
+  } else {
+    res = solve_shot(direct, tol, max_iterations, 0.25, z, x, e, work, iterations);
+  }
   if (accept(res)) return true;
   if (!continuation) return false;
   // Continuation from the sphere (λ = 0) to the ellipsoid (λ = 1) through radii D^λ with the
@@ -507,9 +519,12 @@ WrapResult wrap_ellipsoid(const WrapSurface& ell, const Eigen::Vector3d& P,
   // misses the shortest path in 4.5 % of wrapped cases, by up to 13 mm on a 4:1 ellipsoid; these
   // 6 starts find the same paths as 24 starts on 4 000 cases). A path of image length ℓ has a
   // real length in [min D, max D] · ℓ: a start whose sphere path is longer than the best / min D
-  // is skipped. With a side constraint, a tilted start's path must keep its bisector (the mean of
-  // its nodes' images) on the allowed side.
+  // is skipped, and so is one whose polyline after 4 iterations is 0.5 % longer than the best
+  // (heuristics: with them the 6 starts still find the paths of 24 unscreened starts on the 4 000
+  // cases, at half the cost). With a side constraint, a tilted start's path must keep its bisector
+  // (the mean of its nodes' images) on the allowed side.
   constexpr int kTilts = 3, kTiltedIterations = 15;
+  constexpr double kScreen = 1.005;
   const double a_p = std::acos(std::min(1.0, 1.0 / p.norm())), a_s = std::acos(std::min(1.0, 1.0 / s.norm()));
   const double tangents = std::sqrt(std::max(0.0, p.squaredNorm() - 1.0)) + std::sqrt(std::max(0.0, s.squaredNorm() - 1.0));
   const Eigen::Vector3d axis = quadrant_axis(ell.quadrant());
@@ -529,7 +544,7 @@ WrapResult wrap_ellipsoid(const WrapSurface& ell, const Eigen::Vector3d& P,
     double r = kInf;
     if (!solve_from(D, p, s, sphere_entry(p, s, g.e1, e2, sense, beta, n), sense * g.e1.cross(e2), n, tol,
                     start == 0 ? options.ellipsoid_max_iterations : std::min(options.ellipsoid_max_iterations, kTiltedIterations),
-                    start == 0, x, e, work, it, r)) {
+                    start == 0, start == 0 ? kInf : best_length * kScreen, x, e, work, it, r)) {
       res = std::min(res, r);
       continue;
     }

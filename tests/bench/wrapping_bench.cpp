@@ -1,7 +1,7 @@
 // Per-call cost of the wrapping geometry and the muscle force model (musculoskeletal/). The 7-DOF
 // evaluation with 50 muscles must fit in 50 µs, so a cylinder/sphere wrap should take ≲ 100 ns
 // and an ellipsoid a few µs (not met: the multi-start ellipsoid solver, which returns the shortest
-// of up to 6 geodesics, takes ~45 µs; docs/wrapping.md). Inputs cycle through fixed random wrapped
+// of up to 6 geodesics, takes ~24 µs; docs/wrapping.md). Inputs cycle through fixed random wrapped
 // configurations (seeded).
 #include "capkit/musculoskeletal/muscle_model.hpp"
 #include "capkit/musculoskeletal/wrapping.hpp"
