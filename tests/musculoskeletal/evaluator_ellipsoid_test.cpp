@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <random>
+#include <thread>
 
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "shared_data.hpp"
@@ -135,5 +136,26 @@ TEST(EvaluatorEllipsoid, MomentArmsMatchFiniteDifferencesOfLengths) {
       if (ev.l(k) > cm::muscle_lengths(e_straight, q)(k) + 1e-9) ++wrapped;
     }
     EXPECT_GT(wrapped, 5) << cm::to_string(quadrant);
+  }
+}
+
+TEST(EvaluatorEllipsoid, ParallelEvaluationEqualsSerialBitForBit) {
+  const cm::Evaluator e(ellipsoid_arm(cm::WrapQuadrant::all));
+  const std::vector<Eigen::VectorXd> postures = random_postures(e, 32, 41);
+  std::vector<cm::Evaluation> serial, parallel(postures.size());
+  cm::Workspace w(e);
+  for (const auto& q : postures) serial.push_back(cm::evaluate(e, w, q, {"hand_point"}));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 3; ++t)
+    threads.emplace_back([&, t] {
+      cm::Workspace own(e);
+      for (std::size_t k = static_cast<std::size_t>(t); k < postures.size(); k += 3)
+        parallel[k] = cm::evaluate(e, own, postures[k], {"hand_point"});
+    });
+  for (auto& th : threads) th.join();
+  for (std::size_t k = 0; k < postures.size(); ++k) {
+    EXPECT_EQ(serial[k].l, parallel[k].l);
+    EXPECT_EQ(serial[k].L, parallel[k].L);
+    EXPECT_EQ(serial[k].M, parallel[k].M);
   }
 }
