@@ -289,10 +289,15 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
   std::vector<std::uint64_t> key(table.words(), 0);
   auto add_vertex = [&](bool& inserted) {
     const Eigen::Index index = table.insert(key.data(), inserted);
-    if (inserted) {
-      Eigen::VectorXd t = Eigen::VectorXd::Zero(k);
-      for (Eigen::Index r = 0; r < m; ++r) t += (get_bit(key.data(), r) ? 1.0 : -1.0) * G.col(r);
-      T.insert(T.end(), t.data(), t.data() + k);
+    if (inserted) {  // t = Σ_r ±G_r, accumulated in place (no temporary per vertex)
+      const std::size_t at = T.size();
+      T.resize(at + static_cast<std::size_t>(k), 0.0);
+      double* t = T.data() + at;
+      for (Eigen::Index r = 0; r < m; ++r) {
+        const double sign = get_bit(key.data(), r) ? 1.0 : -1.0;
+        const double* column = G.col(r).data();
+        for (Eigen::Index i = 0; i < k; ++i) t[i] += sign * column[i];
+      }
     }
     return static_cast<int>(index);
   };
