@@ -109,6 +109,9 @@ TEST(MinkowskiSum, ThreeDimensionalSumEqualsTheHullOfAllPairwiseSums) {
     const Eigen::Matrix3d T = Eigen::AngleAxisd(angle, Eigen::Vector3d(3, 1, 2).normalized()).toRotationMatrix();
     cases.emplace_back(S7, Polytope::from_vertices(T * S7.vertices()));
   }
+  // Operands of very different sizes (the small one within the tolerance of the large one's extent).
+  cases.emplace_back(box(R, {1e6, 2e6, 3e6}), Polytope::from_vertices(1e-3 * sphere_points(3, 20, 0, rng)));
+  cases.emplace_back(Polytope::from_vertices(1e-9 * sphere_points(3, 20, 0, rng)), box(I, {1, 1, 1}));
   for (int k = 0; k < 6; ++k)
     cases.emplace_back(Polytope::from_vertices(sphere_points(3, 4 + 6 * k, 0, rng)),
                        Polytope::from_vertices(0.4 * sphere_points(3, 30 - 4 * k, 0, rng)));
