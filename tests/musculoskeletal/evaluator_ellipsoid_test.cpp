@@ -7,10 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
-#include <thread>
 
 #include "capkit/musculoskeletal/model_yaml.hpp"
+#include "evaluator_test_util.hpp"
 #include "shared_data.hpp"
 
 namespace cm = capkit::musculoskeletal;
@@ -21,7 +20,7 @@ namespace {
 // 0.02, 0.025 on the upper arm) down to the upper arm. The head is rotated off the coordinate
 // axes so that the path meets the ellipsoid's three radii in general position.
 cm::Model ellipsoid_arm(cm::WrapQuadrant quadrant) {
-  cm::Model m = cm::load_model(capkit::testing::source_dir() / "tests/musculoskeletal/data/test_arm.yaml");
+  cm::Model m = capkit::testing::test_arm();
   for (cm::WrapObject& o : m.wrap_surfaces)
     if (o.name == "head_ellipsoid") {
       o.surface = cm::WrapSurface::ellipsoid(o.surface.radii(), quadrant);
@@ -45,17 +44,7 @@ cm::Model ellipsoid_arm(cm::WrapQuadrant quadrant) {
   return m;
 }
 
-std::vector<Eigen::VectorXd> random_postures(const cm::Evaluator& e, int count, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.05, 0.95);
-  std::vector<Eigen::VectorXd> out;
-  for (int k = 0; k < count; ++k) {
-    Eigen::VectorXd q(e.dof());
-    for (Eigen::Index i = 0; i < e.dof(); ++i) q(i) = e.q_min()(i) + u(rng) * (e.q_max()(i) - e.q_min()(i));
-    out.push_back(q);
-  }
-  return out;
-}
+using capkit::testing::random_postures;
 
 }  // namespace
 
@@ -122,14 +111,8 @@ TEST(EvaluatorEllipsoid, MomentArmsMatchFiniteDifferencesOfLengths) {
     int wrapped = 0;
     for (const Eigen::VectorXd& q : random_postures(e, 40, 8)) {
       const cm::Evaluation ev = cm::evaluate(e, w, q, {"hand_point"});
-      constexpr double h = 1e-6;
-      Eigen::RowVectorXd D(e.dof());
-      for (Eigen::Index i = 0; i < e.dof(); ++i) {
-        Eigen::VectorXd a = q, b = q;
-        a(i) += h;
-        b(i) -= h;
-        D(i) = (cm::muscle_lengths(e, a)(k) - cm::muscle_lengths(e, b)(k)) / (2 * h);
-      }
+      const Eigen::RowVectorXd D = capkit::testing::central_difference(
+          [&](const Eigen::VectorXd& x) { return cm::muscle_lengths(e, x); }, q, 1e-6).row(k);
       EXPECT_LT((ev.L.row(k) - D).norm(), 1e-6 * std::max(1e-12, D.norm()))
           << cm::to_string(quadrant) << " at q = " << q.transpose() << "\nL  = " << ev.L.row(k) << "\nFD = " << D;
       EXPECT_EQ(ev.N.col(k), -ev.L.row(k).transpose());
@@ -142,17 +125,10 @@ TEST(EvaluatorEllipsoid, MomentArmsMatchFiniteDifferencesOfLengths) {
 TEST(EvaluatorEllipsoid, ParallelEvaluationEqualsSerialBitForBit) {
   const cm::Evaluator e(ellipsoid_arm(cm::WrapQuadrant::all));
   const std::vector<Eigen::VectorXd> postures = random_postures(e, 32, 41);
-  std::vector<cm::Evaluation> serial, parallel(postures.size());
+  std::vector<cm::Evaluation> serial;
   cm::Workspace w(e);
   for (const auto& q : postures) serial.push_back(cm::evaluate(e, w, q, {"hand_point"}));
-  std::vector<std::thread> threads;
-  for (int t = 0; t < 3; ++t)
-    threads.emplace_back([&, t] {
-      cm::Workspace own(e);
-      for (std::size_t k = static_cast<std::size_t>(t); k < postures.size(); k += 3)
-        parallel[k] = cm::evaluate(e, own, postures[k], {"hand_point"});
-    });
-  for (auto& th : threads) th.join();
+  const std::vector<cm::Evaluation> parallel = capkit::testing::evaluate_in_threads(e, postures, 3, "hand_point");
   for (std::size_t k = 0; k < postures.size(); ++k) {
     EXPECT_EQ(serial[k].l, parallel[k].l);
     EXPECT_EQ(serial[k].L, parallel[k].L);

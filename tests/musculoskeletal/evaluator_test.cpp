@@ -8,44 +8,18 @@
 #include <algorithm>
 #include <filesystem>
 #include <random>
-#include <thread>
 
 #include "capkit/musculoskeletal/model_yaml.hpp"
+#include "evaluator_test_util.hpp"
 #include "shared_data.hpp"
 
 namespace cm = capkit::musculoskeletal;
 
 namespace {
 
-cm::Model test_arm() {
-  return cm::load_model(capkit::testing::source_dir() / "tests/musculoskeletal/data/test_arm.yaml");
-}
-
-// Random postures strictly inside the joint ranges (fixed seed).
-std::vector<Eigen::VectorXd> random_postures(const cm::Evaluator& e, int count, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.05, 0.95);
-  std::vector<Eigen::VectorXd> out;
-  for (int k = 0; k < count; ++k) {
-    Eigen::VectorXd q(e.dof());
-    for (Eigen::Index i = 0; i < e.dof(); ++i) q(i) = e.q_min()(i) + u(rng) * (e.q_max()(i) - e.q_min()(i));
-    out.push_back(q);
-  }
-  return out;
-}
-
-template <class F>
-Eigen::MatrixXd central_difference(F f, const Eigen::VectorXd& q, double h) {
-  const Eigen::VectorXd f0 = f(q);
-  Eigen::MatrixXd D(f0.size(), q.size());
-  for (Eigen::Index i = 0; i < q.size(); ++i) {
-    Eigen::VectorXd a = q, b = q;
-    a(i) += h;
-    b(i) -= h;
-    D.col(i) = (f(a) - f(b)) / (2 * h);
-  }
-  return D;
-}
+using capkit::testing::central_difference;
+using capkit::testing::random_postures;
+using capkit::testing::test_arm;
 
 double relative_error(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).norm() / std::max(1e-12, b.norm());
@@ -169,15 +143,7 @@ TEST(Evaluator, ParallelEvaluationEqualsSerialBitForBit) {
   std::vector<cm::Evaluation> serial;
   cm::Workspace w(e);
   for (const auto& q : postures) serial.push_back(cm::evaluate(e, w, q, {"hand_point"}));
-  std::vector<cm::Evaluation> parallel(postures.size());
-  std::vector<std::thread> threads;
-  for (int t = 0; t < 4; ++t)
-    threads.emplace_back([&, t] {
-      cm::Workspace own(e);
-      for (std::size_t k = static_cast<std::size_t>(t); k < postures.size(); k += 4)
-        parallel[k] = cm::evaluate(e, own, postures[k], {"hand_point"});
-    });
-  for (auto& th : threads) th.join();
+  const std::vector<cm::Evaluation> parallel = capkit::testing::evaluate_in_threads(e, postures, 4, "hand_point");
   for (std::size_t k = 0; k < postures.size(); ++k) {
     EXPECT_EQ(serial[k].J6, parallel[k].J6);
     EXPECT_EQ(serial[k].M, parallel[k].M);

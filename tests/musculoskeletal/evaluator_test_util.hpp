@@ -1,0 +1,67 @@
+#pragma once
+// Helpers of the evaluator tests: the test arm, seeded random postures, central differences and
+// evaluation on several threads.
+
+#include <Eigen/Core>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "capkit/musculoskeletal/evaluator.hpp"
+#include "capkit/musculoskeletal/model_yaml.hpp"
+#include "shared_data.hpp"
+
+namespace capkit::testing {
+
+/// tests/musculoskeletal/data/test_arm.yaml.
+inline musculoskeletal::Model test_arm() {
+  return musculoskeletal::load_model(source_dir() / "tests/musculoskeletal/data/test_arm.yaml");
+}
+
+/// Random postures strictly inside the joint ranges (fixed seed).
+inline std::vector<Eigen::VectorXd> random_postures(const musculoskeletal::Evaluator& e, int count,
+                                                    unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.05, 0.95);
+  std::vector<Eigen::VectorXd> out;
+  for (int k = 0; k < count; ++k) {
+    Eigen::VectorXd q(e.dof());
+    for (Eigen::Index i = 0; i < e.dof(); ++i) q(i) = e.q_min()(i) + u(rng) * (e.q_max()(i) - e.q_min()(i));
+    out.push_back(q);
+  }
+  return out;
+}
+
+/// Central differences of f at q: column i is (f(q + h eᵢ) − f(q − h eᵢ)) / 2h.
+template <class F>
+Eigen::MatrixXd central_difference(F f, const Eigen::VectorXd& q, double h) {
+  const Eigen::VectorXd f0 = f(q);
+  Eigen::MatrixXd D(f0.size(), q.size());
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    Eigen::VectorXd a = q, b = q;
+    a(i) += h;
+    b(i) -= h;
+    D.col(i) = (f(a) - f(b)) / (2 * h);
+  }
+  return D;
+}
+
+/// The evaluations of `postures` at `frame`, posture k on thread k % threads, each thread with its
+/// own workspace.
+inline std::vector<musculoskeletal::Evaluation> evaluate_in_threads(const musculoskeletal::Evaluator& e,
+                                                                    const std::vector<Eigen::VectorXd>& postures,
+                                                                    int threads, const std::string& frame) {
+  std::vector<musculoskeletal::Evaluation> out(postures.size());
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t)
+    pool.emplace_back([&, t] {
+      musculoskeletal::Workspace own(e);
+      for (std::size_t k = static_cast<std::size_t>(t); k < postures.size(); k += static_cast<std::size_t>(threads))
+        out[k] = musculoskeletal::evaluate(e, own, postures[k], {frame});
+    });
+  for (auto& th : pool) th.join();
+  return out;
+}
+
+}  // namespace capkit::testing
