@@ -65,6 +65,14 @@ void bounds(const std::string& where, const std::string& min_name,
     }
 }
 
+void bounds(const std::string& where, const std::string& min_name,
+            const Eigen::Ref<const Eigen::VectorXd>& min, const std::string& max_name,
+            const Eigen::Ref<const Eigen::VectorXd>& max, Eigen::Index count, const std::string& why) {
+  size(where, min_name, min, count, why);
+  size(where, max_name, max, count, why);
+  bounds(where, min_name, min, max_name, max);
+}
+
 void non_negative(const std::string& where, const std::string& name, double value, bool strict) {
   if (!std::isfinite(value) || value < 0.0 || (strict && value == 0.0)) {
     std::ostringstream s;

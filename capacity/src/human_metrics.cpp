@@ -64,9 +64,7 @@ MuscleZonotopeResult joint_torques_polytope(const Eigen::Ref<const Eigen::Matrix
                                             const HpsmOptions& options) {
   const std::string where = "joint_torques_polytope";
   check_moment_arms(where, N, -1, "");
-  checks::size(where, "F_min", F_min, N.cols(), "(the columns of N)");
-  checks::size(where, "F_max", F_max, N.cols(), "(the columns of N)");
-  checks::bounds(where, "F_min", F_min, "F_max", F_max);
+  checks::bounds(where, "F_min", F_min, "F_max", F_max, N.cols(), "(the columns of N)");
   return muscle_zonotope(N, N, F_min, F_max, options);
 }
 
@@ -79,9 +77,7 @@ MuscleZonotopeResult acceleration_polytope(const Eigen::Ref<const Eigen::MatrixX
   const std::string where = "acceleration_polytope";
   check_jacobian(where, "J", J);
   check_moment_arms(where, N, J.cols(), "(rows: the columns of J)");
-  checks::size(where, "F_min", F_min, N.cols(), "(the columns of N)");
-  checks::size(where, "F_max", F_max, N.cols(), "(the columns of N)");
-  checks::bounds(where, "F_min", F_min, "F_max", F_max);
+  checks::bounds(where, "F_min", F_min, "F_max", F_max, N.cols(), "(the columns of N)");
   const Eigen::MatrixXd B = J * solve_inertia(where, M, N);
   return muscle_zonotope(B, N, F_min, F_max, options);
 }

@@ -56,9 +56,7 @@ IchmProblem force_polytope_problem(const Eigen::Ref<const Eigen::MatrixXd>& J,
   const std::string where = "force_polytope";
   check_task_jacobian(where, J);
   check_moment_arms(where, J, N);
-  checks::size(where, "F_min", F_min, N.cols(), "(the columns of N)");
-  checks::size(where, "F_max", F_max, N.cols(), "(the columns of N)");
-  checks::bounds(where, "F_min", F_min, "F_max", F_max);
+  checks::bounds(where, "F_min", F_min, "F_max", F_max, N.cols(), "(the columns of N)");
   if (tau_bias.size() > 0) {
     checks::size(where, "tau_bias", tau_bias, J.cols(), "(the columns of J), or empty");
     checks::finite(where, "tau_bias", tau_bias);
@@ -118,9 +116,7 @@ MusclePolytopeResult acceleration_polytope_ichm(const Eigen::Ref<const Eigen::Ma
   check_moment_arms(where, J, N);
   checks::shape(where, "M", M, J.cols(), J.cols(), "(square, the columns of J)");
   checks::finite(where, "M", M);
-  checks::size(where, "F_min", F_min, N.cols(), "(the columns of N)");
-  checks::size(where, "F_max", F_max, N.cols(), "(the columns of N)");
-  checks::bounds(where, "F_min", F_min, "F_max", F_max);
+  checks::bounds(where, "F_min", F_min, "F_max", F_max, N.cols(), "(the columns of N)");
   if (numerical_rank(M) < M.rows())
     checks::fail(where, "M", "is singular, expected an invertible inertia matrix");
   IchmProblem p;
@@ -140,9 +136,7 @@ IchmProblem velocity_polytope_problem(const Eigen::Ref<const Eigen::MatrixXd>& J
   const std::string where = "velocity_polytope";
   check_task_jacobian(where, J);
   check_moment_arms(where, J, N);
-  checks::size(where, "dl_min", dl_min, N.cols(), "(the columns of N)");
-  checks::size(where, "dl_max", dl_max, N.cols(), "(the columns of N)");
-  checks::bounds(where, "dl_min", dl_min, "dl_max", dl_max);
+  checks::bounds(where, "dl_min", dl_min, "dl_max", dl_max, N.cols(), "(the columns of N)");
   IchmProblem p;
   p.A = -N.transpose();
   p.B = Eigen::MatrixXd::Identity(N.cols(), N.cols());
@@ -190,9 +184,7 @@ VelocityPolytopeResult velocity_polytope(const Eigen::Ref<const Eigen::MatrixXd>
                                          const IchmOptions& options) {
   const std::string where = "velocity_polytope";
   static_cast<void>(velocity_polytope_problem(J, N, dl_min, dl_max));  // the checks
-  checks::size(where, "dq_min", dq_min, J.cols(), "(the columns of J)");
-  checks::size(where, "dq_max", dq_max, J.cols(), "(the columns of J)");
-  checks::bounds(where, "dq_min", dq_min, "dq_max", dq_max);
+  checks::bounds(where, "dq_min", dq_min, "dq_max", dq_max, J.cols(), "(the columns of J)");
   // y = q̇ in its box, the contraction limits as rows dl_min <= −Nᵀ q̇ <= dl_max.
   IchmProblem q;
   q.A = Eigen::MatrixXd::Identity(J.cols(), J.cols());
@@ -216,9 +208,7 @@ VelocityPolytopeResult velocity_polytope_joint_limits(const Eigen::Ref<const Eig
                                                       const IchmOptions& options) {
   const std::string where = "velocity_polytope_joint_limits";
   check_task_jacobian(where, J);
-  checks::size(where, "dq_min", dq_min, J.cols(), "(the columns of J)");
-  checks::size(where, "dq_max", dq_max, J.cols(), "(the columns of J)");
-  checks::bounds(where, "dq_min", dq_min, "dq_max", dq_max);
+  checks::bounds(where, "dq_min", dq_min, "dq_max", dq_max, J.cols(), "(the columns of J)");
   IchmProblem q;
   q.A = Eigen::MatrixXd::Identity(J.cols(), J.cols());
   q.B = q.A;

@@ -20,9 +20,7 @@ void check_pair(const std::string& min_name, const Eigen::VectorXd& min, const s
     checks::fail(kWhere, min.size() == 0 ? min_name : max_name,
                  "is empty while '" + (min.size() == 0 ? max_name : min_name) +
                      "' is given, expected both or neither");
-  checks::size(kWhere, min_name, min, n, "(the columns of J)");
-  checks::size(kWhere, max_name, max, n, "(the columns of J)");
-  checks::bounds(kWhere, min_name, min, max_name, max);
+  checks::bounds(kWhere, min_name, min, max_name, max, n, "(the columns of J)");
 }
 
 }  // namespace

@@ -24,9 +24,7 @@ ArmLimits arm_limits(const std::string& where, const Eigen::Ref<const Eigen::Mat
                      const std::string& bias_name) {
   check_jacobian(where, J_name, J);
   const std::string why = "(the columns of " + J_name + ")";
-  checks::size(where, min_name, t_min, J.cols(), why);
-  checks::size(where, max_name, t_max, J.cols(), why);
-  checks::bounds(where, min_name, t_min, max_name, t_max);
+  checks::bounds(where, min_name, t_min, max_name, t_max, J.cols(), why);
   ArmLimits a;
   a.bias = bias_or_zero(where, bias_name, t_bias, J.cols(), why);
   a.lo = t_min - a.bias;
@@ -59,9 +57,7 @@ JointPolytopeResult velocity_polytope(const Eigen::Ref<const Eigen::MatrixXd>& J
                                       const HpsmOptions& options) {
   const std::string where = "velocity_polytope";
   check_jacobian(where, "J", J);
-  checks::size(where, "dq_min", dq_min, J.cols(), "(the columns of J)");
-  checks::size(where, "dq_max", dq_max, J.cols(), "(the columns of J)");
-  checks::bounds(where, "dq_min", dq_min, "dq_max", dq_max);
+  checks::bounds(where, "dq_min", dq_min, "dq_max", dq_max, J.cols(), "(the columns of J)");
   ZonotopeResult z = hpsm(J, dq_min, dq_max, options);
   return {std::move(z.polytope), std::move(z.inputs)};
 }

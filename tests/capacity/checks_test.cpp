@@ -3,13 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+
 #include "error_message.hpp"
 
 namespace capkit {
 namespace {
 
 using capkit::testing::message_of;
-
 
 TEST(Checks, BoundsNameTheArgumentAndNeverSwap) {
   Eigen::VectorXd lo(3), hi(3);
@@ -20,6 +20,15 @@ TEST(Checks, BoundsNameTheArgumentAndNeverSwap) {
             "(limits are never swapped)");
   hi(2) = 2;
   EXPECT_NO_THROW(checks::bounds("f", "F_min", lo, "F_max", hi));  // zero-width limits are valid
+  // With a size: each vector's size first (the minimum's, then the maximum's), then the order.
+  EXPECT_EQ(message_of([&] { checks::bounds("f", "F_min", lo, "F_max", hi, 4, "(the columns of N)"); }),
+            "f: argument 'F_min' has size 3, expected 4 (the columns of N)");
+  EXPECT_EQ(message_of([&] { checks::bounds("f", "F_min", lo, "F_max", hi.head(2), 3, "(the columns of N)"); }),
+            "f: argument 'F_max' has size 2, expected 3 (the columns of N)");
+  hi(2) = 1;
+  EXPECT_EQ(message_of([&] { checks::bounds("f", "F_min", lo, "F_max", hi, 3, "(the columns of N)"); }),
+            "f: argument 'F_max' is 1 at index 2, below 'F_min' = 2; expected F_min <= F_max "
+            "(limits are never swapped)");
 }
 
 TEST(Checks, NonFiniteEntriesAreLocated) {

@@ -60,6 +60,11 @@ void bounds(const std::string& where, const std::string& min_name,
             const Eigen::Ref<const Eigen::VectorXd>& min, const std::string& max_name,
             const Eigen::Ref<const Eigen::VectorXd>& max);
 
+/// As above, after checking that min and max each have exactly `size` entries (size(), with `why`).
+void bounds(const std::string& where, const std::string& min_name,
+            const Eigen::Ref<const Eigen::VectorXd>& min, const std::string& max_name,
+            const Eigen::Ref<const Eigen::VectorXd>& max, Eigen::Index size, const std::string& why);
+
 /// A scalar is finite and >= 0 (or > 0 when strict).
 void non_negative(const std::string& where, const std::string& name, double value,
                   bool strict = false);
