@@ -159,6 +159,19 @@ VelocityPolytopeResult velocity_result(IchmResult r, const Eigen::Ref<const Eige
   return out;
 }
 
+// { J q̇ | dq_min ≤ q̇ ≤ dq_max } in ICHM's form: y = z = q̇ (checked by the callers).
+IchmProblem joint_velocity_box(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                               const Eigen::Ref<const Eigen::VectorXd>& dq_min,
+                               const Eigen::Ref<const Eigen::VectorXd>& dq_max) {
+  IchmProblem q;
+  q.A = Eigen::MatrixXd::Identity(J.cols(), J.cols());
+  q.B = q.A;
+  q.P = J;
+  q.y_min = dq_min;
+  q.y_max = dq_max;
+  return q;
+}
+
 }  // namespace
 
 VelocityPolytopeResult velocity_polytope(const Eigen::Ref<const Eigen::MatrixXd>& J,
@@ -186,12 +199,7 @@ VelocityPolytopeResult velocity_polytope(const Eigen::Ref<const Eigen::MatrixXd>
   static_cast<void>(velocity_polytope_problem(J, N, dl_min, dl_max));  // the checks
   checks::bounds(where, "dq_min", dq_min, "dq_max", dq_max, J.cols(), "(the columns of J)");
   // y = q̇ in its box, the contraction limits as rows dl_min <= −Nᵀ q̇ <= dl_max.
-  IchmProblem q;
-  q.A = Eigen::MatrixXd::Identity(J.cols(), J.cols());
-  q.B = q.A;
-  q.P = J;
-  q.y_min = dq_min;
-  q.y_max = dq_max;
+  IchmProblem q = joint_velocity_box(J, dq_min, dq_max);
   q.G_in.resize(2 * N.cols(), J.cols());
   q.G_in << -N.transpose(), N.transpose();
   q.h_in.resize(2 * N.cols());
@@ -209,13 +217,7 @@ VelocityPolytopeResult velocity_polytope_joint_limits(const Eigen::Ref<const Eig
   const std::string where = "velocity_polytope_joint_limits";
   check_task_jacobian(where, J);
   checks::bounds(where, "dq_min", dq_min, "dq_max", dq_max, J.cols(), "(the columns of J)");
-  IchmProblem q;
-  q.A = Eigen::MatrixXd::Identity(J.cols(), J.cols());
-  q.B = q.A;
-  q.P = J;
-  q.y_min = dq_min;
-  q.y_max = dq_max;
-  IchmResult r = ichm(q, options);
+  IchmResult r = ichm(joint_velocity_box(J, dq_min, dq_max), options);
   VelocityPolytopeResult out;
   out.polytope = std::move(r.polytope);
   out.joint_velocities = std::move(r.y);
