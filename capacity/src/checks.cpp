@@ -1,5 +1,6 @@
 #include "capkit/capacity/checks.hpp"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <sstream>
 
@@ -71,6 +72,13 @@ void bounds(const std::string& where, const std::string& min_name,
   size(where, min_name, min, count, why);
   size(where, max_name, max, count, why);
   bounds(where, min_name, min, max_name, max);
+}
+
+void rotation(const std::string& where, const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& R) {
+  shape(where, name, R, 3, 3);
+  finite(where, name, R);
+  if (!(R.transpose() * R).isIdentity(1e-9) || R.determinant() < 0)
+    fail(where, name, "is not a rotation matrix (orthonormal, determinant +1)");
 }
 
 void non_negative(const std::string& where, const std::string& name, double value, bool strict) {

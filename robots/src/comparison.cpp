@@ -25,9 +25,7 @@ HumanRobotComparison compare_human_and_robot(const musculoskeletal::Evaluation& 
   const std::string where = "compare_human_and_robot";
   if (human.N.cols() == 0 || human.N.rows() != human.J.cols())
     checks::fail(where, "human", "has no moment arms N, expected an evaluation with its muscles");
-  checks::finite(where, "options.R_human", options.R_human);
-  if (!(options.R_human.transpose() * options.R_human).isIdentity(1e-9) || options.R_human.determinant() < 0)
-    checks::fail(where, "options.R_human", "is not a rotation matrix (orthonormal, determinant +1)");
+  checks::rotation(where, "options.R_human", options.R_human);
   if (options.required_forces.size() > 0 && options.required_forces.rows() != 3)
     checks::fail(where, "options.required_forces",
                  "has " + std::to_string(options.required_forces.rows()) +

@@ -3,19 +3,20 @@
 #include <cmath>
 
 #include "capkit/capacity/checks.hpp"
+#include "limit_checks.hpp"
 
 namespace capkit::robots {
-namespace {
 
-// A metric needs finite limits: name the first joint without one.
-void require_finite(const std::string& where, const Robot& robot, const Eigen::VectorXd& min,
-                    const Eigen::VectorXd& max, const std::string& what) {
+void detail::require_finite_limits(const std::string& where, const Robot& robot, const Eigen::VectorXd& min,
+                                   const Eigen::VectorXd& max, const std::string& what) {
   for (Eigen::Index i = 0; i < min.size(); ++i)
     if (!std::isfinite(min(i)) || !std::isfinite(max(i)))
       checks::fail(where, "robot",
                    "has no finite " + what + " limit for joint '" +
                        robot.coordinate_names()[static_cast<std::size_t>(i)] + "'");
 }
+
+namespace {
 
 Eigen::VectorXd bias(const musculoskeletal::Evaluation& e, const RobotMetricOptions& options) {
   return options.gravity ? e.gravity : Eigen::VectorXd::Zero(e.gravity.size());
@@ -24,9 +25,9 @@ Eigen::VectorXd bias(const musculoskeletal::Evaluation& e, const RobotMetricOpti
 void check_limits(const Robot& robot, const std::string& where, bool velocity, bool torque,
                   bool position) {
   const RobotLimits& l = robot.limits();
-  if (velocity) require_finite(where, robot, l.dq_min, l.dq_max, "velocity");
-  if (torque) require_finite(where, robot, l.t_min, l.t_max, "torque");
-  if (position) require_finite(where, robot, l.q_min, l.q_max, "position");
+  if (velocity) detail::require_finite_limits(where, robot, l.dq_min, l.dq_max, "velocity");
+  if (torque) detail::require_finite_limits(where, robot, l.t_min, l.t_max, "torque");
+  if (position) detail::require_finite_limits(where, robot, l.q_min, l.q_max, "position");
 }
 
 robot::ReachableSpaceResult reachable_space_at(const Robot& robot, const musculoskeletal::Evaluation& e,
@@ -115,12 +116,8 @@ robot::TwoArmForcePolytopeResult two_arms(const std::string& where, const Robot&
                                           F&& combine) {
   check_limits(robot1, where, false, true, false);
   check_limits(robot2, where, false, true, false);
-  checks::finite(where, "R1", R1);
-  checks::finite(where, "R2", R2);
-  if (!(R1.transpose() * R1).isIdentity(1e-9) || R1.determinant() < 0)
-    checks::fail(where, "R1", "is not a rotation matrix");
-  if (!(R2.transpose() * R2).isIdentity(1e-9) || R2.determinant() < 0)
-    checks::fail(where, "R2", "is not a rotation matrix");
+  checks::rotation(where, "R1", R1);
+  checks::rotation(where, "R2", R2);
   const musculoskeletal::Evaluation e1 = robot1.evaluate(q1), e2 = robot2.evaluate(q2);
   const RobotLimits &l1 = robot1.limits(), &l2 = robot2.limits();
   return combine(Eigen::MatrixXd(R1 * e1.J), Eigen::MatrixXd(R2 * e2.J), l1.t_min, l1.t_max, l2.t_min,

@@ -31,6 +31,20 @@ TEST(Checks, BoundsNameTheArgumentAndNeverSwap) {
             "(limits are never swapped)");
 }
 
+TEST(Checks, RotationsAreOrthonormalWithDeterminantOne) {
+  const Eigen::Matrix3d R = (Eigen::Matrix3d() << 0, -1, 0, 1, 0, 0, 0, 0, 1).finished();  // 90° about z
+  EXPECT_NO_THROW(checks::rotation("r", "R", R));
+  const std::string expected = "r: argument 'R' is not a rotation matrix (orthonormal, determinant +1)";
+  EXPECT_EQ(message_of([&] { checks::rotation("r", "R", 2 * R); }), expected);
+  EXPECT_EQ(message_of([&] { checks::rotation("r", "R", -R); }), expected);  // a reflection
+  EXPECT_EQ(message_of([&] { checks::rotation("r", "R", Eigen::Matrix2d::Identity()); }),
+            "r: argument 'R' is 2x2, expected 3x3");
+  Eigen::Matrix3d bad = R;
+  bad(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(message_of([&] { checks::rotation("r", "R", bad); }),
+            "r: argument 'R' has a non-finite entry nan at (0, 0), expected finite numbers");
+}
+
 TEST(Checks, NonFiniteEntriesAreLocated) {
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(2, 3);
   m(1, 2) = std::numeric_limits<double>::quiet_NaN();

@@ -65,6 +65,9 @@ void bounds(const std::string& where, const std::string& min_name,
             const Eigen::Ref<const Eigen::VectorXd>& min, const std::string& max_name,
             const Eigen::Ref<const Eigen::VectorXd>& max, Eigen::Index size, const std::string& why);
 
+/// R is a finite 3 × 3 rotation matrix: orthonormal (RᵀR = I within 1e-9), determinant +1.
+void rotation(const std::string& where, const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& R);
+
 /// A scalar is finite and >= 0 (or > 0 when strict).
 void non_negative(const std::string& where, const std::string& name, double value,
                   bool strict = false);
