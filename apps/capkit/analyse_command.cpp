@@ -19,6 +19,7 @@
 #include "capkit/arguments.hpp"
 #include "capkit/case_metrics.hpp"
 #include "capkit/command.hpp"
+#include "capkit/human_posture.hpp"
 #ifdef CAPKIT_WITH_ROBOTS
 #include "capkit/analyse_robot.hpp"
 #endif
@@ -115,20 +116,10 @@ std::string summary(const std::vector<int>&, const capkit::Ellipsoid& e) {
 int analyse_musculoskeletal(const Arguments& a) {
   const msk::Evaluator evaluator(msk::load_model(a.model));
   const msk::Model& model = evaluator.model();
-  Eigen::VectorXd q = evaluator.default_posture();
-  std::string posture_name = "default";
-  if (!a.posture.empty()) {
-    q = evaluator.posture(a.posture);
-    posture_name = a.posture;
-  } else if (a.q) {
-    if (a.q->size() != evaluator.dof())
-      throw UsageError("--q has " + std::to_string(a.q->size()) + " values, model '" + model.name + "' has " +
-                       std::to_string(evaluator.dof()) + " independent coordinates");
-    q = *a.q;
-    posture_name = "q";
-  }
-  const std::string frame = !a.frame.empty() ? a.frame : model.end_effector;
-  if (frame.empty()) throw UsageError("model '" + model.name + "' names no end_effector: give --frame");
+  const HumanPosture chosen = human_posture(evaluator, a.posture, a.q, a.frame);
+  const Eigen::VectorXd& q = chosen.q;
+  const std::string& posture_name = chosen.name;
+  const std::string& frame = chosen.frame;
   const msk::Evaluation ev = msk::evaluate(evaluator, q, {frame});
   const msk::TaskSpace task = msk::task_space(ev, a.task_axes);
 

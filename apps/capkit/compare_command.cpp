@@ -24,6 +24,7 @@
 #include "capkit/case_file.hpp"
 #include "capkit/case_metrics.hpp"
 #include "capkit/command.hpp"
+#include "capkit/human_posture.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/robots/comparison.hpp"
 #include "capkit/robots/urdf.hpp"
@@ -84,15 +85,9 @@ json polytope(const Polytope& p, json report) { return result_to_json({p, std::n
 int run(const std::vector<std::string>& args) {
   const Arguments a = parse(args);
   const msk::Evaluator human(msk::load_model(a.human));
-  Eigen::VectorXd q = a.posture.empty() ? human.default_posture() : human.posture(a.posture);
-  if (a.q) {
-    if (a.q->size() != human.dof())
-      throw UsageError("--q has " + std::to_string(a.q->size()) + " values, the human model has " +
-                       std::to_string(human.dof()) + " independent coordinates");
-    q = *a.q;
-  }
-  const std::string frame = a.frame.empty() ? human.model().end_effector : a.frame;
-  if (frame.empty()) throw UsageError("model '" + human.model().name + "' names no end_effector: give --frame");
+  const HumanPosture chosen = human_posture(human, a.posture, a.q, a.frame);
+  const Eigen::VectorXd& q = chosen.q;
+  const std::string& frame = chosen.frame;
   const robots::Robot robot = robots::load_urdf(a.robot, a.chain);
   Eigen::VectorXd q_robot = robot.default_posture();
   if (a.robot_q) {

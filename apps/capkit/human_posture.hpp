@@ -1,0 +1,25 @@
+#pragma once
+// The posture and end-effector frame of a musculoskeletal model chosen on the command line
+// (--posture NAME | --q "v1 ...", --frame NAME), shared by `capkit analyse` and `capkit compare`.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "capkit/musculoskeletal/evaluator.hpp"
+
+namespace capkit::app {
+
+struct HumanPosture {
+  Eigen::VectorXd q;
+  std::string name;   ///< the posture's name, "q" for --q, "default" otherwise
+  std::string frame;  ///< --frame, else the model's end_effector
+};
+
+/// The named posture, or q, or the default posture; the frame, or the model's end effector.
+/// @throws UsageError for a q of the wrong size or a model without end effector and no frame;
+///         the evaluator's errors for an unknown posture name.
+[[nodiscard]] HumanPosture human_posture(const musculoskeletal::Evaluator& evaluator, const std::string& posture,
+                                         const std::optional<Eigen::VectorXd>& q, const std::string& frame);
+
+}  // namespace capkit::app
