@@ -38,13 +38,25 @@ struct BoundedSimplex::Impl {
   std::vector<Eigen::Index> head;       // basic variable of each basis row
   std::vector<VariableStatus> status;   // of every z
   Eigen::VectorXd z;                    // values of every z
-  Eigen::MatrixXd Binv;                 // inverse of the basis matrix W(:, head)
+  Eigen::MatrixXd Binv;                 // inverse of the basis matrix W(:, head), when inverse_ready
+  bool inverse_ready = false;           // false after a fresh LU until the first pivot needs it
   int updates = 0;                      // product-form updates since the last LU
   bool fresh = false;                   // basic values recomputed since the last move
   Eigen::VectorXd may_increase, may_decrease, score;  // pricing masks and scores
   Eigen::VectorXd cost, cost_basic, dual, reduced, alpha, rhs, basic_values, row_alpha, rho;
   Eigen::MatrixXd basis_matrix;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  // The factorisation of the last warm start (its statuses, LU, and inverse once built): runs of
+  // LPs warm-started from one basis (ICHM: the facets around one new vertex) skip the LU. A hit
+  // restores exactly what refactor() computes, so a result still depends only on (c, warm start).
+  struct WarmFactor {
+    std::vector<VariableStatus> statuses;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+    Eigen::MatrixXd inverse;
+    bool has_inverse = false;
+    bool valid = false;
+  } warm_factor;
+  bool factor_is_warm = false;  // lu is warm_factor.lu (no refactorisation since)
 
   Impl(LinearProgram p, LpOptions o)
       : program(std::move(p)),
@@ -140,10 +152,12 @@ struct BoundedSimplex::Impl {
   // Fresh LU of the basis matrix; recomputes every value from the nonbasic ones.
   // False if the basis matrix is singular.
   bool refactor() {
+    factor_is_warm = false;
     updates = 0;
     for (Eigen::Index k = 0; k < N; ++k)
       z(k) = status_of(k) == VariableStatus::basic ? 0.0 : nonbasic_value(k);
     if (m == 0) {  // a box: no basis
+      inverse_ready = true;  // the empty one
       fresh = true;
       return true;
     }
@@ -153,13 +167,59 @@ struct BoundedSimplex::Impl {
     lu.compute(basis_matrix);
     const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
     if (!(pivots.minCoeff() > 1e-11 * pivots.maxCoeff())) return false;
-    if (m <= 16) {  // column by column: vector triangular solves beat the blocked ones here
-      for (Eigen::Index j = 0; j < m; ++j) Binv.col(j) = lu.solve(Eigen::VectorXd::Unit(m, j));
-    } else {
-      Binv = lu.inverse();
-    }
+    inverse_ready = false;  // a solve from an optimal warm start never needs it
     recompute_basic_values();
     return true;
+  }
+
+  // refactor() for a loaded warm start, from warm_factor when it holds the same basis.
+  bool refactor_warm_start() {
+    if (m == 0 || !warm_factor.valid || warm_factor.statuses != status) {
+      warm_factor.valid = false;
+      if (!refactor()) return false;
+      if (m == 0) return true;
+      warm_factor.statuses = status;
+      warm_factor.lu = lu;
+      warm_factor.has_inverse = false;
+      warm_factor.valid = true;
+      factor_is_warm = true;
+      return true;
+    }
+    updates = 0;
+    for (Eigen::Index k = 0; k < N; ++k)
+      z(k) = status_of(k) == VariableStatus::basic ? 0.0 : nonbasic_value(k);
+    lu = warm_factor.lu;
+    factor_is_warm = true;
+    inverse_ready = false;
+    recompute_basic_values();
+    return true;
+  }
+
+  // The explicit inverse from the current LU, before the first pivot after a refactorisation.
+  void ensure_inverse() {
+    if (inverse_ready) return;
+    if (factor_is_warm && warm_factor.has_inverse) {
+      Binv = warm_factor.inverse;
+    } else {
+      if (m <= 16) {  // column by column: vector triangular solves beat the blocked ones here
+        for (Eigen::Index j = 0; j < m; ++j) Binv.col(j) = lu.solve(Eigen::VectorXd::Unit(m, j));
+      } else {
+        Binv = lu.inverse();
+      }
+      if (factor_is_warm) {
+        warm_factor.inverse = Binv;
+        warm_factor.has_inverse = true;
+      }
+    }
+    inverse_ready = true;
+  }
+
+  // π = B⁻ᵀ c_B (through the LU while the inverse is not built).
+  void compute_dual() {
+    if (inverse_ready)
+      dual.noalias() = Binv.transpose() * cost_basic;
+    else
+      dual = lu.transpose().solve(cost_basic);
   }
 
   // The basic values from the nonbasic ones through the current inverse: removes the drift of
@@ -168,7 +228,10 @@ struct BoundedSimplex::Impl {
     for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = 0.0;
     rhs.noalias() = W * z;  // (negated below: −(W z) would evaluate into a temporary)
     rhs = -rhs;
-    basic_values.noalias() = Binv * rhs;
+    if (inverse_ready)
+      basic_values.noalias() = Binv * rhs;
+    else
+      basic_values = lu.solve(rhs);
     for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = basic_values(i);
     fresh = true;
   }
@@ -203,7 +266,7 @@ struct BoundedSimplex::Impl {
       } else {
         for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
       }
-      dual.noalias() = Binv.transpose() * cost_basic;
+      compute_dual();
       reduced.noalias() = Wt * dual;
       if (phase1)
         reduced = -reduced;
@@ -230,6 +293,7 @@ struct BoundedSimplex::Impl {
       if (iterations >= options.max_iterations) return Outcome::iteration_limit;
       ++iterations;
       const double direction = reduced(entering) < 0.0 ? 1.0 : -1.0;
+      ensure_inverse();
       alpha.noalias() = Binv * W.col(entering);
       // Harris pass 1: the largest step keeping every basic variable within ptol of its bounds.
       double step_bound = kInf;
@@ -308,7 +372,7 @@ struct BoundedSimplex::Impl {
   // nonbasic variable may move in an allowed direction with a reduced cost beyond the tolerance).
   bool dual_feasible() {
     for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
-    dual.noalias() = Binv.transpose() * cost_basic;
+    compute_dual();
     reduced.noalias() = Wt * dual;
     reduced = cost - reduced;
     score.noalias() = may_increase.cwiseProduct(-reduced).cwiseMax(may_decrease.cwiseProduct(reduced));
@@ -342,6 +406,7 @@ struct BoundedSimplex::Impl {
         return Outcome::singular;
       const Eigen::Index leaving = head_of(r);
       const double sense = target > z(leaving) ? 1.0 : -1.0;  // z_leaving must go up (+1) or down
+      ensure_inverse();
       rho = Binv.row(r).transpose();
       row_alpha.noalias() = Wt * rho;  // row r of B⁻¹W: z_leaving changes by −α_rj per unit of z_j
       // Variable j may enter moving in direction sign(−sense α_rj) (which moves z_leaving towards
@@ -475,23 +540,28 @@ struct BoundedSimplex::Impl {
   // Phase 1 if needed, then phase 2, from warm_start (else, or if that fails, phase 1's basis).
   // With `rows`, the row bounds are replaced for this solve, and the fallback is phase 1 from the
   // slack basis (the constructor's phase 1 was for the program's own bounds).
-  LpResult solve(const char* where, const Eigen::Ref<const Eigen::VectorXd>& c, double sense,
-                 const LpBasis* warm_start, const RowBounds* rows = nullptr) {
+  // Writes into `result`, reusing its storage.
+  void solve(const char* where, const Eigen::Ref<const Eigen::VectorXd>& c, double sense,
+             const LpBasis* warm_start, const RowBounds* rows, LpResult& result) {
     lp_detail::check_objective(where, program, c);
     if (rows != nullptr) check_row_bounds(where, *rows);
     if (warm_start != nullptr) lp_detail::check_basis(where, "warm_start", program, *warm_start);
-    LpResult result;
+    result.objective = std::numeric_limits<double>::quiet_NaN();
+    result.iterations = 0;
+    result.basis.columns.clear();
+    result.basis.rows.clear();
     if (rows == nullptr && phase_one_result.status != LpStatus::optimal) {
       result.status = phase_one_result.status;
       result.x = phase_one_result.x;
       result.message = phase_one_result.message;
-      return result;
+      return;
     }
     if (rows != nullptr) {
       lower.tail(m) = rows->lower.cwiseProduct(scaled.row_scale);
       upper.tail(m) = rows->upper.cwiseProduct(scaled.row_scale);
     }
-    cost.head(n) = -sense * scaled.objective(c);  // minimise cost · z
+    scaled.objective(c, cost.head(n));  // minimise cost · z
+    cost.head(n) *= -sense;
     cost.tail(m).setZero();
     std::string note;  // what happened to the warm start, if anything
     int iterations = 0;
@@ -507,7 +577,7 @@ struct BoundedSimplex::Impl {
         load_basis(phase_one_result.basis);
       else
         load_slack_basis();
-      if (!refactor()) {
+      if (!(from_warm_start ? refactor_warm_start() : refactor())) {
         note += "the warm start basis is singular, started from the phase 1 basis; ";
         continue;
       }
@@ -537,7 +607,8 @@ struct BoundedSimplex::Impl {
     }
     result.iterations = iterations;
     result.x = z.head(n).cwiseProduct(scaled.col_scale);
-    result.message.reserve(note.size() + 96);  // one allocation for the message
+    result.message.clear();
+    result.message.reserve(note.size() + 96);  // at most one allocation for the message
     result.message += note;
     result.message += "BoundedSimplex: ";
     switch (outcome) {
@@ -572,13 +643,14 @@ struct BoundedSimplex::Impl {
         break;
     }
     if (outcome == Outcome::optimal || outcome == Outcome::unbounded ||
-        outcome == Outcome::iteration_limit)
-      result.basis = current_basis();
+        outcome == Outcome::iteration_limit) {
+      result.basis.columns.assign(status.begin(), status.begin() + n);
+      result.basis.rows.assign(status.begin() + n, status.end());
+    }
     if (rows != nullptr) {  // the program's own bounds again
       lower.tail(m) = scaled.row_lower;
       upper.tail(m) = scaled.row_upper;
     }
-    return result;
   }
 };
 
@@ -605,30 +677,62 @@ BoundedSimplex& BoundedSimplex::operator=(const BoundedSimplex& other) {
 BoundedSimplex::BoundedSimplex(BoundedSimplex&&) noexcept = default;
 BoundedSimplex& BoundedSimplex::operator=(BoundedSimplex&&) noexcept = default;
 
+void BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start,
+                              LpResult& result) {
+  impl_->solve("BoundedSimplex::maximize", c, 1.0, warm_start, nullptr, result);
+}
+
+void BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start,
+                              LpResult& result) {
+  impl_->solve("BoundedSimplex::minimize", c, -1.0, warm_start, nullptr, result);
+}
+
+void BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                              const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                              const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                              const LpBasis* warm_start, LpResult& result) {
+  const Impl::RowBounds rows{row_lower, row_upper};
+  impl_->solve("BoundedSimplex::maximize", c, 1.0, warm_start, &rows, result);
+}
+
+void BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                              const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                              const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                              const LpBasis* warm_start, LpResult& result) {
+  const Impl::RowBounds rows{row_lower, row_upper};
+  impl_->solve("BoundedSimplex::minimize", c, -1.0, warm_start, &rows, result);
+}
+
 LpResult BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
                                   const LpBasis* warm_start) {
-  return impl_->solve("BoundedSimplex::maximize", c, 1.0, warm_start);
+  LpResult result;
+  maximize(c, warm_start, result);
+  return result;
 }
 
 LpResult BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
                                   const LpBasis* warm_start) {
-  return impl_->solve("BoundedSimplex::minimize", c, -1.0, warm_start);
+  LpResult result;
+  minimize(c, warm_start, result);
+  return result;
 }
 
 LpResult BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
                                   const Eigen::Ref<const Eigen::VectorXd>& row_lower,
                                   const Eigen::Ref<const Eigen::VectorXd>& row_upper,
                                   const LpBasis* warm_start) {
-  const Impl::RowBounds rows{row_lower, row_upper};
-  return impl_->solve("BoundedSimplex::maximize", c, 1.0, warm_start, &rows);
+  LpResult result;
+  maximize(c, row_lower, row_upper, warm_start, result);
+  return result;
 }
 
 LpResult BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
                                   const Eigen::Ref<const Eigen::VectorXd>& row_lower,
                                   const Eigen::Ref<const Eigen::VectorXd>& row_upper,
                                   const LpBasis* warm_start) {
-  const Impl::RowBounds rows{row_lower, row_upper};
-  return impl_->solve("BoundedSimplex::minimize", c, -1.0, warm_start, &rows);
+  LpResult result;
+  minimize(c, row_lower, row_upper, warm_start, result);
+  return result;
 }
 
 const LpResult& BoundedSimplex::phase_one() const { return impl_->phase_one_result; }

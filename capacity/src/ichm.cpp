@@ -8,11 +8,9 @@
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
-#include <deque>
 #include <map>
 #include <memory>
 #include <sstream>
-#include <unordered_map>
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
@@ -361,8 +359,12 @@ Reduction reduce(const IchmProblem& p) {
 // Support values h_X(u) = max uᵀx, one LP each, warm-started from the basis of an earlier optimum.
 // ------------------------------------------------------------------------------------------------
 
+// A point or direction of the output space (dimension ≤ 6), kept off the heap.
+using OutputVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
 struct Optimum {
-  Eigen::VectorXd x, y, z;
+  OutputVector x;
+  Eigen::VectorXd y, z;  // z only in the z-form (see SupportSolver::z_of)
   double value = 0;  // uᵀx
   int basis = -1;    // index into SupportSolver::bases (-1: no basis, the LP has no rows)
 };
@@ -370,6 +372,7 @@ struct Optimum {
 class SupportSolver {
  public:
   explicit SupportSolver(const Reduction& r) : r_(r) {
+    bases_.reserve(4096);
     if (r.z_form) {
       const Eigen::VectorXd zero = Eigen::VectorXd::Zero(r.D.rows());
       solver_ = std::make_unique<LpEngine>(LinearProgram(r.D, zero, zero, r.dual_lower, r.dual_upper));
@@ -380,84 +383,103 @@ class SupportSolver {
     }
   }
 
-  // The LP in direction u (dim), warm-started from bases[warm] when warm >= 0.
-  Optimum maximize(const Eigen::VectorXd& u, int warm) {
+  // The LP in direction u (dim), warm-started from the basis of optimum `warm` when warm >= 0.
+  Optimum maximize(const OutputVector& u, int warm) {
     ++lp_count;
     Optimum o = r_.z_form ? maximize_z(u, warm) : maximize_y(u, warm);
     o.value = u.dot(o.x);
     return o;
   }
 
+  // z at an optimum (in the y-form computed here, for the few optima that become vertices).
+  [[nodiscard]] Eigen::VectorXd z_of(const Optimum& o) const {
+    return r_.z_form ? o.z : Eigen::VectorXd(r_.ZB * o.y + r_.Zb);
+  }
+
   int lp_count = 0;
   long simplex_iterations = 0;
-  std::vector<LpBasis> bases;
 
  private:
-  const LpBasis* warm_start(int warm) const {
-    return warm >= 0 ? &bases[static_cast<std::size_t>(warm)] : nullptr;
+  // The optimal bases, one after another in one array (columns then rows, n + m statuses each),
+  // and one LpBasis that a warm start is copied into: no allocation per LP.
+  const LpBasis* warm_start(int warm) {
+    if (warm < 0) return nullptr;
+    const auto n = static_cast<std::size_t>(solver_->program().num_variables());
+    const auto m = static_cast<std::size_t>(solver_->program().num_rows());
+    const auto first = bases_.begin() + static_cast<std::ptrdiff_t>(warm) * static_cast<std::ptrdiff_t>(n + m);
+    warm_.columns.assign(first, first + static_cast<std::ptrdiff_t>(n));
+    warm_.rows.assign(first + static_cast<std::ptrdiff_t>(n), first + static_cast<std::ptrdiff_t>(n + m));
+    return &warm_;
   }
-  int keep(LpBasis&& basis) {
-    bases.push_back(std::move(basis));
-    return static_cast<int>(bases.size()) - 1;
+  int keep(const LpBasis& basis) {
+    bases_.insert(bases_.end(), basis.columns.begin(), basis.columns.end());
+    bases_.insert(bases_.end(), basis.rows.begin(), basis.rows.end());
+    return stored_++;
   }
 
-  Optimum maximize_y(const Eigen::VectorXd& u, int warm) {
+  Optimum maximize_y(const OutputVector& u, int warm) {
     Optimum o;
-    const Eigen::VectorXd cost = r_.C.transpose() * u;
+    cost_.noalias() = r_.C.transpose() * u;
     if (!solver_) {  // a box: the optimum is a corner, no simplex needed
-      o.y = (cost.array() >= 0).select(r_.y_max, r_.y_min);
+      o.y = (cost_.array() >= 0).select(r_.y_max, r_.y_min);
     } else {
-      LpResult result = solver_->maximize(cost, warm_start(warm));
-      simplex_iterations += result.iterations;
-      if (result.status == LpStatus::infeasible)
+      solver_->maximize(cost_, warm_start(warm), result_);
+      simplex_iterations += result_.iterations;
+      if (result_.status == LpStatus::infeasible)
         throw EmptySet("ichm: the constraint set is empty (the LP over y is infeasible: " +
-                       result.message + ")");
-      if (!result.optimal())
-        throw SolverError("ichm: an LP failed with status " + to_string(result.status) + ": " +
-                          result.message);
-      o.y = std::move(result.x);
-      o.basis = keep(std::move(result.basis));
+                       result_.message + ")");
+      if (!result_.optimal())
+        throw SolverError("ichm: an LP failed with status " + to_string(result_.status) + ": " +
+                          result_.message);
+      o.y = result_.x;
+      o.basis = keep(result_.basis);
     }
-    o.x = r_.C * o.y + r_.c0;
-    o.z = r_.ZB * o.y + r_.Zb;
+    o.x.noalias() = r_.C * o.y;
+    o.x += r_.c0;
     return o;
   }
 
   // The dual min costᵀλ, D λ = w = Pᵀu; z is its row multiplier, from the optimal basis: every
   // basic λⱼ makes its row active (Dⱼᵀ z = costⱼ), every basic row slack has zero multiplier.
-  Optimum maximize_z(const Eigen::VectorXd& u, int warm) {
-    const Eigen::VectorXd w = r_.P.transpose() * u;
-    LpResult result = solver_->minimize(r_.dual_cost, w, w, warm_start(warm));
-    simplex_iterations += result.iterations;
-    if (result.status == LpStatus::unbounded)
+  Optimum maximize_z(const OutputVector& u, int warm) {
+    cost_.noalias() = r_.P.transpose() * u;  // the right-hand side w
+    solver_->minimize(r_.dual_cost, cost_, cost_, warm_start(warm), result_);
+    simplex_iterations += result_.iterations;
+    if (result_.status == LpStatus::unbounded)
       throw EmptySet("ichm: the constraint set is empty (the LP over z is infeasible: its dual is "
                      "unbounded)");
-    if (!result.optimal())
+    if (!result_.optimal())
       throw SolverError("ichm: an LP (the dual of the LP over z) failed with status " +
-                        to_string(result.status) + ": " + result.message);
+                        to_string(result_.status) + ": " + result_.message);
     const Eigen::Index m = r_.D.rows();
     Eigen::MatrixXd& E = system_;
     E.setZero(m, m);
     Eigen::VectorXd e = Eigen::VectorXd::Zero(m);
     Eigen::Index row = 0;
-    for (std::size_t j = 0; j < result.basis.columns.size(); ++j)
-      if (result.basis.columns[j] == VariableStatus::basic) {
+    const LpBasis& basis = result_.basis;
+    for (std::size_t j = 0; j < basis.columns.size(); ++j)
+      if (basis.columns[j] == VariableStatus::basic) {
         E.row(row) = r_.D.col(static_cast<Eigen::Index>(j)).transpose();
         e(row++) = r_.dual_cost(static_cast<Eigen::Index>(j));
       }
-    for (std::size_t i = 0; i < result.basis.rows.size(); ++i)
-      if (result.basis.rows[i] == VariableStatus::basic) E(row++, static_cast<Eigen::Index>(i)) = 1;
+    for (std::size_t i = 0; i < basis.rows.size(); ++i)
+      if (basis.rows[i] == VariableStatus::basic) E(row++, static_cast<Eigen::Index>(i)) = 1;
     lu_.compute(E);
     Optimum o;
     o.z = lu_.solve(e);
     o.y = r_.Yz * o.z + r_.y0;
     o.x = r_.P * o.z;
-    o.basis = keep(std::move(result.basis));
+    o.basis = keep(basis);
     return o;
   }
 
   const Reduction& r_;
   std::unique_ptr<LpEngine> solver_;
+  LpResult result_;                    // reused by every solve
+  Eigen::VectorXd cost_;               // the LP's objective (y-form) or right-hand side (z-form)
+  std::vector<VariableStatus> bases_;  // see warm_start()
+  int stored_ = 0;
+  LpBasis warm_;
   Eigen::MatrixXd system_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
@@ -467,8 +489,8 @@ class SupportSolver {
 // is never rebuilt. Qhull's messages go to a memory stream and into the exception text.
 // ------------------------------------------------------------------------------------------------
 
-// A vector of the (≤ 6-D) hull coordinates, kept off the heap: the hull is read every round.
-using HullVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+// The (≤ 6-D) hull coordinates: the hull is read every round.
+using HullVector = OutputVector;
 
 struct HullFacet {
   unsigned id = 0;            // Qhull's facet id (never reused)
@@ -501,9 +523,14 @@ class IncrementalHull {
  public:
   // The hull of the columns of `points` (k × n, k >= 2); `ids` gives each column's point index.
   // Facets whose centrums are within `merge_distance` of a neighbour's hyperplane are merged
-  // (Qhull's 'C-n'), so coplanar facets of the exact set come out as one.
-  IncrementalHull(const Eigen::MatrixXd& points, const std::vector<int>& ids, double merge_distance)
-      : k_(static_cast<int>(points.rows())), initial_(points) {
+  // (Qhull's 'C-n'), so coplanar facets of the exact set come out as one. Qhull works on the
+  // points divided by `scale` (the extent of the set), so that its decisions do not depend on
+  // the units; offsets are returned in the units of the points.
+  IncrementalHull(const Eigen::MatrixXd& points, const std::vector<int>& ids, double merge_distance,
+                  double scale)
+      : k_(static_cast<int>(points.rows())), scale_(scale), initial_(points / scale),
+        initial_ids_(ids) {
+    merge_distance /= scale;
     errfile_ = open_memstream(&buffer_, &buffer_size_);
     qh_zero(qh_, errfile_);
     char flags[64];
@@ -512,8 +539,6 @@ class IncrementalHull {
                                       False, flags, nullptr, errfile_);
     started_ = true;
     if (exitcode != 0) fail("building the initial hull", exitcode);
-    for (Eigen::Index j = 0; j < initial_.cols(); ++j)
-      id_of_.emplace(initial_.col(j).data(), ids[static_cast<std::size_t>(j)]);
   }
   ~IncrementalHull() {
     if (started_) {
@@ -528,12 +553,14 @@ class IncrementalHull {
   IncrementalHull& operator=(const IncrementalHull&) = delete;
 
   // Adds point ξ with index `id`; false if it lies inside the current hull.
-  bool add(const Eigen::VectorXd& xi, int id) {
-    added_.emplace_back(xi);
-    double* point = added_.back().data();
+  // The point is stored with its index after its k coordinates (Qhull reads only those k).
+  bool add(const HullVector& xi, int id) {
+    added_.push_back(std::make_unique<double[]>(static_cast<std::size_t>(k_) + 1));
+    double* point = added_.back().get();
+    for (int i = 0; i < k_; ++i) point[i] = xi(i) / scale_;
+    point[k_] = id;
     const int status = add_point_c(qh_, point);
     if (status < 0) fail("adding a vertex", status);
-    if (status == 1) id_of_.emplace(point, id);
     return status == 1;
   }
 
@@ -550,7 +577,7 @@ class IncrementalHull {
       f.id = facet->id;
       f.normal = Eigen::Map<const Eigen::VectorXd>(facet->normal, k_);
       f.first_vertex = id(SETfirstt_(facet->vertices, vertexT)->point);
-      f.offset = -facet->offset;
+      f.offset = -facet->offset * scale_;
       if (detailed) {
         FOREACHvertex_(facet->vertices) f.vertices.push_back(id(vertex->point));
         std::sort(f.vertices.begin(), f.vertices.end());
@@ -574,7 +601,12 @@ class IncrementalHull {
   }
 
  private:
-  int id(const double* point) const { return id_of_.at(point); }
+  int id(const double* point) const {
+    const double* first = initial_.data();
+    if (point >= first && point < first + initial_.size())
+      return initial_ids_[static_cast<std::size_t>((point - first) / k_)];
+    return static_cast<int>(point[k_]);
+  }
   [[noreturn]] void fail(const char* what, int exitcode) {
     std::fflush(errfile_);
     throw SolverError(std::string("ichm: Qhull failed ") + what + " (exit code " +
@@ -582,9 +614,10 @@ class IncrementalHull {
   }
 
   int k_;
+  double scale_;
   Eigen::MatrixXd initial_;                  // Qhull points into it: never resized
-  std::deque<Eigen::VectorXd> added_;        // stable addresses for the added points
-  std::unordered_map<const double*, int> id_of_;
+  std::vector<int> initial_ids_;             // the point index of each column of initial_
+  std::vector<std::unique_ptr<double[]>> added_;  // k coordinates and the point index each
   qhT qh_storage_{};
   qhT* qh_ = &qh_storage_;
   bool started_ = false;
@@ -597,6 +630,7 @@ struct MeasuredFacet {
   HullVector normal;
   double offset = 0;
   double gap = 0;  // h_X(normal) − offset
+  bool measured = false;
 };
 
 // Orthonormal basis of the columns of `vectors` (dim × n) whose singular values exceed `eps`.
@@ -650,9 +684,12 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
   report.tolerance_requested = options.tolerance;
 
   std::vector<Optimum> points;               // every LP optimum (the candidate vertices)
-  std::vector<Eigen::VectorXd> directions;   // every direction solved (outer half-spaces)
+  std::vector<OutputVector> directions;      // every direction solved (outer half-spaces)
   std::vector<double> supports;
-  auto solve = [&](const Eigen::VectorXd& u, int warm) -> const Optimum& {
+  points.reserve(256);
+  directions.reserve(256);
+  supports.reserve(256);
+  auto solve = [&](const OutputVector& u, int warm) -> const Optimum& {
     points.push_back(lp.maximize(u, warm));
     directions.push_back(u);
     supports.push_back(points.back().value);
@@ -713,14 +750,14 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
     final_vertices.push_back(0);
   } else {
     std::vector<bool> unknown;
-    std::unordered_map<unsigned, MeasuredFacet> gap_of;  // measured facet gaps by Qhull facet id
+    std::vector<MeasuredFacet> gap_of;  // measured facet gaps by Qhull facet id (ids are small)
     Eigen::MatrixXd Xi(kdim, static_cast<Eigen::Index>(points.size()));
     std::vector<int> ids(points.size());
     for (std::size_t j = 0; j < points.size(); ++j) {
       Xi.col(static_cast<Eigen::Index>(j)) = Q.transpose() * (points[j].x - origin);
       ids[j] = static_cast<int>(j);
     }
-    IncrementalHull hull(Xi, ids, eps);
+    IncrementalHull hull(Xi, ids, eps, diagonal > 0 ? diagonal : 1.0);
     ++report.hull_computations;
     while (true) {
       ++report.rounds;
@@ -728,12 +765,13 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
       final_gaps.assign(facets.size(), 0.0);
       unknown.assign(facets.size(), false);
       std::vector<int> fresh;  // this round's new vertices (indices into points)
+      std::vector<HullVector> fresh_xi;  // and their hull coordinates
       for (std::size_t f = 0; f < facets.size(); ++f) {
         const HullFacet& facet = facets[f];
-        const auto cached = gap_of.find(facet.id);  // the same facet, if its plane is unchanged
-        if (cached != gap_of.end() && cached->second.offset == facet.offset &&
-            cached->second.normal == facet.normal) {
-          final_gaps[f] = cached->second.gap;
+        if (facet.id >= gap_of.size()) gap_of.resize(2 * facet.id + 64);
+        const MeasuredFacet& cached = gap_of[facet.id];  // the same facet, if its plane is unchanged
+        if (cached.measured && cached.offset == facet.offset && cached.normal == facet.normal) {
+          final_gaps[f] = cached.gap;
           continue;
         }
         if (lp.lp_count >= options.max_lps) {
@@ -741,17 +779,30 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
           unknown[f] = true;
           continue;
         }
-        const Eigen::VectorXd u = Q * facet.normal;
+        // A facet that one of this round's new vertices sees is deleted when that vertex is
+        // added: its LP would be wasted. (If Qhull keeps it after all, the next round measures it;
+        // the last round has no new vertices, so every final facet is measured.)
+        bool doomed = false;
+        for (const HullVector& xi : fresh_xi)
+          if (facet.normal.dot(xi) - facet.offset > tol) {
+            doomed = true;
+            break;
+          }
+        if (doomed) continue;
+        const OutputVector u = Q * facet.normal;
         const int warm = points[static_cast<std::size_t>(facet.first_vertex)].basis;
         const Optimum& o = solve(u, warm);
         const double gap = o.value - u.dot(origin) - facet.offset;
         final_gaps[f] = gap;
-        gap_of[facet.id] = MeasuredFacet{facet.normal, facet.offset, gap};
-        if (gap > tol) fresh.push_back(static_cast<int>(points.size()) - 1);
+        gap_of[facet.id] = MeasuredFacet{facet.normal, facet.offset, gap, true};
+        if (gap > tol) {
+          fresh.push_back(static_cast<int>(points.size()) - 1);
+          fresh_xi.push_back(Q.transpose() * (o.x - origin));
+        }
       }
       if (fresh.empty()) break;
-      for (int j : fresh)  // a point found by two facets, or swallowed by an earlier one, is skipped
-        hull.add(Q.transpose() * (points[static_cast<std::size_t>(j)].x - origin), j);
+      for (std::size_t i = 0; i < fresh.size(); ++i)  // a point found twice, or swallowed, is skipped
+        hull.add(fresh_xi[i], fresh[i]);
     }
     final_vertices = hull.vertices();
     final_facets = hull.facets(true);
@@ -790,7 +841,7 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
     const Optimum& o = points[static_cast<std::size_t>(final_vertices[static_cast<std::size_t>(j)])];
     V.col(j) = o.x;
     Y.col(j) = o.y;
-    Z.col(j) = o.z;
+    Z.col(j) = lp.z_of(o);
   }
   result.y = Y;
   if (kdim == dim && dim >= 2) {

@@ -38,10 +38,15 @@ struct ScaledProgram {
 
   /// The scaled objective (σ ∘ c) / max|σ ∘ c| (zero stays zero).
   [[nodiscard]] Eigen::VectorXd objective(const Eigen::Ref<const Eigen::VectorXd>& c) const {
-    Eigen::VectorXd scaled = c.cwiseProduct(col_scale);
-    const double s = scaled.size() > 0 ? scaled.cwiseAbs().maxCoeff() : 0.0;
-    if (s > 0.0) scaled /= s;
+    Eigen::VectorXd scaled(c.size());
+    objective(c, scaled);
     return scaled;
+  }
+  /// The same, written into `out` (c.size() entries).
+  void objective(const Eigen::Ref<const Eigen::VectorXd>& c, Eigen::Ref<Eigen::VectorXd> out) const {
+    out = c.cwiseProduct(col_scale);
+    const double s = out.size() > 0 ? out.cwiseAbs().maxCoeff() : 0.0;
+    if (s > 0.0) out /= s;
   }
 };
 

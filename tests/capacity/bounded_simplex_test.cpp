@@ -539,6 +539,41 @@ TEST(BoundedSimplex, IsDeterministicAndCopyable) {
   EXPECT_EQ(copy.program().num_variables(), 30);
 }
 
+// A run of solves from one warm start reuses its factorisation (and inverse): the answers must
+// be those of a fresh instance, bit for bit, whatever was solved before; so must the form that
+// writes into a reused LpResult.
+TEST(BoundedSimplex, RepeatedWarmStartsGiveTheAnswersOfAFreshInstance) {
+  std::mt19937 rng(21);
+  for (int p = 0; p < 60; ++p) {
+    const Family family = p % 2 == 0 ? Family::generic : Family::degenerate;
+    const LinearProgram lp = random_program(rng, family, 3 + p % 40, 1 + p % 9);
+    BoundedSimplex reused(lp);
+    std::vector<LpBasis> bases;
+    for (int k = 0; k < 4; ++k) {
+      const LpResult cold = reused.maximize(random_objective(rng, lp, family));
+      ASSERT_TRUE(cold.optimal()) << cold.message;
+      bases.push_back(cold.basis);
+    }
+    LpResult into;  // reused across every solve below, stale contents included
+    for (const LpBasis& start : bases)
+      for (int k = 0; k < 4; ++k) {
+        const Eigen::VectorXd c = random_objective(rng, lp, family);
+        BoundedSimplex fresh(lp);
+        const LpResult expected = fresh.maximize(c, &start);
+        const LpResult again = reused.maximize(c, &start);  // the same warm start as before
+        reused.minimize(-c, &start, into);
+        for (const LpResult* r : {&again, static_cast<const LpResult*>(&into)}) {
+          EXPECT_EQ(r->status, expected.status);
+          EXPECT_EQ(r->iterations, expected.iterations);
+          EXPECT_EQ(r->x, expected.x);
+          EXPECT_EQ(r->basis.columns, expected.basis.columns);
+          EXPECT_EQ(r->basis.rows, expected.basis.rows);
+        }
+        EXPECT_EQ(again.message, expected.message);
+      }
+  }
+}
+
 TEST(BoundedSimplex, ChecksItsInputs) {
   Eigen::MatrixXd A(1, 2);
   A << 1, 1;

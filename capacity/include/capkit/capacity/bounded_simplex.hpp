@@ -78,6 +78,22 @@ class BoundedSimplex {
                                   const Eigen::Ref<const Eigen::VectorXd>& row_upper,
                                   const LpBasis* warm_start = nullptr);
 
+  /// The four solves above, writing into `result` and reusing its storage (x, basis, message):
+  /// a loop of solves that keeps one LpResult allocates nothing once it is sized. The same
+  /// answers, bit for bit, as the value-returning forms.
+  void maximize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start,
+                LpResult& result);
+  void minimize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start,
+                LpResult& result);
+  void maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                const Eigen::Ref<const Eigen::VectorXd>& row_upper, const LpBasis* warm_start,
+                LpResult& result);
+  void minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                const Eigen::Ref<const Eigen::VectorXd>& row_upper, const LpBasis* warm_start,
+                LpResult& result);
+
   /// Phase 1's outcome: status optimal when a feasible point was found (x, basis: that point and
   /// its basis; objective 0), infeasible when P is empty, iteration_limit or numerical_failure.
   [[nodiscard]] const LpResult& phase_one() const;
