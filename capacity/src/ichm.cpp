@@ -492,13 +492,16 @@ class SupportSolver {
 // The (≤ 6-D) hull coordinates: the hull is read every round.
 using HullVector = OutputVector;
 
+struct FacetPlane {
+  unsigned id = 0;        // Qhull's facet id (never reused)
+  HullVector normal;      // unit, outward
+  double offset = 0;      // normalᵀξ <= offset
+  int first_vertex = -1;  // a point index of one of its vertices (it gives the warm start)
+};
+
 struct HullFacet {
-  unsigned id = 0;            // Qhull's facet id (never reused)
-  HullVector normal;          // unit, outward
-  double offset = 0;          // normalᵀξ <= offset
-  int first_vertex = -1;      // a point index of one of its vertices
-  std::vector<int> vertices;  // point indices, sorted (only when detailed)
-  std::vector<int> ring;      // 3-D: the vertices in order around the facet
+  FacetPlane plane;
+  std::vector<int> ring;  // 3-D: the point indices of its vertices in order around it
 };
 
 // qh_addpoint in the setjmp frame Qhull's error handling needs (no C++ objects in this frame).
@@ -564,28 +567,28 @@ class IncrementalHull {
     return status == 1;
   }
 
-  // The current facets; `detailed` adds the sorted vertex lists and (3-D) the ordered rings
-  // (otherwise first_vertex is enough: it gives the warm start).
-  [[nodiscard]] std::vector<HullFacet> facets(bool detailed) const {
+  // The current facets' planes, into `out` (its storage reused round after round).
+  void planes(std::vector<FacetPlane>& out) const {
+    out.clear();
+    facetT* facet;
+    FORALLfacet_(qh_->facet_list) {
+      if (!facet->visible) out.push_back(plane_of(facet));
+    }
+  }
+
+  // The current facets with (3-D) their ordered rings of vertices.
+  [[nodiscard]] std::vector<HullFacet> facets() const {
     std::vector<HullFacet> out;
     out.reserve(static_cast<std::size_t>(qh_->num_facets));
     facetT* facet;
     vertexT *vertex, **vertexp;
     FORALLfacet_(qh_->facet_list) {
       if (facet->visible) continue;
-      HullFacet f;
-      f.id = facet->id;
-      f.normal = Eigen::Map<const Eigen::VectorXd>(facet->normal, k_);
-      f.first_vertex = id(SETfirstt_(facet->vertices, vertexT)->point);
-      f.offset = -facet->offset * scale_;
-      if (detailed) {
-        FOREACHvertex_(facet->vertices) f.vertices.push_back(id(vertex->point));
-        std::sort(f.vertices.begin(), f.vertices.end());
-        if (k_ == 3) {
-          setT* ordered = qh_facet3vertex(qh_, facet);
-          FOREACHvertex_(ordered) f.ring.push_back(id(vertex->point));
-          qh_settempfree(qh_, &ordered);
-        }
+      HullFacet f{plane_of(facet), {}};
+      if (k_ == 3) {
+        setT* ordered = qh_facet3vertex(qh_, facet);
+        FOREACHvertex_(ordered) f.ring.push_back(id(vertex->point));
+        qh_settempfree(qh_, &ordered);
       }
       out.push_back(std::move(f));
     }
@@ -601,6 +604,14 @@ class IncrementalHull {
   }
 
  private:
+  FacetPlane plane_of(const facetT* facet) const {
+    FacetPlane p;
+    p.id = facet->id;
+    p.normal = Eigen::Map<const Eigen::VectorXd>(facet->normal, k_);
+    p.offset = -facet->offset * scale_;
+    p.first_vertex = id(SETfirstt_(facet->vertices, vertexT)->point);
+    return p;
+  }
   int id(const double* point) const {
     const double* first = initial_.data();
     if (point >= first && point < first + initial_.size())
@@ -759,15 +770,16 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
     }
     IncrementalHull hull(Xi, ids, eps, diagonal > 0 ? diagonal : 1.0);
     ++report.hull_computations;
+    std::vector<FacetPlane> facets;
     while (true) {
       ++report.rounds;
-      std::vector<HullFacet> facets = hull.facets(false);
+      hull.planes(facets);
       final_gaps.assign(facets.size(), 0.0);
       unknown.assign(facets.size(), false);
       std::vector<int> fresh;  // this round's new vertices (indices into points)
       std::vector<HullVector> fresh_xi;  // and their hull coordinates
       for (std::size_t f = 0; f < facets.size(); ++f) {
-        const HullFacet& facet = facets[f];
+        const FacetPlane& facet = facets[f];
         if (facet.id >= gap_of.size()) gap_of.resize(2 * facet.id + 64);
         const MeasuredFacet& cached = gap_of[facet.id];  // the same facet, if its plane is unchanged
         if (cached.measured && cached.offset == facet.offset && cached.normal == facet.normal) {
@@ -784,7 +796,7 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
         // the last round has no new vertices, so every final facet is measured.)
         bool doomed = false;
         for (const HullVector& xi : fresh_xi)
-          if (facet.normal.dot(xi) - facet.offset > tol) {
+          if (facet.normal.dot(xi) - facet.offset > eps) {
             doomed = true;
             break;
           }
@@ -805,7 +817,7 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
         hull.add(fresh_xi[i], fresh[i]);
     }
     final_vertices = hull.vertices();
-    final_facets = hull.facets(true);
+    final_facets = hull.facets();
     // Facets left unmeasured (LP budget): their gap is bounded through the outer polytope.
     bool any_unknown = std::find(unknown.begin(), unknown.end(), true) != unknown.end();
     for (double g : final_gaps) reached = std::max(reached, g);
@@ -827,7 +839,8 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
       const Polytope outer_reduced = Polytope::from_halfspaces(Hr, dr);
       for (std::size_t f = 0; f < final_facets.size(); ++f) {
         if (!unknown[f]) continue;
-        const double bound = support(outer_reduced, final_facets[f].normal) - final_facets[f].offset;
+        const FacetPlane& plane = final_facets[f].plane;
+        const double bound = support(outer_reduced, plane.normal) - plane.offset;
         reached = std::max(reached, bound);
       }
     }
@@ -851,9 +864,9 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
     std::vector<double> offsets;
     std::vector<Eigen::Vector3i> triangles;
     for (const HullFacet& f : final_facets) {
-      const Eigen::VectorXd u = Q * f.normal;
+      const Eigen::VectorXd u = Q * f.plane.normal;
       normals.push_back(u / u.norm());
-      offsets.push_back((f.offset + u.dot(origin)) / u.norm());
+      offsets.push_back((f.plane.offset + u.dot(origin)) / u.norm());
       for (std::size_t i = 1; i + 1 < f.ring.size(); ++i) {  // 3-D: a fan over the ordered ring
         Eigen::Vector3i t(index_of[static_cast<std::size_t>(f.ring[0])],
                           index_of[static_cast<std::size_t>(f.ring[i])],
