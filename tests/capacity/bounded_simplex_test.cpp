@@ -218,8 +218,12 @@ TEST(BoundedSimplex, MatchesBruteForceVerticesOnTinyPrograms) {
   }
 }
 
+// Also: a solve from a warm start gives the answer of a fresh instance bit for bit, whatever was
+// solved before (the factorisation of the last warm start is reused), and so does the form that
+// writes into a reused LpResult.
 TEST(BoundedSimplex, WarmStartFromAnyEarlierBasisGivesTheSameOptimum) {
   std::mt19937 rng(6);
+  LpResult into;  // reused by every solve below, stale contents included
   for (int p = 0; p < 200; ++p) {
     const Family family = p % 2 == 0 ? Family::generic : Family::degenerate;
     const LinearProgram lp = random_program(rng, family, 2 + p % 50, 1 + p % 8);
@@ -234,6 +238,15 @@ TEST(BoundedSimplex, WarmStartFromAnyEarlierBasisGivesTheSameOptimum) {
         ASSERT_TRUE(warm.optimal()) << warm.message;
         EXPECT_NEAR(warm.objective, cold.objective,
                     1e-9 * (1.0 + objective_scale(lp, c, cold.x)));
+        const LpResult fresh = BoundedSimplex(lp).maximize(c, &start);
+        simplex.minimize(-c, &start, into);  // the same warm start again
+        for (const LpResult* r : {&warm, static_cast<const LpResult*>(&into)}) {
+          EXPECT_EQ(r->x, fresh.x);
+          EXPECT_EQ(r->iterations, fresh.iterations);
+          EXPECT_EQ(r->basis.columns, fresh.basis.columns);
+          EXPECT_EQ(r->basis.rows, fresh.basis.rows);
+        }
+        EXPECT_EQ(warm.message, fresh.message);
       }
       // From its own optimal basis: no pivot at all.
       const LpResult again = simplex.maximize(c, &cold.basis);
@@ -537,41 +550,6 @@ TEST(BoundedSimplex, IsDeterministicAndCopyable) {
   EXPECT_EQ(moved.maximize(c1).x, first.x);
   copy = moved;
   EXPECT_EQ(copy.program().num_variables(), 30);
-}
-
-// A run of solves from one warm start reuses its factorisation (and inverse): the answers must
-// be those of a fresh instance, bit for bit, whatever was solved before; so must the form that
-// writes into a reused LpResult.
-TEST(BoundedSimplex, RepeatedWarmStartsGiveTheAnswersOfAFreshInstance) {
-  std::mt19937 rng(21);
-  for (int p = 0; p < 60; ++p) {
-    const Family family = p % 2 == 0 ? Family::generic : Family::degenerate;
-    const LinearProgram lp = random_program(rng, family, 3 + p % 40, 1 + p % 9);
-    BoundedSimplex reused(lp);
-    std::vector<LpBasis> bases;
-    for (int k = 0; k < 4; ++k) {
-      const LpResult cold = reused.maximize(random_objective(rng, lp, family));
-      ASSERT_TRUE(cold.optimal()) << cold.message;
-      bases.push_back(cold.basis);
-    }
-    LpResult into;  // reused across every solve below, stale contents included
-    for (const LpBasis& start : bases)
-      for (int k = 0; k < 4; ++k) {
-        const Eigen::VectorXd c = random_objective(rng, lp, family);
-        BoundedSimplex fresh(lp);
-        const LpResult expected = fresh.maximize(c, &start);
-        const LpResult again = reused.maximize(c, &start);  // the same warm start as before
-        reused.minimize(-c, &start, into);
-        for (const LpResult* r : {&again, static_cast<const LpResult*>(&into)}) {
-          EXPECT_EQ(r->status, expected.status);
-          EXPECT_EQ(r->iterations, expected.iterations);
-          EXPECT_EQ(r->x, expected.x);
-          EXPECT_EQ(r->basis.columns, expected.basis.columns);
-          EXPECT_EQ(r->basis.rows, expected.basis.rows);
-        }
-        EXPECT_EQ(again.message, expected.message);
-      }
-  }
 }
 
 TEST(BoundedSimplex, ChecksItsInputs) {
