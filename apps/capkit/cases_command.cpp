@@ -2,7 +2,9 @@
 // directories (DIR/*.json and DIR/*/*.json) and prints, per case family: the number of instances,
 // our median time, the reference's median time, their ratio (reference / ours: the speed-up), and
 // the largest relative distance to the reference result (Hausdorff distance over the reference's
-// bounding-box diagonal for polytopes; see case_metrics.hpp for ellipsoids).
+// bounding-box diagonal for polytopes; see case_metrics.hpp for ellipsoids). An instance's time is
+// the median of N timed solves (--repeat, default 5) after one untimed warm-up solve (first-call
+// costs: page faults, lazy binding, allocator growth), as a benchmark measures a steady state.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,7 +35,7 @@ struct Family {
 
 int run(const std::vector<std::string>& args) {
   bool json = false;
-  int repeat = 1;
+  int repeat = 5;
   std::vector<std::filesystem::path> dirs;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--json") {
@@ -73,6 +75,7 @@ int run(const std::vector<std::string>& args) {
     std::vector<double> times;
     CaseResult result;
     try {
+      result = metric(file);  // warm-up, untimed
       for (int r = 0; r < repeat; ++r) {
         const auto start = std::chrono::steady_clock::now();
         result = metric(file);
