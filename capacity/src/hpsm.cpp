@@ -23,31 +23,24 @@ std::int64_t binomial(std::int64_t n, std::int64_t k) {
   return r > 9.0e18L ? INT64_MAX : static_cast<std::int64_t>(std::llround(r));
 }
 
-Walk walk_polygon(const Eigen::Ref<const Eigen::Matrix2Xd>& h) {
+void walk_polygon(const Eigen::Ref<const Eigen::Matrix2Xd>& h, Walk& w) {
   const Eigen::Index q = h.cols();
-  Walk w;
   w.flip.resize(q);
-  std::vector<double> angle(q);
+  w.order.resize(q);
   for (Eigen::Index j = 0; j < q; ++j) {
     const bool flip = h(1, j) < 0 || (h(1, j) == 0 && h(0, j) < 0);
     w.flip[j] = flip ? -1 : 1;
-    angle[j] = std::atan2(w.flip[j] * h(1, j), w.flip[j] * h(0, j));
   }
-  w.order.resize(q);
   std::iota(w.order.begin(), w.order.end(), 0);
-  std::sort(w.order.begin(), w.order.end(), [&](int a, int b) { return angle[a] < angle[b]; });
-  return w;
+  // The flipped generators lie in the upper half-plane (angles in [0, π)) and are pairwise
+  // non-parallel: a comes before b exactly when the cross product of the flipped a and b is > 0.
+  std::sort(w.order.begin(), w.order.end(), [&](int a, int b) {
+    return w.flip[a] * w.flip[b] * (h(0, a) * h(1, b) - h(1, a) * h(0, b)) > 0;
+  });
 }
 
-int Walk::sign(Eigen::Index vertex, Eigen::Index position) const {
-  const Eigen::Index q = static_cast<Eigen::Index>(order.size());
-  const int canonical = vertex <= q ? (position < vertex ? 1 : -1) : (position < vertex - q ? -1 : 1);
-  return canonical * flip[order[position]];
-}
-
-Eigen::VectorXd generalized_cross(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+void generalized_cross(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::Ref<Eigen::VectorXd> n) {
   const Eigen::Index k = A.rows();
-  Eigen::VectorXd n(k);
   if (k == 2) {
     n << A(1, 0), -A(0, 0);
   } else if (k == 3) {
@@ -60,7 +53,6 @@ Eigen::VectorXd generalized_cross(const Eigen::Ref<const Eigen::MatrixXd>& A) {
       n(r) = ((r % 2) ? -1.0 : 1.0) * minor.partialPivLu().determinant();
     }
   }
-  return n;
 }
 
 namespace {
@@ -101,6 +93,7 @@ void for_each_facet(const Eigen::Ref<const Eigen::MatrixXd>& G, double tolerance
   std::vector<int> subset(s);
   std::iota(subset.begin(), subset.end(), 0);
   Eigen::MatrixXd A(k, s);
+  Eigen::VectorXd n(k), p(m);  // reused: no allocation per subset
   std::vector<int> in_plane;
   in_plane.reserve(m);
   for (;;) {
@@ -109,11 +102,11 @@ void for_each_facet(const Eigen::Ref<const Eigen::MatrixXd>& G, double tolerance
       A.col(j) = G.col(subset[j]);
       product *= lengths(subset[j]);
     }
-    Eigen::VectorXd n = generalized_cross(A);
+    generalized_cross(A, n);
     const double norm = n.norm();
     if (norm > tolerance * product) {
       n /= norm;
-      const Eigen::VectorXd p = G.transpose() * n;
+      p.noalias() = G.transpose() * n;
       in_plane.clear();
       for (int i = 0; i < m; ++i)
         if (std::abs(p(i)) <= tolerance * lengths(i)) in_plane.push_back(i);
@@ -142,7 +135,8 @@ std::vector<std::vector<signed char>> zonotope_sign_vectors(const Eigen::Ref<con
     return out;
   }
   if (k == 2) {
-    const Walk w = walk_polygon(G);
+    Walk w;
+    walk_polygon(G, w);
     for (Eigen::Index v = 0; v < 2 * q; ++v) {
       std::vector<signed char> s(q);
       for (Eigen::Index t = 0; t < q; ++t) s[w.order[t]] = static_cast<signed char>(w.sign(v, t));
@@ -169,18 +163,18 @@ std::vector<std::vector<signed char>> zonotope_sign_vectors(const Eigen::Ref<con
   return out;
 }
 
+Eigen::Matrix<double, 3, 2> facet_basis_3d(const Eigen::Vector3d& n) {
+  // e1 × e2 = n: counter-clockwise in (e1, e2) is counter-clockwise seen from outside
+  const Eigen::Vector3d a = std::abs(n(0)) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d e1 = (a - a.dot(n) * n).normalized();
+  Eigen::Matrix<double, 3, 2> E;
+  E << e1, n.cross(e1);
+  return E;
+}
+
 Eigen::MatrixXd facet_basis(const Eigen::VectorXd& n) {
   const Eigen::Index k = n.size();
-  if (k == 3) {
-    // e1 × e2 = n: counter-clockwise in (e1, e2) is counter-clockwise seen from outside
-    Eigen::Vector3d a = std::abs(n(0)) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-    const Eigen::Vector3d nn = n;
-    const Eigen::Vector3d e1 = (a - a.dot(nn) * nn).normalized();
-    Eigen::MatrixXd E(3, 2);
-    E.col(0) = e1;
-    E.col(1) = nn.cross(e1);
-    return E;
-  }
+  if (k == 3) return facet_basis_3d(n);
   Eigen::HouseholderQR<Eigen::MatrixXd> qr(n);
   return Eigen::MatrixXd(qr.householderQ()).rightCols(k - 1);
 }
@@ -287,13 +281,16 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
   std::vector<int> faces;
   std::vector<int> boundary;
   std::vector<std::uint64_t> key(table.words(), 0);
-  auto add_vertex = [&](bool& inserted) {
+  // The vertex t = base + Σ_{r ∈ members} ±G_r, the signs those of `key` (bit r set: +), where
+  // `base` is the sum over the other generators (a facet's centre; zero when members are all).
+  auto add_vertex = [&](const double* base, const std::vector<int>& members) {
+    bool inserted = false;
     const Eigen::Index index = table.insert(key.data(), inserted);
-    if (inserted) {  // t = Σ_r ±G_r, accumulated in place (no temporary per vertex)
+    if (inserted) {
       const std::size_t at = T.size();
-      T.resize(at + static_cast<std::size_t>(k), 0.0);
+      T.insert(T.end(), base, base + k);
       double* t = T.data() + at;
-      for (Eigen::Index r = 0; r < m; ++r) {
+      for (const int r : members) {
         const double sign = get_bit(key.data(), r) ? 1.0 : -1.0;
         const double* column = G.col(r).data();
         for (Eigen::Index i = 0; i < k; ++i) t[i] += sign * column[i];
@@ -306,34 +303,37 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
     offsets.push_back(offset);
   };
 
-  if (k == 0) {
-    bool inserted = false;
-    add_vertex(inserted);
-  } else if (k == 1) {  // vertices [min max], facets [+1; -1] (the interval convention)
-    for (int side : {-1, 1}) {
-      for (Eigen::Index r = 0; r < m; ++r) set_bit(key.data(), r, side * G(0, r) >= 0);
-      bool inserted = false;
-      add_vertex(inserted);
-      add_facet(Eigen::VectorXd::Constant(1, -side), G.row(0).cwiseAbs().sum());
+  if (k <= 2) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(k);
+    std::vector<int> all(static_cast<std::size_t>(m));
+    std::iota(all.begin(), all.end(), 0);
+    if (k == 0) {
+      add_vertex(zero.data(), all);
+    } else if (k == 1) {  // vertices [min max], facets [+1; -1] (the interval convention)
+      for (int side : {-1, 1}) {
+        for (Eigen::Index r = 0; r < m; ++r) set_bit(key.data(), r, side * G(0, r) >= 0);
+        add_vertex(zero.data(), all);
+        add_facet(Eigen::VectorXd::Constant(1, -side), G.row(0).cwiseAbs().sum());
+      }
+    } else {
+      Walk w;
+      walk_polygon(G, w);
+      const Eigen::Index q = m;
+      for (Eigen::Index v = 0; v < 2 * q; ++v) {
+        for (Eigen::Index t = 0; t < q; ++t) set_bit(key.data(), w.order[t], w.sign(v, t) > 0);
+        boundary.push_back(add_vertex(zero.data(), all));
+      }
+      for (Eigen::Index v = 0; v < 2 * q; ++v) {
+        const Eigen::Vector2d a(T[2 * boundary[v]], T[2 * boundary[v] + 1]);
+        const Eigen::Index nv = boundary[(v + 1) % (2 * q)];
+        const Eigen::Vector2d e = Eigen::Vector2d(T[2 * nv], T[2 * nv + 1]) - a;
+        const Eigen::Vector2d n = Eigen::Vector2d(e.y(), -e.x()).normalized();
+        add_facet(n, n.dot(a));
+      }
+      if (dim == 3)  // the flat polygon, triangulated once (counter-clockwise about U.col(2))
+        for (Eigen::Index v = 1; v + 1 < 2 * q; ++v)
+          faces.insert(faces.end(), {boundary[0], boundary[v], boundary[v + 1]});
     }
-  } else if (k == 2) {
-    const Walk w = walk_polygon(G);
-    const Eigen::Index q = m;
-    for (Eigen::Index v = 0; v < 2 * q; ++v) {
-      for (Eigen::Index t = 0; t < q; ++t) set_bit(key.data(), w.order[t], w.sign(v, t) > 0);
-      bool inserted = false;
-      boundary.push_back(add_vertex(inserted));
-    }
-    for (Eigen::Index v = 0; v < 2 * q; ++v) {
-      const Eigen::Vector2d a(T[2 * boundary[v]], T[2 * boundary[v] + 1]);
-      const Eigen::Index nv = boundary[(v + 1) % (2 * q)];
-      const Eigen::Vector2d e = Eigen::Vector2d(T[2 * nv], T[2 * nv + 1]) - a;
-      const Eigen::Vector2d n = Eigen::Vector2d(e.y(), -e.x()).normalized();
-      add_facet(n, n.dot(a));
-    }
-    if (dim == 3)  // the flat polygon, triangulated once (counter-clockwise about U.col(2))
-      for (Eigen::Index v = 1; v + 1 < 2 * q; ++v)
-        faces.insert(faces.end(), {boundary[0], boundary[v], boundary[v + 1]});
   } else {
     const std::int64_t candidates = binomial(m, k - 1);
     result.report.facet_candidates = candidates;
@@ -346,43 +346,67 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
       checks::fail(kWhere, "B", s.str());
     }
     T.reserve(static_cast<std::size_t>(std::min<std::int64_t>(candidates, 1 << 20)) * 2 * k);
+    // key bit r = (side · p_r >= 0), without a branch per generator
+    auto set_signs = [&](const Eigen::VectorXd& p, int side) {
+      std::fill(key.begin(), key.end(), 0);
+      for (Eigen::Index r = 0; r < m; ++r)
+        key[static_cast<std::size_t>(r / 64)] |= std::uint64_t{side * p(r) >= 0} << (r % 64);
+    };
+    // Reused per facet. The +n facet is centre + the zonotope of its in-plane generators, with
+    // centre = Σ_{r ∉ plane} sign(p_r) G_r; the −n facet is its mirror image −t (every sign flipped).
+    Eigen::VectorXd sigma(m), centre(k), mirrored(k);
+    Eigen::Matrix2Xd h(2, m);
+    Walk w;
     std::vector<int> polygon;
     for_each_facet(G, tol, [&](const Eigen::VectorXd& n, const Eigen::VectorXd& p,
                                const std::vector<int>& in_plane) {
       const double offset = p.cwiseAbs().sum();
-      const Eigen::MatrixXd basis = facet_basis(n);
+      add_facet(n, offset);
+      add_facet(-n, offset);
+      for (Eigen::Index r = 0; r < m; ++r) sigma(r) = p(r) >= 0 ? 1.0 : -1.0;
+      for (const int j : in_plane) sigma(j) = 0.0;
+      centre.noalias() = G * sigma;
+      mirrored = -centre;
       const Eigen::Index q = static_cast<Eigen::Index>(in_plane.size());
-      Eigen::MatrixXd sub(k - 1, q);
-      for (Eigen::Index j = 0; j < q; ++j) sub.col(j) = basis.transpose() * G.col(in_plane[j]);
-      for (int side : {1, -1}) {
-        add_facet(side * n, offset);
-        for (Eigen::Index r = 0; r < m; ++r) set_bit(key.data(), r, side * p(r) >= 0);
-        if (k == 3) {
-          // the facet polygon, counter-clockwise seen from outside; the -n side mirrors (e2, e1)
-          Eigen::Matrix2Xd h(2, q);
-          h.row(0) = sub.row(side > 0 ? 0 : 1);
-          h.row(1) = sub.row(side > 0 ? 1 : 0);
-          const Walk w = walk_polygon(h);
+      if (k == 3) {
+        // the facet polygon, counter-clockwise seen from outside; mirrored, it is the −n facet's
+        // polygon with the opposite orientation, so its fan is reversed
+        const Eigen::Matrix<double, 3, 2> E = facet_basis_3d(n);
+        for (Eigen::Index j = 0; j < q; ++j) h.col(j).noalias() = E.transpose() * G.col(in_plane[j]);
+        walk_polygon(h.leftCols(q), w);
+        for (int side : {1, -1}) {
+          set_signs(p, side);
           polygon.clear();
           for (Eigen::Index v = 0; v < 2 * q; ++v) {
             for (Eigen::Index t = 0; t < q; ++t)
-              set_bit(key.data(), in_plane[w.order[t]], w.sign(v, t) > 0);
-            bool inserted = false;
-            polygon.push_back(add_vertex(inserted));
+              set_bit(key.data(), in_plane[w.order[t]], side * w.sign(v, t) > 0);
+            polygon.push_back(add_vertex(side > 0 ? centre.data() : mirrored.data(), in_plane));
           }
           for (std::size_t v = 1; v + 1 < polygon.size(); ++v)
-            faces.insert(faces.end(), {polygon[0], polygon[v], polygon[v + 1]});
-        } else if (q == k - 1) {  // a parallelepiped: every sign combination is a vertex
+            faces.insert(faces.end(), {polygon[0], polygon[side > 0 ? v : v + 1],
+                                       polygon[side > 0 ? v + 1 : v]});
+        }
+        return;
+      }
+      const Eigen::MatrixXd basis = facet_basis(n);
+      Eigen::MatrixXd sub(k - 1, q);
+      for (Eigen::Index j = 0; j < q; ++j) sub.col(j) = basis.transpose() * G.col(in_plane[j]);
+      // a parallelepiped facet: every sign combination is a vertex; otherwise the facet zonotope's
+      // (a symmetric set: the same for both sides)
+      const std::vector<std::vector<signed char>> signs =
+          q == k - 1 ? std::vector<std::vector<signed char>>() : zonotope_sign_vectors(sub, tol);
+      for (int side : {1, -1}) {
+        set_signs(p, side);
+        const double* base = side > 0 ? centre.data() : mirrored.data();
+        if (q == k - 1) {
           for (std::int64_t mask = 0; mask < (std::int64_t{1} << q); ++mask) {
             for (Eigen::Index j = 0; j < q; ++j) set_bit(key.data(), in_plane[j], (mask >> j) & 1);
-            bool inserted = false;
-            add_vertex(inserted);
+            add_vertex(base, in_plane);
           }
         } else {
-          for (const auto& s : zonotope_sign_vectors(sub, tol)) {
-            for (Eigen::Index j = 0; j < q; ++j) set_bit(key.data(), in_plane[j], s[j] > 0);
-            bool inserted = false;
-            add_vertex(inserted);
+          for (const auto& sv : signs) {
+            for (Eigen::Index j = 0; j < q; ++j) set_bit(key.data(), in_plane[j], sv[j] > 0);
+            add_vertex(base, in_plane);
           }
         }
       }
@@ -420,18 +444,24 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
     for (int j = 0; j < 3; ++j) F(t, j) = faces[3 * t + j];
   result.polytope = Polytope::from_vertices_and_halfspaces(V, H, d, F);
 
-  // --- the box corner of each vertex -------------------------------------------------------------
+  // --- the box corner of each vertex ---------------------------------------------------------------
+  // y_i = choice(bit of generator group[i], i): y_max_i where the group's sign agrees with member i's,
+  // y_min_i otherwise, mid_i for a zero generator (either bit); no branch per entry
+  Eigen::Matrix2Xd choice(2, L);
+  std::vector<Eigen::Index> bit(static_cast<std::size_t>(L), 0);
+  for (Eigen::Index i = 0; i < L; ++i) {
+    if (group[i] < 0) {
+      choice.col(i).setConstant(mid(i));
+    } else {
+      bit[i] = group[i];
+      choice.col(i) = member_sign[i] > 0 ? Eigen::Vector2d(y_min(i), y_max(i)) : Eigen::Vector2d(y_max(i), y_min(i));
+    }
+  }
   result.inputs.resize(L, nv);
   for (Eigen::Index v = 0; v < nv; ++v) {
     const std::uint64_t* s = table.key(v);
-    for (Eigen::Index i = 0; i < L; ++i) {
-      if (group[i] < 0) {
-        result.inputs(i, v) = mid(i);
-      } else {
-        const bool up = get_bit(s, group[i]) == (member_sign[i] > 0);
-        result.inputs(i, v) = up ? y_max(i) : y_min(i);
-      }
-    }
+    double* y = result.inputs.col(v).data();
+    for (Eigen::Index i = 0; i < L; ++i) y[i] = choice(get_bit(s, bit[i]) ? 1 : 0, i);
   }
   return result;
 }

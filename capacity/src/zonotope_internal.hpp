@@ -17,15 +17,23 @@ std::int64_t binomial(std::int64_t n, std::int64_t k);
 struct Walk {
   std::vector<int> order;
   std::vector<int> flip;
-  [[nodiscard]] int sign(Eigen::Index vertex, Eigen::Index position) const;
+  [[nodiscard]] int sign(Eigen::Index vertex, Eigen::Index position) const {
+    const Eigen::Index q = static_cast<Eigen::Index>(order.size());
+    const int canonical = vertex <= q ? (position < vertex ? 1 : -1) : (position < vertex - q ? -1 : 1);
+    return canonical * flip[order[position]];
+  }
 };
-[[nodiscard]] Walk walk_polygon(const Eigen::Ref<const Eigen::Matrix2Xd>& h);
+/// Fills `w` (its vectors are reused: no allocation once they are large enough).
+void walk_polygon(const Eigen::Ref<const Eigen::Matrix2Xd>& h, Walk& w);
 
-/// The generalised cross product of the k − 1 columns of A (k × (k−1)): orthogonal to all of them,
-/// zero when they are dependent.
-[[nodiscard]] Eigen::VectorXd generalized_cross(const Eigen::Ref<const Eigen::MatrixXd>& A);
+/// The generalised cross product n (k) of the k − 1 columns of A (k × (k−1)): orthogonal to all of
+/// them, zero when they are dependent.
+void generalized_cross(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::Ref<Eigen::VectorXd> n);
 
-/// An orthonormal basis (k × (k−1)) of the hyperplane n^⊥ (n unit); in 3-D e1 × e2 = n.
+/// An orthonormal basis (e1, e2) of the plane n^⊥ (n unit, 3-D) with e1 × e2 = n.
+[[nodiscard]] Eigen::Matrix<double, 3, 2> facet_basis_3d(const Eigen::Vector3d& n);
+
+/// An orthonormal basis (k × (k−1)) of the hyperplane n^⊥ (n unit); in 3-D facet_basis_3d.
 [[nodiscard]] Eigen::MatrixXd facet_basis(const Eigen::VectorXd& n);
 
 /// Calls facet(n, p, in_plane) once for each facet pair ±n of the full-dimensional zonotope
@@ -58,7 +66,7 @@ class BitKeyTable {
     for (;; slot = (slot + 1) & (slots_.size() - 1)) {
       const std::int64_t i = slots_[slot];
       if (i < 0) break;
-      if (std::equal(k, k + words_, key(i))) {
+      if (same_key(k, key(i))) {
         inserted = false;
         return i;
       }
@@ -71,6 +79,11 @@ class BitKeyTable {
   }
 
  private:
+  bool same_key(const std::uint64_t* a, const std::uint64_t* b) const {  // (std::equal calls memcmp)
+    for (Eigen::Index w = 0; w < words_; ++w)
+      if (a[w] != b[w]) return false;
+    return true;
+  }
   std::size_t hash(const std::uint64_t* k) const {
     std::uint64_t h = 0x9E3779B97F4A7C15ull;
     for (Eigen::Index w = 0; w < words_; ++w) {

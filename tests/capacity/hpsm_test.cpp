@@ -87,6 +87,51 @@ TEST(Hpsm, RandomInstancesEqualBruteForceIn1To6Dimensions) {
     }
 }
 
+/// Every vertex is a vertex: the unique maximiser over all vertices of the sum of the outer normals
+/// of the facets it lies on (a direction inside its normal cone).
+void expect_every_vertex_extreme(const Polytope& P) {
+  const double scale = extent(P);
+  const Eigen::MatrixXd slack = (-(P.H() * P.vertices())).colwise() + P.d();
+  for (Eigen::Index v = 0; v < P.num_vertices(); ++v) {
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(P.dim());
+    for (Eigen::Index f = 0; f < P.H().rows(); ++f)
+      if (slack(f, v) <= 1e-9 * scale) u += P.H().row(f).transpose();
+    u.normalize();
+    const Eigen::RowVectorXd heights = u.transpose() * P.vertices();
+    for (Eigen::Index w = 0; w < P.num_vertices(); ++w) {
+      if (w == v) continue;
+      ASSERT_LT(heights(w), heights(v) - 1e-12 * scale) << "vertex " << v << " vs " << w;
+    }
+  }
+}
+
+// Sizes of the human models (3 joints, 40 muscles) and joint-torque-like structure: each facet
+// polygon is walked from the facet centre, and the facet opposite is its mirror image.
+TEST(Hpsm, ManyGeneratorsIn3DGiveEveryVertexAndFacetOnce) {
+  std::mt19937 rng(17);
+  const Eigen::Index L = 40;
+  const Eigen::MatrixXd B = random_matrix(rng, 3, L);
+  const Eigen::VectorXd lo = -Eigen::VectorXd::LinSpaced(L, 0.1, 2), hi = Eigen::VectorXd::LinSpaced(L, 3, 0.5);
+  const ZonotopeResult z = hpsm(B, lo, hi);
+  expect_zonotope(z, B, lo, hi, rng);
+  EXPECT_EQ(z.polytope.H().rows(), L * (L - 1));                // 2·C(L, 2)
+  EXPECT_EQ(z.polytope.num_vertices(), 2 + 2 * (L - 1) + (L - 1) * (L - 2));  // 2·(1 + C(L−1, 1) + C(L−1, 2))
+  testing::expect_closed_outward_mesh(z.polytope);
+  expect_every_vertex_extreme(z.polytope);
+  // moment arms: a third of the muscles monoarticular (one non-zero row), the rest in pairs of
+  // joints; many generators share a coordinate plane, so facets have 3 or more generators
+  Eigen::MatrixXd N = random_matrix(rng, 3, L);
+  for (Eigen::Index j = 0; j < L; ++j)
+    for (Eigen::Index i = 0; i < 3; ++i)
+      if (j % 3 == 0 ? i != (j / 3) % 3 : i == j % 3) N(i, j) = 0;
+  const Eigen::VectorXd f0 = Eigen::VectorXd::Zero(L), f1 = Eigen::VectorXd::LinSpaced(L, 100, 1000);
+  const ZonotopeResult zn = hpsm(N, f0, f1);
+  expect_zonotope(zn, N, f0, f1, rng);
+  testing::expect_closed_outward_mesh(zn.polytope);
+  expect_every_vertex_extreme(zn.polytope);
+  EXPECT_LT(zn.polytope.H().rows(), L * (L - 1));  // coplanar generators share facets
+}
+
 TEST(Hpsm, OneDimensionalOutputIsTheInterval) {
   Eigen::MatrixXd B(1, 3);
   B << 2, -1, 0.5;
