@@ -346,11 +346,16 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
       checks::fail(kWhere, "B", s.str());
     }
     T.reserve(static_cast<std::size_t>(std::min<std::int64_t>(candidates, 1 << 20)) * 2 * k);
-    // key bit r = (side · p_r >= 0), without a branch per generator
+    // key bit r = (side · p_r >= 0), without a branch per generator, a word at a time
     auto set_signs = [&](const Eigen::VectorXd& p, int side) {
-      std::fill(key.begin(), key.end(), 0);
-      for (Eigen::Index r = 0; r < m; ++r)
-        key[static_cast<std::size_t>(r / 64)] |= std::uint64_t{side * p(r) >= 0} << (r % 64);
+      const double* values = p.data();
+      for (std::size_t w = 0; w < key.size(); ++w) {
+        const Eigen::Index begin = 64 * static_cast<Eigen::Index>(w), end = std::min(m, begin + 64);
+        std::uint64_t word = 0;
+        for (Eigen::Index r = begin; r < end; ++r)
+          word |= std::uint64_t{side * values[r] >= 0} << (r - begin);
+        key[w] = word;
+      }
     };
     // Reused per facet. The +n facet is centre + the zonotope of its in-plane generators, with
     // centre = Σ_{r ∉ plane} sign(p_r) G_r; the −n facet is its mirror image −t (every sign flipped).
