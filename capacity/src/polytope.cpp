@@ -112,6 +112,19 @@ Polytope embed(const AffineFrame& frame, FramePolytope local,
                               std::move(boundary), std::move(hull));
 }
 
+namespace {
+
+/// A strictly increasing function of atan2(y, x) on (−π, π], in (−2, 2], without a transcendental
+/// call (the polygon orders below only compare angles); 0 at the origin, as atan2(0, 0).
+double pseudo_angle(double x, double y) {
+  const double size = std::abs(x) + std::abs(y);
+  if (size == 0) return 0;
+  const double r = x / size;
+  return y < 0 ? r - 1 : 1 - r;
+}
+
+}  // namespace
+
 void triangulate_facet(const Eigen::Ref<const Eigen::MatrixXd>& V, const Eigen::Vector3d& normal,
                        std::vector<int> ids, std::vector<Eigen::Vector3i>& triangles) {
   if (ids.size() < 3) return;
@@ -128,7 +141,7 @@ void triangulate_facet(const Eigen::Ref<const Eigen::MatrixXd>& V, const Eigen::
   by_angle.reserve(ids.size());
   for (int id : ids) {
     const Eigen::Vector3d p = V.col(id).head<3>() - centre;
-    by_angle.emplace_back(std::atan2(p.dot(e2), p.dot(e1)), id);
+    by_angle.emplace_back(pseudo_angle(p.dot(e1), p.dot(e2)), id);
   }
   std::sort(by_angle.begin(), by_angle.end());
   for (std::size_t k = 1; k + 1 < by_angle.size(); ++k)
@@ -140,7 +153,7 @@ Eigen::VectorXi counter_clockwise_order(const Eigen::Ref<const Eigen::MatrixXd>&
   std::vector<std::pair<double, int>> by_angle;
   for (Eigen::Index j = 0; j < V.cols(); ++j) {
     const Eigen::Vector2d p = V.col(j) - centre;
-    by_angle.emplace_back(std::atan2(p.y(), p.x()), static_cast<int>(j));
+    by_angle.emplace_back(pseudo_angle(p.x(), p.y()), static_cast<int>(j));
   }
   std::sort(by_angle.begin(), by_angle.end());
   Eigen::VectorXi order(V.cols());

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
+#include "polytope_internal.hpp"
 #include "zonotope_internal.hpp"
 
 namespace capkit {
@@ -95,19 +96,21 @@ Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
   std::vector<double> X;
   std::vector<int> subset(m);
   std::iota(subset.begin(), subset.end(), 0);
+  // reused for every subset: no allocation in the loop
   Eigen::MatrixXd S(m, m);
-  Eigen::MatrixXd rhs(m, corners);
-  Eigen::VectorXd v(r);
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu(m);
+  Eigen::MatrixXd rhs(m, corners), points(m, corners), values(r, corners);
   for (;;) {
     for (Eigen::Index j = 0; j < m; ++j) S.row(j) = An.row(subset[j]);
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(S);
+    lu.compute(S);
     if (std::abs(lu.determinant()) > tol) {  // rows are unit: |det| <= 1, = 1 when orthogonal
       for (std::int64_t corner = 0; corner < corners; ++corner)
         for (Eigen::Index j = 0; j < m; ++j)
           rhs(j, corner) = ((corner >> j) & 1) ? hi(subset[j]) : lo(subset[j]);
-      const Eigen::MatrixXd points = lu.solve(rhs);
+      points = lu.solve(rhs);
+      values.noalias() = An * points;  // all limits at all corners
       for (std::int64_t corner = 0; corner < corners; ++corner) {
-        v.noalias() = An * points.col(corner);
+        const auto v = values.col(corner);
         bool feasible = true;
         for (Eigen::Index j = 0; j < r && feasible; ++j)
           feasible = v(j) >= lo(j) - eps && v(j) <= hi(j) + eps;
@@ -150,7 +153,7 @@ Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
     // --- facets: the limits active at an (m−1)-dimensional set of vertices ------------------------
     std::set<std::vector<int>> seen;
     std::vector<double> Hrows, offsets;
-    std::vector<int> faces;
+    std::vector<Eigen::Vector3i> triangles;
     std::vector<int> on;
     for (Eigen::Index j = 0; j < r; ++j)
       for (int side : {1, -1}) {
@@ -164,30 +167,14 @@ Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
         const Eigen::VectorXd normal = side * An.row(j).transpose();
         Hrows.insert(Hrows.end(), normal.data(), normal.data() + m);
         offsets.push_back(side > 0 ? hi(j) : -lo(j));
-        if (m == 3) {  // counter-clockwise about the outward normal, as a fan
-          const Eigen::MatrixXd E = facet_basis(normal);
-          const Eigen::Vector3d centre = P.rowwise().mean();
-          std::vector<double> angle(on.size());
-          for (std::size_t t = 0; t < on.size(); ++t) {
-            const Eigen::VectorXd q = E.transpose() * (P.col(t) - centre);
-            angle[t] = std::atan2(q(1), q(0));
-          }
-          std::vector<int> order(on.size());
-          std::iota(order.begin(), order.end(), 0);
-          std::sort(order.begin(), order.end(), [&](int a, int b) { return angle[a] < angle[b]; });
-          for (std::size_t t = 1; t + 1 < order.size(); ++t)
-            faces.insert(faces.end(), {on[order[0]], on[order[t]], on[order[t + 1]]});
-        }
+        if (m == 3) geometry_detail::triangulate_facet(V, normal, on, triangles);
       }
     const Eigen::Index nf = static_cast<Eigen::Index>(offsets.size());
     const Eigen::MatrixXd H =
         Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
             Hrows.data(), nf, m);
-    Eigen::MatrixXi F(static_cast<Eigen::Index>(faces.size()) / 3, 3);
-    for (Eigen::Index t = 0; t < F.rows(); ++t)
-      for (int c = 0; c < 3; ++c) F(t, c) = faces[3 * t + c];
     result.polytope = Polytope::from_vertices_and_halfspaces(
-        V, H, Eigen::Map<const Eigen::VectorXd>(offsets.data(), nf), F);
+        V, H, Eigen::Map<const Eigen::VectorXd>(offsets.data(), nf), geometry_detail::to_matrix(triangles));
   }
   result.b = A * result.polytope.vertices();
   return result;
