@@ -181,13 +181,19 @@ Eigen::MatrixXd facet_basis(const Eigen::VectorXd& n) {
 
 Eigen::Index affine_rank(const Eigen::Ref<const Eigen::MatrixXd>& P, double tolerance) {
   if (P.cols() < 2) return 0;
-  const Eigen::MatrixXd centred = P.colwise() - P.rowwise().mean();
-  const double spread = centred.colwise().norm().maxCoeff();
+  Eigen::MatrixXd R = P.colwise() - P.rowwise().mean();
+  const double spread = R.colwise().norm().maxCoeff();
   if (spread == 0) return 0;
-  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(centred / spread).singularValues();
-  Eigen::Index r = 0;
-  while (r < sv.size() && sv(r) > tolerance) ++r;
-  return r;
+  R /= spread;
+  // pivoted Gram–Schmidt: the point farthest from the span found so far gives its next direction
+  Eigen::Index rank = 0;
+  for (; rank < R.rows(); ++rank) {
+    Eigen::Index far = 0;
+    if (!(R.colwise().squaredNorm().maxCoeff(&far) > tolerance * tolerance)) break;
+    const Eigen::VectorXd q = R.col(far).normalized();
+    R -= q * (q.transpose() * R);
+  }
+  return rank;
 }
 
 }  // namespace zonotope_internal

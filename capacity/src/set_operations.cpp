@@ -218,7 +218,14 @@ std::optional<geometry_detail::VertexSum> minkowski_sum_3d(const Polytope& P, co
     d(k) = offsets[static_cast<std::size_t>(k)];
   }
   if ((((H * S).colwise() - d).array() > 1e-7 * scale).any()) return std::nullopt;
-  out.polytope = Polytope::from_vertices_and_halfspaces(S, H, d);
+  // each facet's fan over the vertices on it (the incidences just certified)
+  std::vector<std::vector<int>> facet_vertices(facet_normals.size());
+  for (std::size_t k = 0; k < vertices.size(); ++k)
+    for (const int facet : on[vertices[k]]) facet_vertices[static_cast<std::size_t>(facet)].push_back(static_cast<int>(k));
+  std::vector<Eigen::Vector3i> triangles;
+  for (std::size_t f = 0; f < facet_vertices.size(); ++f)
+    geometry_detail::triangulate_facet(S, facet_normals[f], std::move(facet_vertices[f]), triangles);
+  out.polytope = Polytope::from_vertices_and_halfspaces(S, H, d, geometry_detail::to_matrix(triangles));
   return out;
 }
 

@@ -117,7 +117,9 @@ inline void set_bit(std::uint64_t* key, Eigen::Index i, bool on) {
 inline bool get_bit(const std::uint64_t* key, Eigen::Index i) { return (key[i / 64] >> (i % 64)) & 1u; }
 
 
-/// Dimension of the affine hull of the columns of P (k × n), relative to their spread.
+/// Dimension of the affine hull of the columns of P (k × n), relative to their spread: the number
+/// of orthogonal directions needed until every point lies within tolerance · spread of the affine
+/// span of the centroid and those directions (spread = the largest distance to the centroid).
 [[nodiscard]] Eigen::Index affine_rank(const Eigen::Ref<const Eigen::MatrixXd>& P, double tolerance);
 
 }  // namespace capkit::zonotope_internal

@@ -3,6 +3,7 @@
 #include "capkit/capacity/hausdorff_distance.hpp"
 #include "capkit/capacity/volume.hpp"
 #include "geometry_test_util.hpp"
+#include "zonotope_oracles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -126,6 +127,7 @@ TEST(MinkowskiSum, ThreeDimensionalSumEqualsTheHullOfAllPairwiseSums) {
       EXPECT_NEAR(testing::lp_support(S.H(), S.d(), c), support(B, c), 1e-7 * extent(B));
     }
     EXPECT_NEAR(volume(S), volume(B), 1e-9 * volume(B));
+    testing::expect_closed_outward_mesh(S);  // the facet fans over the certified incidences
   }
 }
 

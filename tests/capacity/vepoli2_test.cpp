@@ -111,6 +111,22 @@ TEST(Vepoli2, ParallelRowsZeroRowsAndDegenerateVertices) {
   (void)rng;
 }
 
+TEST(Vepoli2, LimitsTouchingOnlyALowerFaceGiveNoFacet) {
+  std::mt19937 rng(21);
+  // the box |x_i| <= 1 in 4-D; |x1 + x2| <= 2 touches it on two squares (4 vertices each, affine
+  // dimension 2, as many vertices as a facet of a simplex would need), |x1 + x2 + x3| <= 3 on two
+  // edges: the set is the box, 8 facets
+  Eigen::MatrixXd A(6, 4);
+  A << Eigen::MatrixXd::Identity(4, 4), (Eigen::MatrixXd(2, 4) << 1, 1, 0, 0, 1, 1, 1, 0).finished();
+  const Eigen::VectorXd hi = (Eigen::VectorXd(6) << 1, 1, 1, 1, 2, 3).finished(), lo = -hi;
+  const Vepoli2Result r = vepoli2(A, lo, hi);
+  expect_section(r, A, lo, hi, rng);
+  EXPECT_EQ(r.polytope.num_vertices(), 16);
+  EXPECT_EQ(r.polytope.H().rows(), 8);
+  for (Eigen::Index f = 0; f < r.polytope.H().rows(); ++f)  // each facet is a side of the box: ±e_i
+    EXPECT_NEAR(r.polytope.H().row(f).cwiseAbs().maxCoeff(), 1.0, 1e-12) << "facet " << f;
+}
+
 TEST(Vepoli2, ZeroWidthLimitsGiveALowerDimensionalSet) {
   Eigen::MatrixXd A(4, 3);
   A << 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 0;
