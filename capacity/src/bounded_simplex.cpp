@@ -19,6 +19,16 @@ constexpr double kPivotTolerance = 1e-9;
 // Degenerate pivots in a row before Bland's rule takes over.
 constexpr int kDegenerateRunBeforeBland = 8;
 
+// y = M x. Below a few hundred entries Eigen's coefficient-based product beats its blocked
+// matrix-vector kernel, whose set-up dominates at these sizes (the ICHM LPs are ≈ 7 × 14).
+template <typename Matrix, typename Vector>
+void multiply(Eigen::VectorXd& y, const Matrix& M, const Vector& x) {
+  if (M.size() <= 256)
+    y.noalias() = M.lazyProduct(x);
+  else
+    y.noalias() = M * x;
+}
+
 // How one simplex phase ended.
 enum class Outcome { optimal, infeasible, unbounded, iteration_limit, singular };
 
@@ -43,7 +53,7 @@ struct BoundedSimplex::Impl {
   int updates = 0;                      // product-form updates since the last LU
   bool fresh = false;                   // basic values recomputed since the last move
   Eigen::VectorXd may_increase, may_decrease, score;  // pricing masks and scores
-  Eigen::VectorXd cost, cost_basic, dual, reduced, alpha, rhs, basic_values, row_alpha, rho;
+  Eigen::VectorXd cost, cost_basic, dual, reduced, alpha, rhs, basic_values, row_alpha, rho, work;
   Eigen::MatrixXd basis_matrix;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   // The factorisation of the last warm start (its statuses, LU, and inverse once built): runs of
@@ -84,6 +94,7 @@ struct BoundedSimplex::Impl {
     alpha.resize(m);
     row_alpha.resize(N);
     rho.resize(m);
+    work.resize(m);
     basis_matrix.resize(m, m);
     may_increase.resize(N);
     may_decrease.resize(N);
@@ -214,22 +225,27 @@ struct BoundedSimplex::Impl {
     inverse_ready = true;
   }
 
-  // π = B⁻ᵀ c_B (through the LU while the inverse is not built).
+  // π = B⁻ᵀ c_B (through the LU while the inverse is not built: P B = L U, so
+  // π = Pᵀ L⁻ᵀ U⁻ᵀ c_B, solved in place; Eigen's lu.transpose().solve() allocates temporaries).
   void compute_dual() {
-    if (inverse_ready)
-      dual.noalias() = Binv.transpose() * cost_basic;
-    else
-      dual = lu.transpose().solve(cost_basic);
+    if (inverse_ready) {
+      multiply(dual, Binv.transpose(), cost_basic);
+      return;
+    }
+    work = cost_basic;
+    lu.matrixLU().triangularView<Eigen::Upper>().transpose().solveInPlace(work);
+    lu.matrixLU().triangularView<Eigen::UnitLower>().transpose().solveInPlace(work);
+    dual.noalias() = lu.permutationP().transpose() * work;
   }
 
   // The basic values from the nonbasic ones through the current inverse: removes the drift of
   // the incremental updates (the inverse itself is refreshed by refactor()).
   void recompute_basic_values() {
     for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = 0.0;
-    rhs.noalias() = W * z;  // (negated below: −(W z) would evaluate into a temporary)
+    multiply(rhs, W, z);  // (negated below: −(W z) would evaluate into a temporary)
     rhs = -rhs;
     if (inverse_ready)
-      basic_values.noalias() = Binv * rhs;
+      multiply(basic_values, Binv, rhs);
     else
       basic_values = lu.solve(rhs);
     for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = basic_values(i);
@@ -267,7 +283,7 @@ struct BoundedSimplex::Impl {
         for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
       }
       compute_dual();
-      reduced.noalias() = Wt * dual;
+      multiply(reduced, Wt, dual);
       if (phase1)
         reduced = -reduced;
       else
@@ -294,7 +310,7 @@ struct BoundedSimplex::Impl {
       ++iterations;
       const double direction = reduced(entering) < 0.0 ? 1.0 : -1.0;
       ensure_inverse();
-      alpha.noalias() = Binv * W.col(entering);
+      multiply(alpha, Binv, W.col(entering));
       // Harris pass 1: the largest step keeping every basic variable within ptol of its bounds.
       double step_bound = kInf;
       for (Eigen::Index i = 0; i < m; ++i) {
@@ -373,7 +389,7 @@ struct BoundedSimplex::Impl {
   bool dual_feasible() {
     for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
     compute_dual();
-    reduced.noalias() = Wt * dual;
+    multiply(reduced, Wt, dual);
     reduced = cost - reduced;
     score.noalias() = may_increase.cwiseProduct(-reduced).cwiseMax(may_decrease.cwiseProduct(reduced));
     return N == 0 || score.maxCoeff() <= options.dual_tolerance;
@@ -408,7 +424,7 @@ struct BoundedSimplex::Impl {
       const double sense = target > z(leaving) ? 1.0 : -1.0;  // z_leaving must go up (+1) or down
       ensure_inverse();
       rho = Binv.row(r).transpose();
-      row_alpha.noalias() = Wt * rho;  // row r of B⁻¹W: z_leaving changes by −α_rj per unit of z_j
+      multiply(row_alpha, Wt, rho);  // row r of B⁻¹W: z_leaving changes by −α_rj per unit of z_j
       // Variable j may enter moving in direction sign(−sense α_rj) (which moves z_leaving towards
       // its target) if its status allows that direction; its dual slack is direction · d_j ≥ 0.
       const auto rate = (-sense * row_alpha).array();
@@ -426,7 +442,7 @@ struct BoundedSimplex::Impl {
       if (!(best_pivot > 0)) return Outcome::singular;  // no variable repairs row r: phase 1 decides
       const double entering_direction = rate(entering) > 0 ? 1.0 : -1.0;
       ++iterations;
-      alpha.noalias() = Binv * W.col(entering);
+      multiply(alpha, Binv, W.col(entering));
       const double pivot = alpha(r);
       if (std::abs(pivot - row_alpha(entering)) > 1e-7 * (1.0 + std::abs(pivot)))
         return Outcome::singular;  // row and column disagree: phase 1 takes over

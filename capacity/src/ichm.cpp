@@ -419,7 +419,7 @@ class SupportSolver {
 
   Optimum maximize_y(const OutputVector& u, int warm) {
     Optimum o;
-    cost_.noalias() = r_.C.transpose() * u;
+    cost_.noalias() = r_.C.transpose().lazyProduct(u);  // dim ≤ 6 rows: no blocked kernel
     if (!solver_) {  // a box: the optimum is a corner, no simplex needed
       o.y = (cost_.array() >= 0).select(r_.y_max, r_.y_min);
     } else {
@@ -434,7 +434,7 @@ class SupportSolver {
       o.y = result_.x;
       o.basis = keep(result_.basis);
     }
-    o.x.noalias() = r_.C * o.y;
+    o.x.noalias() = r_.C.lazyProduct(o.y);
     o.x += r_.c0;
     return o;
   }
@@ -442,7 +442,7 @@ class SupportSolver {
   // The dual min costᵀλ, D λ = w = Pᵀu; z is its row multiplier, from the optimal basis: every
   // basic λⱼ makes its row active (Dⱼᵀ z = costⱼ), every basic row slack has zero multiplier.
   Optimum maximize_z(const OutputVector& u, int warm) {
-    cost_.noalias() = r_.P.transpose() * u;  // the right-hand side w
+    cost_.noalias() = r_.P.transpose().lazyProduct(u);  // the right-hand side w
     solver_->minimize(r_.dual_cost, cost_, cost_, warm_start(warm), result_);
     simplex_iterations += result_.iterations;
     if (result_.status == LpStatus::unbounded)
