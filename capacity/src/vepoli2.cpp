@@ -16,6 +16,58 @@ namespace capkit {
 namespace {
 using namespace zonotope_internal;
 constexpr const char* kWhere = "vepoli2";
+
+/// The points of {x | lo <= An x <= hi} (An r × m) where m independent limits are active, each once
+/// in `table` (keyed by all its active limits, within eps) with its coordinates appended to X:
+/// every m-subset of the rows, at every lower/upper choice, kept when it satisfies all limits.
+/// M is m at compile time (fixed-size LU and products) or Eigen::Dynamic; no allocation per subset.
+template <int M>
+void enumerate_vertices(const Eigen::MatrixXd& An, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                        double tol, double eps, BitKeyTable& table, std::vector<double>& X,
+                        std::int64_t& feasible) {
+  constexpr int kCorners = M == Eigen::Dynamic ? Eigen::Dynamic : 1 << M;
+  const Eigen::Index r = An.rows(), m = An.cols();
+  const Eigen::Index corners = Eigen::Index{1} << m;
+  std::vector<std::uint64_t> key(table.words());
+  std::vector<int> subset(m);
+  std::iota(subset.begin(), subset.end(), 0);
+  Eigen::Matrix<double, M, M> S(m, m);
+  Eigen::PartialPivLU<Eigen::Matrix<double, M, M>> lu(m);
+  Eigen::Matrix<double, M, kCorners> rhs(m, corners), points(m, corners);
+  Eigen::Matrix<double, Eigen::Dynamic, kCorners> values(r, corners);
+  for (;;) {
+    for (Eigen::Index j = 0; j < m; ++j) S.row(j) = An.row(subset[j]);
+    lu.compute(S);
+    if (std::abs(lu.determinant()) > tol) {  // rows are unit: |det| <= 1, = 1 when orthogonal
+      for (Eigen::Index corner = 0; corner < corners; ++corner)
+        for (Eigen::Index j = 0; j < m; ++j)
+          rhs(j, corner) = ((corner >> j) & 1) ? hi(subset[j]) : lo(subset[j]);
+      points = lu.solve(rhs);
+      values.noalias() = An * points;  // all limits at all corners
+      for (Eigen::Index corner = 0; corner < corners; ++corner) {
+        const auto v = values.col(corner);
+        bool inside = true;
+        for (Eigen::Index j = 0; j < r && inside; ++j) inside = v(j) >= lo(j) - eps && v(j) <= hi(j) + eps;
+        if (!inside) continue;
+        ++feasible;
+        std::fill(key.begin(), key.end(), 0);
+        for (Eigen::Index j = 0; j < r; ++j) {
+          set_bit(key.data(), 2 * j, v(j) <= lo(j) + eps);
+          set_bit(key.data(), 2 * j + 1, v(j) >= hi(j) - eps);
+        }
+        bool inserted = false;
+        table.insert(key.data(), inserted);
+        if (inserted) X.insert(X.end(), points.col(corner).data(), points.col(corner).data() + m);
+      }
+    }
+    Eigen::Index j = m - 1;
+    while (j >= 0 && subset[j] == r - m + j) --j;
+    if (j < 0) break;
+    ++subset[j];
+    for (Eigen::Index t = j + 1; t < m; ++t) subset[t] = subset[t - 1] + 1;
+  }
+}
+
 }  // namespace
 
 Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
@@ -92,45 +144,11 @@ Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
 
   // --- every m-subset of limits, at every lower/upper choice --------------------------------------
   BitKeyTable table(2 * r);  // active limits: bit 2j lower, bit 2j+1 upper of row j
-  std::vector<std::uint64_t> key(table.words());
   std::vector<double> X;
-  std::vector<int> subset(m);
-  std::iota(subset.begin(), subset.end(), 0);
-  // reused for every subset: no allocation in the loop
-  Eigen::MatrixXd S(m, m);
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu(m);
-  Eigen::MatrixXd rhs(m, corners), points(m, corners), values(r, corners);
-  for (;;) {
-    for (Eigen::Index j = 0; j < m; ++j) S.row(j) = An.row(subset[j]);
-    lu.compute(S);
-    if (std::abs(lu.determinant()) > tol) {  // rows are unit: |det| <= 1, = 1 when orthogonal
-      for (std::int64_t corner = 0; corner < corners; ++corner)
-        for (Eigen::Index j = 0; j < m; ++j)
-          rhs(j, corner) = ((corner >> j) & 1) ? hi(subset[j]) : lo(subset[j]);
-      points = lu.solve(rhs);
-      values.noalias() = An * points;  // all limits at all corners
-      for (std::int64_t corner = 0; corner < corners; ++corner) {
-        const auto v = values.col(corner);
-        bool feasible = true;
-        for (Eigen::Index j = 0; j < r && feasible; ++j)
-          feasible = v(j) >= lo(j) - eps && v(j) <= hi(j) + eps;
-        if (!feasible) continue;
-        ++result.report.feasible;
-        std::fill(key.begin(), key.end(), 0);
-        for (Eigen::Index j = 0; j < r; ++j) {
-          set_bit(key.data(), 2 * j, v(j) <= lo(j) + eps);
-          set_bit(key.data(), 2 * j + 1, v(j) >= hi(j) - eps);
-        }
-        bool inserted = false;
-        table.insert(key.data(), inserted);
-        if (inserted) X.insert(X.end(), points.col(corner).data(), points.col(corner).data() + m);
-      }
-    }
-    Eigen::Index j = m - 1;
-    while (j >= 0 && subset[j] == r - m + j) --j;
-    if (j < 0) break;
-    ++subset[j];
-    for (Eigen::Index t = j + 1; t < m; ++t) subset[t] = subset[t - 1] + 1;
+  switch (m) {  // fixed sizes for the usual 2-D and 3-D outputs
+    case 2: enumerate_vertices<2>(An, lo, hi, tol, eps, table, X, result.report.feasible); break;
+    case 3: enumerate_vertices<3>(An, lo, hi, tol, eps, table, X, result.report.feasible); break;
+    default: enumerate_vertices<Eigen::Dynamic>(An, lo, hi, tol, eps, table, X, result.report.feasible);
   }
   const Eigen::Index nv = table.size();
   if (nv == 0) {
