@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
+#include "polytope_internal.hpp"
 #include "zonotope_internal.hpp"
 
 namespace capkit {
@@ -453,7 +454,9 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
   Eigen::MatrixXi F(static_cast<Eigen::Index>(faces.size()) / 3, 3);
   for (Eigen::Index t = 0; t < F.rows(); ++t)
     for (int j = 0; j < 3; ++j) F(t, j) = faces[3 * t + j];
-  result.polytope = Polytope::from_vertices_and_halfspaces(V, H, d, F);
+  result.polytope =
+      full ? geometry_detail::full_dimensional_polytope(std::move(V), std::move(H), std::move(d), std::move(F))
+           : Polytope::from_vertices_and_halfspaces(V, H, d, F);
 
   // --- the box corner of each vertex ---------------------------------------------------------------
   // y_i = choice(bit of generator group[i], i): y_max_i where the group's sign agrees with member i's,

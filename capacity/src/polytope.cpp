@@ -161,6 +161,24 @@ Eigen::VectorXi counter_clockwise_order(const Eigen::Ref<const Eigen::MatrixXd>&
   return order;
 }
 
+Eigen::VectorXi boundary_of(const Eigen::Ref<const Eigen::MatrixXd>& V) {
+  if (V.rows() == 2) return counter_clockwise_order(V);
+  if (V.rows() != 1) return Eigen::VectorXi();
+  Eigen::Index lo = 0, hi = 0;
+  V.row(0).minCoeff(&lo);
+  V.row(0).maxCoeff(&hi);
+  return Eigen::Vector2i(static_cast<int>(lo), static_cast<int>(hi));
+}
+
+Polytope full_dimensional_polytope(Eigen::MatrixXd V, Eigen::MatrixXd H, Eigen::VectorXd d,
+                                   Eigen::MatrixXi faces) {
+  const Eigen::Index dim = V.rows();
+  Eigen::VectorXi boundary = boundary_of(V);
+  AffineHull hull{V.rowwise().mean(), Eigen::MatrixXd::Identity(dim, dim)};
+  return PolytopeAccess::make(std::move(V), std::move(H), std::move(d), std::move(faces),
+                              std::move(boundary), std::move(hull));
+}
+
 Eigen::MatrixXi faces_from_incidence(const Eigen::Ref<const Eigen::MatrixXd>& V,
                                      const Eigen::Ref<const Eigen::MatrixXd>& H,
                                      const Eigen::Ref<const Eigen::VectorXd>& d, double tol) {
@@ -263,13 +281,8 @@ Polytope Polytope::from_vertices_and_halfspaces(const Eigen::Ref<const Eigen::Ma
       triangulate_facet(V, n, ids, triangles);
       tri = to_matrix(triangles);
     }
-  } else if (dim == 2) {
-    boundary = counter_clockwise_order(V);
-  } else if (dim == 1) {
-    Eigen::Index lo = 0, hi = 0;
-    V.row(0).minCoeff(&lo);
-    V.row(0).maxCoeff(&hi);
-    boundary = Eigen::Vector2i(static_cast<int>(lo), static_cast<int>(hi));
+  } else {
+    boundary = boundary_of(V);
   }
   return Polytope(V, H, d, std::move(tri), std::move(boundary), std::move(hull));
 }

@@ -50,6 +50,16 @@ void triangulate_facet(const Eigen::Ref<const Eigen::MatrixXd>& V, const Eigen::
 /// Indices of the 2-D points (columns of V, in convex position) in counter-clockwise order.
 Eigen::VectorXi counter_clockwise_order(const Eigen::Ref<const Eigen::MatrixXd>& V);
 
+/// 2-D: the counter-clockwise vertex order; 1-D: [argmin, argmax]; otherwise empty (the boundary()
+/// of a Polytope with vertices V).
+Eigen::VectorXi boundary_of(const Eigen::Ref<const Eigen::MatrixXd>& V);
+
+/// Polytope::from_vertices_and_halfspaces for a set that its algorithm has derived exactly and
+/// proven full-dimensional (V dim × n, unit rows H, d, and in 3-D its faces): without the factory's
+/// checks and without re-deriving the affine hull (origin the vertex centroid, basis the identity).
+Polytope full_dimensional_polytope(Eigen::MatrixXd V, Eigen::MatrixXd H, Eigen::VectorXd d,
+                                   Eigen::MatrixXi faces = Eigen::MatrixXi(0, 3));
+
 /// Faces (k × 3) of a 3-D polytope from the vertex–facet incidence |H_i v − d_i| <= tol.
 Eigen::MatrixXi faces_from_incidence(const Eigen::Ref<const Eigen::MatrixXd>& V,
                                      const Eigen::Ref<const Eigen::MatrixXd>& H,

@@ -225,7 +225,8 @@ std::optional<geometry_detail::VertexSum> minkowski_sum_3d(const Polytope& P, co
   std::vector<Eigen::Vector3i> triangles;
   for (std::size_t f = 0; f < facet_vertices.size(); ++f)
     geometry_detail::triangulate_facet(S, facet_normals[f], std::move(facet_vertices[f]), triangles);
-  out.polytope = Polytope::from_vertices_and_halfspaces(S, H, d, geometry_detail::to_matrix(triangles));
+  out.polytope = geometry_detail::full_dimensional_polytope(std::move(S), std::move(H), std::move(d),
+                                                           geometry_detail::to_matrix(triangles));
   return out;
 }
 

@@ -188,11 +188,11 @@ Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
         if (m == 3) geometry_detail::triangulate_facet(V, normal, on, triangles);
       }
     const Eigen::Index nf = static_cast<Eigen::Index>(offsets.size());
-    const Eigen::MatrixXd H =
-        Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-            Hrows.data(), nf, m);
-    result.polytope = Polytope::from_vertices_and_halfspaces(
-        V, H, Eigen::Map<const Eigen::VectorXd>(offsets.data(), nf), geometry_detail::to_matrix(triangles));
+    Eigen::MatrixXd H = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+        Hrows.data(), nf, m);
+    result.polytope = geometry_detail::full_dimensional_polytope(
+        std::move(V), std::move(H), Eigen::Map<const Eigen::VectorXd>(offsets.data(), nf),
+        geometry_detail::to_matrix(triangles));
   }
   result.b = A * result.polytope.vertices();
   return result;

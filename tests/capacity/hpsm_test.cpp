@@ -132,6 +132,23 @@ TEST(Hpsm, ManyGeneratorsIn3DGiveEveryVertexAndFacetOnce) {
   EXPECT_LT(zn.polytope.H().rows(), L * (L - 1));  // coplanar generators share facets
 }
 
+// A full-rank zonotope is built without the public factory's re-derivation of its affine hull and
+// boundary: they must be what Polytope::from_vertices_and_halfspaces derives from the same parts.
+TEST(Hpsm, FullDimensionalResultEqualsTheFactoryOfItsParts) {
+  std::mt19937 rng(23);
+  for (Eigen::Index dim = 1; dim <= 4; ++dim) {
+    SCOPED_TRACE(dim);
+    const Eigen::MatrixXd B = random_matrix(rng, dim, 7);
+    const Polytope P = hpsm(B, -Eigen::VectorXd::Ones(7), Eigen::VectorXd::LinSpaced(7, 0.5, 2)).polytope;
+    const Polytope Q = Polytope::from_vertices_and_halfspaces(P.vertices(), P.H(), P.d(), P.faces());
+    EXPECT_EQ(P.affine_dim(), Q.affine_dim());
+    EXPECT_LE((P.affine_hull().origin - Q.affine_hull().origin).norm(), 1e-15 * extent(P));
+    EXPECT_EQ(P.affine_hull().basis, Q.affine_hull().basis);
+    EXPECT_EQ(P.boundary(), Q.boundary());
+    EXPECT_EQ(P.faces(), Q.faces());
+  }
+}
+
 TEST(Hpsm, OneDimensionalOutputIsTheInterval) {
   Eigen::MatrixXd B(1, 3);
   B << 2, -1, 0.5;

@@ -128,6 +128,8 @@ TEST(MinkowskiSum, ThreeDimensionalSumEqualsTheHullOfAllPairwiseSums) {
     }
     EXPECT_NEAR(volume(S), volume(B), 1e-9 * volume(B));
     testing::expect_closed_outward_mesh(S);  // the facet fans over the certified incidences
+    EXPECT_TRUE(S.is_full_dimensional());
+    EXPECT_LE((S.affine_hull().origin - S.vertices().rowwise().mean()).norm(), 1e-15 * extent(B));
   }
 }
 

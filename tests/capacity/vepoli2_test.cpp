@@ -111,6 +111,23 @@ TEST(Vepoli2, ParallelRowsZeroRowsAndDegenerateVertices) {
   (void)rng;
 }
 
+// The full-dimensional section is built without the public factory's re-derivation of its affine
+// hull and boundary: they must be what Polytope::from_vertices_and_halfspaces derives from its parts.
+TEST(Vepoli2, FullDimensionalResultEqualsTheFactoryOfItsParts) {
+  std::mt19937 rng(25);
+  for (Eigen::Index m = 2; m <= 4; ++m) {
+    SCOPED_TRACE(m);
+    const Eigen::MatrixXd A = random_matrix(rng, 7, m);
+    const Polytope P = vepoli2(A, -Eigen::VectorXd::Ones(7), Eigen::VectorXd::LinSpaced(7, 0.5, 2)).polytope;
+    const Polytope Q = Polytope::from_vertices_and_halfspaces(P.vertices(), P.H(), P.d(), P.faces());
+    EXPECT_EQ(P.affine_dim(), Q.affine_dim());
+    EXPECT_LE((P.affine_hull().origin - Q.affine_hull().origin).norm(), 1e-15 * extent(P));
+    EXPECT_EQ(P.affine_hull().basis, Q.affine_hull().basis);
+    EXPECT_EQ(P.boundary(), Q.boundary());
+    EXPECT_EQ(P.faces(), Q.faces());
+  }
+}
+
 TEST(Vepoli2, LimitsTouchingOnlyALowerFaceGiveNoFacet) {
   std::mt19937 rng(21);
   // the box |x_i| <= 1 in 4-D; |x1 + x2| <= 2 touches it on two squares (4 vertices each, affine
