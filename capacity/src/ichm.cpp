@@ -16,6 +16,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/bounded_simplex.hpp"
 #include "capkit/capacity/linear_program.hpp"
+#include "polytope_internal.hpp"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -885,7 +886,9 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
     Eigen::MatrixXi faces(static_cast<Eigen::Index>(triangles.size()), 3);
     for (std::size_t i = 0; i < triangles.size(); ++i)
       faces.row(static_cast<Eigen::Index>(i)) = triangles[i].transpose();
-    result.polytope = Polytope::from_vertices_and_halfspaces(V, H, d, faces);
+    // Full-dimensional (the affine hull step found dim directions), its facets from Qhull.
+    result.polytope = geometry_detail::full_dimensional_polytope(V, std::move(H), std::move(d),
+                                                                 std::move(faces));
   } else {  // lower-dimensional (or 1-D): the geometry layer represents it in its affine hull
     result.polytope = Polytope::from_vertices(V, HullOptions{options.relative_tolerance});
     const Eigen::MatrixXd& W = result.polytope.vertices();  // its order; match y and z to it

@@ -200,6 +200,24 @@ TEST(Ichm, LowerDimensionalSetIsFlat) {
   EXPECT_LT(std::abs(check.max_inner_gap), 1e-6 * extent_of(r.polytope));
 }
 
+// The full-dimensional result is assembled from ICHM's own parts (vertices, Qhull's facets, their
+// rings): it must be what the checked factory makes of the same parts.
+TEST(Ichm, FullDimensionalResultEqualsTheFactoryOfItsParts) {
+  std::mt19937 rng(17);
+  for (Eigen::Index dim = 2; dim <= 4; ++dim) {
+    SCOPED_TRACE(dim);
+    const IchmResult r = ichm(random_force_problem(dim, dim + 2, 10, rng), IchmOptions{0.0, 100000});
+    const Polytope& P = r.polytope;
+    const Polytope Q = Polytope::from_vertices_and_halfspaces(P.vertices(), P.H(), P.d(), P.faces());
+    EXPECT_EQ(P.affine_dim(), dim);
+    EXPECT_EQ(P.affine_dim(), Q.affine_dim());
+    EXPECT_LE((P.affine_hull().origin - Q.affine_hull().origin).norm(), 1e-15 * extent_of(P));
+    EXPECT_EQ(P.affine_hull().basis, Q.affine_hull().basis);
+    EXPECT_EQ(P.boundary(), Q.boundary());
+    EXPECT_EQ(P.faces(), Q.faces());
+  }
+}
+
 TEST(Ichm, ScaleInvariance) {
   std::mt19937 rng(9);
   const IchmProblem base = random_force_problem(3, 5, 14, rng);
