@@ -56,15 +56,26 @@ struct BoundedSimplex::Impl {
   Eigen::VectorXd cost, cost_basic, dual, reduced, alpha, rhs, basic_values, row_alpha, rho, work;
   Eigen::MatrixXd basis_matrix;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-  // The factorisation of the last warm start (its statuses, LU, and inverse once built): runs of
-  // LPs warm-started from one basis (ICHM: the facets around one new vertex) skip the LU. A hit
-  // restores exactly what refactor() computes, so a result still depends only on (c, warm start).
+  // The last warm start, loaded and factorised (its statuses and pricing masks, LU, inverse once
+  // built, and — for the program's own row bounds — its values): runs of LPs warm-started from one
+  // basis (ICHM: the facets around one new vertex) skip the check, the load and the LU. A hit
+  // restores exactly what load_basis() and refactor() compute, so a result still depends only on
+  // (c, warm start).
   struct WarmFactor {
     std::vector<VariableStatus> statuses;
+    std::vector<Eigen::Index> head;
+    Eigen::VectorXd may_increase, may_decrease, z;
     Eigen::PartialPivLU<Eigen::MatrixXd> lu;
     Eigen::MatrixXd inverse;
     bool has_inverse = false;
+    bool has_values = false;  // z is that of the program's own row bounds
     bool valid = false;
+    [[nodiscard]] bool holds(const LpBasis& basis) const {
+      const auto n = static_cast<std::ptrdiff_t>(basis.columns.size());
+      return valid && statuses.size() == basis.columns.size() + basis.rows.size() &&
+             std::equal(basis.columns.begin(), basis.columns.end(), statuses.begin()) &&
+             std::equal(basis.rows.begin(), basis.rows.end(), statuses.begin() + n);
+    }
   } warm_factor;
   bool factor_is_warm = false;  // lu is warm_factor.lu (no refactorisation since)
 
@@ -183,26 +194,43 @@ struct BoundedSimplex::Impl {
     return true;
   }
 
-  // refactor() for a loaded warm start, from warm_factor when it holds the same basis.
-  bool refactor_warm_start() {
-    if (m == 0 || !warm_factor.valid || warm_factor.statuses != status) {
-      warm_factor.valid = false;
-      if (!refactor()) return false;
-      if (m == 0) return true;
-      warm_factor.statuses = status;
-      warm_factor.lu = lu;
-      warm_factor.has_inverse = false;
-      warm_factor.valid = true;
+  // load_basis() and refactor() for a warm start, from warm_factor when it holds the same basis
+  // (`own_bounds`: the solve uses the program's row bounds, so the cached values apply).
+  bool load_warm_start(const LpBasis& basis, bool own_bounds) {
+    if (m > 0 && warm_factor.holds(basis)) {
+      lu = warm_factor.lu;  // the LU depends on the basis only; the rest also on the bounds
       factor_is_warm = true;
+      inverse_ready = false;
+      updates = 0;
+      if (own_bounds && warm_factor.has_values) {
+        status = warm_factor.statuses;
+        head = warm_factor.head;
+        may_increase = warm_factor.may_increase;
+        may_decrease = warm_factor.may_decrease;
+        z = warm_factor.z;
+        fresh = true;
+      } else {
+        load_basis(basis);
+        for (Eigen::Index k = 0; k < N; ++k)
+          z(k) = status_of(k) == VariableStatus::basic ? 0.0 : nonbasic_value(k);
+        recompute_basic_values();
+      }
       return true;
     }
-    updates = 0;
-    for (Eigen::Index k = 0; k < N; ++k)
-      z(k) = status_of(k) == VariableStatus::basic ? 0.0 : nonbasic_value(k);
-    lu = warm_factor.lu;
+    load_basis(basis);
+    warm_factor.valid = false;
+    if (!refactor()) return false;
+    if (m == 0) return true;
+    warm_factor.statuses = status;
+    warm_factor.head = head;
+    warm_factor.may_increase = may_increase;
+    warm_factor.may_decrease = may_decrease;
+    warm_factor.lu = lu;
+    warm_factor.has_inverse = false;
+    warm_factor.has_values = own_bounds;
+    if (own_bounds) warm_factor.z = z;
+    warm_factor.valid = true;
     factor_is_warm = true;
-    inverse_ready = false;
-    recompute_basic_values();
     return true;
   }
 
@@ -561,7 +589,9 @@ struct BoundedSimplex::Impl {
              const LpBasis* warm_start, const RowBounds* rows, LpResult& result) {
     lp_detail::check_objective(where, program, c);
     if (rows != nullptr) check_row_bounds(where, *rows);
-    if (warm_start != nullptr) lp_detail::check_basis(where, "warm_start", program, *warm_start);
+    // (a warm start held by warm_factor passed this check when it was stored)
+    if (warm_start != nullptr && !warm_factor.holds(*warm_start))
+      lp_detail::check_basis(where, "warm_start", program, *warm_start);
     result.objective = std::numeric_limits<double>::quiet_NaN();
     result.iterations = 0;
     result.basis.columns.clear();
@@ -587,13 +617,17 @@ struct BoundedSimplex::Impl {
     for (int attempt = warm_start != nullptr ? 0 : 1; attempt < 2 && outcome == Outcome::singular;
          ++attempt) {
       const bool from_warm_start = attempt == 0;
-      if (from_warm_start)
-        load_basis(*warm_start);
-      else if (rows == nullptr)
-        load_basis(phase_one_result.basis);
-      else
-        load_slack_basis();
-      if (!(from_warm_start ? refactor_warm_start() : refactor())) {
+      bool factorised;
+      if (from_warm_start) {
+        factorised = load_warm_start(*warm_start, rows == nullptr);
+      } else {
+        if (rows == nullptr)
+          load_basis(phase_one_result.basis);
+        else
+          load_slack_basis();
+        factorised = refactor();
+      }
+      if (!factorised) {
         note += "the warm start basis is singular, started from the phase 1 basis; ";
         continue;
       }

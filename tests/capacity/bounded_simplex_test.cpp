@@ -240,7 +240,9 @@ TEST(BoundedSimplex, WarmStartFromAnyEarlierBasisGivesTheSameOptimum) {
                     1e-9 * (1.0 + objective_scale(lp, c, cold.x)));
         const LpResult fresh = BoundedSimplex(lp).maximize(c, &start);
         simplex.minimize(-c, &start, into);  // the same warm start again
-        for (const LpResult* r : {&warm, static_cast<const LpResult*>(&into)}) {
+        // and with the program's own row bounds given for the solve
+        const LpResult with_rows = simplex.maximize(c, lp.row_lower(), lp.row_upper(), &start);
+        for (const LpResult* r : {&warm, static_cast<const LpResult*>(&into), &with_rows}) {
           EXPECT_EQ(r->x, fresh.x);
           EXPECT_EQ(r->iterations, fresh.iterations);
           EXPECT_EQ(r->basis.columns, fresh.basis.columns);
