@@ -8,6 +8,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "zonotope_oracles.hpp"
 #include "random_matrix.hpp"
+#include "polytope_test_util.hpp"
 
 namespace capkit {
 namespace {
@@ -140,12 +141,7 @@ TEST(Hpsm, FullDimensionalResultEqualsTheFactoryOfItsParts) {
     SCOPED_TRACE(dim);
     const Eigen::MatrixXd B = random_matrix(rng, dim, 7);
     const Polytope P = hpsm(B, -Eigen::VectorXd::Ones(7), Eigen::VectorXd::LinSpaced(7, 0.5, 2)).polytope;
-    const Polytope Q = Polytope::from_vertices_and_halfspaces(P.vertices(), P.H(), P.d(), P.faces());
-    EXPECT_EQ(P.affine_dim(), Q.affine_dim());
-    EXPECT_LE((P.affine_hull().origin - Q.affine_hull().origin).norm(), 1e-15 * extent(P));
-    EXPECT_EQ(P.affine_hull().basis, Q.affine_hull().basis);
-    EXPECT_EQ(P.boundary(), Q.boundary());
-    EXPECT_EQ(P.faces(), Q.faces());
+    testing::expect_equals_factory_of_its_parts(P);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/support_check.hpp"
+#include "polytope_test_util.hpp"
 #include "ichm_test_util.hpp"
 #include "shared_data.hpp"
 
@@ -208,13 +209,8 @@ TEST(Ichm, FullDimensionalResultEqualsTheFactoryOfItsParts) {
     SCOPED_TRACE(dim);
     const IchmResult r = ichm(random_force_problem(dim, dim + 2, 10, rng), IchmOptions{0.0, 100000});
     const Polytope& P = r.polytope;
-    const Polytope Q = Polytope::from_vertices_and_halfspaces(P.vertices(), P.H(), P.d(), P.faces());
     EXPECT_EQ(P.affine_dim(), dim);
-    EXPECT_EQ(P.affine_dim(), Q.affine_dim());
-    EXPECT_LE((P.affine_hull().origin - Q.affine_hull().origin).norm(), 1e-15 * extent_of(P));
-    EXPECT_EQ(P.affine_hull().basis, Q.affine_hull().basis);
-    EXPECT_EQ(P.boundary(), Q.boundary());
-    EXPECT_EQ(P.faces(), Q.faces());
+    testing::expect_equals_factory_of_its_parts(P);
   }
 }
 
