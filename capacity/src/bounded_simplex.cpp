@@ -171,13 +171,18 @@ struct BoundedSimplex::Impl {
     return basis;
   }
 
+  // Every nonbasic variable at the value of its status (the basic ones 0, until computed).
+  void set_nonbasic_values() {
+    for (Eigen::Index k = 0; k < N; ++k)
+      z(k) = status_of(k) == VariableStatus::basic ? 0.0 : nonbasic_value(k);
+  }
+
   // Fresh LU of the basis matrix; recomputes every value from the nonbasic ones.
   // False if the basis matrix is singular.
   bool refactor() {
     factor_is_warm = false;
     updates = 0;
-    for (Eigen::Index k = 0; k < N; ++k)
-      z(k) = status_of(k) == VariableStatus::basic ? 0.0 : nonbasic_value(k);
+    set_nonbasic_values();
     if (m == 0) {  // a box: no basis
       inverse_ready = true;  // the empty one
       fresh = true;
@@ -211,8 +216,7 @@ struct BoundedSimplex::Impl {
         fresh = true;
       } else {
         load_basis(basis);
-        for (Eigen::Index k = 0; k < N; ++k)
-          z(k) = status_of(k) == VariableStatus::basic ? 0.0 : nonbasic_value(k);
+        set_nonbasic_values();
         recompute_basic_values();
       }
       return true;
