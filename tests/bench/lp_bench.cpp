@@ -135,6 +135,25 @@ void BM_BoundedSimplexFromNearbyBasis(benchmark::State& state) {
 }
 BENCHMARK(BM_BoundedSimplexFromNearbyBasis);
 
+// ICHM's pattern: runs of solves from one basis (the facets around a new vertex), each written
+// into one reused LpResult: the basis of direction i for its own and its nearby objective, so
+// every second solve finds the warm start already loaded and factorised.
+void BM_BoundedSimplexRunsFromOneBasisIntoOneResult(benchmark::State& state) {
+  const ForceLp& lp = force_lp();
+  capkit::BoundedSimplex solver(lp.program);
+  LpResult r;
+  long pivots = 0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const std::size_t i = (k / 2) % kDirections;
+    solver.maximize(k++ % 2 == 0 ? lp.nearby[i] : lp.objectives[i], &lp.bases[i], r);
+    pivots += r.iterations;
+    benchmark::DoNotOptimize(r.objective);
+  }
+  report(state, pivots);
+}
+BENCHMARK(BM_BoundedSimplexRunsFromOneBasisIntoOneResult);
+
 void BM_ClpFromNearbyBasis(benchmark::State& state) {
   resolve<capkit::ClpSolver>(state, [](const ForceLp& lp, std::size_t i) {
     return Objective{&lp.nearby[i], &lp.bases[i]};
