@@ -44,6 +44,22 @@ cm::Model ellipsoid_arm(cm::WrapQuadrant quadrant) {
   return m;
 }
 
+// The arm, its evaluator, the wrapping muscle's index, and the evaluator of the same arm with
+// that muscle straight (no wrap): where the wrapped length exceeds the straight one, it wraps.
+cm::Model without_wrap(cm::Model m) {
+  m.muscles.back().wraps.clear();
+  return m;
+}
+struct EllipsoidArm {
+  explicit EllipsoidArm(cm::WrapQuadrant quadrant)
+      : model(ellipsoid_arm(quadrant)), e(model), straight(without_wrap(model)),
+        k(static_cast<Eigen::Index>(model.muscles.size()) - 1) {}
+  cm::Model model;
+  cm::Evaluator e;
+  cm::Evaluator straight;
+  Eigen::Index k;
+};
+
 using capkit::testing::random_postures;
 
 }  // namespace
@@ -55,58 +71,52 @@ using capkit::testing::random_postures;
 // more than a micrometre fails), and |Δl| ≤ 2 h max|l'| (Lipschitz). Quadrant "all": with a side
 // constraint the length jumps where the allowed side switches (documented in wrapping.hpp).
 TEST(EvaluatorEllipsoid, LengthsAreContinuousAlongPostureSweeps) {
-  {
-    const cm::WrapQuadrant quadrant = cm::WrapQuadrant::all;
-    const cm::Model model = ellipsoid_arm(quadrant);
-    const cm::Evaluator e(model);
-    const Eigen::Index k = static_cast<Eigen::Index>(model.muscles.size()) - 1;
-    cm::Model straight = model;
-    straight.muscles.back().wraps.clear();
-    const cm::Evaluator e_straight(straight);
-    cm::Workspace w(e), w_straight(e_straight);
-    const std::vector<Eigen::VectorXd> ends = random_postures(e, 12, 31);
-    int wrapped = 0, lifted = 0, steps = 0, kinks = 0;
-    double worst = 0.0;
-    for (std::size_t s = 0; s + 1 < ends.size(); s += 2) {
-      const Eigen::VectorXd& a = ends[s];
-      const Eigen::VectorXd d = ends[s + 1] - a;
-      constexpr int n = 2000;
-      const double h = 1.0 / n;
-      cm::Evaluation prev = cm::evaluate(e, w, a, {"hand_point"});
-      for (int i = 1; i <= n; ++i) {
-        const Eigen::VectorXd q = a + (i * h) * d;
-        const cm::Evaluation ev = cm::evaluate(e, w, q, {"hand_point"});
-        const double slope_prev = prev.L.row(k).dot(d), slope = ev.L.row(k).dot(d);
-        const double dl = ev.l(k) - prev.l(k);
-        const double defect = std::abs(dl - 0.5 * h * (slope_prev + slope));
-        worst = std::max(worst, defect);
-        if (defect > 1e-6) ++kinks;
-        EXPECT_LE(defect, 1e-6 + h * std::abs(slope - slope_prev))
-            << "quadrant " << cm::to_string(quadrant) << ", step " << i << " of sweep " << s / 2 << ": l "
-            << prev.l(k) << " -> " << ev.l(k) << ", slopes " << slope_prev << ", " << slope;
-        EXPECT_LE(std::abs(dl), 2.0 * h * std::max(std::abs(slope_prev), std::abs(slope)) + 1e-12);
-        const double l_straight = cm::evaluate(e_straight, w_straight, q, {"hand_point"}).l(k);
-        (ev.l(k) > l_straight + 1e-9 ? wrapped : lifted) += 1;
-        ++steps;
-        prev = ev;
-      }
+  const cm::WrapQuadrant quadrant = cm::WrapQuadrant::all;
+  const EllipsoidArm arm(quadrant);
+  const cm::Evaluator& e = arm.e;
+  const cm::Evaluator& e_straight = arm.straight;
+  const Eigen::Index k = arm.k;
+  cm::Workspace w(e), w_straight(e_straight);
+  const std::vector<Eigen::VectorXd> ends = random_postures(e, 12, 31);
+  int wrapped = 0, lifted = 0, steps = 0, kinks = 0;
+  double worst = 0.0;
+  for (std::size_t s = 0; s + 1 < ends.size(); s += 2) {
+    const Eigen::VectorXd& a = ends[s];
+    const Eigen::VectorXd d = ends[s + 1] - a;
+    constexpr int n = 2000;
+    const double h = 1.0 / n;
+    cm::Evaluation prev = cm::evaluate(e, w, a, {"hand_point"});
+    for (int i = 1; i <= n; ++i) {
+      const Eigen::VectorXd q = a + (i * h) * d;
+      const cm::Evaluation ev = cm::evaluate(e, w, q, {"hand_point"});
+      const double slope_prev = prev.L.row(k).dot(d), slope = ev.L.row(k).dot(d);
+      const double dl = ev.l(k) - prev.l(k);
+      const double defect = std::abs(dl - 0.5 * h * (slope_prev + slope));
+      worst = std::max(worst, defect);
+      if (defect > 1e-6) ++kinks;
+      EXPECT_LE(defect, 1e-6 + h * std::abs(slope - slope_prev))
+          << "quadrant " << cm::to_string(quadrant) << ", step " << i << " of sweep " << s / 2 << ": l "
+          << prev.l(k) << " -> " << ev.l(k) << ", slopes " << slope_prev << ", " << slope;
+      EXPECT_LE(std::abs(dl), 2.0 * h * std::max(std::abs(slope_prev), std::abs(slope)) + 1e-12);
+      const double l_straight = cm::evaluate(e_straight, w_straight, q, {"hand_point"}).l(k);
+      (ev.l(k) > l_straight + 1e-9 ? wrapped : lifted) += 1;
+      ++steps;
+      prev = ev;
     }
-    // The sweeps cross between wrapped and lifted-off postures, both well represented.
-    EXPECT_GT(wrapped, steps / 10) << cm::to_string(quadrant);
-    EXPECT_GT(lifted, steps / 10) << cm::to_string(quadrant);
-    EXPECT_LT(kinks, 10);  // kinks are isolated (a kink costs one step)
-    RecordProperty("worst_trapezoid_defect", std::to_string(worst));
   }
+  // The sweeps cross between wrapped and lifted-off postures, both well represented.
+  EXPECT_GT(wrapped, steps / 10) << cm::to_string(quadrant);
+  EXPECT_GT(lifted, steps / 10) << cm::to_string(quadrant);
+  EXPECT_LT(kinks, 10);  // kinks are isolated (a kink costs one step)
+  RecordProperty("worst_trapezoid_defect", std::to_string(worst));
 }
 
 TEST(EvaluatorEllipsoid, MomentArmsMatchFiniteDifferencesOfLengths) {
   for (const cm::WrapQuadrant quadrant : {cm::WrapQuadrant::all, cm::WrapQuadrant::positive_x}) {
-    const cm::Model model = ellipsoid_arm(quadrant);
-    const cm::Evaluator e(model);
-    const Eigen::Index k = static_cast<Eigen::Index>(model.muscles.size()) - 1;
-    cm::Model straight = model;
-    straight.muscles.back().wraps.clear();
-    const cm::Evaluator e_straight(straight);
+    const EllipsoidArm arm(quadrant);
+    const cm::Evaluator& e = arm.e;
+    const cm::Evaluator& e_straight = arm.straight;
+    const Eigen::Index k = arm.k;
     cm::Workspace w(e);
     int wrapped = 0;
     for (const Eigen::VectorXd& q : random_postures(e, 40, 8)) {
@@ -124,14 +134,5 @@ TEST(EvaluatorEllipsoid, MomentArmsMatchFiniteDifferencesOfLengths) {
 
 TEST(EvaluatorEllipsoid, ParallelEvaluationEqualsSerialBitForBit) {
   const cm::Evaluator e(ellipsoid_arm(cm::WrapQuadrant::all));
-  const std::vector<Eigen::VectorXd> postures = random_postures(e, 32, 41);
-  std::vector<cm::Evaluation> serial;
-  cm::Workspace w(e);
-  for (const auto& q : postures) serial.push_back(cm::evaluate(e, w, q, {"hand_point"}));
-  const std::vector<cm::Evaluation> parallel = capkit::testing::evaluate_in_threads(e, postures, 3, "hand_point");
-  for (std::size_t k = 0; k < postures.size(); ++k) {
-    EXPECT_EQ(serial[k].l, parallel[k].l);
-    EXPECT_EQ(serial[k].L, parallel[k].L);
-    EXPECT_EQ(serial[k].M, parallel[k].M);
-  }
+  capkit::testing::expect_parallel_equals_serial(e, random_postures(e, 32, 41), 3, "hand_point");
 }

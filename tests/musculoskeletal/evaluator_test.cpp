@@ -139,19 +139,7 @@ TEST(Evaluator, GravityIsTheGradientOfThePotentialEnergy) {
 
 TEST(Evaluator, ParallelEvaluationEqualsSerialBitForBit) {
   const cm::Evaluator e(test_arm());
-  const std::vector<Eigen::VectorXd> postures = random_postures(e, 64, 21);
-  std::vector<cm::Evaluation> serial;
-  cm::Workspace w(e);
-  for (const auto& q : postures) serial.push_back(cm::evaluate(e, w, q, {"hand_point"}));
-  const std::vector<cm::Evaluation> parallel = capkit::testing::evaluate_in_threads(e, postures, 4, "hand_point");
-  for (std::size_t k = 0; k < postures.size(); ++k) {
-    EXPECT_EQ(serial[k].J6, parallel[k].J6);
-    EXPECT_EQ(serial[k].M, parallel[k].M);
-    EXPECT_EQ(serial[k].gravity, parallel[k].gravity);
-    EXPECT_EQ(serial[k].l, parallel[k].l);
-    EXPECT_EQ(serial[k].N, parallel[k].N);
-    EXPECT_EQ(serial[k].F_max, parallel[k].F_max);
-  }
+  capkit::testing::expect_parallel_equals_serial(e, random_postures(e, 64, 21), 4, "hand_point");
 }
 
 TEST(Evaluator, BundledModelsMomentArmsMatchFiniteDifferences) {

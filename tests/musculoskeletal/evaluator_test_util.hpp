@@ -3,6 +3,7 @@
 // evaluation on several threads.
 
 #include <Eigen/Core>
+#include <gtest/gtest.h>
 #include <random>
 #include <string>
 #include <thread>
@@ -62,6 +63,25 @@ inline std::vector<musculoskeletal::Evaluation> evaluate_in_threads(const muscul
     });
   for (auto& th : pool) th.join();
   return out;
+}
+
+/// Evaluating `postures` on `threads` threads (evaluate_in_threads) gives what one workspace gives
+/// serially, bit for bit: J6, M, gravity, l, L, N and F_max at every posture.
+inline void expect_parallel_equals_serial(const musculoskeletal::Evaluator& e,
+                                          const std::vector<Eigen::VectorXd>& postures, int threads,
+                                          const std::string& frame) {
+  musculoskeletal::Workspace w(e);
+  const std::vector<musculoskeletal::Evaluation> parallel = evaluate_in_threads(e, postures, threads, frame);
+  for (std::size_t k = 0; k < postures.size(); ++k) {
+    const musculoskeletal::Evaluation serial = musculoskeletal::evaluate(e, w, postures[k], {frame});
+    EXPECT_EQ(serial.J6, parallel[k].J6);
+    EXPECT_EQ(serial.M, parallel[k].M);
+    EXPECT_EQ(serial.gravity, parallel[k].gravity);
+    EXPECT_EQ(serial.l, parallel[k].l);
+    EXPECT_EQ(serial.L, parallel[k].L);
+    EXPECT_EQ(serial.N, parallel[k].N);
+    EXPECT_EQ(serial.F_max, parallel[k].F_max);
+  }
 }
 
 }  // namespace capkit::testing
