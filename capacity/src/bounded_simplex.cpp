@@ -201,8 +201,9 @@ struct BoundedSimplex::Impl {
 
   // load_basis() and refactor() for a warm start, from warm_factor when it holds the same basis
   // (`own_bounds`: the solve uses the program's row bounds, so the cached values apply).
-  bool load_warm_start(const LpBasis& basis, bool own_bounds) {
-    if (m > 0 && warm_factor.holds(basis)) {
+  // `held`: warm_factor.holds(basis), found by the caller.
+  bool load_warm_start(const LpBasis& basis, bool held, bool own_bounds) {
+    if (m > 0 && held) {
       lu = warm_factor.lu;  // the LU depends on the basis only; the rest also on the bounds
       factor_is_warm = true;
       inverse_ready = false;
@@ -594,7 +595,8 @@ struct BoundedSimplex::Impl {
     lp_detail::check_objective(where, program, c);
     if (rows != nullptr) check_row_bounds(where, *rows);
     // (a warm start held by warm_factor passed this check when it was stored)
-    if (warm_start != nullptr && !warm_factor.holds(*warm_start))
+    const bool held = warm_start != nullptr && warm_factor.holds(*warm_start);
+    if (warm_start != nullptr && !held)
       lp_detail::check_basis(where, "warm_start", program, *warm_start);
     result.objective = std::numeric_limits<double>::quiet_NaN();
     result.iterations = 0;
@@ -623,7 +625,7 @@ struct BoundedSimplex::Impl {
       const bool from_warm_start = attempt == 0;
       bool factorised;
       if (from_warm_start) {
-        factorised = load_warm_start(*warm_start, rows == nullptr);
+        factorised = load_warm_start(*warm_start, held, rows == nullptr);
       } else {
         if (rows == nullptr)
           load_basis(phase_one_result.basis);
