@@ -80,7 +80,7 @@ Arguments parse(const std::vector<std::string>& args) {
 
 // One set as in `capkit solve` (case_metrics.hpp's writer): a polytope's vertices, H, d, faces, or
 // an ellipsoid's center, radii, rotation; its report; the set in words.
-json to_json(const capkit::IchmResult& r) {
+json to_json(const capkit::CapacityPolytope<capkit::IchmReport>& r) {
   return result_to_json({r.polytope, std::nullopt, ichm_report(r.report, r.polytope)});
 }
 json to_json(const capkit::Ellipsoid& e) { return result_to_json({std::nullopt, e, {{"algorithm", "closed form"}}}); }
@@ -93,7 +93,7 @@ std::string numbers(const Eigen::Ref<const Eigen::VectorXd>& v) {
 }
 
 // A line of the summary for each set: its extent along the task axes, or its radii and axes.
-std::string summary(const std::vector<int>& axes, const capkit::IchmResult& r) {
+std::string summary(const std::vector<int>& axes, const capkit::CapacityPolytope<capkit::IchmReport>& r) {
   std::ostringstream s;
   const Eigen::MatrixXd& V = r.polytope.vertices();
   s << std::fixed << std::setprecision(3) << r.polytope.num_vertices() << " vertices, " << r.polytope.H().rows()
@@ -153,33 +153,28 @@ int analyse_musculoskeletal(const Arguments& a) {
                   "(tau_bias = gravity), ellipsoids centred at 0 without gravity (pycapacity's)"}};
 
   // Human metrics in the task space; a failing metric (e.g. a singular posture) records its error.
+  const msk::HumanCapacity capacity = msk::human_capacity(ev, task);
   json metrics = json::object();
   std::ostringstream lines;
-  const auto metric = [&](const char* name, const char* set, const auto& compute) {
-    try {
-      const auto value = compute();
-      metrics[name] = to_json(value);
-      lines << "  " << name << ": " << summary(task.axes, value) << "\n";
-    } catch (const std::exception& ex) {
-      const std::string error = "posture '" + posture_name + "': " + ex.what();
+  const auto metric = [&](const char* name, const char* set, const auto& value) {
+    const auto failure = capacity.failures.find(name);
+    if (value) {
+      metrics[name] = to_json(*value);
+      lines << "  human." << name << ": " << summary(task.axes, *value) << "\n";
+    } else if (failure != capacity.failures.end()) {
+      const std::string error = "posture '" + posture_name + "': " + failure->second;
       metrics[name] = {{"error", error}};
-      lines << "  " << name << ": error: " << error << "\n";
+      lines << "  human." << name << ": error: " << error << "\n";
     }
     metrics[name]["set"] = set;
   };
-  const msk::HumanCapacityOptions options;
-  metric("human.force_polytope", "{f | J_t^T f = N F - gravity, F_min <= F <= F_max} [N]",
-         [&] { return msk::force_polytope(ev, task, ev.gravity, options.force); });
-  metric("human.velocity_polytope", "{J_t dq | dl_min <= -N^T dq <= dl_max} [m/s]",
-         [&] { return msk::velocity_polytope(ev, task, options.velocity); });
-  metric("human.acceleration_polytope", "{J_t ddq | M ddq = N F - gravity, F_min <= F <= F_max} [m/s^2]",
-         [&] { return msk::acceleration_polytope(ev, task, ev.gravity, options.acceleration); });
-  metric("human.force_ellipsoid", "{f | J_t^T f = N F, |F / F_max| <= 1} [N]",
-         [&] { return msk::force_ellipsoid(ev, task); });
-  metric("human.velocity_ellipsoid", "{J_t dq | |N^T dq / dl_max| <= 1} [m/s]",
-         [&] { return msk::velocity_ellipsoid(ev, task); });
-  metric("human.acceleration_ellipsoid", "{J_t M^-1 N F | |F / F_max| <= 1} [m/s^2]",
-         [&] { return msk::acceleration_ellipsoid(ev, task); });
+  metric("force_polytope", "{f | J_t^T f = N F - gravity, F_min <= F <= F_max} [N]", capacity.force_polytope);
+  metric("velocity_polytope", "{J_t dq | dl_min <= -N^T dq <= dl_max} [m/s]", capacity.velocity_polytope);
+  metric("acceleration_polytope", "{J_t ddq | M ddq = N F - gravity, F_min <= F <= F_max} [m/s^2]",
+         capacity.acceleration_polytope);
+  metric("force_ellipsoid", "{f | J_t^T f = N F, |F / F_max| <= 1} [N]", capacity.force_ellipsoid);
+  metric("velocity_ellipsoid", "{J_t dq | |N^T dq / dl_max| <= 1} [m/s]", capacity.velocity_ellipsoid);
+  metric("acceleration_ellipsoid", "{J_t M^-1 N F | |F / F_max| <= 1} [m/s^2]", capacity.acceleration_ellipsoid);
   result["metrics"] = metrics;
 
   std::filesystem::create_directories(a.out);

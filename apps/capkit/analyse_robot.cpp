@@ -11,8 +11,8 @@
 #include "capkit/case_file.hpp"
 #include "capkit/case_metrics.hpp"
 #include "capkit/command.hpp"
-#include "capkit/robots/reachable_space.hpp"
-#include "capkit/robots/robot_metrics.hpp"
+#include "capkit/robots/nonlinear_reachable_space.hpp"
+#include "capkit/robots/robot_capacity.hpp"
 #include "capkit/robots/urdf.hpp"
 
 namespace capkit::app {
@@ -95,46 +95,41 @@ int analyse_robot(const std::vector<std::string>& args) {
                  {"t_min", vector_to_json(l.t_min)},
                  {"t_max", vector_to_json(l.t_max)}};
 
+  robots::RobotCapacityOptions options;
+  options.horizon = nonlinear.horizon;
+  const robots::RobotCapacity capacity = robots::robot_capacity(robot, workspace, q, options);
   json metrics = json::object();
-  // Each metric on its own: a singular posture (unbounded force set) is reported, not fatal.
-  const auto record = [&](const std::string& name, const std::string& set, auto&& compute) {
-    try {
-      metrics[name] = compute();
-      metrics[name]["set"] = set;
-    } catch (const std::exception& error) {
-      metrics[name] = {{"set", set}, {"error", error.what()}};
-    }
+  // Each set on its own: a singular posture (unbounded force set) is reported, not fatal.
+  const auto record = [&](const std::string& name, const std::string& set, const auto& value, auto&& to_json) {
+    if (value) metrics[name] = to_json(*value);
+    else metrics[name] = {{"error", capacity.failures.at(name)}};
+    metrics[name]["set"] = set;
   };
-  record("velocity_polytope", "{J dq | dq_min <= dq <= dq_max}",
-         [&] { return polytope(robots::velocity_polytope(robot, workspace, q).polytope, "hpsm"); });
-  record("acceleration_polytope", "{J M^-1 (t - gravity) | t_min <= t <= t_max}",
-         [&] { return polytope(robots::acceleration_polytope(robot, workspace, q).polytope, "hpsm"); });
-  record("force_polytope", "{f | J^T f + gravity = t, t_min <= t <= t_max}",
-         [&] { return polytope(robots::force_polytope(robot, workspace, q).polytope, "vepoli2"); });
+  const auto hpsm = [&](const auto& r) { return polytope(r.polytope, "hpsm"); };
+  const auto vepoli2 = [&](const auto& r) { return polytope(r.polytope, "vepoli2"); };
   // Ellipsoids with the writer of `capkit solve` and the human branch (center, radii, rotation).
   const auto ellipsoid = [](const Ellipsoid& E) {
     return result_to_json({std::nullopt, E, {{"algorithm", "closed form"}}});
   };
-  record("velocity_ellipsoid", "{J dq | |dq / dq_max| <= 1}",
-         [&] { return ellipsoid(capkit::robot::velocity_ellipsoid(e.J, l.dq_max)); });
-  record("acceleration_ellipsoid", "{J M^-1 t | |t / t_max| <= 1}",
-         [&] { return ellipsoid(capkit::robot::acceleration_ellipsoid(e.J, e.M, l.t_max)); });
-  record("force_ellipsoid", "{f | |J^T f / t_max| <= 1}",
-         [&] { return ellipsoid(capkit::robot::force_ellipsoid(e.J, l.t_max)); });
-  robots::RobotMetricOptions options;
-  options.horizon = nonlinear.horizon;
-  std::string linear_summary;
+  record("velocity_polytope", "{J dq | dq_min <= dq <= dq_max}", capacity.velocity_polytope, hpsm);
+  record("acceleration_polytope", "{J M^-1 (t - gravity) | t_min <= t <= t_max}", capacity.acceleration_polytope,
+         hpsm);
+  record("force_polytope", "{f | J^T f + gravity = t, t_min <= t <= t_max}", capacity.force_polytope, vepoli2);
+  record("velocity_ellipsoid", "{J dq | |dq / dq_max| <= 1}", capacity.velocity_ellipsoid, ellipsoid);
+  record("acceleration_ellipsoid", "{J M^-1 t | |t / t_max| <= 1}", capacity.acceleration_ellipsoid, ellipsoid);
+  record("force_ellipsoid", "{f | |J^T f / t_max| <= 1}", capacity.force_ellipsoid, ellipsoid);
   record("reachable_space",
          "{x(q) + J dq | dq = M^-1 (t - gravity) h^2/2, t_min <= t <= t_max, "
          "dq_min <= M^-1 (t - gravity) h <= dq_max, q_min <= q + dq <= q_max} (ICHM, 1 mm)",
-         [&] {
-           const robot::ReachableSpaceResult r = robots::reachable_space(robot, workspace, q, options);
-           linear_summary = std::to_string(r.polytope.num_vertices()) + " vertices, " + r.report.summary();
+         capacity.reachable_space, [&](const CapacityPolytope<IchmReport>& r) {
            json out = result_to_json({r.polytope, std::nullopt, ichm_report(r.report, r.polytope)});
            out["horizon"] = options.horizon;
            return out;
          });
-  if (linear_summary.empty()) linear_summary = metrics["reachable_space"]["error"].get<std::string>();
+  const std::string linear_summary =
+      capacity.reachable_space ? std::to_string(capacity.reachable_space->polytope.num_vertices()) + " vertices, " +
+                                     capacity.reachable_space->report.summary()
+                               : capacity.failures.at("reachable_space");
   const robots::NonlinearReachableSpace reach = robots::nonlinear_reachable_space(robot, q, nonlinear);
   metrics["nonlinear_reachable_space"] = polytope(reach.polytope, "convex hull of the sampled tool positions");
   metrics["nonlinear_reachable_space"]["horizon"] = nonlinear.horizon;

@@ -5,11 +5,11 @@
 #include <map>
 #include <sstream>
 
-#include "capkit/capacity/hausdorff_distance.hpp"
-#include "capkit/capacity/hpsm.hpp"
-#include "capkit/capacity/human_metrics.hpp"
-#include "capkit/capacity/robot_metrics.hpp"
-#include "capkit/capacity/vepoli2.hpp"
+#include "capkit/capacity/geometry/hausdorff_distance.hpp"
+#include "capkit/capacity/algorithms/hpsm.hpp"
+#include "capkit/capacity/metrics/human_metrics.hpp"
+#include "capkit/capacity/metrics/robot_metrics.hpp"
+#include "capkit/capacity/algorithms/vepoli2.hpp"
 
 namespace capkit::app {
 namespace {
@@ -54,23 +54,23 @@ const bool registered = [] {
     return polytope_result(v.polytope, vepoli2_report(v.report));
   });
   register_case_metric("robot.velocity_polytope", [](const CaseFile& c) {
-    return polytope_result(robot::velocity_polytope(c.matrix("J"), c.vector("dq_min"), c.vector("dq_max")).polytope,
+    return polytope_result(metrics::robot::velocity_polytope(c.matrix("J"), c.vector("dq_min"), c.vector("dq_max")).polytope,
                            {{"algorithm", "hpsm"}});
   });
   register_case_metric("robot.acceleration_polytope", [](const CaseFile& c) {
-    return polytope_result(robot::acceleration_polytope(c.matrix("J"), c.matrix("M"), c.vector("t_min"),
+    return polytope_result(metrics::robot::acceleration_polytope(c.matrix("J"), c.matrix("M"), c.vector("t_min"),
                                                         c.vector("t_max"), c.optional_vector("t_bias"))
                                .polytope,
                            {{"algorithm", "hpsm"}});
   });
   register_case_metric("robot.force_polytope", [](const CaseFile& c) {
     return polytope_result(
-        robot::force_polytope(c.matrix("J"), c.vector("t_min"), c.vector("t_max"), c.optional_vector("t_bias"))
+        metrics::robot::force_polytope(c.matrix("J"), c.vector("t_min"), c.vector("t_max"), c.optional_vector("t_bias"))
             .polytope,
         {{"algorithm", "vepoli2"}});
   });
   register_case_metric("robot.force_polytope_sum", [](const CaseFile& c) {
-    return polytope_result(robot::force_polytope_sum(c.matrix("J"), c.matrix("J2"), c.vector("t_min"),
+    return polytope_result(metrics::robot::force_polytope_sum(c.matrix("J"), c.matrix("J2"), c.vector("t_min"),
                                                      c.vector("t_max"), arm2(c, "t_min"), arm2(c, "t_max"),
                                                      c.optional_vector("t_bias"), c.optional_vector("t_bias2"))
                                .polytope,
@@ -78,43 +78,43 @@ const bool registered = [] {
   });
   register_case_metric("robot.force_polytope_intersection", [](const CaseFile& c) {
     return polytope_result(
-        robot::force_polytope_intersection(c.matrix("J"), c.matrix("J2"), c.vector("t_min"), c.vector("t_max"),
+        metrics::robot::force_polytope_intersection(c.matrix("J"), c.matrix("J2"), c.vector("t_min"), c.vector("t_max"),
                                            arm2(c, "t_min"), arm2(c, "t_max"), c.optional_vector("t_bias"),
                                            c.optional_vector("t_bias2"))
             .polytope,
         {{"algorithm", "vepoli2 on the stacked limits"}});
   });
   register_case_metric("robot.velocity_ellipsoid", [](const CaseFile& c) {
-    return ellipsoid_result(robot::velocity_ellipsoid(c.matrix("J"), c.vector("dq_max")));
+    return ellipsoid_result(metrics::robot::velocity_ellipsoid(c.matrix("J"), c.vector("dq_max")));
   });
   register_case_metric("robot.acceleration_ellipsoid", [](const CaseFile& c) {
-    return ellipsoid_result(robot::acceleration_ellipsoid(c.matrix("J"), c.matrix("M"), c.vector("t_max")));
+    return ellipsoid_result(metrics::robot::acceleration_ellipsoid(c.matrix("J"), c.matrix("M"), c.vector("t_max")));
   });
   register_case_metric("robot.force_ellipsoid", [](const CaseFile& c) {
-    return ellipsoid_result(robot::force_ellipsoid(c.matrix("J"), c.vector("t_max")));
+    return ellipsoid_result(metrics::robot::force_ellipsoid(c.matrix("J"), c.vector("t_max")));
   });
   register_case_metric("human.joint_torques_polytope", [](const CaseFile& c) {
-    const human::MuscleZonotopeResult r =
-        human::joint_torques_polytope(c.matrix("N"), c.vector("F_min"), c.vector("F_max"));
+    const CapacityPolytope<HpsmReport> r =
+        metrics::human::joint_torques_polytope(c.matrix("N"), c.vector("F_min"), c.vector("F_max"));
     return polytope_result(r.polytope, hpsm_report(r.report));
   });
   register_case_metric("human.acceleration_polytope", [](const CaseFile& c) {
     const std::string algorithm = c.string_option("algorithm", "hpsm");
     if (algorithm == "ichm") return case_metric(c, "human.acceleration_polytope.ichm")(c);
     if (algorithm != "hpsm") throw c.error("options.algorithm", "is '" + algorithm + "', expected 'hpsm' or 'ichm'");
-    const human::MuscleZonotopeResult r = human::acceleration_polytope(
+    const CapacityPolytope<HpsmReport> r = metrics::human::acceleration_polytope(
         c.matrix("J"), c.matrix("N"), c.matrix("M"), c.vector("F_min"), c.vector("F_max"));
     return polytope_result(r.polytope, hpsm_report(r.report));
   });
   register_case_metric("human.velocity_ellipsoid", [](const CaseFile& c) {
-    return ellipsoid_result(human::velocity_ellipsoid(c.matrix("J"), c.matrix("N"), c.vector("dl_max")));
+    return ellipsoid_result(metrics::human::velocity_ellipsoid(c.matrix("J"), c.matrix("N"), c.vector("dl_max")));
   });
   register_case_metric("human.acceleration_ellipsoid", [](const CaseFile& c) {
     return ellipsoid_result(
-        human::acceleration_ellipsoid(c.matrix("J"), c.matrix("N"), c.matrix("M"), c.vector("F_max")));
+        metrics::human::acceleration_ellipsoid(c.matrix("J"), c.matrix("N"), c.matrix("M"), c.vector("F_max")));
   });
   register_case_metric("human.force_ellipsoid", [](const CaseFile& c) {
-    return ellipsoid_result(human::force_ellipsoid(c.matrix("J"), c.matrix("N"), c.vector("F_max")));
+    return ellipsoid_result(metrics::human::force_ellipsoid(c.matrix("J"), c.matrix("N"), c.vector("F_max")));
   });
   return true;
 }();

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "capkit/capacity/ellipsoid.hpp"
-#include "capkit/capacity/ichm.hpp"
-#include "capkit/capacity/polytope.hpp"
+#include "capkit/capacity/geometry/ellipsoid.hpp"
+#include "capkit/capacity/algorithms/ichm.hpp"
+#include "capkit/capacity/geometry/polytope.hpp"
 #include "capkit/case_file.hpp"
 
 namespace capkit::app {

@@ -3,9 +3,9 @@
 // robot.reachable_space_approximation, and the generic `ichm` algorithm case.
 #include <nlohmann/json.hpp>
 
-#include "capkit/capacity/human_metrics_ichm.hpp"
-#include "capkit/capacity/ichm.hpp"
-#include "capkit/capacity/reachable_space.hpp"
+#include "capkit/capacity/metrics/human_metrics_ichm.hpp"
+#include "capkit/capacity/algorithms/ichm.hpp"
+#include "capkit/capacity/metrics/reachable_space.hpp"
 #include "capkit/case_metrics.hpp"
 
 namespace capkit::app {
@@ -32,25 +32,26 @@ Eigen::MatrixXd optional_matrix(const CaseFile& c, const std::string& name) {
 
 const bool registered = [] {
   register_case_metric("human.force_polytope", [](const CaseFile& c) {
-    return ichm_case_result(human::force_polytope(c.matrix("J"), c.matrix("N"), c.vector("F_min"),
+    return ichm_case_result(metrics::human::force_polytope(c.matrix("J"), c.matrix("N"), c.vector("F_min"),
                                                   c.vector("F_max"), c.optional_vector("tau_bias"),
                                                   ichm_options(c)));
   });
   register_case_metric("human.velocity_polytope", [](const CaseFile& c) {
     if (c.has_input("dq_min") || c.has_input("dq_max"))
-      return ichm_case_result(human::velocity_polytope(
+      return ichm_case_result(metrics::human::velocity_polytope(
           c.matrix("J"), c.matrix("N"), c.vector("dl_min"), c.vector("dl_max"), c.vector("dq_min"),
           c.vector("dq_max"), ichm_options(c)));
-    return ichm_case_result(human::velocity_polytope(c.matrix("J"), c.matrix("N"), c.vector("dl_min"),
+    return ichm_case_result(metrics::human::velocity_polytope(c.matrix("J"), c.matrix("N"), c.vector("dl_min"),
                                                      c.vector("dl_max"), ichm_options(c)));
   });
   register_case_metric("human.acceleration_polytope.ichm", [](const CaseFile& c) {
-    return ichm_case_result(human::acceleration_polytope_ichm(c.matrix("J"), c.matrix("N"),
+    return ichm_case_result(metrics::human::acceleration_polytope_ichm(c.matrix("J"), c.matrix("N"),
                                                              c.matrix("M"), c.vector("F_min"),
-                                                             c.vector("F_max"), ichm_options(c)));
+                                                             c.vector("F_max"), Eigen::VectorXd(),
+                                                             ichm_options(c)));
   });
   register_case_metric("robot.reachable_space_approximation", [](const CaseFile& c) {
-    robot::ReachableSpaceProblem p;
+    metrics::robot::ReachableSpaceProblem p;
     p.J = c.matrix("J");
     p.M = c.matrix("M");
     p.q0 = c.optional_vector("q0");
@@ -65,7 +66,7 @@ const bool registered = [] {
     p.A_x = optional_matrix(c, "A_x");
     p.b_x = c.optional_vector("b_x");
     p.x0 = c.optional_vector("x0");
-    return ichm_case_result(robot::reachable_space_approximation(p, ichm_options(c)));
+    return ichm_case_result(metrics::robot::reachable_space_approximation(p, ichm_options(c)));
   });
   register_case_metric("ichm", [](const CaseFile& c) {
     IchmProblem p;

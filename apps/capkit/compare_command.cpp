@@ -118,12 +118,12 @@ int run(const std::vector<std::string>& args) {
                        {"together", c.polytopes.together_volume},
                        {"ratio", c.polytopes.volume_ratio}};
   json forces = json::array();
-  for (const DirectionalForce& f : c.max_forces)
+  for (const metrics::DirectionalForce& f : c.max_forces)
     forces.push_back({{"name", f.name}, {"direction", vector_to_json(f.direction)}, {"human", f.human},
                       {"robot", f.robot}, {"together", f.together}});
   result["max_forces"] = forces;
   json tasks = json::array();
-  for (const TaskForceAssessment& t : c.tasks.forces)
+  for (const metrics::TaskForceAssessment& t : c.tasks.forces)
     tasks.push_back({{"required", vector_to_json(t.required)}, {"human_alone", t.human_alone},
                      {"together", t.together}, {"robot_force", vector_to_json(t.robot_force)},
                      {"robot_force_norm", t.robot_force_norm}, {"human_force", vector_to_json(t.human_force)}});
@@ -136,12 +136,12 @@ int run(const std::vector<std::string>& args) {
   std::cout << "human " << human.model().name << " (" << frame << ") and robot " << robot.name() << " ("
             << robot.tool().frame << "), gravity " << (a.options.gravity ? "on" : "off") << "\n"
             << std::fixed << std::setprecision(1) << "  max force (N)   human   robot   together\n";
-  for (const DirectionalForce& f : c.max_forces)
+  for (const metrics::DirectionalForce& f : c.max_forces)
     std::cout << "  " << std::left << std::setw(12) << f.name << std::right << std::setw(9) << f.human
               << std::setw(8) << f.robot << std::setw(11) << f.together << "\n";
   std::cout << std::setprecision(3) << "  volume ratio human / robot: " << c.polytopes.volume_ratio
             << "; human polytope: " << c.human_polytope_report.summary() << "\n";
-  for (const TaskForceAssessment& t : c.tasks.forces) {
+  for (const metrics::TaskForceAssessment& t : c.tasks.forces) {
     std::cout << "  force (" << t.required.transpose().format(Eigen::IOFormat(1, Eigen::DontAlignCols, " ", " "))
               << ") N: ";
     if (t.human_alone) std::cout << "the human alone can produce it\n";

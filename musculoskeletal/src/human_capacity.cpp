@@ -2,12 +2,13 @@
 
 #include <Eigen/SVD>
 #include <cmath>
+#include <exception>
 #include <iomanip>
 #include <sstream>
 
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/human_metrics.hpp"
-#include "capkit/capacity/human_metrics_ichm.hpp"
+#include "capkit/capacity/metrics/human_metrics.hpp"
+#include "capkit/capacity/metrics/human_metrics_ichm.hpp"
 
 namespace capkit::musculoskeletal {
 namespace {
@@ -99,11 +100,11 @@ TaskSpace task_space(const Evaluation& e, const std::optional<std::vector<int>>&
 IchmProblem force_polytope_problem(const Evaluation& e, const TaskSpace& task,
                                    const Eigen::Ref<const Eigen::VectorXd>& tau_bias) {
   checks::size("force_polytope_problem", "tau_bias", tau_bias, e.J.cols(), "(the coordinates of J)");
-  return human::force_polytope_problem(task.J, e.N, e.F_min, e.F_max, tau_bias);
+  return metrics::human::force_polytope_problem(task.J, e.N, e.F_min, e.F_max, tau_bias);
 }
 
 IchmProblem velocity_polytope_problem(const Evaluation& e, const TaskSpace& task) {
-  return human::velocity_polytope_problem(task.J, e.N, e.dl_min, e.dl_max);
+  return metrics::human::velocity_polytope_problem(task.J, e.N, e.dl_min, e.dl_max);
 }
 
 IchmProblem acceleration_polytope_problem(const Evaluation& e, const TaskSpace& task,
@@ -119,19 +120,13 @@ IchmProblem acceleration_polytope_problem(const Evaluation& e, const TaskSpace& 
   return p;
 }
 
-IchmResult force_polytope(const Evaluation& e, const TaskSpace& task, const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
-                          const IchmOptions& options) {
+namespace {
+
+CapacityPolytope<IchmReport> force_polytope(const Evaluation& e, const TaskSpace& task,
+                                            const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
+                                            const IchmOptions& options) {
   require_full_rank("force_polytope", e, task);
-  return ichm(force_polytope_problem(e, task, tau_bias), options);
-}
-
-IchmResult velocity_polytope(const Evaluation& e, const TaskSpace& task, const IchmOptions& options) {
-  return ichm(velocity_polytope_problem(e, task), options);
-}
-
-IchmResult acceleration_polytope(const Evaluation& e, const TaskSpace& task,
-                                 const Eigen::Ref<const Eigen::VectorXd>& tau_bias, const IchmOptions& options) {
-  return ichm(acceleration_polytope_problem(e, task, tau_bias), options);
+  return metrics::human::force_polytope(task.J, e.N, e.F_min, e.F_max, tau_bias, options);
 }
 
 Ellipsoid force_ellipsoid(const Evaluation& e, const TaskSpace& task) {
@@ -141,34 +136,62 @@ Ellipsoid force_ellipsoid(const Evaluation& e, const TaskSpace& task) {
   std::vector<Eigen::Index> active;
   for (Eigen::Index i = 0; i < e.F_max.size(); ++i)
     if (e.F_max(i) != 0) active.push_back(i);
-  return human::force_ellipsoid(task.J, e.N(Eigen::all, active), e.F_max(active));
+  return metrics::human::force_ellipsoid(task.J, e.N(Eigen::all, active), e.F_max(active));
 }
 
-Ellipsoid velocity_ellipsoid(const Evaluation& e, const TaskSpace& task) {
-  return human::velocity_ellipsoid(task.J, e.N, e.dl_max);
+// Computes one set into `out` when switched on; a failure is recorded under the set's name.
+template <typename Result, typename Compute>
+void attempt(bool on, const char* name, std::optional<Result>& out, std::map<std::string, std::string>& failures,
+             Compute&& compute) {
+  if (!on) return;
+  try {
+    out = compute();
+  } catch (const std::exception& error) {
+    failures[name] = error.what();
+  }
 }
 
-Ellipsoid acceleration_ellipsoid(const Evaluation& e, const TaskSpace& task) {
-  return human::acceleration_ellipsoid(task.J, e.N, e.M, e.F_max);
-}
+}  // namespace
 
 HumanCapacity human_capacity(const Evaluator& evaluator, const Eigen::Ref<const Eigen::VectorXd>& q,
                              const EndEffector& end_effector, const HumanCapacityOptions& options) {
   EvaluationOptions eval = options.evaluation;
   eval.mass_matrix = true;
   eval.muscles = true;
+  Evaluation evaluation = evaluate(evaluator, q, end_effector, eval);
+  TaskSpace task = task_space(evaluation, options.task_axes);
+  return human_capacity(std::move(evaluation), std::move(task), options);
+}
+
+HumanCapacity human_capacity(Evaluation evaluation, TaskSpace task, const HumanCapacityOptions& options) {
+  const std::string where = "human_capacity";
+  const Eigen::Index n = evaluation.J.cols();
+  if (evaluation.N.rows() != n || evaluation.N.cols() == 0)
+    checks::fail(where, "evaluation", "has no moment arms N, expected an evaluation with its muscles");
+  checks::shape(where, "evaluation.M", evaluation.M, n, n, "(an evaluation with its mass matrix)");
+  checks::shape(where, "task.J", task.J, static_cast<Eigen::Index>(task.axes.size()), n,
+                "(one row per task axis, the columns of the evaluation's J)");
   HumanCapacity out;
-  out.evaluation = evaluate(evaluator, q, end_effector, eval);
+  out.evaluation = std::move(evaluation);
+  out.task = std::move(task);
   const Evaluation& e = out.evaluation;
-  out.task = task_space(e, options.task_axes);
-  out.tau_bias = options.gravity_bias ? e.gravity : Eigen::VectorXd::Zero(evaluator.dof());
+  const TaskSpace& t = out.task;
+  out.tau_bias = options.gravity_bias ? e.gravity : Eigen::VectorXd::Zero(n);
   const HumanMetricSwitches& c = options.compute;
-  if (c.force_polytope) out.force = force_polytope(e, out.task, out.tau_bias, options.force);
-  if (c.velocity_polytope) out.velocity = velocity_polytope(e, out.task, options.velocity);
-  if (c.acceleration_polytope) out.acceleration = acceleration_polytope(e, out.task, out.tau_bias, options.acceleration);
-  if (c.force_ellipsoid) out.force_ellipsoid = force_ellipsoid(e, out.task);
-  if (c.velocity_ellipsoid) out.velocity_ellipsoid = velocity_ellipsoid(e, out.task);
-  if (c.acceleration_ellipsoid) out.acceleration_ellipsoid = acceleration_ellipsoid(e, out.task);
+  attempt(c.force_polytope, "force_polytope", out.force_polytope, out.failures,
+          [&] { return force_polytope(e, t, out.tau_bias, options.force); });
+  attempt(c.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures,
+          [&] { return metrics::human::velocity_polytope(t.J, e.N, e.dl_min, e.dl_max, options.velocity); });
+  attempt(c.acceleration_polytope, "acceleration_polytope", out.acceleration_polytope, out.failures, [&] {
+    return metrics::human::acceleration_polytope_ichm(t.J, e.N, e.M, e.F_min, e.F_max, out.tau_bias,
+                                                      options.acceleration);
+  });
+  attempt(c.force_ellipsoid, "force_ellipsoid", out.force_ellipsoid, out.failures,
+          [&] { return force_ellipsoid(e, t); });
+  attempt(c.velocity_ellipsoid, "velocity_ellipsoid", out.velocity_ellipsoid, out.failures,
+          [&] { return metrics::human::velocity_ellipsoid(t.J, e.N, e.dl_max); });
+  attempt(c.acceleration_ellipsoid, "acceleration_ellipsoid", out.acceleration_ellipsoid, out.failures,
+          [&] { return metrics::human::acceleration_ellipsoid(t.J, e.N, e.M, e.F_max); });
   return out;
 }
 

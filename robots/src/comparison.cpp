@@ -3,14 +3,14 @@
 #include <Eigen/Dense>
 
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/human_metrics_ichm.hpp"
-#include "capkit/capacity/robot_metrics.hpp"
+#include "capkit/capacity/metrics/human_metrics_ichm.hpp"
+#include "capkit/capacity/metrics/robot_metrics.hpp"
 #include "capkit/robots/cooperation.hpp"
 
 namespace capkit::robots {
 
-std::vector<NamedDirection> ComparisonOptions::default_directions() {
-  std::vector<NamedDirection> out;
+std::vector<metrics::NamedDirection> ComparisonOptions::default_directions() {
+  std::vector<metrics::NamedDirection> out;
   const char* axes = "xyz";
   for (int a = 0; a < 3; ++a)
     for (const double sign : {1.0, -1.0})
@@ -31,15 +31,15 @@ HumanRobotComparison compare_human_and_robot(const musculoskeletal::Evaluation& 
                  "has " + std::to_string(options.required_forces.rows()) +
                      " rows, expected 3 (one task-frame force per column)");
   const Eigen::VectorXd g_h = options.gravity ? human.gravity : Eigen::VectorXd::Zero(human.J.cols());
-  const ArmForceModel h(options.R_human * human.J, human.N, human.F_min, human.F_max, g_h);
-  const ArmForceModel r = arm_force_model(robot, robot_workspace, q_robot, options.R_robot, options.gravity);
+  const metrics::ArmForceModel h(options.R_human * human.J, human.N, human.F_min, human.F_max, g_h);
+  const metrics::ArmForceModel r = arm_force_model(robot, robot_workspace, q_robot, options.R_robot, options.gravity);
 
-  human::MusclePolytopeResult fh =
-      human::force_polytope(h.J(), h.N(), h.u_min(), h.u_max(), h.tau_bias(), options.human_polytope);
-  robot::JointPolytopeResult fr = robot::force_polytope(r.J(), r.u_min(), r.u_max(), r.tau_bias());
-  HumanRobotComparison out{h, r, cooperative_force_polytopes(fh.polytope, fr.polytope), fh.report,
-                           max_forces_along(h, r, options.directions), {}};
-  if (options.required_forces.cols() > 0) out.tasks = assess_task_forces(h, r, options.required_forces);
+  CapacityPolytope<IchmReport> fh =
+      metrics::human::force_polytope(h.J(), h.N(), h.u_min(), h.u_max(), h.tau_bias(), options.human_polytope);
+  CapacityPolytope<Vepoli2Report> fr = metrics::robot::force_polytope(r.J(), r.u_min(), r.u_max(), r.tau_bias());
+  HumanRobotComparison out{h, r, metrics::cooperative_force_polytopes(fh.polytope, fr.polytope), fh.report,
+                           metrics::max_forces_along(h, r, options.directions), {}};
+  if (options.required_forces.cols() > 0) out.tasks = metrics::assess_task_forces(h, r, options.required_forces);
   return out;
 }
 

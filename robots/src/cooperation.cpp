@@ -6,7 +6,7 @@
 
 namespace capkit::robots {
 
-ArmForceModel arm_force_model(const Robot& robot, musculoskeletal::Workspace& workspace,
+metrics::ArmForceModel arm_force_model(const Robot& robot, musculoskeletal::Workspace& workspace,
                               const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Matrix3d& R_task,
                               bool gravity) {
   const std::string where = "arm_force_model";
@@ -14,7 +14,7 @@ ArmForceModel arm_force_model(const Robot& robot, musculoskeletal::Workspace& wo
   const RobotLimits& l = robot.limits();
   detail::require_finite_limits(where, robot, l.t_min, l.t_max, "torque");
   const musculoskeletal::Evaluation e = robot.evaluate(workspace, q);
-  return ArmForceModel::robot(R_task * e.J, l.t_min, l.t_max,
+  return metrics::ArmForceModel::robot(R_task * e.J, l.t_min, l.t_max,
                               gravity ? e.gravity : Eigen::VectorXd::Zero(robot.dof()));
 }
 

@@ -21,8 +21,8 @@ namespace cm = capkit::musculoskeletal;
 
 namespace {
 
-const char* const kMetrics[] = {"human.force_polytope",  "human.velocity_polytope",  "human.acceleration_polytope",
-                                "human.force_ellipsoid", "human.velocity_ellipsoid", "human.acceleration_ellipsoid"};
+const char* const kMetrics[] = {"force_polytope",  "velocity_polytope",  "acceleration_polytope",
+                                "force_ellipsoid", "velocity_ellipsoid", "acceleration_ellipsoid"};
 
 // Runs `capkit analyse ARGS` and returns (exit code, stdout, stderr).
 struct Outcome {
@@ -99,11 +99,12 @@ TEST(AnalyseCommand, WritesTheEvaluationAtTheGivenPosture) {
           << name;
   }
   // The velocity set is bounded whatever the posture: its vertices are J dq at feasible dq.
-  EXPECT_TRUE(r["metrics"]["human.velocity_polytope"].contains("vertices"));
+  EXPECT_TRUE(r["metrics"]["velocity_polytope"].contains("vertices"));
   // The ellipsoids are the library's at that posture.
-  const cm::TaskSpace task = cm::task_space(ev);
-  const capkit::Ellipsoid E = cm::velocity_ellipsoid(ev, task);
-  const auto& j = r["metrics"]["human.velocity_ellipsoid"];
+  cm::HumanCapacityOptions ellipsoid;
+  ellipsoid.compute = {false, false, false, false, true, false};
+  const capkit::Ellipsoid E = *cm::human_capacity(ev, cm::task_space(ev), ellipsoid).velocity_ellipsoid;
+  const auto& j = r["metrics"]["velocity_ellipsoid"];
   ASSERT_FALSE(j.contains("error")) << j["error"];
   EXPECT_TRUE(numbers(j["radii"]).isApprox(E.radii(), 1e-12));
   EXPECT_TRUE(rows(j["rotation"]).isApprox(E.axes(), 1e-12));
@@ -145,7 +146,7 @@ TEST(AnalyseCommand, AnalysesThePlanarArmInItsPlane) {
   }
   // Force polytope vertices need the joint torque J_tᵀ f + g, which must lie within the maximal
   // isometric torque range of each joint (a necessary condition; the library test has the LP oracle).
-  const Eigen::MatrixXd f = rows(r["metrics"]["human.force_polytope"]["vertices"]);
+  const Eigen::MatrixXd f = rows(r["metrics"]["force_polytope"]["vertices"]);
   const Eigen::MatrixXd lo = ev.N.array().rowwise() * ev.F_min.transpose().array();
   const Eigen::MatrixXd hi = ev.N.array().rowwise() * ev.F_max.transpose().array();
   const Eigen::VectorXd tau_min = lo.cwiseMin(hi).rowwise().sum(), tau_max = lo.cwiseMax(hi).rowwise().sum();
@@ -155,7 +156,7 @@ TEST(AnalyseCommand, AnalysesThePlanarArmInItsPlane) {
   }
   // The force ellipsoid read back from the file: J_t is square, so the set is the image J_t⁻ᵀ N of
   // the F ball and h(c) = ‖diag(F_max) Nᵀ J_t⁻¹ c‖.
-  const auto& fe = r["metrics"]["human.force_ellipsoid"];
+  const auto& fe = r["metrics"]["force_ellipsoid"];
   const capkit::Ellipsoid E(numbers(fe["center"]), rows(fe["rotation"]), numbers(fe["radii"]));
   for (const Eigen::Vector2d& c : {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1), Eigen::Vector2d(0.6, -0.8)}) {
     const double image = (ev.F_max.asDiagonal() * ev.N.transpose() * Jt.lu().solve(c)).norm();
@@ -174,23 +175,23 @@ TEST(AnalyseCommand, ReportsSingularPosturesPerMetric) {
   nlohmann::json r = nlohmann::json::parse(std::ifstream(out / "result.json"));
   EXPECT_EQ(r["task_space"]["axes"], nlohmann::json({"x", "z"}));
   EXPECT_EQ(r["task_space"]["automatic"], false);
-  for (const char* name : {"human.force_polytope", "human.force_ellipsoid"}) {
+  for (const std::string name : {"force_polytope", "force_ellipsoid"}) {
     const std::string error = r["metrics"][name]["error"];
     EXPECT_EQ(error.find("posture 'default': force_"), 0u) << error;
     EXPECT_NE(error.find("is singular in the task space x,z: J has rank 1 < 2"), std::string::npos) << error;
-    EXPECT_NE(run.out.find(std::string(name) + ": error: posture 'default'"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("human." + name + ": error: posture 'default'"), std::string::npos) << run.out;
   }
-  EXPECT_TRUE(r["metrics"]["human.velocity_polytope"].contains("vertices"));
+  EXPECT_TRUE(r["metrics"]["velocity_polytope"].contains("vertices"));
 
   run = analyse({"--model", model, "--q", "0.3 0", "--out", out.string()});
   ASSERT_EQ(run.code, 0) << run.err;
   r = nlohmann::json::parse(std::ifstream(out / "result.json"));
-  const std::string error = r["metrics"]["human.force_polytope"]["error"];
+  const std::string error = r["metrics"]["force_polytope"]["error"];
   EXPECT_NE(error.find("posture 'q': force_polytope: the posture q = (0.3, 0) is singular in the task space x,y: "
                        "J has rank 1 < 2"),
             std::string::npos)
       << error;
-  EXPECT_EQ(r["metrics"]["human.velocity_polytope"]["vertices"].size(), 2u);
+  EXPECT_EQ(r["metrics"]["velocity_polytope"]["vertices"].size(), 2u);
 }
 
 TEST(AnalyseCommand, RejectsBadTaskAxesNamingTheOption) {

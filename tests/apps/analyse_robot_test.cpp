@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "capkit/command.hpp"
-#include "capkit/robots/robot_metrics.hpp"
+#include "capkit/robots/robot_capacity.hpp"
 #include "capkit/robots/urdf.hpp"
 #include "shared_data.hpp"
 
@@ -54,7 +54,7 @@ TEST(AnalyseRobot, WritesTheRobotQuantitiesAndMetrics) {
   const auto& lin = r["metrics"]["reachable_space"];
   ASSERT_FALSE(lin.contains("error")) << lin.dump();
   musculoskeletal::Workspace ws(robot.evaluator());
-  const capkit::robot::ReachableSpaceResult expected = robots::reachable_space(robot, ws, qv);
+  const capkit::CapacityPolytope<capkit::IchmReport> expected = *robots::robot_capacity(robot, ws, qv).reachable_space;
   ASSERT_EQ(lin["vertices"].size(), 3u);
   ASSERT_EQ(lin["vertices"][0].size(), static_cast<std::size_t>(expected.polytope.num_vertices()));
   for (int i = 0; i < 3; ++i)

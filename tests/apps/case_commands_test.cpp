@@ -8,8 +8,8 @@
 #include <iostream>
 #include <sstream>
 
-#include "capkit/capacity/hpsm.hpp"
-#include "capkit/capacity/robot_metrics.hpp"
+#include "capkit/capacity/algorithms/hpsm.hpp"
+#include "capkit/capacity/metrics/robot_metrics.hpp"
 #include "capkit/case_file.hpp"
 #include "capkit/case_metrics.hpp"
 #include "capkit/command.hpp"
@@ -43,7 +43,7 @@ nlohmann::json force_case(int index) {
                       {"metric", "robot.force_polytope"}, {"options", nlohmann::json::object()}};
   c["inputs"] = {{"J", matrix_to_json(J)}, {"t_min", vector_to_json(t_min)}, {"t_max", vector_to_json(t_max)}};
   // the reference: our own answer, scaled by 1.01 → relative Hausdorff ≈ 0.01·|v|/diagonal
-  const Polytope P = robot::force_polytope(J, t_min, t_max).polytope;
+  const Polytope P = metrics::robot::force_polytope(J, t_min, t_max).polytope;
   c["reference"] = {{"time_ms", 2.0 + index}, {"vertices", matrix_to_json(1.01 * P.vertices())}};
   return c;
 }
@@ -102,7 +102,7 @@ TEST(CaseCommands, SolveWritesTheResultJson) {
   nlohmann::json r;
   std::ifstream(dir / "r.json") >> r;
   const CaseFile file = CaseFile::read(dir / "0.json");
-  const Polytope P = robot::force_polytope(file.matrix("J"), file.vector("t_min"), file.vector("t_max")).polytope;
+  const Polytope P = metrics::robot::force_polytope(file.matrix("J"), file.vector("t_min"), file.vector("t_max")).polytope;
   bool is_vector = false;
   const Eigen::MatrixXd V = json_to_matrix(r["vertices"], "r", "vertices", is_vector);
   EXPECT_EQ(V.rows(), 3);
@@ -121,7 +121,7 @@ TEST(CaseCommands, SolveWritesTheResultJson) {
   write(dir / "e.json", e);
   ASSERT_EQ(run_capturing({"solve", (dir / "e.json").string()}, out), 0);
   const nlohmann::json re = nlohmann::json::parse(out);
-  const Ellipsoid E = robot::force_ellipsoid(file.matrix("J"), file.vector("t_max"));
+  const Ellipsoid E = metrics::robot::force_ellipsoid(file.matrix("J"), file.vector("t_max"));
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(re["radii"][i].get<double>(), E.radii()(i), 1e-12);
   EXPECT_EQ(re["rotation"].size(), 3u);
   EXPECT_EQ(run_main({"solve"}), 2);  // usage error

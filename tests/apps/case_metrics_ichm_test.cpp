@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "capkit/capacity/hausdorff_distance.hpp"
+#include "capkit/capacity/geometry/hausdorff_distance.hpp"
 #include "capkit/case_file.hpp"
 #include "capkit/case_metrics.hpp"
 

@@ -11,8 +11,8 @@
 #include <functional>
 #include <vector>
 
-#include "capkit/capacity/human_metrics.hpp"
-#include "capkit/capacity/robot_metrics.hpp"
+#include "capkit/capacity/metrics/human_metrics.hpp"
+#include "capkit/capacity/metrics/robot_metrics.hpp"
 #include "capkit/case_file.hpp"
 
 namespace {
@@ -79,43 +79,43 @@ void keep(const F& value) {
 
 void robot_velocity(benchmark::State& s) {
   run_family<Arm>(s, "robot_velocity", [](const CaseFile& c) { return Arm{c.matrix("J"), {}, {}, {}, c.vector("dq_min"), c.vector("dq_max")}; },
-                  [](const Arm& a) { keep(capkit::robot::velocity_polytope(a.J, a.lo, a.hi)); });
+                  [](const Arm& a) { keep(capkit::metrics::robot::velocity_polytope(a.J, a.lo, a.hi)); });
 }
 void robot_acceleration(benchmark::State& s) {
   run_family<Arm>(s, "robot_acceleration", [](const CaseFile& c) { return Arm{c.matrix("J"), {}, c.matrix("M"), {}, c.vector("t_min"), c.vector("t_max")}; },
-                  [](const Arm& a) { keep(capkit::robot::acceleration_polytope(a.J, a.M, a.lo, a.hi)); });
+                  [](const Arm& a) { keep(capkit::metrics::robot::acceleration_polytope(a.J, a.M, a.lo, a.hi)); });
 }
 void robot_force(benchmark::State& s) {
   run_family<Arm>(s, "robot_force", [](const CaseFile& c) { return Arm{c.matrix("J"), {}, {}, {}, c.vector("t_min"), c.vector("t_max")}; },
-                  [](const Arm& a) { keep(capkit::robot::force_polytope(a.J, a.lo, a.hi)); });
+                  [](const Arm& a) { keep(capkit::metrics::robot::force_polytope(a.J, a.lo, a.hi)); });
 }
 void robot_force_sum(benchmark::State& s) {
   run_family<Arm>(s, "robot_force_sum", [](const CaseFile& c) { return Arm{c.matrix("J"), c.matrix("J2"), {}, {}, c.vector("t_min"), c.vector("t_max")}; },
-                  [](const Arm& a) { keep(capkit::robot::force_polytope_sum(a.J, a.J2, a.lo, a.hi, a.lo, a.hi)); });
+                  [](const Arm& a) { keep(capkit::metrics::robot::force_polytope_sum(a.J, a.J2, a.lo, a.hi, a.lo, a.hi)); });
 }
 void robot_force_intersection(benchmark::State& s) {
   run_family<Arm>(s, "robot_force_intersection", [](const CaseFile& c) { return Arm{c.matrix("J"), c.matrix("J2"), {}, {}, c.vector("t_min"), c.vector("t_max")}; },
-                  [](const Arm& a) { keep(capkit::robot::force_polytope_intersection(a.J, a.J2, a.lo, a.hi, a.lo, a.hi)); });
+                  [](const Arm& a) { keep(capkit::metrics::robot::force_polytope_intersection(a.J, a.J2, a.lo, a.hi, a.lo, a.hi)); });
 }
 void robot_velocity_ellipsoid(benchmark::State& s) {
   run_family<Arm>(s, "robot_velocity_ellipsoid", [](const CaseFile& c) { return Arm{c.matrix("J"), {}, {}, {}, {}, c.vector("dq_max")}; },
-                  [](const Arm& a) { keep(capkit::robot::velocity_ellipsoid(a.J, a.hi)); });
+                  [](const Arm& a) { keep(capkit::metrics::robot::velocity_ellipsoid(a.J, a.hi)); });
 }
 void robot_acceleration_ellipsoid(benchmark::State& s) {
   run_family<Arm>(s, "robot_acceleration_ellipsoid", [](const CaseFile& c) { return Arm{c.matrix("J"), {}, c.matrix("M"), {}, {}, c.vector("t_max")}; },
-                  [](const Arm& a) { keep(capkit::robot::acceleration_ellipsoid(a.J, a.M, a.hi)); });
+                  [](const Arm& a) { keep(capkit::metrics::robot::acceleration_ellipsoid(a.J, a.M, a.hi)); });
 }
 void robot_force_ellipsoid(benchmark::State& s) {
   run_family<Arm>(s, "robot_force_ellipsoid", [](const CaseFile& c) { return Arm{c.matrix("J"), {}, {}, {}, {}, c.vector("t_max")}; },
-                  [](const Arm& a) { keep(capkit::robot::force_ellipsoid(a.J, a.hi)); });
+                  [](const Arm& a) { keep(capkit::metrics::robot::force_ellipsoid(a.J, a.hi)); });
 }
 void human_acceleration_hpsm(benchmark::State& s) {
   run_family<Arm>(s, "human_acceleration_hpsm", [](const CaseFile& c) { return Arm{c.matrix("J"), {}, c.matrix("M"), c.matrix("N"), c.vector("F_min"), c.vector("F_max")}; },
-                  [](const Arm& a) { keep(capkit::human::acceleration_polytope(a.J, a.N, a.M, a.lo, a.hi)); });
+                  [](const Arm& a) { keep(capkit::metrics::human::acceleration_polytope(a.J, a.N, a.M, a.lo, a.hi)); });
 }
 void human_joint_torques(benchmark::State& s, const std::string& family) {
   run_family<Arm>(s, family, [](const CaseFile& c) { return Arm{{}, {}, {}, c.matrix("N"), c.vector("F_min"), c.vector("F_max")}; },
-                  [](const Arm& a) { keep(capkit::human::joint_torques_polytope(a.N, a.lo, a.hi)); });
+                  [](const Arm& a) { keep(capkit::metrics::human::joint_torques_polytope(a.N, a.lo, a.hi)); });
 }
 void human_joint_torques_3dof(benchmark::State& s) { human_joint_torques(s, "human_joint_torques_3dof"); }
 void human_joint_torques_4dof(benchmark::State& s) { human_joint_torques(s, "human_joint_torques_4dof"); }

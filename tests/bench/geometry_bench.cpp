@@ -1,10 +1,10 @@
 // Geometry core at the 3-D sizes of ../shared/bench-cases (8 to 3000 vertices): random polytopes
 // whose vertices lie on the unit sphere (every point extreme), fixed seeds.
-#include "capkit/capacity/hausdorff_distance.hpp"
-#include "capkit/capacity/intersection.hpp"
-#include "capkit/capacity/minkowski_sum.hpp"
-#include "capkit/capacity/polytope.hpp"
-#include "capkit/capacity/volume.hpp"
+#include "capkit/capacity/geometry/hausdorff_distance.hpp"
+#include "capkit/capacity/geometry/intersection.hpp"
+#include "capkit/capacity/geometry/minkowski_sum.hpp"
+#include "capkit/capacity/geometry/polytope.hpp"
+#include "capkit/capacity/geometry/volume.hpp"
 
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-// Human capacity sets at one posture (human_capacity.hpp): the three ellipsoids from an evaluation,
+// Human capacity sets at one posture (human_capacity.hpp): the three ellipsoids from an evaluation (its copy included),
 // and the whole human_capacity() (evaluation, task space, three ICHM polytopes at the default
 // tolerances, three ellipsoids) for the bundled 7-DOF, 50-muscle upper limb and the planar arm.
 #include <benchmark/benchmark.h>
@@ -18,11 +18,9 @@ void BM_EllipsoidsUpperLimb(benchmark::State& state) {
   const cm::Evaluator e = bundled("upper_limb_7dof.yaml");
   const cm::Evaluation ev = cm::evaluate(e, e.default_posture(), {e.model().end_effector});
   const cm::TaskSpace task = cm::task_space(ev);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(cm::force_ellipsoid(ev, task));
-    benchmark::DoNotOptimize(cm::velocity_ellipsoid(ev, task));
-    benchmark::DoNotOptimize(cm::acceleration_ellipsoid(ev, task));
-  }
+  cm::HumanCapacityOptions ellipsoids;
+  ellipsoids.compute = {false, false, false, true, true, true};
+  for (auto _ : state) benchmark::DoNotOptimize(cm::human_capacity(ev, task, ellipsoids));
 }
 BENCHMARK(BM_EllipsoidsUpperLimb)->Unit(benchmark::kMicrosecond);
 

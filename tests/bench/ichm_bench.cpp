@@ -10,8 +10,8 @@
 #include <functional>
 #include <string>
 
-#include "capkit/capacity/human_metrics_ichm.hpp"
-#include "capkit/capacity/reachable_space.hpp"
+#include "capkit/capacity/metrics/human_metrics_ichm.hpp"
+#include "capkit/capacity/metrics/reachable_space.hpp"
 
 namespace {
 
@@ -39,22 +39,22 @@ std::function<int()> solver_for(const json& c) {
     const Eigen::MatrixXd J = matrix(in.at("J")), N = matrix(in.at("N"));
     const Eigen::VectorXd lo = vector(in.at("F_min")), hi = vector(in.at("F_max"));
     return [=] {
-      return capkit::human::force_polytope(J, N, lo, hi, Eigen::VectorXd(), options).report.lp_count;
+      return capkit::metrics::human::force_polytope(J, N, lo, hi, Eigen::VectorXd(), options).report.lp_count;
     };
   }
   if (metric == "human.velocity_polytope") {
     const Eigen::MatrixXd J = matrix(in.at("J")), N = matrix(in.at("N"));
     const Eigen::VectorXd lo = vector(in.at("dl_min")), hi = vector(in.at("dl_max"));
-    return [=] { return capkit::human::velocity_polytope(J, N, lo, hi, options).report.lp_count; };
+    return [=] { return capkit::metrics::human::velocity_polytope(J, N, lo, hi, options).report.lp_count; };
   }
   if (metric == "human.acceleration_polytope") {
     const Eigen::MatrixXd J = matrix(in.at("J")), N = matrix(in.at("N")), M = matrix(in.at("M"));
     const Eigen::VectorXd lo = vector(in.at("F_min")), hi = vector(in.at("F_max"));
     return [=] {
-      return capkit::human::acceleration_polytope_ichm(J, N, M, lo, hi, options).report.lp_count;
+      return capkit::metrics::human::acceleration_polytope_ichm(J, N, M, lo, hi, Eigen::VectorXd(), options).report.lp_count;
     };
   }
-  capkit::robot::ReachableSpaceProblem p;
+  capkit::metrics::robot::ReachableSpaceProblem p;
   p.J = matrix(in.at("J"));
   p.M = matrix(in.at("M"));
   p.q0 = vector(in.at("q0"));
@@ -65,7 +65,7 @@ std::function<int()> solver_for(const json& c) {
   if (in.contains("A_x")) p.A_x = matrix(in.at("A_x")), p.b_x = vector(in.at("b_x"));
   if (in.contains("x0")) p.x0 = vector(in.at("x0"));
   p.horizon = c.at("options").at("horizon");
-  return [=] { return capkit::robot::reachable_space_approximation(p, options).report.lp_count; };
+  return [=] { return capkit::metrics::robot::reachable_space_approximation(p, options).report.lp_count; };
 }
 
 void register_cases() {

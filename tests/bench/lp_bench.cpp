@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "capkit/capacity/bounded_simplex.hpp"
-#include "capkit/capacity/clp_solver.hpp"
+#include "capkit/capacity/lp/bounded_simplex.hpp"
+#include "capkit/capacity/lp/clp_solver.hpp"
 
 namespace {
 

@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 
-#include "capkit/robots/reachable_space.hpp"
-#include "capkit/robots/robot_metrics.hpp"
+#include "capkit/robots/nonlinear_reachable_space.hpp"
+#include "capkit/robots/robot_capacity.hpp"
 #include "capkit/robots/urdf.hpp"
 
 namespace {
@@ -34,21 +34,25 @@ BENCHMARK(BM_PandaEvaluation)->Unit(benchmark::kMicrosecond);
 void BM_PandaForcePolytope(benchmark::State& state) {  // posture → J, gravity → VEPOLI² vertices
   capkit::musculoskeletal::Workspace workspace(panda().evaluator());
   const Eigen::VectorXd q = ready();
-  for (auto _ : state) benchmark::DoNotOptimize(capkit::robots::force_polytope(panda(), workspace, q));
+  capkit::robots::RobotCapacityOptions options;
+  options.compute = {false, false, true, false, false, false, false};
+  for (auto _ : state) benchmark::DoNotOptimize(capkit::robots::robot_capacity(panda(), workspace, q, options));
 }
 BENCHMARK(BM_PandaForcePolytope)->Unit(benchmark::kMicrosecond);
 
 void BM_PandaAllMetrics(benchmark::State& state) {
   capkit::musculoskeletal::Workspace workspace(panda().evaluator());
   const Eigen::VectorXd q = ready();
-  for (auto _ : state) benchmark::DoNotOptimize(capkit::robots::robot_metrics(panda(), workspace, q));
+  for (auto _ : state) benchmark::DoNotOptimize(capkit::robots::robot_capacity(panda(), workspace, q));
 }
 BENCHMARK(BM_PandaAllMetrics)->Unit(benchmark::kMicrosecond);
 
 void BM_PandaReachableSpace(benchmark::State& state) {  // posture → ICHM, horizon 0.2 s, 1 mm
   capkit::musculoskeletal::Workspace workspace(panda().evaluator());
   const Eigen::VectorXd q = ready();
-  for (auto _ : state) benchmark::DoNotOptimize(capkit::robots::reachable_space(panda(), workspace, q));
+  capkit::robots::RobotCapacityOptions options;
+  options.compute = {false, false, false, false, false, false, true};
+  for (auto _ : state) benchmark::DoNotOptimize(capkit::robots::robot_capacity(panda(), workspace, q, options));
 }
 BENCHMARK(BM_PandaReachableSpace)->Unit(benchmark::kMicrosecond);
 

@@ -1,4 +1,4 @@
-#include "capkit/capacity/affine_hull.hpp"
+#include "capkit/capacity/geometry/affine_hull.hpp"
 
 #include "geometry_test_util.hpp"
 

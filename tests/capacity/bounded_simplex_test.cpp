@@ -1,4 +1,4 @@
-#include "capkit/capacity/bounded_simplex.hpp"
+#include "capkit/capacity/lp/bounded_simplex.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <random>
 #include <sstream>
 
-#include "capkit/capacity/clp_solver.hpp"
+#include "capkit/capacity/lp/clp_solver.hpp"
 #include "lp_test_support.hpp"
 
 namespace capkit {

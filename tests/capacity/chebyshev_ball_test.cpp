@@ -1,4 +1,4 @@
-#include "capkit/capacity/chebyshev_ball.hpp"
+#include "capkit/capacity/geometry/chebyshev_ball.hpp"
 
 #include "geometry_test_util.hpp"
 

@@ -1,4 +1,4 @@
-#include "capkit/capacity/clp_solver.hpp"
+#include "capkit/capacity/lp/clp_solver.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The force polytopes of a human and a robot together, against hand-computed volumes and supports.
-#include "capkit/capacity/cooperation.hpp"
+#include "capkit/capacity/metrics/cooperation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,10 +9,10 @@
 #include <random>
 
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/volume.hpp"
+#include "capkit/capacity/geometry/volume.hpp"
 #include "error_message.hpp"
 
-namespace capkit {
+namespace capkit::metrics {
 namespace {
 
 using Eigen::MatrixXd;
@@ -85,4 +85,4 @@ TEST(CooperationPolytopes, PolytopeArgumentsAreChecked) {
 }
 
 }  // namespace
-}  // namespace capkit
+}  // namespace capkit::metrics

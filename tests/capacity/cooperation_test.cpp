@@ -1,5 +1,5 @@
 // Human–robot cooperation quantities against hand-computed cases and closed forms.
-#include "capkit/capacity/cooperation.hpp"
+#include "capkit/capacity/metrics/cooperation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "error_message.hpp"
 
-namespace capkit {
+namespace capkit::metrics {
 namespace {
 
 using Eigen::MatrixXd;
@@ -252,4 +252,4 @@ TEST(Cooperation, InvalidArgumentsNameTheArgument) {
 }
 
 }  // namespace
-}  // namespace capkit
+}  // namespace capkit::metrics

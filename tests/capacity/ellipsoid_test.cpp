@@ -1,4 +1,4 @@
-#include "capkit/capacity/ellipsoid.hpp"
+#include "capkit/capacity/geometry/ellipsoid.hpp"
 
 #include "capkit/capacity/checks.hpp"
 

@@ -2,8 +2,8 @@
 // Helpers shared by the geometry tests: random point sets, set comparison, LP oracles.
 
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/clp_solver.hpp"
-#include "capkit/capacity/polytope.hpp"
+#include "capkit/capacity/lp/clp_solver.hpp"
+#include "capkit/capacity/geometry/polytope.hpp"
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-#include "capkit/capacity/hausdorff_distance.hpp"
+#include "capkit/capacity/geometry/hausdorff_distance.hpp"
 
 #include "geometry_test_util.hpp"
 

@@ -1,4 +1,4 @@
-#include "capkit/capacity/hpsm.hpp"
+#include "capkit/capacity/algorithms/hpsm.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // Human capacity polytopes by ICHM: physical checks (gravity bias), oracles (brute force, Ipopt,
 // the original constraints) and input errors.
-#include "capkit/capacity/human_metrics_ichm.hpp"
+#include "capkit/capacity/metrics/human_metrics_ichm.hpp"
 
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/support_check.hpp"
+#include "capkit/capacity/algorithms/support_check.hpp"
 #include "ichm_test_util.hpp"
 
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 #include <cmath>
 #include <limits>
 
-namespace capkit::human {
+namespace capkit::metrics::human {
 namespace {
 
 using capkit::testing::message_of;
@@ -36,18 +36,18 @@ TEST(HumanForcePolytope, GravityBiasLeavesLessUpwardThanDownwardForce) {
             std::string::npos);
   // The vertical force alone (1-D): an interval [down, up].
   const Eigen::MatrixXd Jv = J.bottomRows(1);
-  const MusclePolytopeResult r = force_polytope(Jv, N, F_min, F_max, tau_bias, IchmOptions{0.0});
+  const CapacityPolytope<IchmReport> r = force_polytope(Jv, N, F_min, F_max, tau_bias, IchmOptions{0.0});
   const double up = r.polytope.vertices().maxCoeff(), down = -r.polytope.vertices().minCoeff();
   const double tau_max = 0.02 * 500;
   EXPECT_NEAR(up, (tau_max - tau_bias(0)) / l, 1e-9 * up);
   EXPECT_NEAR(down, (tau_max + tau_bias(0)) / l, 1e-9 * down);
   EXPECT_LT(up, down);
   // Without bias the two are equal.
-  const MusclePolytopeResult free = force_polytope(Jv, N, F_min, F_max, Eigen::VectorXd(), IchmOptions{0.0});
+  const CapacityPolytope<IchmReport> free = force_polytope(Jv, N, F_min, F_max, Eigen::VectorXd(), IchmOptions{0.0});
   EXPECT_NEAR(free.polytope.vertices().maxCoeff(), -free.polytope.vertices().minCoeff(), 1e-9);
   // The muscle forces at each vertex balance: N F = Jᵀ f + τ_bias.
   for (Eigen::Index j = 0; j < r.polytope.num_vertices(); ++j)
-    EXPECT_NEAR((N * r.muscle_forces.col(j))(0), l * r.polytope.vertices()(0, j) + tau_bias(0), 1e-9);
+    EXPECT_NEAR((N * r.inputs.muscle_forces.col(j))(0), l * r.polytope.vertices()(0, j) + tau_bias(0), 1e-9);
 }
 
 TEST(HumanForcePolytope, BiasBeyondTheMusclesIsEmpty) {
@@ -80,7 +80,7 @@ TEST(HumanForcePolytope, MatchesIpoptAndConstraints) {
   const Eigen::MatrixXd J = random_matrix(3, 5, rng), N = random_matrix(5, 20, rng, -0.05, 0.05);
   const Eigen::VectorXd F_min = Eigen::VectorXd::Zero(20), F_max = random_matrix(20, 1, rng, 100, 1000);
   const Eigen::VectorXd bias = 0.2 * N * F_max;
-  const MusclePolytopeResult r = force_polytope(J, N, F_min, F_max, bias, IchmOptions{1.0});
+  const CapacityPolytope<IchmReport> r = force_polytope(J, N, F_min, F_max, bias, IchmOptions{1.0});
   ASSERT_TRUE(r.report.converged);
   const IchmProblem p = force_polytope_problem(J, N, F_min, F_max, bias);
   const SupportCheckReport check = check_support(p, r.polytope, SupportCheckOptions{100, 2, 100});
@@ -89,9 +89,9 @@ TEST(HumanForcePolytope, MatchesIpoptAndConstraints) {
   EXPECT_LT(check.max_facet_gap, 1.0 + eps);
   for (Eigen::Index j = 0; j < r.polytope.num_vertices(); ++j) {
     const Eigen::VectorXd residual =
-        J.transpose() * r.polytope.vertices().col(j) - (N * r.muscle_forces.col(j) - bias);
+        J.transpose() * r.polytope.vertices().col(j) - (N * r.inputs.muscle_forces.col(j) - bias);
     EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-8 * (1 + (N.cwiseAbs() * F_max).maxCoeff()));
-    EXPECT_LT((r.joint_torques.col(j) - N * r.muscle_forces.col(j)).norm(), 1e-12);
+    EXPECT_LT((r.inputs.joint_torques.col(j) - N * r.inputs.muscle_forces.col(j)).norm(), 1e-12);
   }
 }
 
@@ -117,7 +117,7 @@ TEST(HumanAccelerationPolytopeIchm, ToleranceZeroEqualsBruteForceZonotope) {
   Eigen::MatrixXd R = random_matrix(4, 4, rng);
   const Eigen::MatrixXd M = R * R.transpose() + Eigen::MatrixXd::Identity(4, 4);
   const Eigen::VectorXd lo = Eigen::VectorXd::Zero(6), hi = Eigen::VectorXd::Ones(6);
-  const MusclePolytopeResult r = acceleration_polytope_ichm(J, N, M, lo, hi, IchmOptions{0.0});
+  const CapacityPolytope<IchmReport> r = acceleration_polytope_ichm(J, N, M, lo, hi, Eigen::VectorXd(), IchmOptions{0.0});
   Eigen::MatrixXd corners(3, 64);
   const Eigen::MatrixXd B = J * M.inverse() * N;
   for (int mask = 0; mask < 64; ++mask) {
@@ -130,7 +130,7 @@ TEST(HumanAccelerationPolytopeIchm, ToleranceZeroEqualsBruteForceZonotope) {
   EXPECT_LT(vertex_set_distance(r.polytope.vertices(), brute.vertices()), 1e-9 * extent(brute));
   Eigen::MatrixXd Msing = M;
   Msing.row(3) = Msing.row(2);
-  EXPECT_EQ(message_of([&] { static_cast<void>(acceleration_polytope_ichm(J, N, Msing, lo, hi)); }),
+  EXPECT_EQ(message_of([&] { static_cast<void>(acceleration_polytope_ichm(J, N, Msing, lo, hi, Eigen::VectorXd())); }),
             "acceleration_polytope_ichm: argument 'M' is singular, expected an invertible inertia matrix");
 }
 
@@ -138,22 +138,22 @@ TEST(HumanVelocityPolytope, MuscleLimitsMatchIpoptAndRankDeficientJIsFlat) {
   std::mt19937 rng(13);
   const Eigen::MatrixXd J = random_matrix(3, 4, rng), N = random_matrix(4, 10, rng, -0.05, 0.05);
   const Eigen::VectorXd lo = -random_matrix(10, 1, rng, 0.5, 1.0), hi = random_matrix(10, 1, rng, 0.5, 1.0);
-  const VelocityPolytopeResult r = velocity_polytope(J, N, lo, hi, IchmOptions{0.01});
+  const CapacityPolytope<IchmReport> r = velocity_polytope(J, N, lo, hi, IchmOptions{0.01});
   ASSERT_TRUE(r.report.converged);
   const SupportCheckReport check =
       check_support(velocity_polytope_problem(J, N, lo, hi), r.polytope, SupportCheckOptions{60, 4, 60});
   EXPECT_LT(check.max_outer_violation, 1e-6 * extent(r.polytope));
   EXPECT_LT(check.max_facet_gap, 0.01 + 1e-6 * extent(r.polytope));
   for (Eigen::Index j = 0; j < r.polytope.num_vertices(); ++j) {
-    EXPECT_LT((J * r.joint_velocities.col(j) - r.polytope.vertices().col(j)).norm(), 1e-9);
-    const Eigen::VectorXd dl = r.muscle_velocities.col(j);
+    EXPECT_LT((J * r.inputs.joint_velocities.col(j) - r.polytope.vertices().col(j)).norm(), 1e-9);
+    const Eigen::VectorXd dl = r.inputs.muscle_velocities.col(j);
     EXPECT_LE((dl - hi).maxCoeff(), 1e-9);
     EXPECT_LE((lo - dl).maxCoeff(), 1e-9);
   }
   // Rank-2 J: the flat polygon.
   Eigen::MatrixXd Jflat = J;
   Jflat.row(2) = 0.5 * J.row(0) - 2 * J.row(1);
-  const VelocityPolytopeResult flat = velocity_polytope(Jflat, N, lo, hi, IchmOptions{0.0});
+  const CapacityPolytope<IchmReport> flat = velocity_polytope(Jflat, N, lo, hi, IchmOptions{0.0});
   EXPECT_EQ(flat.polytope.affine_dim(), 2);
   EXPECT_EQ(flat.report.affine_dimension, 2);
 }
@@ -163,9 +163,9 @@ TEST(HumanVelocityPolytope, JointAndMuscleLimitsTogether) {
   const Eigen::MatrixXd J = random_matrix(3, 4, rng), N = random_matrix(4, 8, rng, -0.05, 0.05);
   const Eigen::VectorXd lo = -Eigen::VectorXd::Constant(8, 0.05), hi = Eigen::VectorXd::Constant(8, 0.05);
   const Eigen::VectorXd dq_lo = -Eigen::VectorXd::Constant(4, 0.5), dq_hi = Eigen::VectorXd::Constant(4, 0.5);
-  const VelocityPolytopeResult both = velocity_polytope(J, N, lo, hi, dq_lo, dq_hi, IchmOptions{0.0});
-  const VelocityPolytopeResult muscles = velocity_polytope(J, N, lo, hi, IchmOptions{0.0});
-  const VelocityPolytopeResult joints = velocity_polytope_joint_limits(J, dq_lo, dq_hi, IchmOptions{0.0});
+  const CapacityPolytope<IchmReport> both = velocity_polytope(J, N, lo, hi, dq_lo, dq_hi, IchmOptions{0.0});
+  const CapacityPolytope<IchmReport> muscles = velocity_polytope(J, N, lo, hi, IchmOptions{0.0});
+  const CapacityPolytope<IchmReport> joints = velocity_polytope_joint_limits(J, dq_lo, dq_hi, IchmOptions{0.0});
   // The intersection's support is at most each one's, and equals an LP on the stacked limits.
   std::mt19937 dirs(15);
   for (int i = 0; i < 50; ++i) {
@@ -174,7 +174,7 @@ TEST(HumanVelocityPolytope, JointAndMuscleLimitsTogether) {
     EXPECT_LE(support(both.polytope, c), support(joints.polytope, c) + 1e-9);
   }
   for (Eigen::Index j = 0; j < both.polytope.num_vertices(); ++j) {
-    const Eigen::VectorXd dq = both.joint_velocities.col(j);
+    const Eigen::VectorXd dq = both.inputs.joint_velocities.col(j);
     EXPECT_LE((dq - dq_hi).maxCoeff(), 1e-9);
     EXPECT_LE((-N.transpose() * dq - hi).maxCoeff(), 1e-9);
     EXPECT_LE((lo + N.transpose() * dq).maxCoeff(), 1e-9);
@@ -197,4 +197,4 @@ TEST(HumanVelocityPolytope, JointVelocityUnseenByMusclesIsUnbounded) {
 }
 
 }  // namespace
-}  // namespace capkit::human
+}  // namespace capkit::metrics::human

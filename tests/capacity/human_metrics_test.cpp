@@ -1,4 +1,4 @@
-#include "capkit/capacity/human_metrics.hpp"
+#include "capkit/capacity/metrics/human_metrics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "random_matrix.hpp"
 #include "error_message.hpp"
 
-namespace capkit::human {
+namespace capkit::metrics::human {
 namespace {
 
 using capkit::testing::random_matrix;
@@ -35,8 +35,8 @@ Arm random_arm(std::mt19937& rng, Eigen::Index joints, Eigen::Index muscles) {
 TEST(HumanMetrics, JointTorqueAndAccelerationPolytopesAreTheExactZonotopes) {
   std::mt19937 rng(5);
   const Arm a = random_arm(rng, 4, 12);
-  const MuscleZonotopeResult t = joint_torques_polytope(a.N.topRows(3), a.F_min, a.F_max);
-  const MuscleZonotopeResult acc = acceleration_polytope(a.J, a.N, a.M, a.F_min, a.F_max);
+  const CapacityPolytope<HpsmReport> t = joint_torques_polytope(a.N.topRows(3), a.F_min, a.F_max);
+  const CapacityPolytope<HpsmReport> acc = acceleration_polytope(a.J, a.N, a.M, a.F_min, a.F_max);
   const Eigen::MatrixXd B = a.J * a.M.inverse() * a.N;
   std::normal_distribution<double> g;
   for (int k = 0; k < 100; ++k) {
@@ -45,13 +45,13 @@ TEST(HumanMetrics, JointTorqueAndAccelerationPolytopesAreTheExactZonotopes) {
     EXPECT_NEAR(support(acc.polytope, u), testing::zonotope_support(B, a.F_min, a.F_max, u),
                 1e-9 * extent(acc.polytope));
   }
-  EXPECT_LE((a.N.topRows(3) * t.muscle_forces - t.polytope.vertices()).norm(), 1e-9);
-  EXPECT_LE((t.joint_torques - t.polytope.vertices()).norm(), 1e-9);
-  EXPECT_LE((B * acc.muscle_forces - acc.polytope.vertices()).norm(), 1e-9 * extent(acc.polytope));
-  EXPECT_LE((a.N * acc.muscle_forces - acc.joint_torques).norm(), 1e-9);
+  EXPECT_LE((a.N.topRows(3) * t.inputs.muscle_forces - t.polytope.vertices()).norm(), 1e-9);
+  EXPECT_LE((t.inputs.joint_torques - t.polytope.vertices()).norm(), 1e-9);
+  EXPECT_LE((B * acc.inputs.muscle_forces - acc.polytope.vertices()).norm(), 1e-9 * extent(acc.polytope));
+  EXPECT_LE((a.N * acc.inputs.muscle_forces - acc.inputs.joint_torques).norm(), 1e-9);
   testing::expect_closed_outward_mesh(acc.polytope);
   // 4-D joint torque polytope: the generic zonotope counts 2·C(12, 3) facets
-  const MuscleZonotopeResult t4 = joint_torques_polytope(a.N, a.F_min, a.F_max);
+  const CapacityPolytope<HpsmReport> t4 = joint_torques_polytope(a.N, a.F_min, a.F_max);
   EXPECT_EQ(t4.polytope.H().rows(), 2 * 220);
   EXPECT_EQ(message_of([&] { (void)joint_torques_polytope(a.N, a.F_max, a.F_min); }),
             "joint_torques_polytope: argument 'F_max' is 0 at index 0, below 'F_min' = 100; expected "
@@ -102,4 +102,4 @@ TEST(HumanMetrics, EllipsoidBoundariesSatisfyTheirDefinitions) {
 }
 
 }  // namespace
-}  // namespace capkit::human
+}  // namespace capkit::metrics::human

@@ -1,9 +1,9 @@
 // ICHM against independent oracles: the original constraints, CLP on the un-reduced LP, Ipopt,
 // brute-force vertex enumeration, and the reference results in ../shared/bench-cases.
-#include "capkit/capacity/ichm.hpp"
+#include "capkit/capacity/algorithms/ichm.hpp"
 
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/support_check.hpp"
+#include "capkit/capacity/algorithms/support_check.hpp"
 #include "polytope_test_util.hpp"
 #include "ichm_test_util.hpp"
 #include "shared_data.hpp"
@@ -51,7 +51,7 @@ TEST(Ichm, VerticesSatisfyTheOriginalConstraints) {
     const IchmResult r = ichm(p, IchmOptions{0.01, 100000});
     EXPECT_TRUE(r.report.converged) << r.report.summary();
     EXPECT_LT(max_constraint_violation(p, r), 1e-9);
-    EXPECT_EQ(r.y.cols(), r.polytope.num_vertices());
+    EXPECT_EQ(r.inputs.y.cols(), r.polytope.num_vertices());
   }
 }
 

@@ -2,10 +2,10 @@
 // Oracles shared by the ICHM-based tests: bench-case loading, an independent LP over the original
 // variables (z, y) by CLP, brute-force vertex sets.
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/clp_solver.hpp"
-#include "capkit/capacity/ichm.hpp"
-#include "capkit/capacity/linear_program.hpp"
-#include "capkit/capacity/polytope.hpp"
+#include "capkit/capacity/lp/clp_solver.hpp"
+#include "capkit/capacity/algorithms/ichm.hpp"
+#include "capkit/capacity/lp/linear_program.hpp"
+#include "capkit/capacity/geometry/polytope.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -112,8 +112,8 @@ inline double independent_max_facet_gap(const IchmProblem& p, const Polytope& P)
 inline double max_constraint_violation(const IchmProblem& p, const IchmResult& r) {
   const Eigen::MatrixXd P = p.P.size() > 0 ? p.P : Eigen::MatrixXd::Identity(p.A.cols(), p.A.cols());
   double worst = 0;
-  for (Eigen::Index j = 0; j < r.y.cols(); ++j) {
-    const Eigen::VectorXd y = r.y.col(j), z = r.z.col(j);
+  for (Eigen::Index j = 0; j < r.inputs.y.cols(); ++j) {
+    const Eigen::VectorXd y = r.inputs.y.col(j), z = r.inputs.z.col(j);
     const double scale = 1 + y.cwiseAbs().maxCoeff() * p.B.cwiseAbs().maxCoeff();
     worst = std::max(worst, ((p.y_min - y).cwiseMax(y - p.y_max)).maxCoeff() /
                                 (1 + p.y_max.cwiseAbs().maxCoeff()));

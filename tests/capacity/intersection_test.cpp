@@ -1,6 +1,6 @@
-#include "capkit/capacity/intersection.hpp"
+#include "capkit/capacity/geometry/intersection.hpp"
 
-#include "capkit/capacity/volume.hpp"
+#include "capkit/capacity/geometry/volume.hpp"
 #include "geometry_test_util.hpp"
 
 #include <gtest/gtest.h>

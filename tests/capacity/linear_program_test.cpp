@@ -1,4 +1,4 @@
-#include "capkit/capacity/linear_program.hpp"
+#include "capkit/capacity/lp/linear_program.hpp"
 
 #include <gtest/gtest.h>
 
@@ -140,7 +140,7 @@ TEST(LinearProgram, BasisChecksNameTheProblem) {
                          Eigen::Vector2d(0, -kInf), Eigen::Vector2d(1, kInf));
   using S = VariableStatus;
   auto message = [&](const LpBasis& basis) {
-    return invalid_argument_message([&] { lp_detail::check_basis("f", "warm_start", lp, basis); });
+    return invalid_argument_message([&] { detail::check_basis("f", "warm_start", lp, basis); });
   };
   EXPECT_EQ(message(LpBasis{{S::basic, S::at_zero}, {S::at_lower}}), "(no exception)");
   EXPECT_EQ(message(LpBasis{{S::basic}, {S::at_lower}}),
@@ -155,10 +155,10 @@ TEST(LinearProgram, BasisChecksNameTheProblem) {
   EXPECT_EQ(message(LpBasis{{S::basic, S::basic}, {S::at_upper}}),
             "f: argument 'warm_start' has 2 basic entries, expected 1 (the rows of A)");
   EXPECT_EQ(invalid_argument_message(
-                [&] { lp_detail::check_objective("f", lp, Eigen::Vector3d(1, 2, 3)); }),
+                [&] { detail::check_objective("f", lp, Eigen::Vector3d(1, 2, 3)); }),
             "f: argument 'c' has size 3, expected 2 (the variables of the LinearProgram)");
   EXPECT_EQ(invalid_argument_message(
-                [&] { lp_detail::check_objective("f", lp, Eigen::Vector2d(1, kNaN)); }),
+                [&] { detail::check_objective("f", lp, Eigen::Vector2d(1, kNaN)); }),
             "f: argument 'c' has a non-finite entry nan at (1, 0), expected finite numbers");
 }
 

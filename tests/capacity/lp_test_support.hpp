@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/linear_program.hpp"
+#include "capkit/capacity/lp/linear_program.hpp"
 
 namespace capkit::testing {
 

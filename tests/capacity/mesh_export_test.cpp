@@ -1,4 +1,4 @@
-#include "capkit/capacity/mesh_export.hpp"
+#include "capkit/capacity/geometry/mesh_export.hpp"
 
 #include "geometry_test_util.hpp"
 

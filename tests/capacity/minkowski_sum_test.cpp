@@ -1,7 +1,7 @@
-#include "capkit/capacity/minkowski_sum.hpp"
+#include "capkit/capacity/geometry/minkowski_sum.hpp"
 
-#include "capkit/capacity/hausdorff_distance.hpp"
-#include "capkit/capacity/volume.hpp"
+#include "capkit/capacity/geometry/hausdorff_distance.hpp"
+#include "capkit/capacity/geometry/volume.hpp"
 #include "geometry_test_util.hpp"
 #include "zonotope_oracles.hpp"
 

@@ -1,6 +1,6 @@
 // Muscle forces for a joint torque: LP (CLP) and minimum-norm QP (Ipopt) against brute force /
 // closed forms, and the no-solution error.
-#include "capkit/capacity/muscle_forces.hpp"
+#include "capkit/capacity/metrics/muscle_forces.hpp"
 
 #include "capkit/capacity/checks.hpp"
 #include "ichm_test_util.hpp"
@@ -9,7 +9,7 @@
 
 #include <Eigen/LU>
 
-namespace capkit::human {
+namespace capkit::metrics::human {
 namespace {
 
 using capkit::testing::box_section_vertices;
@@ -68,4 +68,4 @@ TEST(MuscleForces, NoSolutionIsAClearError) {
 }
 
 }  // namespace
-}  // namespace capkit::human
+}  // namespace capkit::metrics::human

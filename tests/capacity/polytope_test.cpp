@@ -1,4 +1,4 @@
-#include "capkit/capacity/polytope.hpp"
+#include "capkit/capacity/geometry/polytope.hpp"
 
 #include "capkit/capacity/checks.hpp"
 

@@ -3,11 +3,11 @@
 
 #include <gtest/gtest.h>
 
-#include "capkit/capacity/polytope.hpp"
+#include "capkit/capacity/geometry/polytope.hpp"
 
 namespace capkit::testing {
 
-/// A result an algorithm assembled from its own parts (geometry_detail::full_dimensional_polytope)
+/// A result an algorithm assembled from its own parts (detail::full_dimensional_polytope)
 /// must be what the checked factory derives from the same parts: affine hull, boundary, faces.
 inline void expect_equals_factory_of_its_parts(const Polytope& P) {
   const Polytope Q = Polytope::from_vertices_and_halfspaces(P.vertices(), P.H(), P.d(), P.faces());

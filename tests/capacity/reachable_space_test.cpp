@@ -1,9 +1,9 @@
 // Reachable space over a horizon (ICHM): against a direct LP on the torques (pycapacity's own
 // formulation, with τ as the variable), the bench-case references, and input errors.
-#include "capkit/capacity/reachable_space.hpp"
+#include "capkit/capacity/metrics/reachable_space.hpp"
 
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/support_check.hpp"
+#include "capkit/capacity/algorithms/support_check.hpp"
 #include "ichm_test_util.hpp"
 #include "shared_data.hpp"
 
@@ -12,7 +12,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
-namespace capkit::robot {
+namespace capkit::metrics::robot {
 namespace {
 
 using capkit::testing::json_matrix;
@@ -67,7 +67,7 @@ TEST(ReachableSpace, FacetGapsAgainstPycapacityFormulation) {
       p.A_x = Eigen::RowVector3d(1, 0, 0);
       p.b_x = Eigen::VectorXd::Constant(1, 0.4 + 0.001);
     }
-    const ReachableSpaceResult r = reachable_space_approximation(p, IchmOptions{1e-4});
+    const CapacityPolytope<IchmReport> r = reachable_space_approximation(p, IchmOptions{1e-4});
     ASSERT_TRUE(r.report.converged) << r.report.summary();
     // Facet gaps recomputed with τ as the variable (pycapacity's LP); x0 shifts the set.
     const IchmProblem q = pycapacity_form(p);
@@ -83,7 +83,7 @@ TEST(ReachableSpace, FacetGapsAgainstPycapacityFormulation) {
     EXPECT_NEAR(worst, r.report.tolerance_reached, eps);
     // Every vertex: its torque within the limits, its Δq within the joint limits, Δx = J Δq.
     for (Eigen::Index j = 0; j < r.polytope.num_vertices(); ++j) {
-      const Eigen::VectorXd tau = r.joint_torques.col(j), dq = r.joint_displacements.col(j);
+      const Eigen::VectorXd tau = r.inputs.joint_torques.col(j), dq = r.inputs.joint_displacements.col(j);
       EXPECT_LE((tau - p.t_max).maxCoeff(), 1e-7 * p.t_max.maxCoeff());
       EXPECT_LE((p.t_min - tau).maxCoeff(), 1e-7 * p.t_max.maxCoeff());
       EXPECT_LE((p.q0 + dq - p.q_max).maxCoeff(), 1e-9);
@@ -115,7 +115,7 @@ TEST(ReachableSpace, BenchCasesAgainstReference) {
     p.q_max = json_vector(in.at("q_max"));
     p.horizon = c.at("options").at("horizon");
     const double tol = c.at("options").at("tolerance");
-    const ReachableSpaceResult r = reachable_space_approximation(p, IchmOptions{tol});
+    const CapacityPolytope<IchmReport> r = reachable_space_approximation(p, IchmOptions{tol});
     EXPECT_TRUE(r.report.converged) << r.report.summary();
     const Eigen::MatrixXd ref_V = json_matrix(c.at("reference").at("vertices"));
     const Eigen::MatrixXd ref_H = json_matrix(c.at("reference").at("H"));
@@ -171,4 +171,4 @@ TEST(ReachableSpace, EmptyAndBadInput) {
 }
 
 }  // namespace
-}  // namespace capkit::robot
+}  // namespace capkit::metrics::robot

@@ -1,4 +1,4 @@
-#include "capkit/capacity/robot_metrics.hpp"
+#include "capkit/capacity/metrics/robot_metrics.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,13 +6,13 @@
 #include <random>
 
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/clp_solver.hpp"
-#include "capkit/capacity/linear_program.hpp"
+#include "capkit/capacity/lp/clp_solver.hpp"
+#include "capkit/capacity/lp/linear_program.hpp"
 #include "zonotope_oracles.hpp"
 #include "random_matrix.hpp"
 #include "error_message.hpp"
 
-namespace capkit::robot {
+namespace capkit::metrics::robot {
 namespace {
 
 using capkit::testing::random_matrix;
@@ -45,8 +45,8 @@ TEST(RobotMetrics, VelocityAndAccelerationPolytopesAreTheMappedBoxes) {
   const Eigen::MatrixXd J = random_matrix(rng, 3, 7), M = random_inertia(rng, 7);
   const Eigen::VectorXd lo = -Eigen::VectorXd::LinSpaced(7, 1, 2), hi = Eigen::VectorXd::LinSpaced(7, 2, 1);
   const Eigen::VectorXd bias = 0.3 * Eigen::VectorXd::LinSpaced(7, -1, 1);
-  const JointPolytopeResult v = velocity_polytope(J, lo, hi);
-  const JointPolytopeResult a = acceleration_polytope(J, M, lo, hi, bias);
+  const CapacityPolytope<HpsmReport> v = velocity_polytope(J, lo, hi);
+  const CapacityPolytope<HpsmReport> a = acceleration_polytope(J, M, lo, hi, bias);
   const Eigen::MatrixXd JMinv = J * M.inverse();
   for (int t = 0; t < 100; ++t) {
     const Eigen::VectorXd u = random_direction(rng, 3);
@@ -54,10 +54,10 @@ TEST(RobotMetrics, VelocityAndAccelerationPolytopesAreTheMappedBoxes) {
     EXPECT_NEAR(support(a.polytope, u), testing::zonotope_support(JMinv, lo - bias, hi + -bias, u), 1e-10);
   }
   // the joint values at each vertex produce it and respect the limits (torques include the bias)
-  EXPECT_LE((J * v.joint_values - v.polytope.vertices()).norm(), 1e-12 * v.joint_values.cols());
-  EXPECT_LE((JMinv * (a.joint_values.colwise() - bias) - a.polytope.vertices()).norm(), 1e-9);
-  EXPECT_GE((a.joint_values.colwise() - lo).minCoeff(), -1e-12);
-  EXPECT_GE(((-a.joint_values).colwise() + hi).minCoeff(), -1e-12);
+  EXPECT_LE((J * v.inputs.joint_velocities - v.polytope.vertices()).norm(), 1e-12 * v.inputs.joint_velocities.cols());
+  EXPECT_LE((JMinv * (a.inputs.joint_torques.colwise() - bias) - a.polytope.vertices()).norm(), 1e-9);
+  EXPECT_GE((a.inputs.joint_torques.colwise() - lo).minCoeff(), -1e-12);
+  EXPECT_GE(((-a.inputs.joint_torques).colwise() + hi).minCoeff(), -1e-12);
   testing::expect_closed_outward_mesh(a.polytope);
 }
 
@@ -65,7 +65,7 @@ TEST(RobotMetrics, RankDeficientJacobianGivesAFlatVelocityPolygon) {
   // a planar arm in 3-D: the z row is zero
   Eigen::MatrixXd J(3, 3);
   J << 1, 0.5, 0.2, 0.3, 1, -0.4, 0, 0, 0;
-  const JointPolytopeResult v = velocity_polytope(J, -Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones());
+  const CapacityPolytope<HpsmReport> v = velocity_polytope(J, -Eigen::Vector3d::Ones(), Eigen::Vector3d::Ones());
   EXPECT_EQ(v.polytope.affine_dim(), 2);
   EXPECT_EQ(v.polytope.num_vertices(), 6);
   EXPECT_LE(v.polytope.vertices().row(2).cwiseAbs().maxCoeff(), 1e-15);
@@ -80,7 +80,7 @@ TEST(RobotMetrics, ForcePolytopeEqualsTheLpOnTheTorqueLimits) {
     const Eigen::MatrixXd J = random_matrix(rng, 3, 7);
     const Eigen::VectorXd lo = -Eigen::VectorXd::LinSpaced(7, 1, 3), hi = Eigen::VectorXd::LinSpaced(7, 3, 1);
     const Eigen::VectorXd bias = 0.4 * random_direction(rng, 7);
-    const JointPolytopeResult f = force_polytope(J, lo, hi, bias);
+    const CapacityPolytope<Vepoli2Report> f = force_polytope(J, lo, hi, bias);
     testing::expect_same_point_sets(f.polytope.vertices(),
                                     testing::section_vertices_brute_force(J.transpose(), lo - bias, hi - bias),
                                     1e-9);
@@ -88,7 +88,7 @@ TEST(RobotMetrics, ForcePolytopeEqualsTheLpOnTheTorqueLimits) {
       const Eigen::VectorXd c = random_direction(rng, 3);
       EXPECT_NEAR(support(f.polytope, c), lp_support(J.transpose(), lo - bias, hi - bias, c), 1e-8);
     }
-    EXPECT_LE((J.transpose() * f.polytope.vertices() - (f.joint_values.colwise() - bias)).norm(), 1e-10);
+    EXPECT_LE((J.transpose() * f.polytope.vertices() - (f.inputs.joint_torques.colwise() - bias)).norm(), 1e-10);
     testing::expect_closed_outward_mesh(f.polytope);
   }
 }
@@ -97,16 +97,16 @@ TEST(RobotMetrics, GravityBiasLeavesLessForceUpwardsThanDownwards) {
   // one link of length l, horizontal: the upward hand force f needs τ = l f + g, g = m·9.81·l/2
   const double l = 0.8, m = 3, g = m * 9.81 * l / 2, tau = 20;
   const Eigen::MatrixXd J = Eigen::MatrixXd::Constant(1, 1, l);
-  const JointPolytopeResult f =
+  const CapacityPolytope<Vepoli2Report> f =
       force_polytope(J, Eigen::VectorXd::Constant(1, -tau), Eigen::VectorXd::Constant(1, tau),
                      Eigen::VectorXd::Constant(1, g));
   const double down = f.polytope.vertices()(0, 0), up = f.polytope.vertices()(0, 1);
   EXPECT_NEAR(up, (tau - g) / l, 1e-12);
   EXPECT_NEAR(down, (-tau - g) / l, 1e-12);
   EXPECT_LT(up, -down);
-  EXPECT_NEAR(f.joint_values(0, 1), tau, 1e-12);  // the motor at its limit at the upward vertex
+  EXPECT_NEAR(f.inputs.joint_torques(0, 1), tau, 1e-12);  // the motor at its limit at the upward vertex
   // the acceleration polytope of the same link: gravity pulls the available range down
-  const JointPolytopeResult a = acceleration_polytope(J, Eigen::MatrixXd::Constant(1, 1, m * l * l / 3),
+  const CapacityPolytope<HpsmReport> a = acceleration_polytope(J, Eigen::MatrixXd::Constant(1, 1, m * l * l / 3),
                                                       Eigen::VectorXd::Constant(1, -tau),
                                                       Eigen::VectorXd::Constant(1, tau),
                                                       Eigen::VectorXd::Constant(1, g));
@@ -130,8 +130,8 @@ TEST(RobotMetrics, SumAndIntersectionOfTwoArms) {
   const Eigen::VectorXd b2 = 0.2 * Eigen::VectorXd::Ones(6);
   const Polytope P1 = force_polytope(J1, lo1, hi1).polytope;
   const Polytope P2 = force_polytope(J2, lo2, hi2, b2).polytope;
-  const TwoArmForcePolytopeResult s = force_polytope_sum(J1, J2, lo1, hi1, lo2, hi2, Eigen::VectorXd(), b2);
-  const TwoArmForcePolytopeResult x = force_polytope_intersection(J1, J2, lo1, hi1, lo2, hi2, Eigen::VectorXd(), b2);
+  const CapacityPolytope<Vepoli2Report> s = force_polytope_sum(J1, J2, lo1, hi1, lo2, hi2, Eigen::VectorXd(), b2);
+  const CapacityPolytope<Vepoli2Report> x = force_polytope_intersection(J1, J2, lo1, hi1, lo2, hi2, Eigen::VectorXd(), b2);
   Eigen::MatrixXd A(13, 3);
   A << J1.transpose(), J2.transpose();
   Eigen::VectorXd lo(13), hi(13);
@@ -144,13 +144,13 @@ TEST(RobotMetrics, SumAndIntersectionOfTwoArms) {
   }
   // each sum vertex is f1 + f2 with f_i produced by arm i's torques within its limits
   for (Eigen::Index v = 0; v < s.polytope.num_vertices(); ++v) {
-    const Eigen::VectorXd f1 = J1.transpose().colPivHouseholderQr().solve(s.joint_torques_1.col(v));
-    const Eigen::VectorXd f2 = J2.transpose().colPivHouseholderQr().solve(s.joint_torques_2.col(v) - b2);
-    EXPECT_LE((J1.transpose() * f1 - s.joint_torques_1.col(v)).norm(), 1e-9);
+    const Eigen::VectorXd f1 = J1.transpose().colPivHouseholderQr().solve(s.inputs.joint_torques.topRows(J1.cols()).col(v));
+    const Eigen::VectorXd f2 = J2.transpose().colPivHouseholderQr().solve(s.inputs.joint_torques.bottomRows(J2.cols()).col(v) - b2);
+    EXPECT_LE((J1.transpose() * f1 - s.inputs.joint_torques.topRows(J1.cols()).col(v)).norm(), 1e-9);
     EXPECT_LE((f1 + f2 - s.polytope.vertices().col(v)).norm(), 1e-9);
   }
-  EXPECT_LE((J1.transpose() * x.polytope.vertices() - x.joint_torques_1).norm(), 1e-10);
-  EXPECT_LE((J2.transpose() * x.polytope.vertices() - (x.joint_torques_2.colwise() - b2)).norm(), 1e-10);
+  EXPECT_LE((J1.transpose() * x.polytope.vertices() - x.inputs.joint_torques.topRows(J1.cols())).norm(), 1e-10);
+  EXPECT_LE((J2.transpose() * x.polytope.vertices() - (x.inputs.joint_torques.bottomRows(J2.cols()).colwise() - b2)).norm(), 1e-10);
   // disjoint arms: one can only push +x hard, the other only -x
   Eigen::MatrixXd K = Eigen::MatrixXd::Identity(3, 3);
   EXPECT_EQ(message_of<EmptySet>([&] {
@@ -227,4 +227,4 @@ TEST(RobotMetrics, BadInputIsRejectedNamingTheArgument) {
 }
 
 }  // namespace
-}  // namespace capkit::robot
+}  // namespace capkit::metrics::robot

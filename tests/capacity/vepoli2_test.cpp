@@ -1,4 +1,4 @@
-#include "capkit/capacity/vepoli2.hpp"
+#include "capkit/capacity/algorithms/vepoli2.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,9 +6,9 @@
 #include <random>
 
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/clp_solver.hpp"
-#include "capkit/capacity/hpsm.hpp"
-#include "capkit/capacity/linear_program.hpp"
+#include "capkit/capacity/lp/clp_solver.hpp"
+#include "capkit/capacity/algorithms/hpsm.hpp"
+#include "capkit/capacity/lp/linear_program.hpp"
 #include "zonotope_oracles.hpp"
 #include "random_matrix.hpp"
 #include "error_message.hpp"
@@ -30,11 +30,11 @@ void expect_section(const Vepoli2Result& r, const Eigen::MatrixXd& A, const Eige
   const double scale = extent(P);
   testing::expect_same_point_sets(P.vertices(), testing::section_vertices_brute_force(A, lo, hi),
                                   1e-9 * scale);
-  ASSERT_EQ(r.b.cols(), P.num_vertices());
-  EXPECT_LE((r.b - A * P.vertices()).norm(), 1e-12 * (1 + r.b.norm()));
+  ASSERT_EQ(r.inputs.cols(), P.num_vertices());
+  EXPECT_LE((r.inputs - A * P.vertices()).norm(), 1e-12 * (1 + r.inputs.norm()));
   const double size = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
-  EXPECT_GE(((r.b.colwise() - lo).minCoeff()), -1e-9 * size);
-  EXPECT_GE(((-r.b).colwise() + hi).minCoeff(), -1e-9 * size);
+  EXPECT_GE(((r.inputs.colwise() - lo).minCoeff()), -1e-9 * size);
+  EXPECT_GE(((-r.inputs).colwise() + hi).minCoeff(), -1e-9 * size);
   testing::expect_consistent_forms(P, 1e-9);
   const Eigen::Index m = A.cols();
   ClpSolver clp(LinearProgram(A, lo, hi, Eigen::VectorXd::Constant(m, -INFINITY),
@@ -84,7 +84,7 @@ TEST(Vepoli2, SquareInvertibleCaseEqualsTheZonotopeOfTheInverse) {
         if ((z.polytope.vertices().col(w) - r.polytope.vertices().col(v)).norm() <
             (z.polytope.vertices().col(match) - r.polytope.vertices().col(v)).norm())
           match = w;
-      EXPECT_LE((r.b.col(v) - z.inputs.col(match)).norm(), 1e-10);
+      EXPECT_LE((r.inputs.col(v) - z.inputs.col(match)).norm(), 1e-10);
     }
   }
 }
@@ -147,7 +147,7 @@ TEST(Vepoli2, ZeroWidthLimitsGiveALowerDimensionalSet) {
   const Vepoli2Result r = vepoli2(A, lo, hi);  // the square |x1|, |x2| <= 1 in the plane x3 = 0
   EXPECT_EQ(r.polytope.affine_dim(), 2);
   EXPECT_EQ(r.polytope.num_vertices(), 4);
-  EXPECT_LE((r.b - A * r.polytope.vertices()).norm(), 1e-15);
+  EXPECT_LE((r.inputs - A * r.polytope.vertices()).norm(), 1e-15);
   const Vepoli2Result point = vepoli2(A, Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero());
   EXPECT_EQ(point.polytope.num_vertices(), 1);
   EXPECT_LE(point.polytope.vertices().norm(), 1e-15);

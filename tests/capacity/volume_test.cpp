@@ -1,4 +1,4 @@
-#include "capkit/capacity/volume.hpp"
+#include "capkit/capacity/geometry/volume.hpp"
 
 #include "geometry_test_util.hpp"
 

@@ -9,7 +9,7 @@
 #include <random>
 #include <utility>
 
-#include "capkit/capacity/polytope.hpp"
+#include "capkit/capacity/geometry/polytope.hpp"
 
 namespace capkit::testing {
 

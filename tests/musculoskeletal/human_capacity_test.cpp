@@ -12,8 +12,8 @@
 #include <random>
 
 #include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/clp_solver.hpp"
-#include "capkit/capacity/support_check.hpp"
+#include "capkit/capacity/lp/clp_solver.hpp"
+#include "capkit/capacity/algorithms/support_check.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "shared_data.hpp"
 
@@ -36,6 +36,17 @@ Eigen::MatrixXd directions(Eigen::Index dim, int count, unsigned seed) {
   }
   return C;
 }
+
+// The sets `on` from an evaluation (human_capacity's evaluation overload).
+cm::HumanCapacity sets(const cm::Evaluation& ev, const cm::TaskSpace& task, cm::HumanMetricSwitches on,
+                       cm::HumanCapacityOptions options = {}) {
+  options.compute = on;
+  return cm::human_capacity(ev, task, options);
+}
+constexpr cm::HumanMetricSwitches kForcePolytope{true, false, false, false, false, false};
+constexpr cm::HumanMetricSwitches kVelocityPolytope{false, true, false, false, false, false};
+constexpr cm::HumanMetricSwitches kForceEllipsoid{false, false, false, true, false, false};
+constexpr cm::HumanMetricSwitches kEllipsoids{false, false, false, true, true, true};
 
 template <typename F>
 std::string message_of(F&& f) {
@@ -62,31 +73,31 @@ TEST(HumanCapacity, VerticesSatisfyTheConstraintsOfTheUpperLimb) {
   EXPECT_EQ(h.task.axes, std::vector<int>({0, 1, 2}));  // a 3-D model keeps the three axes
   EXPECT_TRUE(h.task.automatic);
   EXPECT_TRUE(h.task.note.empty());
-  ASSERT_TRUE(h.force && h.velocity && h.acceleration && h.force_ellipsoid && h.velocity_ellipsoid &&
+  ASSERT_TRUE(h.force_polytope && h.velocity_polytope && h.acceleration_polytope && h.force_ellipsoid && h.velocity_ellipsoid &&
               h.acceleration_ellipsoid);
   const double F_scale = ev.F_max.norm();
   // Force: J^T f = N F - g, F in its box.
-  const Eigen::MatrixXd& f = h.force->polytope.vertices();
+  const Eigen::MatrixXd& f = h.force_polytope->polytope.vertices();
   ASSERT_GT(f.cols(), 3);
   for (Eigen::Index k = 0; k < f.cols(); ++k) {
-    const Eigen::VectorXd F = h.force->y.col(k);
+    const Eigen::VectorXd F = h.force_polytope->inputs.muscle_forces.col(k);
     EXPECT_LT((ev.J.transpose() * f.col(k) - (ev.N * F - ev.gravity)).norm(), 1e-6 * F_scale);
     EXPECT_TRUE((F.array() >= ev.F_min.array() - 1e-9 * F_scale).all());
     EXPECT_TRUE((F.array() <= ev.F_max.array() + 1e-9 * F_scale).all());
   }
-  EXPECT_TRUE(h.force->report.converged) << h.force->report.summary();
+  EXPECT_TRUE(h.force_polytope->report.converged) << h.force_polytope->report.summary();
   // Velocity: x = J dq with -N^T dq = dl in its box.
-  const Eigen::MatrixXd& v = h.velocity->polytope.vertices();
+  const Eigen::MatrixXd& v = h.velocity_polytope->polytope.vertices();
   for (Eigen::Index k = 0; k < v.cols(); ++k) {
-    const Eigen::VectorXd dq = h.velocity->z.col(k), dl = h.velocity->y.col(k);
+    const Eigen::VectorXd dq = h.velocity_polytope->inputs.joint_velocities.col(k), dl = h.velocity_polytope->inputs.muscle_velocities.col(k);
     EXPECT_LT((v.col(k) - ev.J * dq).norm(), 1e-9 * std::max(1.0, v.col(k).norm()));
     EXPECT_LT((-ev.N.transpose() * dq - dl).norm(), 1e-9 * std::max(1.0, dl.norm()));
     EXPECT_TRUE((dl.array() >= ev.dl_min.array() - 1e-9).all() && (dl.array() <= ev.dl_max.array() + 1e-9).all());
   }
   // Acceleration: x = J ddq with M ddq = N F - g.
-  const Eigen::MatrixXd& a = h.acceleration->polytope.vertices();
+  const Eigen::MatrixXd& a = h.acceleration_polytope->polytope.vertices();
   for (Eigen::Index k = 0; k < a.cols(); ++k) {
-    const Eigen::VectorXd ddq = h.acceleration->z.col(k), F = h.acceleration->y.col(k);
+    const Eigen::VectorXd ddq = h.acceleration_polytope->inputs.joint_accelerations.col(k), F = h.acceleration_polytope->inputs.muscle_forces.col(k);
     EXPECT_LT((a.col(k) - ev.J * ddq).norm(), 1e-9 * std::max(1.0, a.col(k).norm()));
     EXPECT_LT((ev.M * ddq - (ev.N * F - ev.gravity)).norm(), 1e-6 * F_scale);
   }
@@ -96,7 +107,7 @@ TEST(HumanCapacity, VerticesSatisfyTheConstraintsOfTheUpperLimb) {
   const cm::HumanCapacity free = cm::human_capacity(e, q, {"hand_point"}, options);
   EXPECT_TRUE(free.tau_bias.isZero());
   const Eigen::Vector3d up(0, 1, 0);
-  EXPECT_GT(capkit::support(free.force->polytope, up), capkit::support(h.force->polytope, up) + 1.0);
+  EXPECT_GT(capkit::support(free.force_polytope->polytope, up), capkit::support(h.force_polytope->polytope, up) + 1.0);
 }
 
 TEST(HumanCapacity, SwitchesComputeOnlyTheSetsAskedFor) {
@@ -104,9 +115,9 @@ TEST(HumanCapacity, SwitchesComputeOnlyTheSetsAskedFor) {
   cm::HumanCapacityOptions options;
   options.compute = {false, true, false, true, false, true};
   const cm::HumanCapacity h = cm::human_capacity(e, e.default_posture(), {"hand"}, options);
-  EXPECT_FALSE(h.force);
-  EXPECT_TRUE(h.velocity);
-  EXPECT_FALSE(h.acceleration);
+  EXPECT_FALSE(h.force_polytope);
+  EXPECT_TRUE(h.velocity_polytope);
+  EXPECT_FALSE(h.acceleration_polytope);
   EXPECT_TRUE(h.force_ellipsoid);
   EXPECT_FALSE(h.velocity_ellipsoid);
   EXPECT_TRUE(h.acceleration_ellipsoid);
@@ -121,7 +132,7 @@ TEST(HumanCapacity, ForceEllipsoidSupportEqualsTheClosedFormFromJNAndTheForceBou
     const cm::Evaluator e = bundled(model);
     const cm::Evaluation ev = cm::evaluate(e, e.default_posture(), {e.model().end_effector});
     const cm::TaskSpace task = cm::task_space(ev);
-    const capkit::Ellipsoid E = cm::force_ellipsoid(ev, task);
+    const capkit::Ellipsoid E = *sets(ev, task, kForceEllipsoid).force_ellipsoid;
     ASSERT_EQ(E.dim(), task.J.rows()) << model;
     EXPECT_TRUE(E.center().isZero());
     const Eigen::MatrixXd K = ev.N * ev.F_max.array().square().matrix().asDiagonal() * ev.N.transpose();
@@ -148,7 +159,7 @@ TEST(HumanCapacity, ForceEllipsoidHoldsMusclesWithoutForceAtZero) {
   ev.F_max(1) = 0.0;
   ev.F_max(4) = 0.0;
   const cm::TaskSpace task = cm::task_space(ev);
-  const capkit::Ellipsoid E = cm::force_ellipsoid(ev, task);
+  const capkit::Ellipsoid E = *sets(ev, task, kForceEllipsoid).force_ellipsoid;
   const Eigen::MatrixXd K = ev.N * ev.F_max.array().square().matrix().asDiagonal() * ev.N.transpose();
   const Eigen::MatrixXd S = task.J * K.ldlt().solve(task.J.transpose());
   const Eigen::MatrixXd C = directions(2, 20, 5);
@@ -171,7 +182,8 @@ TEST(HumanCapacity, VelocityAndAccelerationEllipsoidRadiiAreSingularValues) {
     const Eigen::MatrixXd K = ev.N * ev.dl_max.array().square().inverse().matrix().asDiagonal() * ev.N.transpose();
     const Eigen::MatrixXd V = task.J * Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(K).operatorInverseSqrt();
     const Eigen::JacobiSVD<Eigen::MatrixXd> sv(V, Eigen::ComputeFullU);
-    const capkit::Ellipsoid Ev = cm::velocity_ellipsoid(ev, task);
+    const cm::HumanCapacity ellipsoids = sets(ev, task, kEllipsoids);
+    const capkit::Ellipsoid& Ev = *ellipsoids.velocity_ellipsoid;
     ASSERT_EQ(Ev.dim(), task.J.rows());
     for (Eigen::Index i = 0; i < Ev.dim(); ++i) {
       EXPECT_NEAR(Ev.radii()(i), sv.singularValues()(i), 1e-9 * sv.singularValues()(0)) << model;
@@ -179,7 +191,7 @@ TEST(HumanCapacity, VelocityAndAccelerationEllipsoidRadiiAreSingularValues) {
     }
     const Eigen::MatrixXd A = task.J * ev.M.ldlt().solve(ev.N * ev.F_max.asDiagonal());
     const Eigen::VectorXd sa = Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues();
-    const capkit::Ellipsoid Ea = cm::acceleration_ellipsoid(ev, task);
+    const capkit::Ellipsoid& Ea = *ellipsoids.acceleration_ellipsoid;
     for (Eigen::Index i = 0; i < Ea.dim(); ++i) EXPECT_NEAR(Ea.radii()(i), sa(i), 1e-9 * sa(0)) << model;
   }
 }
@@ -212,7 +224,7 @@ TEST(HumanCapacity, PlanarArmPolytopesEqualSolvesOfTheOriginalConstraints) {
   for (const char* posture : {"reference", "arm_horizontal_elbow_90"}) {
     const cm::HumanCapacity h = cm::human_capacity(e, e.posture(posture), {"hand"}, options);
     const cm::Evaluation& ev = h.evaluation;
-    ASSERT_EQ(h.force->polytope.dim(), 2);
+    ASSERT_EQ(h.force_polytope->polytope.dim(), 2);
     const Eigen::Index n = ev.J.cols(), L = ev.N.cols();
     // Variables (f ∈ ℝ³, F ∈ ℝᴸ): Jᵀ f − N F = −g, f_z = 0.
     Eigen::MatrixXd A(n, 3 + L);
@@ -229,28 +241,28 @@ TEST(HumanCapacity, PlanarArmPolytopesEqualSolvesOfTheOriginalConstraints) {
       c.head(2) = C.col(k);
       const capkit::LpResult r = clp.maximize(c);
       ASSERT_TRUE(r.optimal()) << r.message;
-      EXPECT_NEAR(capkit::support(h.force->polytope, C.col(k)), r.objective, 1e-7 * scale) << posture;
+      EXPECT_NEAR(capkit::support(h.force_polytope->polytope, C.col(k)), r.objective, 1e-7 * scale) << posture;
     }
     const capkit::SupportCheckReport force = capkit::check_support(
-        cm::force_polytope_problem(ev, h.task, h.tau_bias), h.force->polytope, capkit::SupportCheckOptions{40, 3, 40});
+        cm::force_polytope_problem(ev, h.task, h.tau_bias), h.force_polytope->polytope, capkit::SupportCheckOptions{40, 3, 40});
     EXPECT_EQ(force.ipopt_failures, 0);
     EXPECT_GE(force.directions, 40 + 4);
     EXPECT_LT(std::abs(force.max_inner_gap), 1e-6 * scale);
     EXPECT_LT(std::abs(force.max_outer_violation), 1e-6 * scale);
     for (const auto& [problem, polytope] :
-         {std::pair{cm::velocity_polytope_problem(ev, h.task), h.velocity->polytope},
-          std::pair{cm::acceleration_polytope_problem(ev, h.task, h.tau_bias), h.acceleration->polytope}}) {
+         {std::pair{cm::velocity_polytope_problem(ev, h.task), h.velocity_polytope->polytope},
+          std::pair{cm::acceleration_polytope_problem(ev, h.task, h.tau_bias), h.acceleration_polytope->polytope}}) {
       const capkit::SupportCheckReport check = capkit::check_support(problem, polytope, capkit::SupportCheckOptions{40, 5, 40});
       const double size = polytope.vertices().cwiseAbs().maxCoeff();
       EXPECT_LT(std::abs(check.max_inner_gap), 1e-6 * size) << posture;
       EXPECT_LT(std::abs(check.max_outer_violation), 1e-6 * size) << posture;
     }
-    const capkit::IchmResult flat =
-        cm::velocity_polytope(ev, cm::task_space(ev, std::vector<int>{0, 1, 2}), capkit::IchmOptions{0.0});
+    const capkit::CapacityPolytope<capkit::IchmReport> flat =
+        *sets(ev, cm::task_space(ev, std::vector<int>{0, 1, 2}), kVelocityPolytope, options).velocity_polytope;
     EXPECT_EQ(flat.report.affine_dimension, 2);
     for (Eigen::Index k = 0; k < C.cols(); ++k) {
       const Eigen::Vector3d c(C(0, k), C(1, k), 0.0);
-      const double h2 = capkit::support(h.velocity->polytope, C.col(k));
+      const double h2 = capkit::support(h.velocity_polytope->polytope, C.col(k));
       EXPECT_NEAR(capkit::support(flat.polytope, c), h2, 1e-9 * std::max(1.0, std::abs(h2)));
     }
   }
@@ -261,7 +273,8 @@ TEST(HumanCapacity, SingularPosturesNameTheSingularity) {
   // All three axes for a planar model: forces along z cost no torque.
   const cm::Evaluation ev = cm::evaluate(e, e.default_posture(), {"hand"});
   const cm::TaskSpace xyz = cm::task_space(ev, std::vector<int>{0, 1, 2});
-  const std::string m = message_of([&] { (void)cm::force_polytope(ev, xyz, ev.gravity); });
+  const cm::HumanCapacity singular = sets(ev, xyz, {true, true, true, true, true, true});
+  const std::string m = singular.failures.at("force_polytope");
   EXPECT_NE(m.find("force_polytope: the posture q = (0.7854, 1.571) is singular in the task space x,y,z: J has "
                    "rank 2 < 3"),
             std::string::npos)
@@ -269,21 +282,25 @@ TEST(HumanCapacity, SingularPosturesNameTheSingularity) {
   EXPECT_NE(m.find("a hand force along (0, 0, 1) needs no joint torque and the force set is unbounded"),
             std::string::npos)
       << m;
-  EXPECT_THROW((void)cm::force_polytope(ev, xyz, ev.gravity), capkit::UnboundedSet);
-  EXPECT_THROW((void)cm::force_ellipsoid(ev, xyz), capkit::UnboundedSet);
+  EXPECT_FALSE(singular.force_polytope);
+  EXPECT_FALSE(singular.force_ellipsoid);
+  EXPECT_NE(singular.failures.at("force_ellipsoid").find("is singular in the task space x,y,z"), std::string::npos);
+  EXPECT_EQ(singular.failures.size(), 2u);  // the velocity and acceleration sets are bounded (flat)
+  EXPECT_TRUE(singular.velocity_polytope && singular.acceleration_polytope);
   cm::HumanCapacityOptions options;
   options.task_axes = std::vector<int>{0, 1, 2};
-  EXPECT_THROW((void)cm::human_capacity(e, e.default_posture(), {"hand"}, options), capkit::UnboundedSet);
+  EXPECT_EQ(cm::human_capacity(e, e.default_posture(), {"hand"}, options).failures.count("force_polytope"), 1u);
   // The stretched arm (elbow 0) is singular in its plane too; the velocity set stays bounded (flat).
   const Eigen::Vector2d straight(0.5, 0.0);
   const cm::Evaluation es = cm::evaluate(e, straight, {"hand"});
   const cm::TaskSpace xy = cm::task_space(es);
-  const std::string ms = message_of([&] { (void)cm::force_ellipsoid(es, xy); });
+  const cm::HumanCapacity stretched = sets(es, xy, {true, true, false, true, false, false});
+  const std::string ms = stretched.failures.at("force_ellipsoid");
   EXPECT_NE(ms.find("force_ellipsoid: the posture q = (0.5, 0) is singular in the task space x,y: J has rank 1 < 2"),
             std::string::npos)
       << ms;
-  EXPECT_THROW((void)cm::force_polytope(es, xy, es.gravity), capkit::UnboundedSet);
-  EXPECT_EQ(cm::velocity_polytope(es, xy).report.affine_dimension, 1);
+  EXPECT_NE(stretched.failures.at("force_polytope").find("is singular in the task space x,y"), std::string::npos);
+  EXPECT_EQ(stretched.velocity_polytope->report.affine_dimension, 1);
 }
 
 TEST(HumanCapacity, RejectsBadTaskAxes) {

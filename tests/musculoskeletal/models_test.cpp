@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "capkit/capacity/clp_solver.hpp"
-#include "capkit/capacity/linear_program.hpp"
+#include "capkit/capacity/lp/clp_solver.hpp"
+#include "capkit/capacity/lp/linear_program.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "shared_data.hpp"

@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "capkit/capacity/volume.hpp"
+#include "capkit/capacity/geometry/volume.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/robots/urdf.hpp"
 #include "error_message.hpp"
@@ -40,7 +40,7 @@ TEST(Comparison, PolytopesAgreeWithTheExactSupportsAndAddUp) {
   ASSERT_EQ(c.max_forces.size(), 6u);
   EXPECT_EQ(c.max_forces[4].name, "+z");
   const double tol = p.options.human_polytope.tolerance;
-  for (const DirectionalForce& m : c.max_forces) {
+  for (const metrics::DirectionalForce& m : c.max_forces) {
     const Eigen::VectorXd& d = m.direction;
     const double hh = support(c.polytopes.human, d), hr = support(c.polytopes.robot, d);
     EXPECT_LE(hh, m.human + 1e-6 * (1 + std::abs(m.human))) << m.name;  // inner approximation
@@ -64,14 +64,14 @@ TEST(Comparison, RequiredForcesAndTheSmallestRobotHelp) {
   ASSERT_EQ(c.tasks.forces.size(), 3u);
   EXPECT_TRUE(c.tasks.forces[0].human_alone);
   EXPECT_NEAR(c.tasks.forces[0].robot_force_norm, 0, 1e-9);
-  const TaskForceAssessment& helped = c.tasks.forces[1];
+  const metrics::TaskForceAssessment& helped = c.tasks.forces[1];
   EXPECT_FALSE(helped.human_alone);
   EXPECT_TRUE(helped.together);
   // The robot must supply at least the excess over the human's maximum, ‖f_r‖₁ ≥ zᵀ f_r.
   EXPECT_GE(helped.robot_force_norm, 0.5 * robot_up - 1e-6 * robot_up);
   EXPECT_LE((helped.human_force + helped.robot_force - p.options.required_forces.col(1)).norm(), 1e-6);
   // The human's share is produced by muscle forces within their bounds: Jᵀ f_h = N F − g.
-  const ArmForceModel& h = c.human;
+  const metrics::ArmForceModel& h = c.human;
   EXPECT_LE((h.J().transpose() * helped.human_force - (h.N() * helped.human_actuation - h.tau_bias())).norm(),
             1e-6 * (1 + h.N().cwiseAbs().maxCoeff() * h.u_max().maxCoeff()));
   EXPECT_TRUE(((helped.human_actuation.array() >= h.u_min().array() - 1e-6) &&

@@ -29,7 +29,7 @@ TEST(RobotCooperation, ForceModelMatchesTheDenavitHartenbergModel) {
   musculoskeletal::Workspace ws(panda.evaluator());
   const VectorXd q = ready();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  const ArmForceModel model = arm_force_model(panda, ws, q, R);
+  const metrics::ArmForceModel model = arm_force_model(panda, ws, q, R);
   // Oracle: DH J rotated into the task frame, gravity from the DH potential energy.
   const dh::Arm arm = dh::panda();
   const MatrixXd J = R * dh::flange_jacobian(arm, q).bottomRows(3);
@@ -41,35 +41,35 @@ TEST(RobotCooperation, ForceModelMatchesTheDenavitHartenbergModel) {
     const Eigen::Vector3d G(0, 0, -9.80665);
     g(i) = (dh::potential_energy(arm, qp, G) - dh::potential_energy(arm, qm, G)) / 2e-6;
   }
-  const ArmForceModel oracle = ArmForceModel::robot(J, -arm.t_max, arm.t_max, g);
+  const metrics::ArmForceModel oracle = metrics::ArmForceModel::robot(J, -arm.t_max, arm.t_max, g);
   EXPECT_LT((model.J() - J).norm(), 1e-12);
   EXPECT_LT((model.tau_bias() - g).norm(), 1e-6);
   for (const Eigen::Vector3d& d : std::vector<Eigen::Vector3d>{Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ(),
                                                        Eigen::Vector3d(1, -1, 2)}) {
-    const double expected = max_force_along(oracle, d);
-    EXPECT_NEAR(max_force_along(model, d), expected, 1e-6 * (1 + std::abs(expected)));
+    const double expected = metrics::max_force_along(oracle, d);
+    EXPECT_NEAR(metrics::max_force_along(model, d), expected, 1e-6 * (1 + std::abs(expected)));
   }
   // Gravity: the Panda pushes up less than down; without the bias the two are equal (symmetric box).
-  const double up = max_force_along(model, R * Eigen::Vector3d::UnitZ());
-  const double down = max_force_along(model, -(R * Eigen::Vector3d::UnitZ()));
+  const double up = metrics::max_force_along(model, R * Eigen::Vector3d::UnitZ());
+  const double down = metrics::max_force_along(model, -(R * Eigen::Vector3d::UnitZ()));
   EXPECT_LT(up, down);
-  const ArmForceModel still = arm_force_model(panda, ws, q, R, false);
-  EXPECT_NEAR(max_force_along(still, R * Eigen::Vector3d::UnitZ()),
-              max_force_along(still, -(R * Eigen::Vector3d::UnitZ())), 1e-6);
+  const metrics::ArmForceModel still = arm_force_model(panda, ws, q, R, false);
+  EXPECT_NEAR(metrics::max_force_along(still, R * Eigen::Vector3d::UnitZ()),
+              metrics::max_force_along(still, -(R * Eigen::Vector3d::UnitZ())), 1e-6);
 }
 
 TEST(RobotCooperation, PandaHelpsAWeakHuman) {
   // Human: J = I (task frame), antagonist muscle pairs giving a force box [−20, 20]³ N.
   MatrixXd N(3, 6);
   N << MatrixXd::Identity(3, 3), -MatrixXd::Identity(3, 3);
-  const ArmForceModel human(MatrixXd::Identity(3, 3), N, VectorXd::Zero(6), VectorXd::Constant(6, 20),
+  const metrics::ArmForceModel human(MatrixXd::Identity(3, 3), N, VectorXd::Zero(6), VectorXd::Constant(6, 20),
                             VectorXd::Zero(3));
   const Robot panda = load_urdf(capkit::testing::source_dir() / "data/robots/panda.urdf");
   musculoskeletal::Workspace ws(panda.evaluator());
-  const ArmForceModel robot = arm_force_model(panda, ws, ready());
-  const double robot_up = max_force_along(robot, Eigen::Vector3d::UnitZ());
+  const metrics::ArmForceModel robot = arm_force_model(panda, ws, ready());
+  const double robot_up = metrics::max_force_along(robot, Eigen::Vector3d::UnitZ());
   // 30 N up: beyond the human (20 N), feasible with the Panda's help: exactly 10 N of robot force.
-  const TaskForceResult r = assess_task_forces(human, robot, Eigen::Vector3d(0, 0, 30));
+  const metrics::TaskForceResult r = metrics::assess_task_forces(human, robot, Eigen::Vector3d(0, 0, 30));
   ASSERT_GT(robot_up, 10);
   EXPECT_FALSE(r.forces[0].human_alone);
   EXPECT_TRUE(r.forces[0].together);

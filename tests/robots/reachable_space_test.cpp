@@ -1,13 +1,13 @@
 // The non-linear reachable space: exact on a Cartesian (linear) robot, on the circle for a pendulum,
 // first-order equal to the linearisation for a short horizon on the Panda; sampling counts,
 // determinism and every error message.
-#include "capkit/robots/reachable_space.hpp"
+#include "capkit/robots/nonlinear_reachable_space.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "capkit/capacity/volume.hpp"
+#include "capkit/capacity/geometry/volume.hpp"
 #include "capkit/robots/urdf.hpp"
 #include "shared_data.hpp"
 #include "error_message.hpp"

@@ -26,12 +26,13 @@
 /// UnboundedSet naming the posture, the rank and a force direction that costs no joint torque.
 
 #include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "capkit/capacity/ellipsoid.hpp"
-#include "capkit/capacity/ichm.hpp"
+#include "capkit/capacity/geometry/ellipsoid.hpp"
+#include "capkit/capacity/algorithms/ichm.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
 
 namespace capkit::musculoskeletal {
@@ -66,16 +67,25 @@ struct HumanCapacityOptions {
   EvaluationOptions evaluation;       ///< activation bounds, velocity pennation, wrapping
 };
 
+/// The human's capacity at one posture: the evaluation, the task space, and each set switched on
+/// (empty otherwise, and empty when it failed: `failures` then says why, under the set's name).
 struct HumanCapacity {
   Evaluation evaluation;    ///< J, N, M, gravity, bounds at the posture
   TaskSpace task;           ///< the axes of every set below
   Eigen::VectorXd tau_bias; ///< n
-  std::optional<IchmResult> force;         ///< y = F at the vertices, z = f
-  std::optional<IchmResult> velocity;      ///< y = l̇, z = q̇
-  std::optional<IchmResult> acceleration;  ///< y = F, z = q̈
+  /// inputs: the muscle forces F and joint torques N F at each vertex
+  std::optional<CapacityPolytope<IchmReport>> force_polytope;
+  /// inputs: the joint velocities q̇ and muscle velocities l̇ = −Nᵀ q̇ at each vertex
+  std::optional<CapacityPolytope<IchmReport>> velocity_polytope;
+  /// inputs: F, N F and the joint accelerations q̈ = M⁻¹ (N F − τ_bias) at each vertex
+  std::optional<CapacityPolytope<IchmReport>> acceleration_polytope;
   std::optional<Ellipsoid> force_ellipsoid;
   std::optional<Ellipsoid> velocity_ellipsoid;
   std::optional<Ellipsoid> acceleration_ellipsoid;
+  /// Set name ("force_polytope", …) → why it could not be computed at this posture (the exception
+  /// text, e.g. a singular posture: "... J has rank 2 < 3 ... a hand force along (...) needs no
+  /// joint torque ...", or no F in its box balancing τ_bias).
+  std::map<std::string, std::string> failures;
 };
 
 /// "x", "y", "z" joined by commas, e.g. "x,y".
@@ -101,28 +111,20 @@ struct HumanCapacity {
 [[nodiscard]] IchmProblem acceleration_polytope_problem(const Evaluation& evaluation, const TaskSpace& task,
                                                         const Eigen::Ref<const Eigen::VectorXd>& tau_bias);
 
-/// Each set of the file comment on its own (human_capacity() calls these).
-/// @throws UnboundedSet from the force sets when J_t has rank < dim ("... the posture q = (...) is
-///         singular in the task space x,y,z: J has rank 2 < 3 ... a hand force along (...) needs no
-///         joint torque ..."); EmptySet when no F in its box balances τ_bias; what ichm() and
-///         capacity/'s ellipsoids throw otherwise.
-[[nodiscard]] IchmResult force_polytope(const Evaluation& evaluation, const TaskSpace& task,
-                                        const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
-                                        const IchmOptions& options = IchmOptions{1.0});
-[[nodiscard]] IchmResult velocity_polytope(const Evaluation& evaluation, const TaskSpace& task,
-                                           const IchmOptions& options = IchmOptions{0.01});
-[[nodiscard]] IchmResult acceleration_polytope(const Evaluation& evaluation, const TaskSpace& task,
-                                               const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
-                                               const IchmOptions& options = IchmOptions{0.1});
-[[nodiscard]] Ellipsoid force_ellipsoid(const Evaluation& evaluation, const TaskSpace& task);
-[[nodiscard]] Ellipsoid velocity_ellipsoid(const Evaluation& evaluation, const TaskSpace& task);
-[[nodiscard]] Ellipsoid acceleration_ellipsoid(const Evaluation& evaluation, const TaskSpace& task);
-
-/// Evaluates the model at q and computes the sets switched on in options.compute.
-/// @throws what evaluate(), task_space() and the functions above throw (the first failing set).
+/// Evaluates the model at q and computes the sets switched on in options.compute — the polytopes by
+/// capacity/'s metrics::human (ICHM), the ellipsoids in closed form. A set that fails is recorded
+/// in `failures` and the others go on.
+/// @throws what evaluate() and task_space() throw (a bad q, unknown end effector, bad task axes).
 [[nodiscard]] HumanCapacity human_capacity(const Evaluator& evaluator,
                                            const Eigen::Ref<const Eigen::VectorXd>& q,
                                            const EndEffector& end_effector,
+                                           const HumanCapacityOptions& options = {});
+
+/// The same sets from an evaluation already made (with its muscles and M, e.g. altered by the
+/// caller) in the task space `task`; options.evaluation and options.task_axes are not used.
+/// @throws InvalidArgument when the evaluation has no muscles or no mass matrix, or `task` does not
+///         match it.
+[[nodiscard]] HumanCapacity human_capacity(Evaluation evaluation, TaskSpace task,
                                            const HumanCapacityOptions& options = {});
 
 }  // namespace capkit::musculoskeletal

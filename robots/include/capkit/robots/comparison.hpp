@@ -22,8 +22,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "capkit/capacity/cooperation.hpp"
-#include "capkit/capacity/ichm.hpp"
+#include "capkit/capacity/metrics/cooperation.hpp"
+#include "capkit/capacity/algorithms/ichm.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/robots/robot.hpp"
 
@@ -34,7 +34,7 @@ struct ComparisonOptions {
   Eigen::Matrix3d R_robot = Eigen::Matrix3d::Identity();  ///< robot base frame → task frame
   bool gravity = true;
   /// Directions of the maximal forces (task frame); default ±x, ±y, ±z named "+x" … "-z".
-  std::vector<NamedDirection> directions = default_directions();
+  std::vector<metrics::NamedDirection> directions = default_directions();
   /// Required task forces f*, one per column (3 × k, N), or none.
   Eigen::MatrixXd required_forces = Eigen::MatrixXd(3, 0);
   /// ICHM options of the human force polytope (tolerance in N).
@@ -45,15 +45,15 @@ struct ComparisonOptions {
   }();
 
   /// "+x", "-x", "+y", "-y", "+z", "-z".
-  [[nodiscard]] static std::vector<NamedDirection> default_directions();
+  [[nodiscard]] static std::vector<metrics::NamedDirection> default_directions();
 };
 
 struct HumanRobotComparison {
-  ArmForceModel human, robot;                ///< the two force sets, in the task frame
-  CooperativeForcePolytopes polytopes;       ///< F_h, F_r, F_h ⊕ F_r, volumes, ratio
+  metrics::ArmForceModel human, robot;                ///< the two force sets, in the task frame
+  metrics::CooperativeForcePolytopes polytopes;       ///< F_h, F_r, F_h ⊕ F_r, volumes, ratio
   IchmReport human_polytope_report;          ///< how close the human polytope is to F_h
-  std::vector<DirectionalForce> max_forces;  ///< per named direction
-  TaskForceResult tasks;                     ///< per required force (empty when none)
+  std::vector<metrics::DirectionalForce> max_forces;  ///< per named direction
+  metrics::TaskForceResult tasks;                     ///< per required force (empty when none)
 };
 
 /// Compares the human (an Evaluation with muscles, e.g. musculoskeletal::evaluate at q_h for the hand)

@@ -1,0 +1,127 @@
+#pragma once
+/// @file
+/// ICHM, the Iterative Convex Hull Method (Skuric, Padois, Rezzoug, Daney, "On-line feasible wrench
+/// polytope evaluation based on human musculoskeletal models: an iterative convex hull method",
+/// IEEE RA-L / ICRA 2022), in its general form:
+///
+///     X = { x = P z  |  A z = B y + b,  G_in y ≤ h_in,  G_eq y = h_eq,  y_min ≤ y ≤ y_max }
+///
+/// with A k × m, B k × L, y ∈ ℝᴸ, z ∈ ℝᵐ, P dim × m (default: the identity, then dim = m),
+/// b ∈ ℝᵏ (default 0), G_in r × L, G_eq s × L (default: no rows). Output dimension 1 … 6.
+///
+/// The algorithm: every support value h_X(c) = max cᵀx is one LP, in whichever of two forms has
+/// the smaller simplex basis (IchmReport::formulation says which):
+///  - IchmFormulation::eliminate_z (the general one): z is eliminated (z = A⁺(B y + b) with the
+///    constraint that B y + b lies in the range of A — the rows U₂ᵀ(B y + b) = 0 of the SVD of
+///    A), leaving an LP in y with (k − rank A) + s + r' rows (r' = the G_in rows after pairs
+///    g, −g are merged into ranged rows); its basis is that many rows square.
+///  - IchmFormulation::dual_in_z, when A has full column rank m and B full column rank L (y is
+///    then determined by z: y = B⁺(A z − b), with A z − b in the range of B) and m is smaller
+///    than the row count above: the LP max (Pᵀc)ᵀz over {z | lᵢ ≤ Rᵢ z ≤ uᵢ} (the box, G_in, G_eq
+///    and range rows expressed in z, z free) is solved as its dual
+///    min Σ uᵢλᵢ⁺ − lᵢλᵢ⁻  s.t.  Σ Rᵢᵀ(λᵢ⁺ − λᵢ⁻) = Pᵀc,  λ ≥ 0   (one free λᵢ for an equality row),
+///    an LP of m equality rows (an m × m basis) whose right-hand side is the direction; z is its
+///    row multiplier, read from the optimal basis (every basic λᵢ makes its row active). The
+///    human velocity polytope {J q̇ | l̇_min ≤ −Nᵀq̇ ≤ l̇_max} (A = −Nᵀ 50 × 7, B = I) is the case
+///    in point: 7 rows instead of 43.
+/// The affine hull of X is found first (lower-dimensional sets, e.g. a velocity polytope of a
+/// rank-deficient J, come out flat); an initial simplex of LP optima
+/// is then refined: every facet of the current inner hull (Qhull) whose true support along its
+/// outer normal exceeds its offset by more than the tolerance gets the LP optimum in that normal
+/// added as a vertex, until every facet's gap is at most the tolerance. The LPs, all over one
+/// feasible set, are solved by capkit's dense bounded-variable simplex, each warm-started from the
+/// optimal basis of one of the facet's vertices (in the dual form that basis stays dual feasible:
+/// the dual simplex repairs its primal feasibility for the new right-hand side).
+///
+/// Guarantees (see IchmReport): every returned vertex is a point of X (an LP optimum, with its y
+/// and z); the inner polytope is ⊆ X; the outer polytope (the supporting half-spaces found) is
+/// ⊇ X; for every facet of the inner polytope, h_X(n) − d ≤ report.tolerance_reached, which is
+/// ≤ options.tolerance unless the LP budget ran out (report.converged says which).
+///
+/// Units: those of x (the tolerance is an absolute distance in the units of x).
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "capkit/capacity/polytope_result.hpp"
+
+namespace capkit {
+
+/// The general form of the set (see the file comment). Empty P, b, G_in/h_in, G_eq/h_eq mean
+/// "absent" (P = identity, b = 0, no rows).
+struct IchmProblem {
+  Eigen::MatrixXd A;      ///< k × m
+  Eigen::MatrixXd B;      ///< k × L
+  Eigen::VectorXd y_min;  ///< L, finite
+  Eigen::VectorXd y_max;  ///< L, finite, y_min ≤ y_max
+  Eigen::MatrixXd P;      ///< dim × m, or empty for the identity
+  Eigen::VectorXd b;      ///< k, or empty for 0
+  Eigen::MatrixXd G_in;   ///< r × L, or empty
+  Eigen::VectorXd h_in;   ///< r
+  Eigen::MatrixXd G_eq;   ///< s × L, or empty
+  Eigen::VectorXd h_eq;   ///< s
+};
+
+struct IchmOptions {
+  /// Absolute, in the units of x: the largest allowed gap between the true support along a facet's
+  /// normal and the facet's offset. 0 asks for the exact polytope (facet gaps below the relative
+  /// numerical tolerance, coplanar facets merged).
+  double tolerance = 1e-3;
+  /// LP budget (all LPs, the initial ones included). When it runs out the result is still a valid
+  /// inner polytope, and the report says which tolerance was reached and that the budget ran out.
+  int max_lps = 100000;
+  /// Relative numerical tolerance (times the extent of X): below it two points coincide, a gap is
+  /// zero, a direction is flat, two facets are coplanar.
+  double relative_tolerance = 1e-9;
+  /// Also return the outer polytope {x | nᵢᵀx ≤ h_X(nᵢ)} of the supporting half-spaces found.
+  bool compute_outer = false;
+};
+
+/// How ICHM's support LPs are posed (see the file comment).
+enum class IchmFormulation {
+  eliminate_z,  ///< LPs in y, z eliminated through the SVD of A
+  dual_in_z,    ///< the dual of the LP in z (y determined by z), one equality row per entry of z
+};
+
+/// What ICHM did, and what it guarantees.
+struct IchmReport {
+  IchmFormulation formulation = IchmFormulation::eliminate_z;  ///< how the LPs were posed
+  int lp_count = 0;                 ///< LPs solved
+  long simplex_iterations = 0;      ///< simplex pivots over all LPs
+  int hull_computations = 0;        ///< Qhull runs
+  int rounds = 0;                   ///< refinement rounds (all facets of one hull checked per round)
+  int affine_dimension = 0;         ///< dimension of the affine hull of X (≤ dim)
+  double tolerance_requested = 0;   ///< options.tolerance
+  /// max over the facets of the inner polytope of (h_X(n) − d), each measured by its LP or, for
+  /// facets left unchecked when the budget ran out, bounded above through the outer polytope.
+  double tolerance_reached = 0;
+  bool converged = false;            ///< tolerance_reached ≤ tolerance (up to the numerical tolerance)
+  bool lp_budget_exhausted = false;  ///< options.max_lps ran out before convergence
+  /// One sentence for users: converged or not, by how much.
+  [[nodiscard]] std::string summary() const;
+};
+
+/// y and z at each vertex (columns match polytope.vertices()).
+struct IchmInputs {
+  Eigen::MatrixXd y;  ///< L × n
+  Eigen::MatrixXd z;  ///< m × n
+};
+
+/// The inner polytope conv(vertices) ⊆ X, the y and z of its vertices, the report, and the outer
+/// polytope ⊇ X when options.compute_outer.
+using IchmResult = PolytopeResult<IchmInputs, IchmReport>;
+
+/// Checks a problem's shapes and values (as ichm() does), naming `where` in the message.
+/// @throws InvalidArgument "<where>: argument '<name>' ..." on wrong sizes, NaN/Inf, y_min > y_max,
+///         or an output dimension outside 1…6.
+void validate(const IchmProblem& problem, const std::string& where);
+
+/// Computes the polytope X of the file comment.
+/// @throws InvalidArgument naming the argument on wrong sizes, NaN/Inf, y_min > y_max, a negative
+///         tolerance, max_lps < 1, an output dimension outside 1…6;
+///         EmptySet when the constraints admit no y; UnboundedSet when P has components in the null
+///         space of A (x is not determined by y); SolverError when an LP or Qhull fails.
+[[nodiscard]] IchmResult ichm(const IchmProblem& problem, const IchmOptions& options = {});
+
+}  // namespace capkit

@@ -1,0 +1,926 @@
+#include "capkit/capacity/algorithms/ichm.hpp"
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <csetjmp>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <vector>
+
+#include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/lp/bounded_simplex.hpp"
+#include "capkit/capacity/lp/linear_program.hpp"
+#include "geometry/polytope_internal.hpp"
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+namespace capkit {
+namespace {
+
+constexpr const char* kWhere = "ichm";
+using LpEngine = BoundedSimplex;  // dense, warm-started: the LPs here are small and many
+
+// ------------------------------------------------------------------------------------------------
+// Input checks and the reduction x = C y + c0 subject to the LP rows on y.
+// ------------------------------------------------------------------------------------------------
+
+void check_options(const IchmOptions& options) {
+  if (!std::isfinite(options.tolerance) || options.tolerance < 0) {
+    std::ostringstream s;
+    s << "has tolerance " << options.tolerance << ", expected a finite number >= 0";
+    checks::fail(kWhere, "options", s.str());
+  }
+  if (options.max_lps < 1) {
+    std::ostringstream s;
+    s << "has max_lps " << options.max_lps << ", expected at least 1";
+    checks::fail(kWhere, "options", s.str());
+  }
+  if (!(options.relative_tolerance > 0 && options.relative_tolerance < 1e-2)) {
+    std::ostringstream s;
+    s << "has relative_tolerance " << options.relative_tolerance << ", expected in (0, 1e-2)";
+    checks::fail(kWhere, "options", s.str());
+  }
+}
+
+}  // namespace
+
+void validate(const IchmProblem& p, const std::string& where) {
+  const Eigen::Index k = p.A.rows(), m = p.A.cols(), L = p.B.cols();
+  if (m < 1) checks::fail(where, "A", "has 0 columns, expected at least one (the size of z)");
+  if (L < 1) checks::fail(where, "B", "has 0 columns, expected at least one (the size of y)");
+  checks::finite(where, "A", p.A);
+  checks::shape(where, "B", p.B, k, L, "(the rows of A)");
+  checks::finite(where, "B", p.B);
+  checks::size(where, "y_min", p.y_min, L, "(the columns of B)");
+  checks::size(where, "y_max", p.y_max, L, "(the columns of B)");
+  checks::bounds(where, "y_min", p.y_min, "y_max", p.y_max);
+  if (p.P.size() > 0) {
+    checks::shape(where, "P", p.P, p.P.rows(), m, "(the columns of A)");
+    checks::finite(where, "P", p.P);
+  }
+  const Eigen::Index dim = p.P.size() > 0 ? p.P.rows() : m;
+  if (dim < 1 || dim > 6) {
+    std::ostringstream s;
+    s << "gives an output dimension of " << dim << ", expected 1 to 6";
+    checks::fail(where, p.P.size() > 0 ? "P" : "A", s.str());
+  }
+  if (p.b.size() > 0) {
+    checks::size(where, "b", p.b, k, "(the rows of A)");
+    checks::finite(where, "b", p.b);
+  }
+  if (p.G_in.size() > 0 || p.h_in.size() > 0) {
+    checks::shape(where, "G_in", p.G_in, p.G_in.rows(), L, "(the columns of B)");
+    checks::finite(where, "G_in", p.G_in);
+    checks::size(where, "h_in", p.h_in, p.G_in.rows(), "(the rows of G_in)");
+    checks::finite(where, "h_in", p.h_in);
+  }
+  if (p.G_eq.size() > 0 || p.h_eq.size() > 0) {
+    checks::shape(where, "G_eq", p.G_eq, p.G_eq.rows(), L, "(the columns of B)");
+    checks::finite(where, "G_eq", p.G_eq);
+    checks::size(where, "h_eq", p.h_eq, p.G_eq.rows(), "(the rows of G_eq)");
+    checks::finite(where, "h_eq", p.h_eq);
+  }
+}
+
+namespace {
+
+// Rows G y <= h where two rows are exact negatives of each other become one ranged row.
+void merge_inequalities(const Eigen::MatrixXd& G, const Eigen::VectorXd& h, Eigen::MatrixXd& rows,
+                        Eigen::VectorXd& lower, Eigen::VectorXd& upper) {
+  const Eigen::Index r = G.rows();
+  std::vector<bool> used(static_cast<std::size_t>(r), false);
+  std::vector<Eigen::Index> keep;
+  std::vector<double> lo, up;
+  for (Eigen::Index i = 0; i < r; ++i) {
+    if (used[static_cast<std::size_t>(i)]) continue;
+    double low = -std::numeric_limits<double>::infinity();
+    for (Eigen::Index j = i + 1; j < r; ++j)
+      if (!used[static_cast<std::size_t>(j)] && (G.row(j) + G.row(i)).cwiseAbs().maxCoeff() == 0.0 &&
+          G.row(i).cwiseAbs().maxCoeff() > 0.0) {
+        used[static_cast<std::size_t>(j)] = true;
+        low = std::max(low, -h(j));
+      }
+    keep.push_back(i);
+    lo.push_back(low);
+    up.push_back(h(i));
+  }
+  rows.resize(static_cast<Eigen::Index>(keep.size()), G.cols());
+  lower.resize(rows.rows());
+  upper.resize(rows.rows());
+  for (std::size_t i = 0; i < keep.size(); ++i) {
+    rows.row(static_cast<Eigen::Index>(i)) = G.row(keep[i]);
+    lower(static_cast<Eigen::Index>(i)) = lo[i];
+    upper(static_cast<Eigen::Index>(i)) = up[i];
+    if (lo[i] > up[i]) {
+      std::ostringstream s;
+      s << "ichm: the constraint set is empty: G_in row " << keep[i] << " requires "
+        << lo[i] << " <= g y <= " << up[i];
+      throw EmptySet(s.str());
+    }
+  }
+}
+
+// A side of a ranged row lower ≤ g y ≤ upper that every y of the box satisfies (interval
+// arithmetic: min/max of g y over the box) is dropped (±∞); a row with no side left is removed.
+// Each removed row shrinks the simplex basis by one.
+void drop_sides_implied_by_the_box(const Eigen::VectorXd& y_min, const Eigen::VectorXd& y_max,
+                                   Eigen::MatrixXd& rows, Eigen::VectorXd& lower,
+                                   Eigen::VectorXd& upper) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+    const Eigen::RowVectorXd g = rows.row(i);
+    const double highest = g.cwiseMax(0.0).dot(y_max.transpose()) + g.cwiseMin(0.0).dot(y_min.transpose());
+    const double lowest = g.cwiseMax(0.0).dot(y_min.transpose()) + g.cwiseMin(0.0).dot(y_max.transpose());
+    if (highest <= upper(i)) upper(i) = inf;
+    if (lowest >= lower(i)) lower(i) = -inf;
+    if (std::isfinite(lower(i)) || std::isfinite(upper(i))) keep.push_back(i);
+  }
+  if (static_cast<Eigen::Index>(keep.size()) == rows.rows()) return;
+  Eigen::MatrixXd kept_rows(static_cast<Eigen::Index>(keep.size()), rows.cols());
+  Eigen::VectorXd kept_lower(kept_rows.rows()), kept_upper(kept_rows.rows());
+  for (std::size_t j = 0; j < keep.size(); ++j) {
+    const auto row = static_cast<Eigen::Index>(j);
+    kept_rows.row(row) = rows.row(keep[j]);
+    kept_lower(row) = lower(keep[j]);
+    kept_upper(row) = upper(keep[j]);
+  }
+  rows = std::move(kept_rows);
+  lower = std::move(kept_lower);
+  upper = std::move(kept_upper);
+}
+
+// The support LPs h_X(u) = max uᵀx in one of two forms (see the file comment of ichm.hpp):
+//  y-form: x = C y + c0, z = ZB y + Zb over {y | row_lower ≤ rows y ≤ row_upper, y in box},
+//          z eliminated through the SVD of A;
+//  z-form: (A and B of full column rank) y = Yz z + y0 is determined by z, x = P z over
+//          {z | R_lower ≤ R z ≤ R_upper}, z free; each LP is solved as its dual
+//          min costᵀλ s.t. D λ = Pᵀu, λ ≥ 0 (free where the row is an equality), D = [±Rᵢᵀ].
+struct Reduction {
+  bool z_form = false;
+  Eigen::Index dim = 0;
+  // y-form
+  Eigen::MatrixXd C, ZB;
+  Eigen::VectorXd c0, Zb;
+  Eigen::MatrixXd rows;
+  Eigen::VectorXd row_lower, row_upper, y_min, y_max;
+  // z-form
+  Eigen::MatrixXd P, Yz, D;
+  Eigen::VectorXd y0, dual_cost, dual_lower, dual_upper;
+};
+
+// Rows of lower ≤ R z ≤ upper that vanish must admit z = 0, else the set is empty; the rest are
+// kept, with the two columns of the dual for each: λ⁺ (cost upper) and λ⁻ (cost −lower), or one
+// free multiplier for an equality row.
+void build_dual(const Eigen::MatrixXd& R, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                Reduction& r) {
+  const Eigen::Index m = R.cols();
+  const double scale = std::max(1.0, R.cwiseAbs().maxCoeff());
+  std::vector<Eigen::VectorXd> columns;
+  std::vector<double> cost, col_lower, col_upper;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  auto add = [&](const Eigen::VectorXd& column, double c, double low) {
+    columns.push_back(column);
+    cost.push_back(c);
+    col_lower.push_back(low);
+    col_upper.push_back(inf);
+  };
+  for (Eigen::Index i = 0; i < R.rows(); ++i) {
+    const double row_norm = R.row(i).cwiseAbs().maxCoeff();
+    if (row_norm <= 1e-12 * scale) {
+      const double slack = 1e-9 * std::max({1.0, std::abs(lower(i)), std::abs(upper(i))});
+      if (lower(i) > slack || upper(i) < -slack) {
+        std::ostringstream s;
+        s << "ichm: the constraint set is empty: a constraint on y that z cannot move requires "
+          << lower(i) << " <= 0 <= " << upper(i);
+        throw EmptySet(s.str());
+      }
+      continue;
+    }
+    if (lower(i) == upper(i)) {
+      add(R.row(i).transpose(), upper(i), -inf);
+      continue;
+    }
+    if (std::isfinite(upper(i))) add(R.row(i).transpose(), upper(i), 0.0);
+    if (std::isfinite(lower(i))) add(-R.row(i).transpose(), -lower(i), 0.0);
+  }
+  const auto n = static_cast<Eigen::Index>(columns.size());
+  r.D.resize(m, n);
+  r.dual_cost.resize(n);
+  r.dual_lower.resize(n);
+  r.dual_upper.resize(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const auto u = static_cast<std::size_t>(j);
+    r.D.col(j) = columns[u];
+    r.dual_cost(j) = cost[u];
+    r.dual_lower(j) = col_lower[u];
+    r.dual_upper(j) = col_upper[u];
+  }
+}
+
+Reduction reduce(const IchmProblem& p) {
+  const Eigen::Index k = p.A.rows(), m = p.A.cols(), L = p.B.cols();
+  const Eigen::MatrixXd P = p.P.size() > 0 ? p.P : Eigen::MatrixXd::Identity(m, m);
+  const Eigen::VectorXd b = p.b.size() > 0 ? p.b : Eigen::VectorXd::Zero(k);
+  Reduction r;
+  r.dim = P.rows();
+  Eigen::Index rank = 0;
+  Eigen::MatrixXd V1(m, 0), U1(k, 0), U2 = Eigen::MatrixXd::Identity(k, k);
+  Eigen::VectorXd sigma;
+  if (k > 0) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(p.A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    sigma = svd.singularValues();
+    const double threshold = 1e-10 * (sigma.size() > 0 ? sigma(0) : 0.0);
+    while (rank < sigma.size() && sigma(rank) > threshold && sigma(rank) > 0) ++rank;
+    V1 = svd.matrixV().leftCols(rank);
+    U1 = svd.matrixU().leftCols(rank);
+    U2 = svd.matrixU().rightCols(k - rank);
+    const Eigen::MatrixXd V2 = svd.matrixV().rightCols(m - rank);
+    const double leak = (P * V2).norm();
+    if (m > rank && leak > 1e-9 * P.norm()) {
+      std::ostringstream s;
+      s << "ichm: the set is unbounded: A has rank " << rank << " < " << m
+        << " (its columns), and P maps A's null space to nonzero x, so x is not determined by y";
+      throw UnboundedSet(s.str());
+    }
+  } else if (P.norm() > 0) {
+    throw UnboundedSet("ichm: the set is unbounded: A has no rows, so z (and x = P z) is free");
+  }
+  Eigen::MatrixXd in_rows;
+  Eigen::VectorXd in_lower, in_upper;
+  merge_inequalities(p.G_in, p.h_in, in_rows, in_lower, in_upper);
+  drop_sides_implied_by_the_box(p.y_min, p.y_max, in_rows, in_lower, in_upper);
+
+  // The z-form when its basis (m rows) is smaller than the y-form's (the equality and ranged
+  // rows on y) and y is determined by z.
+  const Eigen::Index y_form_rows = (k - rank) + p.G_eq.rows() + in_rows.rows();
+  if (rank == m && m < y_form_rows) {
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd_b(p.B, Eigen::ComputeFullU | Eigen::ComputeThinV);
+    const Eigen::VectorXd sb = svd_b.singularValues();
+    Eigen::Index rank_b = 0;
+    while (rank_b < sb.size() && sb(rank_b) > 1e-10 * sb(0) && sb(rank_b) > 0) ++rank_b;
+    if (rank_b == L) {
+      r.z_form = true;
+      r.P = P;
+      // y = B⁺(A z − b), and A z − b must lie in the range of B: U_B2ᵀ(A z − b) = 0.
+      const Eigen::MatrixXd B_pinv = svd_b.matrixV() * sb.cwiseInverse().asDiagonal() *
+                                     svd_b.matrixU().leftCols(L).transpose();
+      r.Yz = B_pinv * p.A;
+      r.y0 = -B_pinv * b;
+      const Eigen::MatrixXd UB2 = svd_b.matrixU().rightCols(k - L);
+      const Eigen::Index s = p.G_eq.rows(), q = in_rows.rows();
+      Eigen::MatrixXd R(L + (k - L) + s + q, m);
+      Eigen::VectorXd lower(R.rows()), upper(R.rows());
+      R.topRows(L) = r.Yz;
+      lower.head(L) = p.y_min - r.y0;
+      upper.head(L) = p.y_max - r.y0;
+      if (k > L) {
+        R.middleRows(L, k - L) = UB2.transpose() * p.A;
+        lower.segment(L, k - L) = upper.segment(L, k - L) = UB2.transpose() * b;
+      }
+      if (s > 0) {
+        R.middleRows(k, s) = p.G_eq * r.Yz;
+        lower.segment(k, s) = upper.segment(k, s) = p.h_eq - p.G_eq * r.y0;
+      }
+      if (q > 0) {
+        R.bottomRows(q) = in_rows * r.Yz;
+        lower.tail(q) = in_lower - in_rows * r.y0;
+        upper.tail(q) = in_upper - in_rows * r.y0;
+      }
+      build_dual(R, lower, upper, r);
+      r.y_min = p.y_min;
+      r.y_max = p.y_max;
+      return r;
+    }
+  }
+
+  // z = V1 Σ⁻¹ U1ᵀ (B y + b)
+  const Eigen::MatrixXd Z = V1 * sigma.head(rank).cwiseInverse().asDiagonal() * U1.transpose();
+  r.C = P * Z * p.B;
+  r.c0 = P * Z * b;
+  r.ZB = Z * p.B;
+  r.Zb = Z * b;
+  // LP rows: U2ᵀ B y = −U2ᵀ b, G_eq y = h_eq, then the (merged) G_in rows.
+  Eigen::MatrixXd eq(U2.cols() + p.G_eq.rows(), L);
+  Eigen::VectorXd eq_rhs(eq.rows());
+  if (U2.cols() > 0) {
+    eq.topRows(U2.cols()) = U2.transpose() * p.B;
+    eq_rhs.head(U2.cols()) = -U2.transpose() * b;
+  }
+  if (p.G_eq.rows() > 0) {
+    eq.bottomRows(p.G_eq.rows()) = p.G_eq;
+    eq_rhs.tail(p.G_eq.rows()) = p.h_eq;
+  }
+  // Rows that vanish (B has no component outside A's range there) must have a zero right side.
+  std::vector<Eigen::Index> live;
+  const double eq_scale = eq.size() > 0 ? std::max(1.0, eq.cwiseAbs().maxCoeff()) : 1.0;
+  for (Eigen::Index i = 0; i < eq.rows(); ++i) {
+    const double row_norm = eq.row(i).cwiseAbs().maxCoeff();
+    if (row_norm > 1e-12 * eq_scale) {
+      live.push_back(i);
+      continue;
+    }
+    const double activity_scale =
+        row_norm * std::max(p.y_min.cwiseAbs().maxCoeff(), p.y_max.cwiseAbs().maxCoeff());
+    if (std::abs(eq_rhs(i)) > 1e-9 * std::max({1.0, std::abs(eq_rhs(i)), activity_scale})) {
+      std::ostringstream s;
+      s << "ichm: the constraint set is empty: "
+        << (i < U2.cols() ? "b has a component outside the range of [A B]"
+                          : "a zero row of G_eq has a nonzero h_eq");
+      throw EmptySet(s.str());
+    }
+  }
+  const Eigen::Index n_eq = static_cast<Eigen::Index>(live.size());
+  r.rows.resize(n_eq + in_rows.rows(), L);
+  r.row_lower.resize(r.rows.rows());
+  r.row_upper.resize(r.rows.rows());
+  for (Eigen::Index i = 0; i < n_eq; ++i) {
+    r.rows.row(i) = eq.row(live[static_cast<std::size_t>(i)]);
+    r.row_lower(i) = r.row_upper(i) = eq_rhs(live[static_cast<std::size_t>(i)]);
+  }
+  if (in_rows.rows() > 0) {
+    r.rows.bottomRows(in_rows.rows()) = in_rows;
+    r.row_lower.tail(in_rows.rows()) = in_lower;
+    r.row_upper.tail(in_rows.rows()) = in_upper;
+  }
+  r.y_min = p.y_min;
+  r.y_max = p.y_max;
+  return r;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Support values h_X(u) = max uᵀx, one LP each, warm-started from the basis of an earlier optimum.
+// ------------------------------------------------------------------------------------------------
+
+// A point or direction of the output space (dimension ≤ 6), kept off the heap.
+using OutputVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
+struct Optimum {
+  OutputVector x;
+  Eigen::VectorXd y, z;  // z only in the z-form (see SupportSolver::z_of)
+  double value = 0;  // uᵀx
+  int basis = -1;    // index into SupportSolver::bases (-1: no basis, the LP has no rows)
+};
+
+class SupportSolver {
+ public:
+  explicit SupportSolver(const Reduction& r) : r_(r) {
+    bases_.reserve(4096);
+    if (r.z_form) {
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(r.D.rows());
+      solver_ = std::make_unique<LpEngine>(LinearProgram(r.D, zero, zero, r.dual_lower, r.dual_upper));
+      lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(r.D.rows());
+    } else if (r.rows.rows() > 0) {
+      solver_ = std::make_unique<LpEngine>(LinearProgram(r.rows, r.row_lower, r.row_upper, r.y_min,
+                                                         r.y_max));
+    }
+  }
+
+  // The LP in direction u (dim), warm-started from the basis of optimum `warm` when warm >= 0.
+  Optimum maximize(const OutputVector& u, int warm) {
+    ++lp_count;
+    Optimum o = r_.z_form ? maximize_z(u, warm) : maximize_y(u, warm);
+    o.value = u.dot(o.x);
+    return o;
+  }
+
+  // z at an optimum (in the y-form computed here, for the few optima that become vertices).
+  [[nodiscard]] Eigen::VectorXd z_of(const Optimum& o) const {
+    return r_.z_form ? o.z : Eigen::VectorXd(r_.ZB * o.y + r_.Zb);
+  }
+
+  int lp_count = 0;
+  long simplex_iterations = 0;
+
+ private:
+  // The optimal bases, one after another in one array (columns then rows, n + m statuses each),
+  // and one LpBasis that a warm start is copied into: no allocation per LP.
+  const LpBasis* warm_start(int warm) {
+    if (warm < 0) return nullptr;
+    const auto n = static_cast<std::size_t>(solver_->program().num_variables());
+    const auto m = static_cast<std::size_t>(solver_->program().num_rows());
+    const auto first = bases_.begin() + static_cast<std::ptrdiff_t>(warm) * static_cast<std::ptrdiff_t>(n + m);
+    warm_.columns.assign(first, first + static_cast<std::ptrdiff_t>(n));
+    warm_.rows.assign(first + static_cast<std::ptrdiff_t>(n), first + static_cast<std::ptrdiff_t>(n + m));
+    return &warm_;
+  }
+  int keep(const LpBasis& basis) {
+    bases_.insert(bases_.end(), basis.columns.begin(), basis.columns.end());
+    bases_.insert(bases_.end(), basis.rows.begin(), basis.rows.end());
+    return stored_++;
+  }
+
+  Optimum maximize_y(const OutputVector& u, int warm) {
+    Optimum o;
+    cost_.noalias() = r_.C.transpose().lazyProduct(u);  // dim ≤ 6 rows: no blocked kernel
+    if (!solver_) {  // a box: the optimum is a corner, no simplex needed
+      o.y = (cost_.array() >= 0).select(r_.y_max, r_.y_min);
+    } else {
+      solver_->maximize(cost_, warm_start(warm), result_);
+      simplex_iterations += result_.iterations;
+      if (result_.status == LpStatus::infeasible)
+        throw EmptySet("ichm: the constraint set is empty (the LP over y is infeasible: " +
+                       result_.message + ")");
+      if (!result_.optimal())
+        throw SolverError("ichm: an LP failed with status " + to_string(result_.status) + ": " +
+                          result_.message);
+      o.y = result_.x;
+      o.basis = keep(result_.basis);
+    }
+    o.x.noalias() = r_.C.lazyProduct(o.y);
+    o.x += r_.c0;
+    return o;
+  }
+
+  // The dual min costᵀλ, D λ = w = Pᵀu; z is its row multiplier, from the optimal basis: every
+  // basic λⱼ makes its row active (Dⱼᵀ z = costⱼ), every basic row slack has zero multiplier.
+  Optimum maximize_z(const OutputVector& u, int warm) {
+    cost_.noalias() = r_.P.transpose().lazyProduct(u);  // the right-hand side w
+    solver_->minimize(r_.dual_cost, cost_, cost_, warm_start(warm), result_);
+    simplex_iterations += result_.iterations;
+    if (result_.status == LpStatus::unbounded)
+      throw EmptySet("ichm: the constraint set is empty (the LP over z is infeasible: its dual is "
+                     "unbounded)");
+    if (!result_.optimal())
+      throw SolverError("ichm: an LP (the dual of the LP over z) failed with status " +
+                        to_string(result_.status) + ": " + result_.message);
+    const Eigen::Index m = r_.D.rows();
+    Eigen::MatrixXd& E = system_;
+    E.setZero(m, m);
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(m);
+    Eigen::Index row = 0;
+    const LpBasis& basis = result_.basis;
+    for (std::size_t j = 0; j < basis.columns.size(); ++j)
+      if (basis.columns[j] == VariableStatus::basic) {
+        E.row(row) = r_.D.col(static_cast<Eigen::Index>(j)).transpose();
+        e(row++) = r_.dual_cost(static_cast<Eigen::Index>(j));
+      }
+    for (std::size_t i = 0; i < basis.rows.size(); ++i)
+      if (basis.rows[i] == VariableStatus::basic) E(row++, static_cast<Eigen::Index>(i)) = 1;
+    lu_.compute(E);
+    Optimum o;
+    o.z = lu_.solve(e);
+    o.y = r_.Yz * o.z + r_.y0;
+    o.x = r_.P * o.z;
+    o.basis = keep(basis);
+    return o;
+  }
+
+  const Reduction& r_;
+  std::unique_ptr<LpEngine> solver_;
+  LpResult result_;                    // reused by every solve
+  Eigen::VectorXd cost_;               // the LP's objective (y-form) or right-hand side (z-form)
+  std::vector<VariableStatus> bases_;  // see warm_start()
+  int stored_ = 0;
+  LpBasis warm_;
+  Eigen::MatrixXd system_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+};
+
+// ------------------------------------------------------------------------------------------------
+// Qhull (reentrant), kept alive across rounds: new vertices are added with qh_addpoint, so the hull
+// is never rebuilt. Qhull's messages go to a memory stream and into the exception text.
+// ------------------------------------------------------------------------------------------------
+
+// The (≤ 6-D) hull coordinates: the hull is read every round.
+using HullVector = OutputVector;
+
+struct FacetPlane {
+  unsigned id = 0;        // Qhull's facet id (never reused)
+  HullVector normal;      // unit, outward
+  double offset = 0;      // normalᵀξ <= offset
+  int first_vertex = -1;  // a point index of one of its vertices (it gives the warm start)
+};
+
+struct HullFacet {
+  FacetPlane plane;
+  std::vector<int> ring;  // 3-D: the point indices of its vertices in order around it
+};
+
+// qh_addpoint in the setjmp frame Qhull's error handling needs (no C++ objects in this frame).
+// Returns 1 if the point was added, 0 if it is inside the hull (or coplanar), -1 on a Qhull error.
+int add_point_c(qhT* qh, pointT* point) {
+  const int exitcode = setjmp(qh->errexit);
+  if (exitcode != 0) {
+    qh->NOerrexit = True;
+    return -1;
+  }
+  qh->NOerrexit = False;
+  boolT isoutside = False;
+  realT bestdist = 0;
+  facetT* facet = qh_findbestfacet(qh, point, !qh_ALL, &bestdist, &isoutside);
+  int added = 0;
+  if (isoutside) added = qh_addpoint(qh, point, facet, False) ? 1 : -1;
+  qh->NOerrexit = True;
+  return added;
+}
+
+class IncrementalHull {
+ public:
+  // The hull of the columns of `points` (k × n, k >= 2); `ids` gives each column's point index.
+  // Facets whose centrums are within `merge_distance` of a neighbour's hyperplane are merged
+  // (Qhull's 'C-n'), so coplanar facets of the exact set come out as one. Qhull works on the
+  // points divided by `scale` (the extent of the set), so that its decisions do not depend on
+  // the units; offsets are returned in the units of the points.
+  IncrementalHull(const Eigen::MatrixXd& points, const std::vector<int>& ids, double merge_distance,
+                  double scale)
+      : k_(static_cast<int>(points.rows())), scale_(scale), initial_(points / scale),
+        initial_ids_(ids) {
+    merge_distance /= scale;
+    errfile_ = open_memstream(&buffer_, &buffer_size_);
+    qh_zero(qh_, errfile_);
+    char flags[64];
+    std::snprintf(flags, sizeof flags, "qhull C-%.17g", merge_distance);
+    const int exitcode = qh_new_qhull(qh_, k_, static_cast<int>(initial_.cols()), initial_.data(),
+                                      False, flags, nullptr, errfile_);
+    started_ = true;
+    if (exitcode != 0) fail("building the initial hull", exitcode);
+  }
+  ~IncrementalHull() {
+    if (started_) {
+      qh_freeqhull(qh_, !qh_ALL);
+      int curlong = 0, totlong = 0;
+      qh_memfreeshort(qh_, &curlong, &totlong);
+    }
+    std::fclose(errfile_);
+    std::free(buffer_);
+  }
+  IncrementalHull(const IncrementalHull&) = delete;
+  IncrementalHull& operator=(const IncrementalHull&) = delete;
+
+  // Adds point ξ with index `id`; false if it lies inside the current hull.
+  // The point is stored with its index after its k coordinates (Qhull reads only those k).
+  bool add(const HullVector& xi, int id) {
+    added_.push_back(std::make_unique<double[]>(static_cast<std::size_t>(k_) + 1));
+    double* point = added_.back().get();
+    for (int i = 0; i < k_; ++i) point[i] = xi(i) / scale_;
+    point[k_] = id;
+    const int status = add_point_c(qh_, point);
+    if (status < 0) fail("adding a vertex", status);
+    return status == 1;
+  }
+
+  // The current facets' planes, into `out` (its storage reused round after round).
+  void planes(std::vector<FacetPlane>& out) const {
+    out.clear();
+    facetT* facet;
+    FORALLfacet_(qh_->facet_list) {
+      if (!facet->visible) out.push_back(plane_of(facet));
+    }
+  }
+
+  // The current facets with (3-D) their ordered rings of vertices.
+  [[nodiscard]] std::vector<HullFacet> facets() const {
+    std::vector<HullFacet> out;
+    out.reserve(static_cast<std::size_t>(qh_->num_facets));
+    facetT* facet;
+    vertexT *vertex, **vertexp;
+    FORALLfacet_(qh_->facet_list) {
+      if (facet->visible) continue;
+      HullFacet f{plane_of(facet), {}};
+      if (k_ == 3) {
+        setT* ordered = qh_facet3vertex(qh_, facet);
+        FOREACHvertex_(ordered) f.ring.push_back(id(vertex->point));
+        qh_settempfree(qh_, &ordered);
+      }
+      out.push_back(std::move(f));
+    }
+    return out;
+  }
+
+  [[nodiscard]] std::vector<int> vertices() const {
+    std::vector<int> out;
+    vertexT* vertex;
+    FORALLvertex_(qh_->vertex_list) out.push_back(id(vertex->point));
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+ private:
+  FacetPlane plane_of(const facetT* facet) const {
+    FacetPlane p;
+    p.id = facet->id;
+    p.normal = Eigen::Map<const Eigen::VectorXd>(facet->normal, k_);
+    p.offset = -facet->offset * scale_;
+    p.first_vertex = id(SETfirstt_(facet->vertices, vertexT)->point);
+    return p;
+  }
+  int id(const double* point) const {
+    const double* first = initial_.data();
+    if (point >= first && point < first + initial_.size())
+      return initial_ids_[static_cast<std::size_t>((point - first) / k_)];
+    return static_cast<int>(point[k_]);
+  }
+  [[noreturn]] void fail(const char* what, int exitcode) {
+    std::fflush(errfile_);
+    throw SolverError(std::string("ichm: Qhull failed ") + what + " (exit code " +
+                      std::to_string(exitcode) + "): " + std::string(buffer_ ? buffer_ : "", buffer_size_));
+  }
+
+  int k_;
+  double scale_;
+  Eigen::MatrixXd initial_;                  // Qhull points into it: never resized
+  std::vector<int> initial_ids_;             // the point index of each column of initial_
+  std::vector<std::unique_ptr<double[]>> added_;  // k coordinates and the point index each
+  qhT qh_storage_{};
+  qhT* qh_ = &qh_storage_;
+  bool started_ = false;
+  char* buffer_ = nullptr;
+  std::size_t buffer_size_ = 0;
+  FILE* errfile_ = nullptr;
+};
+
+struct MeasuredFacet {
+  HullVector normal;
+  double offset = 0;
+  double gap = 0;  // h_X(normal) − offset
+  bool measured = false;
+};
+
+// Orthonormal basis of the columns of `vectors` (dim × n) whose singular values exceed `eps`.
+Eigen::MatrixXd span_basis(const Eigen::MatrixXd& vectors, double eps) {
+  if (vectors.cols() == 0) return Eigen::MatrixXd(vectors.rows(), 0);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(vectors, Eigen::ComputeThinU);
+  Eigen::Index rank = 0;
+  while (rank < svd.singularValues().size() && svd.singularValues()(rank) > eps) ++rank;
+  return svd.matrixU().leftCols(rank);
+}
+
+// Orthonormal completion of Q (dim × q, orthonormal columns) and of `flat` to a basis of ℝ^dim:
+// returns the first direction orthogonal to both.
+Eigen::VectorXd complement_direction(const Eigen::MatrixXd& Q, const Eigen::MatrixXd& flat) {
+  const Eigen::Index dim = Q.rows();
+  Eigen::MatrixXd known(dim, Q.cols() + flat.cols());
+  known << Q, flat;
+  Eigen::MatrixXd full = Eigen::MatrixXd::Identity(dim, dim);
+  if (known.cols() > 0) {
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(known);
+    full = qr.householderQ();
+  }
+  return full.col(known.cols());
+}
+
+}  // namespace
+
+std::string IchmReport::summary() const {
+  std::ostringstream s;
+  if (converged)
+    s << "converged: every facet within " << tolerance_reached << " of the true support (asked "
+      << tolerance_requested << ")";
+  else
+    s << "NOT converged: a facet gap of up to " << tolerance_reached << " remains (asked "
+      << tolerance_requested << ", exceeded by " << tolerance_reached - tolerance_requested << ")"
+      << (lp_budget_exhausted ? ", the LP budget ran out" : "");
+  s << "; " << lp_count
+    << (formulation == IchmFormulation::dual_in_z ? " LPs (duals of the LPs in z), " : " LPs (in y), ")
+    << simplex_iterations << " simplex iterations, "
+    << hull_computations << " hulls";
+  return s.str();
+}
+
+IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
+  validate(problem, kWhere);
+  check_options(options);
+  const Reduction r = reduce(problem);
+  const Eigen::Index dim = r.dim;
+  SupportSolver lp(r);
+  IchmReport report;
+  report.tolerance_requested = options.tolerance;
+
+  std::vector<Optimum> points;               // every LP optimum (the candidate vertices)
+  std::vector<OutputVector> directions;      // every direction solved (outer half-spaces)
+  std::vector<double> supports;
+  points.reserve(256);
+  directions.reserve(256);
+  supports.reserve(256);
+  auto solve = [&](const OutputVector& u, int warm) -> const Optimum& {
+    points.push_back(lp.maximize(u, warm));
+    directions.push_back(u);
+    supports.push_back(points.back().value);
+    return points.back();
+  };
+
+  // 1. The bounding box, then the affine hull: every direction orthogonal to the span of the
+  //    optima found is tested (max and min) until the span is complete or the rest is flat.
+  for (Eigen::Index i = 0; i < dim; ++i) {
+    const int warm = points.empty() ? -1 : points.back().basis;
+    solve(Eigen::VectorXd::Unit(dim, i), warm);
+    solve(-Eigen::VectorXd::Unit(dim, i), points.back().basis);
+  }
+  double diagonal = 0;
+  for (Eigen::Index i = 0; i < dim; ++i) {
+    const double width = supports[static_cast<std::size_t>(2 * i)] +
+                         supports[static_cast<std::size_t>(2 * i + 1)];
+    diagonal += width * width;
+  }
+  diagonal = std::sqrt(diagonal);
+  const double eps = options.relative_tolerance * diagonal;
+  const double tol = std::max(options.tolerance, eps);
+
+  Eigen::MatrixXd Q(dim, 0), flat(dim, 0);
+  Eigen::VectorXd origin = Eigen::VectorXd::Zero(dim);
+  while (true) {
+    Eigen::MatrixXd X(dim, static_cast<Eigen::Index>(points.size()));
+    for (std::size_t j = 0; j < points.size(); ++j) X.col(static_cast<Eigen::Index>(j)) = points[j].x;
+    origin = X.rowwise().mean();
+    Eigen::MatrixXd centered = X.colwise() - origin;
+    if (flat.cols() > 0) centered -= flat * (flat.transpose() * centered);
+    Q = span_basis(centered, eps);
+    if (Q.cols() + flat.cols() >= dim) break;
+    const Eigen::VectorXd w = complement_direction(Q, flat);
+    const double high = solve(w, points.back().basis).value;
+    const double low = -solve(-w, points.back().basis).value;
+    if (high - low <= eps) {
+      flat.conservativeResize(dim, flat.cols() + 1);
+      flat.col(flat.cols() - 1) = w;
+    }
+  }
+  const Eigen::Index kdim = Q.cols();
+  report.affine_dimension = static_cast<int>(kdim);
+
+  // 2. Refinement in the coordinates ξ = Qᵀ(x − origin) of the affine hull.
+  std::vector<int> final_vertices;
+  std::vector<HullFacet> final_facets;
+  std::vector<double> final_gaps;
+  double reached = 0;
+  bool budget_hit = false;
+  if (kdim == 1) {  // a segment: its two ends are exact
+    const Eigen::VectorXd q = Q.col(0);
+    solve(q, points.back().basis);
+    final_vertices.push_back(static_cast<int>(points.size()) - 1);
+    solve(-q, points.back().basis);
+    final_vertices.push_back(static_cast<int>(points.size()) - 1);
+  } else if (kdim == 0) {
+    final_vertices.push_back(0);
+  } else {
+    std::vector<bool> unknown;
+    std::vector<MeasuredFacet> gap_of;  // measured facet gaps by Qhull facet id (ids are small)
+    Eigen::MatrixXd Xi(kdim, static_cast<Eigen::Index>(points.size()));
+    std::vector<int> ids(points.size());
+    for (std::size_t j = 0; j < points.size(); ++j) {
+      Xi.col(static_cast<Eigen::Index>(j)) = Q.transpose() * (points[j].x - origin);
+      ids[j] = static_cast<int>(j);
+    }
+    IncrementalHull hull(Xi, ids, eps, diagonal > 0 ? diagonal : 1.0);
+    ++report.hull_computations;
+    std::vector<FacetPlane> facets;
+    while (true) {
+      ++report.rounds;
+      hull.planes(facets);
+      final_gaps.assign(facets.size(), 0.0);
+      unknown.assign(facets.size(), false);
+      std::vector<int> fresh;  // this round's new vertices (indices into points)
+      std::vector<HullVector> fresh_xi;  // and their hull coordinates
+      for (std::size_t f = 0; f < facets.size(); ++f) {
+        const FacetPlane& facet = facets[f];
+        if (facet.id >= gap_of.size()) gap_of.resize(2 * facet.id + 64);
+        const MeasuredFacet& cached = gap_of[facet.id];  // the same facet, if its plane is unchanged
+        if (cached.measured && cached.offset == facet.offset && cached.normal == facet.normal) {
+          final_gaps[f] = cached.gap;
+          continue;
+        }
+        if (lp.lp_count >= options.max_lps) {
+          budget_hit = true;
+          unknown[f] = true;
+          continue;
+        }
+        // A facet that one of this round's new vertices sees is deleted when that vertex is
+        // added: its LP would be wasted. (If Qhull keeps it after all, the next round measures it;
+        // the last round has no new vertices, so every final facet is measured.)
+        bool doomed = false;
+        for (const HullVector& xi : fresh_xi)
+          if (facet.normal.dot(xi) - facet.offset > eps) {
+            doomed = true;
+            break;
+          }
+        if (doomed) continue;
+        const OutputVector u = Q * facet.normal;
+        const int warm = points[static_cast<std::size_t>(facet.first_vertex)].basis;
+        const Optimum& o = solve(u, warm);
+        const double gap = o.value - u.dot(origin) - facet.offset;
+        final_gaps[f] = gap;
+        gap_of[facet.id] = MeasuredFacet{facet.normal, facet.offset, gap, true};
+        if (gap > tol) {
+          fresh.push_back(static_cast<int>(points.size()) - 1);
+          fresh_xi.push_back(Q.transpose() * (o.x - origin));
+        }
+      }
+      if (fresh.empty()) break;
+      for (std::size_t i = 0; i < fresh.size(); ++i)  // a point found twice, or swallowed, is skipped
+        hull.add(fresh_xi[i], fresh[i]);
+    }
+    final_vertices = hull.vertices();
+    final_facets = hull.facets();
+    // Facets left unmeasured (LP budget): their gap is bounded through the outer polytope.
+    bool any_unknown = std::find(unknown.begin(), unknown.end(), true) != unknown.end();
+    for (double g : final_gaps) reached = std::max(reached, g);
+    if (any_unknown) {
+      Eigen::MatrixXd Hr(static_cast<Eigen::Index>(directions.size()), kdim);
+      Eigen::VectorXd dr(Hr.rows());
+      for (std::size_t i = 0; i < directions.size(); ++i) {
+        const Eigen::VectorXd nr = Q.transpose() * directions[i];
+        const double norm = nr.norm();
+        const auto row = static_cast<Eigen::Index>(i);
+        if (norm <= 1e-12) {  // a direction across the affine hull: no constraint inside it
+          Hr.row(row).setZero();
+          dr(row) = 1;
+          continue;
+        }
+        Hr.row(row) = nr.transpose() / norm;
+        dr(row) = (supports[i] - directions[i].dot(origin)) / norm;
+      }
+      const Polytope outer_reduced = Polytope::from_halfspaces(Hr, dr);
+      for (std::size_t f = 0; f < final_facets.size(); ++f) {
+        if (!unknown[f]) continue;
+        const FacetPlane& plane = final_facets[f].plane;
+        const double bound = support(outer_reduced, plane.normal) - plane.offset;
+        reached = std::max(reached, bound);
+      }
+    }
+  }
+
+  // 3. The result.
+  IchmResult result;
+  const Eigen::Index n = static_cast<Eigen::Index>(final_vertices.size());
+  Eigen::MatrixXd V(dim, n), Y(r.y_min.size(), n), Z(problem.A.cols(), n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Optimum& o = points[static_cast<std::size_t>(final_vertices[static_cast<std::size_t>(j)])];
+    V.col(j) = o.x;
+    Y.col(j) = o.y;
+    Z.col(j) = lp.z_of(o);
+  }
+  result.inputs.y = Y;
+  if (kdim == dim && dim >= 2) {
+    std::vector<int> index_of(points.size(), -1);
+    for (Eigen::Index j = 0; j < n; ++j) index_of[static_cast<std::size_t>(final_vertices[static_cast<std::size_t>(j)])] = static_cast<int>(j);
+    std::vector<Eigen::VectorXd> normals;
+    std::vector<double> offsets;
+    std::vector<Eigen::Vector3i> triangles;
+    for (const HullFacet& f : final_facets) {
+      const Eigen::VectorXd u = Q * f.plane.normal;
+      normals.push_back(u / u.norm());
+      offsets.push_back((f.plane.offset + u.dot(origin)) / u.norm());
+      for (std::size_t i = 1; i + 1 < f.ring.size(); ++i) {  // 3-D: a fan over the ordered ring
+        Eigen::Vector3i t(index_of[static_cast<std::size_t>(f.ring[0])],
+                          index_of[static_cast<std::size_t>(f.ring[i])],
+                          index_of[static_cast<std::size_t>(f.ring[i + 1])]);
+        const Eigen::Vector3d a = V.col(t(0)), b = V.col(t(1)), c = V.col(t(2));
+        if ((b - a).cross(c - a).dot(Eigen::Vector3d(normals.back())) < 0) std::swap(t(1), t(2));
+        triangles.push_back(t);
+      }
+    }
+    Eigen::MatrixXd H(static_cast<Eigen::Index>(normals.size()), dim);
+    Eigen::VectorXd d(H.rows());
+    for (std::size_t i = 0; i < normals.size(); ++i) {
+      H.row(static_cast<Eigen::Index>(i)) = normals[i].transpose();
+      d(static_cast<Eigen::Index>(i)) = offsets[i];
+    }
+    Eigen::MatrixXi faces(static_cast<Eigen::Index>(triangles.size()), 3);
+    for (std::size_t i = 0; i < triangles.size(); ++i)
+      faces.row(static_cast<Eigen::Index>(i)) = triangles[i].transpose();
+    // Full-dimensional (the affine hull step found dim directions), its facets from Qhull.
+    result.polytope = detail::full_dimensional_polytope(V, std::move(H), std::move(d),
+                                                                 std::move(faces));
+  } else {  // lower-dimensional (or 1-D): the geometry layer represents it in its affine hull
+    result.polytope = Polytope::from_vertices(V, HullOptions{options.relative_tolerance});
+    const Eigen::MatrixXd& W = result.polytope.vertices();  // its order; match y and z to it
+    Eigen::MatrixXd Yw(Y.rows(), W.cols()), Zw(Z.rows(), W.cols());
+    for (Eigen::Index j = 0; j < W.cols(); ++j) {
+      Eigen::Index nearest = 0;
+      static_cast<void>((V.colwise() - W.col(j)).colwise().squaredNorm().minCoeff(&nearest));
+      Yw.col(j) = Y.col(nearest);
+      Zw.col(j) = Z.col(nearest);
+    }
+    result.inputs.y = Yw;
+    Z = Zw;
+  }
+  result.inputs.z = Z;
+  if (options.compute_outer) {
+    Eigen::MatrixXd Ho(static_cast<Eigen::Index>(directions.size()), dim);
+    Eigen::VectorXd dout(Ho.rows());
+    for (std::size_t i = 0; i < directions.size(); ++i) {
+      Ho.row(static_cast<Eigen::Index>(i)) = directions[i].transpose();
+      dout(static_cast<Eigen::Index>(i)) = supports[i];
+    }
+    result.outer = Polytope::from_halfspaces(Ho, dout, HullOptions{options.relative_tolerance});
+  }
+  report.formulation = r.z_form ? IchmFormulation::dual_in_z : IchmFormulation::eliminate_z;
+  report.lp_count = lp.lp_count;
+  report.simplex_iterations = lp.simplex_iterations;
+  report.tolerance_reached = std::max(0.0, reached);
+  report.converged = report.tolerance_reached <= tol;
+  report.lp_budget_exhausted = budget_hit;
+  result.report = report;
+  return result;
+}
+
+}  // namespace capkit
+

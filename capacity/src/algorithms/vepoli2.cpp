@@ -1,0 +1,201 @@
+#include "capkit/capacity/algorithms/vepoli2.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "capkit/capacity/checks.hpp"
+#include "geometry/polytope_internal.hpp"
+#include "algorithms/zonotope.hpp"
+
+namespace capkit {
+namespace {
+using namespace detail;
+constexpr const char* kWhere = "vepoli2";
+
+/// The points of {x | lo <= An x <= hi} (An r × m) where m independent limits are active, each once
+/// in `table` (keyed by all its active limits, within eps) with its coordinates appended to X:
+/// every m-subset of the rows, at every lower/upper choice, kept when it satisfies all limits.
+/// M is m at compile time (fixed-size LU and products) or Eigen::Dynamic; no allocation per subset.
+template <int M>
+void enumerate_vertices(const Eigen::MatrixXd& An, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                        double tol, double eps, BitKeyTable& table, std::vector<double>& X,
+                        std::int64_t& feasible) {
+  constexpr int kCorners = M == Eigen::Dynamic ? Eigen::Dynamic : 1 << M;
+  const Eigen::Index r = An.rows(), m = An.cols();
+  const Eigen::Index corners = Eigen::Index{1} << m;
+  std::vector<std::uint64_t> key(table.words());
+  std::vector<int> subset(m);
+  std::iota(subset.begin(), subset.end(), 0);
+  Eigen::Matrix<double, M, M> S(m, m);
+  Eigen::PartialPivLU<Eigen::Matrix<double, M, M>> lu(m);
+  Eigen::Matrix<double, M, kCorners> rhs(m, corners), points(m, corners);
+  Eigen::Matrix<double, Eigen::Dynamic, kCorners> values(r, corners);
+  for (;;) {
+    for (Eigen::Index j = 0; j < m; ++j) S.row(j) = An.row(subset[j]);
+    lu.compute(S);
+    if (std::abs(lu.determinant()) > tol) {  // rows are unit: |det| <= 1, = 1 when orthogonal
+      for (Eigen::Index corner = 0; corner < corners; ++corner)
+        for (Eigen::Index j = 0; j < m; ++j)
+          rhs(j, corner) = ((corner >> j) & 1) ? hi(subset[j]) : lo(subset[j]);
+      points = lu.solve(rhs);
+      values.noalias() = An * points;  // all limits at all corners
+      for (Eigen::Index corner = 0; corner < corners; ++corner) {
+        const auto v = values.col(corner);
+        bool inside = true;
+        for (Eigen::Index j = 0; j < r && inside; ++j) inside = v(j) >= lo(j) - eps && v(j) <= hi(j) + eps;
+        if (!inside) continue;
+        ++feasible;
+        std::fill(key.begin(), key.end(), 0);
+        for (Eigen::Index j = 0; j < r; ++j) {
+          set_bit(key.data(), 2 * j, v(j) <= lo(j) + eps);
+          set_bit(key.data(), 2 * j + 1, v(j) >= hi(j) - eps);
+        }
+        bool inserted = false;
+        table.insert(key.data(), inserted);
+        if (inserted) X.insert(X.end(), points.col(corner).data(), points.col(corner).data() + m);
+      }
+    }
+    Eigen::Index j = m - 1;
+    while (j >= 0 && subset[j] == r - m + j) --j;
+    if (j < 0) break;
+    ++subset[j];
+    for (Eigen::Index t = j + 1; t < m; ++t) subset[t] = subset[t - 1] + 1;
+  }
+}
+
+}  // namespace
+
+Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                      const Eigen::Ref<const Eigen::VectorXd>& b_min,
+                      const Eigen::Ref<const Eigen::VectorXd>& b_max, const Vepoli2Options& options) {
+  const Eigen::Index n = A.rows();
+  const Eigen::Index m = A.cols();
+  if (n < 1 || m < 1) {
+    std::ostringstream s;
+    s << "is " << n << "x" << m << ", expected at least one row and one column";
+    checks::fail(kWhere, "A", s.str());
+  }
+  checks::finite(kWhere, "A", A);
+  checks::size(kWhere, "b_min", b_min, n, "(the rows of A)");
+  checks::size(kWhere, "b_max", b_max, n, "(the rows of A)");
+  checks::bounds(kWhere, "b_min", b_min, "b_max", b_max);
+  if (!(options.tolerance > 0 && options.tolerance < 1e-2))
+    checks::fail(kWhere, "options.tolerance", "is " + std::to_string(options.tolerance) +
+                                                  ", expected a number in (0, 1e-2)");
+  const double tol = options.tolerance;
+
+  // --- boundedness: rank(A) = m --------------------------------------------------------------------
+  const Eigen::VectorXd row_norm = A.rowwise().norm();
+  const double largest_row = row_norm.maxCoeff();
+  Eigen::Index rank = 0;
+  if (largest_row > 0) {
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(A / largest_row).singularValues();
+    while (rank < sv.size() && sv(rank) > tol * std::max(1.0, sv(0))) ++rank;
+  }
+  if (rank < m) {
+    std::ostringstream s;
+    s << kWhere << ": the set {x | b_min <= A x <= b_max} is unbounded: argument 'A' (" << n << "x"
+      << m << ") has rank " << rank << " < " << m
+      << ", so x can grow without bound along its null space without changing b";
+    throw UnboundedSet(s.str());
+  }
+
+  // --- normalised rows; zero rows only constrain 0 ---------------------------------------------------
+  std::vector<Eigen::Index> rows;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (row_norm(i) > tol * largest_row) {
+      rows.push_back(i);
+    } else if (b_min(i) > 0 || b_max(i) < 0) {
+      std::ostringstream s;
+      s << kWhere << ": the set {x | b_min <= A x <= b_max} is empty: row " << i
+        << " of 'A' is zero, so b_" << i << " = 0, outside [" << b_min(i) << ", " << b_max(i) << "]";
+      throw EmptySet(s.str());
+    }
+  }
+  const Eigen::Index r = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd An(r, m);
+  Eigen::VectorXd lo(r), hi(r);
+  for (Eigen::Index j = 0; j < r; ++j) {
+    An.row(j) = A.row(rows[j]) / row_norm(rows[j]);
+    lo(j) = b_min(rows[j]) / row_norm(rows[j]);
+    hi(j) = b_max(rows[j]) / row_norm(rows[j]);
+  }
+  const double size = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
+  const double eps = tol * size;
+
+  Vepoli2Result result;
+  const std::int64_t subsets = binomial(r, m);
+  const std::int64_t corners = m < 62 ? (std::int64_t{1} << m) : INT64_MAX;
+  result.report.candidates =
+      subsets > INT64_MAX / corners ? INT64_MAX : subsets * corners;
+  if (result.report.candidates > options.max_candidates) {
+    std::ostringstream s;
+    s << "has " << r << " non-zero rows and " << m << " columns, giving C(" << r << ", " << m
+      << ")·2^" << m << " = " << result.report.candidates << " candidate vertices, more than "
+      << "options.max_candidates = " << options.max_candidates
+      << " (raise the limit, or use an approximation such as ICHM)";
+    checks::fail(kWhere, "A", s.str());
+  }
+
+  // --- every m-subset of limits, at every lower/upper choice --------------------------------------
+  BitKeyTable table(2 * r);  // active limits: bit 2j lower, bit 2j+1 upper of row j
+  std::vector<double> X;
+  switch (m) {  // fixed sizes for the usual 2-D and 3-D outputs
+    case 2: enumerate_vertices<2>(An, lo, hi, tol, eps, table, X, result.report.feasible); break;
+    case 3: enumerate_vertices<3>(An, lo, hi, tol, eps, table, X, result.report.feasible); break;
+    default: enumerate_vertices<Eigen::Dynamic>(An, lo, hi, tol, eps, table, X, result.report.feasible);
+  }
+  const Eigen::Index nv = table.size();
+  if (nv == 0) {
+    std::ostringstream s;
+    s << kWhere << ": the set {x | b_min <= A x <= b_max} is empty: no x satisfies all " << n
+      << " limits at once (the box [b_min, b_max] misses the range of A)";
+    throw EmptySet(s.str());
+  }
+  Eigen::MatrixXd V = Eigen::Map<const Eigen::MatrixXd>(X.data(), m, nv);
+
+  if (affine_rank(V, tol) < m) {  // zero-width limits: a lower-dimensional set
+    result.polytope = Polytope::from_vertices(V);
+  } else if (m == 1) {
+    Eigen::MatrixXd I(1, 2);
+    I << V.minCoeff(), V.maxCoeff();
+    Eigen::MatrixXd H(2, 1);
+    H << 1, -1;
+    result.polytope = Polytope::from_vertices_and_halfspaces(I, H, Eigen::Vector2d(I(0, 1), -I(0, 0)));
+  } else {
+    // --- facets: the limits active at an (m−1)-dimensional set of vertices ------------------------
+    std::set<std::vector<int>> seen;
+    std::vector<double> Hrows, offsets;
+    std::vector<Eigen::Vector3i> triangles;
+    std::vector<int> on;
+    for (Eigen::Index j = 0; j < r; ++j)
+      for (int side : {1, -1}) {
+        on.clear();
+        for (Eigen::Index t = 0; t < nv; ++t)
+          if (get_bit(table.key(t), 2 * j + (side > 0 ? 1 : 0))) on.push_back(static_cast<int>(t));
+        if (static_cast<Eigen::Index>(on.size()) < m) continue;
+        Eigen::MatrixXd P(m, on.size());
+        for (std::size_t t = 0; t < on.size(); ++t) P.col(t) = V.col(on[t]);
+        if (affine_rank(P, tol) < m - 1 || !seen.insert(on).second) continue;
+        const Eigen::VectorXd normal = side * An.row(j).transpose();
+        Hrows.insert(Hrows.end(), normal.data(), normal.data() + m);
+        offsets.push_back(side > 0 ? hi(j) : -lo(j));
+        if (m == 3) detail::triangulate_facet(V, normal, on, triangles);
+      }
+    const Eigen::Index nf = static_cast<Eigen::Index>(offsets.size());
+    Eigen::MatrixXd H = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+        Hrows.data(), nf, m);
+    result.polytope = detail::full_dimensional_polytope(
+        std::move(V), std::move(H), Eigen::Map<const Eigen::VectorXd>(offsets.data(), nf),
+        detail::to_matrix(triangles));
+  }
+  result.inputs = A * result.polytope.vertices();
+  return result;
+}
+
+}  // namespace capkit

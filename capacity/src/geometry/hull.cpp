@@ -1,0 +1,356 @@
+// Polytope::from_vertices and Polytope::from_halfspaces: Qhull (reentrant) and the Chebyshev LP.
+#include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/lp/clp_solver.hpp"
+#include "capkit/capacity/geometry/polytope.hpp"
+#include "geometry/polytope_internal.hpp"
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+#include <Eigen/SVD>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iomanip>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+namespace capkit {
+namespace detail {
+namespace {
+
+/// Qhull's messages go to a memory stream, never to stdout/stderr.
+class CapturedStream {
+ public:
+  CapturedStream() : file_(open_memstream(&buffer_, &size_)) {}
+  ~CapturedStream() {
+    if (file_) std::fclose(file_);
+    std::free(buffer_);
+  }
+  CapturedStream(const CapturedStream&) = delete;
+  CapturedStream& operator=(const CapturedStream&) = delete;
+  FILE* file() const { return file_; }
+  std::string text() {
+    if (!file_) return "";
+    std::fflush(file_);
+    return std::string(buffer_, size_);
+  }
+
+ private:
+  char* buffer_ = nullptr;
+  std::size_t size_ = 0;
+  FILE* file_ = nullptr;
+};
+
+std::string trimmed(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+
+}  // namespace
+
+QhullHull run_qhull(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& points,
+                    double tolerance, bool volume) {
+  const int k = static_cast<int>(points.rows());
+  const int n = static_cast<int>(points.cols());
+  assert(k >= 2 && n > k);
+  std::vector<coordT> data(static_cast<std::size_t>(k) * static_cast<std::size_t>(n));
+  Eigen::Map<Eigen::MatrixXd>(data.data(), k, n) = points;
+  std::ostringstream command;
+  command << "qhull Pp C-" << std::setprecision(3) << std::max(tolerance, 1e-14)
+          << (volume ? " Qt" : "");
+  std::string command_text = command.str();
+
+  CapturedStream messages;
+  if (!messages.file()) throw SolverError(where + ": cannot open a memory stream for Qhull's messages");
+  auto state = std::make_unique<qhT>();
+  qhT* qh = state.get();
+  qh_zero(qh, messages.file());
+  const int exit_code = qh_new_qhull(qh, k, n, data.data(), False, command_text.data(), nullptr,
+                                     messages.file());
+  QhullHull hull;
+  if (exit_code == 0) {
+    facetT* facet = nullptr;
+    vertexT* vertex = nullptr;
+    vertexT** vertexp = nullptr;
+    FORALLvertices hull.vertex_points.push_back(qh_pointid(qh, vertex->point));
+    const int facets = qh->num_facets;
+    hull.normals.resize(facets, k);
+    hull.offsets.resize(facets);
+    hull.facet_points.reserve(static_cast<std::size_t>(facets));
+    int f = 0;
+    FORALLfacets {
+      for (int i = 0; i < k; ++i) hull.normals(f, i) = facet->normal[i];
+      hull.offsets(f) = facet->offset;
+      std::vector<int> ids;
+      FOREACHvertex_(facet->vertices) ids.push_back(qh_pointid(qh, vertex->point));
+      hull.facet_points.push_back(std::move(ids));
+      ++f;
+    }
+    hull.normals.conservativeResize(f, k);
+    hull.offsets.conservativeResize(f);
+    if (volume) {
+      qh_getarea(qh, qh->facet_list);
+      hull.volume = qh->totvol;
+    }
+  }
+  qh_freeqhull(qh, !qh_ALL);
+  int long_count = 0, long_bytes = 0;
+  qh_memfreeshort(qh, &long_count, &long_bytes);
+  if (exit_code != 0) {
+    std::ostringstream s;
+    s << where << ": Qhull failed (exit code " << exit_code << ", '" << command_text
+      << "'): " << trimmed(messages.text());
+    throw SolverError(s.str());
+  }
+  return hull;
+}
+
+Polytope hull_of_points(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& points,
+                        double tolerance, std::vector<Eigen::Index>* vertex_columns) {
+  const AffineFrame frame = frame_of(points, tolerance);
+  const Eigen::Index k = frame.basis.cols();
+  const Eigen::MatrixXd T =
+      frame.basis.transpose() * ((points.colwise() - frame.origin) / frame.scale);
+  FramePolytope local;
+  std::vector<Eigen::Index> kept;  // columns of `points` that are vertices
+  if (k == 0) {
+    local.vertices = Eigen::MatrixXd(0, 1);
+    local.normals = Eigen::MatrixXd(0, 0);
+    local.offsets = Eigen::VectorXd(0);
+    kept.push_back(0);
+  } else if (k == 1) {
+    Eigen::Index lo = 0, hi = 0;
+    const double t_min = T.row(0).minCoeff(&lo), t_max = T.row(0).maxCoeff(&hi);
+    local.vertices = Eigen::RowVector2d(t_min, t_max);
+    local.normals = Eigen::Vector2d(1, -1);
+    local.offsets = Eigen::Vector2d(t_max, -t_min);
+    kept = {lo, hi};
+  } else {
+    QhullHull q = run_qhull(where, T, tolerance);
+    std::vector<int> index_of(static_cast<std::size_t>(points.cols()), -1);
+    local.vertices.resize(k, static_cast<Eigen::Index>(q.vertex_points.size()));
+    for (std::size_t j = 0; j < q.vertex_points.size(); ++j) {
+      index_of[static_cast<std::size_t>(q.vertex_points[j])] = static_cast<int>(j);
+      local.vertices.col(static_cast<Eigen::Index>(j)) = T.col(q.vertex_points[j]);
+      kept.push_back(q.vertex_points[j]);
+    }
+    local.normals = std::move(q.normals);
+    local.offsets = -q.offsets;
+    for (auto& ids : q.facet_points) {
+      for (int& id : ids) id = index_of[static_cast<std::size_t>(id)];
+      local.facet_vertices.push_back(std::move(ids));
+    }
+  }
+  if (vertex_columns) *vertex_columns = kept;
+  if (k < points.rows()) return embed(frame, std::move(local));
+  // Full-dimensional: the vertices are the input points themselves, exactly.
+  Eigen::MatrixXd exact(points.rows(), static_cast<Eigen::Index>(kept.size()));
+  for (std::size_t j = 0; j < kept.size(); ++j) exact.col(static_cast<Eigen::Index>(j)) = points.col(kept[j]);
+  return embed(frame, std::move(local), exact);
+}
+
+namespace {
+
+const double kInf = std::numeric_limits<double>::infinity();
+
+/// The box [lo, hi] ⊃ {x | H x <= d} by 2·dim LPs (warm-started); throws UnboundedSet.
+void bounding_box(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& H,
+                  const Eigen::Ref<const Eigen::VectorXd>& d, double scale, Eigen::VectorXd& lo,
+                  Eigen::VectorXd& hi) {
+  const Eigen::Index dim = H.cols();
+  ClpSolver solver(LinearProgram(H, Eigen::VectorXd::Constant(H.rows(), -kInf), d / scale,
+                                 Eigen::VectorXd::Constant(dim, -kInf),
+                                 Eigen::VectorXd::Constant(dim, kInf)));
+  lo.resize(dim);
+  hi.resize(dim);
+  for (Eigen::Index i = 0; i < dim; ++i)
+    for (int sign : {1, -1}) {
+      const LpResult r = solver.maximize(sign * Eigen::VectorXd::Unit(dim, i));
+      if (r.status == LpStatus::unbounded) {
+        std::ostringstream s;
+        s << where << ": the set {x | H x <= d} is unbounded (along " << (sign > 0 ? "+" : "-") << "x"
+          << i << ")";
+        throw UnboundedSet(s.str());
+      }
+      if (!r.optimal())
+        throw SolverError(where + ": the bounding-box LP failed (CLP status " + to_string(r.status) +
+                          "): " + r.message);
+      (sign > 0 ? hi : lo)(i) = scale * r.x(i);
+    }
+}
+
+}  // namespace
+
+namespace {
+
+AffineFrame identity_frame(Eigen::Index dim) {
+  return AffineFrame{Eigen::VectorXd::Zero(dim), Eigen::MatrixXd::Identity(dim, dim),
+                     Eigen::MatrixXd(dim, 0), 1.0};
+}
+
+/// 1-D: {x | h_i x <= d_i, h_i = ±1} is [max_{h=-1} −d, min_{h=+1} d].
+Polytope interval_of_halfspaces(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                const Eigen::Ref<const Eigen::VectorXd>& d) {
+  double lo = -kInf, hi = kInf;
+  for (Eigen::Index i = 0; i < H.rows(); ++i)
+    (H(i, 0) > 0 ? hi : lo) = H(i, 0) > 0 ? std::min(hi, d(i)) : std::max(lo, -d(i));
+  if (!std::isfinite(hi) || !std::isfinite(lo))
+    throw UnboundedSet(where + ": the set {x | H x <= d} is unbounded (along " +
+                       (std::isfinite(hi) ? "-" : "+") + "x0)");
+  hi = std::max(hi, lo);  // within the Chebyshev LP's tolerance of a point
+  return embed(identity_frame(1), FramePolytope{Eigen::RowVector2d(lo, hi), Eigen::Vector2d(1, -1),
+                                                Eigen::Vector2d(hi, -lo), {}});
+}
+
+/// Half-space intersection by polarity about the Chebyshev centre c: the facets of the hull of
+/// the dual points H_i / ((d_i − H_i c) / r) are the vertices of the polytope, its vertices the
+/// non-redundant rows. Empty when the set is too thin for the polar (flat, or unbounded): the
+/// caller then takes the LP path.
+std::optional<Polytope> polar_hull(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                   const Eigen::Ref<const Eigen::VectorXd>& d, const ChebyshevBall& ball,
+                                   double tolerance) {
+  const Eigen::Index dim = H.cols();
+  const Eigen::VectorXd& c = ball.center;
+  const double r = ball.radius;
+  if (!(r > 0) || H.rows() <= dim) return std::nullopt;
+  const Eigen::VectorXd slack = (d - H * c) / r;
+  if ((slack.array() < 0.5).any()) return std::nullopt;  // LP noise: r is at roundoff level
+  const Eigen::MatrixXd dual = H.transpose() * slack.cwiseInverse().asDiagonal();
+  if (frame_of(dual, 1e-10).basis.cols() < dim) return std::nullopt;  // normals do not span
+  QhullHull q = run_qhull(where, dual, std::max(tolerance * 1e-3, 1e-13));
+  const Eigen::Index vertices = q.normals.rows();
+  FramePolytope local;
+  local.vertices.resize(dim, vertices);
+  for (Eigen::Index f = 0; f < vertices; ++f) {
+    if (!(q.offsets(f) < -1e-12)) return std::nullopt;  // the polar misses the centre: unbounded
+    local.vertices.col(f) = c + (r / -q.offsets(f)) * q.normals.row(f).transpose();
+  }
+  if (r <= tolerance * extent_of(local.vertices)) return std::nullopt;  // flat at this tolerance
+  const Eigen::Index facets = static_cast<Eigen::Index>(q.vertex_points.size());
+  local.normals.resize(facets, dim);
+  local.offsets.resize(facets);
+  std::vector<int> facet_of(static_cast<std::size_t>(H.rows()), -1);
+  for (Eigen::Index i = 0; i < facets; ++i) {
+    const int row = q.vertex_points[static_cast<std::size_t>(i)];
+    facet_of[static_cast<std::size_t>(row)] = static_cast<int>(i);
+    local.normals.row(i) = H.row(row);
+    local.offsets(i) = d(row);
+  }
+  if (dim == 3) {
+    local.facet_vertices.resize(static_cast<std::size_t>(facets));
+    for (Eigen::Index f = 0; f < vertices; ++f)
+      for (int row : q.facet_points[static_cast<std::size_t>(f)])
+        local.facet_vertices[static_cast<std::size_t>(facet_of[static_cast<std::size_t>(row)])]
+            .push_back(static_cast<int>(f));
+  }
+  return embed(identity_frame(dim), std::move(local));
+}
+
+}  // namespace
+
+Polytope polytope_of_halfspaces(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                const Eigen::Ref<const Eigen::VectorXd>& d, double tolerance) {
+  const Eigen::Index dim = H.cols();
+  const ChebyshevBall ball = unit_chebyshev_ball(where, H, d);  // throws EmptySet
+  if (dim == 1) return interval_of_halfspaces(where, H, d);
+  if (std::optional<Polytope> P = polar_hull(where, H, d, ball, tolerance)) return std::move(*P);
+
+  // Unbounded, flat, or a point. The bounding box (2·dim LPs) proves boundedness and sizes the
+  // set; then the implicit equalities, rows i with min_{x in P} H_i x = d_i, one LP per row on the
+  // set recentred at c and scaled by its size, give its affine hull.
+  const Eigen::VectorXd& c = ball.center;
+  const double scale = d.size() > 0 && d.cwiseAbs().maxCoeff() > 0 ? d.cwiseAbs().maxCoeff() : 1.0;
+  Eigen::VectorXd lo, hi;
+  bounding_box(where, H, d, scale, lo, hi);
+  const double length = (hi - lo).norm();
+  const double size = length > 0 ? length : 1.0;
+  const Eigen::VectorXd e = (d - H * c) / size;
+  ClpSolver solver(LinearProgram(H, Eigen::VectorXd::Constant(H.rows(), -kInf), e,
+                                 Eigen::VectorXd::Constant(dim, -kInf),
+                                 Eigen::VectorXd::Constant(dim, kInf)));
+  const double equality_gap = std::max(4 * tolerance, 1e-8);
+  std::vector<Eigen::Index> equalities, inequalities;
+  for (Eigen::Index i = 0; i < H.rows(); ++i) {
+    const LpResult result = solver.minimize(H.row(i).transpose());
+    if (!result.optimal())
+      throw SolverError(where + ": the implicit-equality LP failed (CLP status " +
+                        to_string(result.status) + "): " + result.message);
+    (e(i) - result.objective <= equality_gap ? equalities : inequalities).push_back(i);
+  }
+  Eigen::MatrixXd E(static_cast<Eigen::Index>(equalities.size()), dim);
+  for (std::size_t k = 0; k < equalities.size(); ++k) E.row(static_cast<Eigen::Index>(k)) = H.row(equalities[k]);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(E, Eigen::ComputeFullV);
+  Eigen::Index rank = 0;
+  if (E.rows() > 0)
+    for (Eigen::Index i = 0; i < svd.singularValues().size(); ++i)
+      if (svd.singularValues()(i) > 1e-6 * svd.singularValues()(0)) ++rank;
+  if (rank == 0) {
+    std::ostringstream s;
+    s << where << ": the polar hull failed on a bounded set with no implicit equality (Chebyshev radius "
+      << ball.radius << ", size " << length << ")";
+    throw SolverError(s.str());
+  }
+  const AffineFrame frame{c, svd.matrixV().rightCols(dim - rank), svd.matrixV().leftCols(rank), 1.0};
+  const Eigen::Index k = frame.basis.cols();
+  FramePolytope local;
+  if (k == 0) {
+    local.vertices = Eigen::MatrixXd(0, 1);
+    local.normals = Eigen::MatrixXd(0, 0);
+    local.offsets = Eigen::VectorXd(0);
+    return embed(frame, std::move(local));
+  }
+  // The remaining rows restricted to the hull c + U t: (H_i U) t <= d_i − H_i c.
+  std::vector<Eigen::RowVectorXd> rows;
+  std::vector<double> rhs;
+  for (Eigen::Index i : inequalities) {
+    const Eigen::RowVectorXd h = H.row(i) * frame.basis;
+    const double norm = h.norm();
+    if (norm <= 1e-9) continue;  // constant on the hull, and not tight: redundant
+    rows.push_back(h / norm);
+    rhs.push_back((d(i) - H.row(i).dot(c)) / norm);
+  }
+  Eigen::MatrixXd H_local(static_cast<Eigen::Index>(rows.size()), k);
+  Eigen::VectorXd d_local(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    H_local.row(static_cast<Eigen::Index>(i)) = rows[i];
+    d_local(static_cast<Eigen::Index>(i)) = rhs[i];
+  }
+  const Polytope reduced = polytope_of_halfspaces(where, H_local, d_local, tolerance);
+  local.vertices = reduced.vertices();
+  local.normals = reduced.H();
+  local.offsets = reduced.d();
+  return embed(frame, std::move(local));
+}
+
+}  // namespace detail
+
+Polytope Polytope::from_vertices(const Eigen::Ref<const Eigen::MatrixXd>& points,
+                                 const HullOptions& options) {
+  const std::string where = "Polytope::from_vertices";
+  if (points.rows() < 1 || points.cols() < 1) {
+    std::ostringstream s;
+    s << "is " << points.rows() << "x" << points.cols()
+      << ", expected at least one point of dimension >= 1";
+    checks::fail(where, "points", s.str());
+  }
+  checks::finite(where, "points", points);
+  checks::non_negative(where, "options.tolerance", options.tolerance);
+  return detail::hull_of_points(where, points, options.tolerance);
+}
+
+Polytope Polytope::from_halfspaces(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                   const Eigen::Ref<const Eigen::VectorXd>& d,
+                                   const HullOptions& options) {
+  const std::string where = "Polytope::from_halfspaces";
+  Eigen::MatrixXd H_unit;
+  Eigen::VectorXd d_unit;
+  detail::normalise_halfspaces(where, H, d, H_unit, d_unit);
+  checks::non_negative(where, "options.tolerance", options.tolerance);
+  return detail::polytope_of_halfspaces(where, H_unit, d_unit, options.tolerance);
+}
+
+}  // namespace capkit

@@ -1,0 +1,799 @@
+#include "capkit/capacity/lp/bounded_simplex.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "capkit/capacity/checks.hpp"
+#include "lp/lp_scaling.hpp"
+
+namespace capkit {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// |α_i| below this never blocks in the ratio test (the scaled problem has entries of order 1).
+constexpr double kPivotTolerance = 1e-9;
+// Degenerate pivots in a row before Bland's rule takes over.
+constexpr int kDegenerateRunBeforeBland = 8;
+
+// y = M x. Below a few hundred entries Eigen's coefficient-based product beats its blocked
+// matrix-vector kernel, whose set-up dominates at these sizes (the ICHM LPs are ≈ 7 × 14).
+template <typename Matrix, typename Vector>
+void multiply(Eigen::VectorXd& y, const Matrix& M, const Vector& x) {
+  if (M.size() <= 256)
+    y.noalias() = M.lazyProduct(x);
+  else
+    y.noalias() = M * x;
+}
+
+// How one simplex phase ended.
+enum class Outcome { optimal, infeasible, unbounded, iteration_limit, singular };
+
+}  // namespace
+
+struct BoundedSimplex::Impl {
+  LinearProgram program;
+  LpOptions options;
+  detail::ScaledProgram scaled;
+  Eigen::Index n, m, N;        // variables, rows, variables + slacks
+  Eigen::MatrixXd W;           // [A' −I]: W z = 0 with z = (y, s)
+  Eigen::MatrixXd Wt;          // Wᵀ, stored: pricing Wᵀπ is then a column-major product
+  Eigen::VectorXd lower, upper;  // bounds of z
+  LpResult phase_one_result;
+
+  // The simplex state, reused across solves (the instance's workspace).
+  std::vector<Eigen::Index> head;       // basic variable of each basis row
+  std::vector<VariableStatus> status;   // of every z
+  Eigen::VectorXd z;                    // values of every z
+  Eigen::MatrixXd Binv;                 // inverse of the basis matrix W(:, head), when inverse_ready
+  bool inverse_ready = false;           // false after a fresh LU until the first pivot needs it
+  int updates = 0;                      // product-form updates since the last LU
+  bool fresh = false;                   // basic values recomputed since the last move
+  Eigen::VectorXd may_increase, may_decrease, score;  // pricing masks and scores
+  Eigen::VectorXd cost, cost_basic, dual, reduced, alpha, rhs, basic_values, row_alpha, rho, work;
+  Eigen::MatrixXd basis_matrix;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  // The last warm start, loaded and factorised (its statuses and pricing masks, LU, inverse once
+  // built, and — for the program's own row bounds — its values): runs of LPs warm-started from one
+  // basis (ICHM: the facets around one new vertex) skip the check, the load and the LU. A hit
+  // restores exactly what load_basis() and refactor() compute, so a result still depends only on
+  // (c, warm start).
+  struct WarmFactor {
+    std::vector<VariableStatus> statuses;
+    std::vector<Eigen::Index> head;
+    Eigen::VectorXd may_increase, may_decrease, z;
+    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+    Eigen::MatrixXd inverse;
+    bool has_inverse = false;
+    bool has_values = false;  // z is that of the program's own row bounds
+    bool valid = false;
+    [[nodiscard]] bool holds(const LpBasis& basis) const {
+      const auto n = static_cast<std::ptrdiff_t>(basis.columns.size());
+      return valid && statuses.size() == basis.columns.size() + basis.rows.size() &&
+             std::equal(basis.columns.begin(), basis.columns.end(), statuses.begin()) &&
+             std::equal(basis.rows.begin(), basis.rows.end(), statuses.begin() + n);
+    }
+  } warm_factor;
+  bool factor_is_warm = false;  // lu is warm_factor.lu (no refactorisation since)
+
+  Impl(LinearProgram p, LpOptions o)
+      : program(std::move(p)),
+        options(o),
+        scaled(program),
+        n(program.num_variables()),
+        m(program.num_rows()),
+        N(n + m),
+        W(m, N),
+        lower(N),
+        upper(N) {
+    W.leftCols(n) = scaled.A;
+    W.rightCols(m) = -Eigen::MatrixXd::Identity(m, m);
+    Wt = W.transpose();
+    lower << scaled.col_lower, scaled.row_lower;
+    upper << scaled.col_upper, scaled.row_upper;
+    head.resize(static_cast<std::size_t>(m));
+    status.resize(static_cast<std::size_t>(N));
+    z.resize(N);
+    Binv.resize(m, m);
+    cost.resize(N);
+    cost_basic.resize(m);
+    dual.resize(m);
+    reduced.resize(N);
+    alpha.resize(m);
+    row_alpha.resize(N);
+    rho.resize(m);
+    work.resize(m);
+    basis_matrix.resize(m, m);
+    may_increase.resize(N);
+    may_decrease.resize(N);
+    score.resize(N);
+    rhs.resize(m);
+    basic_values.resize(m);
+    lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m);
+    run_phase_one();
+  }
+
+  [[nodiscard]] VariableStatus status_of(Eigen::Index k) const {
+    return status[static_cast<std::size_t>(k)];
+  }
+  // Sets a status and the pricing masks: may_increase(k) / may_decrease(k) are 1 when a nonbasic
+  // z(k) can move up / down (so pricing is a branch-free product).
+  void set_status(Eigen::Index k, VariableStatus s) {
+    status[static_cast<std::size_t>(k)] = s;
+    const bool movable = upper(k) > lower(k);
+    may_increase(k) =
+        movable && (s == VariableStatus::at_lower || s == VariableStatus::at_zero) ? 1.0 : 0.0;
+    may_decrease(k) =
+        movable && (s == VariableStatus::at_upper || s == VariableStatus::at_zero) ? 1.0 : 0.0;
+  }
+  [[nodiscard]] Eigen::Index& head_of(Eigen::Index i) { return head[static_cast<std::size_t>(i)]; }
+
+  // The value a nonbasic variable takes for its status.
+  [[nodiscard]] double nonbasic_value(Eigen::Index k) const {
+    switch (status[static_cast<std::size_t>(k)]) {
+      case VariableStatus::at_lower: return lower(k);
+      case VariableStatus::at_upper: return upper(k);
+      default: return 0.0;
+    }
+  }
+
+  [[nodiscard]] VariableStatus default_nonbasic(Eigen::Index k) const {
+    if (std::isfinite(lower(k))) return VariableStatus::at_lower;
+    if (std::isfinite(upper(k))) return VariableStatus::at_upper;
+    return VariableStatus::at_zero;
+  }
+
+  // The slack basis: every x nonbasic at a bound (or zero if free), every slack basic.
+  void load_slack_basis() {
+    for (Eigen::Index k = 0; k < n; ++k) set_status(k, default_nonbasic(k));
+    for (Eigen::Index i = 0; i < m; ++i) {
+      set_status(n + i, VariableStatus::basic);
+      head_of(i) = n + i;
+    }
+  }
+
+  void load_basis(const LpBasis& basis) {
+    Eigen::Index row = 0;
+    for (Eigen::Index k = 0; k < N; ++k) {
+      set_status(k, k < n ? basis.columns[static_cast<std::size_t>(k)]
+                          : basis.rows[static_cast<std::size_t>(k - n)]);
+      if (status_of(k) == VariableStatus::basic) head_of(row++) = k;
+    }
+  }
+
+  [[nodiscard]] LpBasis current_basis() const {
+    LpBasis basis;
+    basis.columns.assign(status.begin(), status.begin() + n);
+    basis.rows.assign(status.begin() + n, status.end());
+    return basis;
+  }
+
+  // Every nonbasic variable at the value of its status (the basic ones 0, until computed).
+  void set_nonbasic_values() {
+    for (Eigen::Index k = 0; k < N; ++k)
+      z(k) = status_of(k) == VariableStatus::basic ? 0.0 : nonbasic_value(k);
+  }
+
+  // Fresh LU of the basis matrix; recomputes every value from the nonbasic ones.
+  // False if the basis matrix is singular.
+  bool refactor() {
+    factor_is_warm = false;
+    updates = 0;
+    set_nonbasic_values();
+    if (m == 0) {  // a box: no basis
+      inverse_ready = true;  // the empty one
+      fresh = true;
+      return true;
+    }
+    for (Eigen::Index i = 0; i < m; ++i) basis_matrix.col(i) = W.col(head_of(i));
+    // Partial pivoting with a threshold test on the pivots, as simplex codes do: a basis whose
+    // smallest pivot is below 1e-11 of the largest is singular (the scaled data are of order 1).
+    lu.compute(basis_matrix);
+    const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+    if (!(pivots.minCoeff() > 1e-11 * pivots.maxCoeff())) return false;
+    inverse_ready = false;  // a solve from an optimal warm start never needs it
+    recompute_basic_values();
+    return true;
+  }
+
+  // load_basis() and refactor() for a warm start, from warm_factor when it holds the same basis
+  // (`own_bounds`: the solve uses the program's row bounds, so the cached values apply).
+  // `held`: warm_factor.holds(basis), found by the caller.
+  bool load_warm_start(const LpBasis& basis, bool held, bool own_bounds) {
+    if (m > 0 && held) {
+      lu = warm_factor.lu;  // the LU depends on the basis only; the rest also on the bounds
+      factor_is_warm = true;
+      inverse_ready = false;
+      updates = 0;
+      if (own_bounds && warm_factor.has_values) {
+        status = warm_factor.statuses;
+        head = warm_factor.head;
+        may_increase = warm_factor.may_increase;
+        may_decrease = warm_factor.may_decrease;
+        z = warm_factor.z;
+        fresh = true;
+      } else {
+        load_basis(basis);
+        set_nonbasic_values();
+        recompute_basic_values();
+      }
+      return true;
+    }
+    load_basis(basis);
+    warm_factor.valid = false;
+    if (!refactor()) return false;
+    if (m == 0) return true;
+    warm_factor.statuses = status;
+    warm_factor.head = head;
+    warm_factor.may_increase = may_increase;
+    warm_factor.may_decrease = may_decrease;
+    warm_factor.lu = lu;
+    warm_factor.has_inverse = false;
+    warm_factor.has_values = own_bounds;
+    if (own_bounds) warm_factor.z = z;
+    warm_factor.valid = true;
+    factor_is_warm = true;
+    return true;
+  }
+
+  // The explicit inverse from the current LU, before the first pivot after a refactorisation.
+  void ensure_inverse() {
+    if (inverse_ready) return;
+    if (factor_is_warm && warm_factor.has_inverse) {
+      Binv = warm_factor.inverse;
+    } else {
+      if (m <= 16) {  // column by column: vector triangular solves beat the blocked ones here
+        for (Eigen::Index j = 0; j < m; ++j) Binv.col(j) = lu.solve(Eigen::VectorXd::Unit(m, j));
+      } else {
+        Binv = lu.inverse();
+      }
+      if (factor_is_warm) {
+        warm_factor.inverse = Binv;
+        warm_factor.has_inverse = true;
+      }
+    }
+    inverse_ready = true;
+  }
+
+  // π = B⁻ᵀ c_B (through the LU while the inverse is not built: P B = L U, so
+  // π = Pᵀ L⁻ᵀ U⁻ᵀ c_B, solved in place; Eigen's lu.transpose().solve() allocates temporaries).
+  void compute_dual() {
+    if (inverse_ready) {
+      multiply(dual, Binv.transpose(), cost_basic);
+      return;
+    }
+    work = cost_basic;
+    lu.matrixLU().triangularView<Eigen::Upper>().transpose().solveInPlace(work);
+    lu.matrixLU().triangularView<Eigen::UnitLower>().transpose().solveInPlace(work);
+    dual.noalias() = lu.permutationP().transpose() * work;
+  }
+
+  // The basic values from the nonbasic ones through the current inverse: removes the drift of
+  // the incremental updates (the inverse itself is refreshed by refactor()).
+  void recompute_basic_values() {
+    for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = 0.0;
+    multiply(rhs, W, z);  // (negated below: −(W z) would evaluate into a temporary)
+    rhs = -rhs;
+    if (inverse_ready)
+      multiply(basic_values, Binv, rhs);
+    else
+      basic_values = lu.solve(rhs);
+    for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = basic_values(i);
+    fresh = true;
+  }
+
+  // Largest violation of a bound by a basic variable.
+  [[nodiscard]] double primal_infeasibility() const {
+    double worst = 0.0;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const Eigen::Index k = head[static_cast<std::size_t>(i)];
+      worst = std::max({worst, lower(k) - z(k), z(k) - upper(k)});
+    }
+    return worst;
+  }
+
+  // One phase of the primal simplex: minimises Σ infeasibilities (phase1) or cost·z.
+  Outcome iterate(bool phase1, int& iterations) {
+    const double ptol = options.primal_tolerance, dtol = options.dual_tolerance;
+    int degenerate_run = 0;
+    while (true) {
+      if (phase1) {
+        bool infeasible = false;
+        for (Eigen::Index i = 0; i < m; ++i) {
+          const Eigen::Index k = head_of(i);
+          cost_basic(i) = z(k) < lower(k) - ptol ? -1.0 : (z(k) > upper(k) + ptol ? 1.0 : 0.0);
+          infeasible = infeasible || cost_basic(i) != 0.0;
+        }
+        if (!infeasible) {
+          if (fresh) return Outcome::optimal;
+          recompute_basic_values();  // confirm on fresh values
+          continue;
+        }
+      } else {
+        for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
+      }
+      compute_dual();
+      multiply(reduced, Wt, dual);
+      if (phase1)
+        reduced = -reduced;
+      else
+        reduced = cost - reduced;
+      // Entering variable: Dantzig's largest |d_j|, or Bland's smallest index after degeneracy.
+      const bool bland = degenerate_run >= kDegenerateRunBeforeBland;
+      score.noalias() = may_increase.cwiseProduct(-reduced).cwiseMax(may_decrease.cwiseProduct(reduced));
+      Eigen::Index entering = -1;
+      if (bland) {
+        for (Eigen::Index k = 0; k < N && entering < 0; ++k)
+          if (score(k) > dtol) entering = k;
+      } else if (N > 0) {
+        Eigen::Index best = 0;
+        if (score.maxCoeff(&best) > dtol) entering = best;
+      }
+      if (entering < 0) {
+        // Optimal on fresh values; phase 2 reports lost feasibility (drift) as infeasible.
+        if (fresh)
+          return phase1 || primal_infeasibility() > ptol ? Outcome::infeasible : Outcome::optimal;
+        recompute_basic_values();  // confirm on fresh values
+        continue;
+      }
+      if (iterations >= options.max_iterations) return Outcome::iteration_limit;
+      ++iterations;
+      const double direction = reduced(entering) < 0.0 ? 1.0 : -1.0;
+      ensure_inverse();
+      multiply(alpha, Binv, W.col(entering));
+      // Harris pass 1: the largest step keeping every basic variable within ptol of its bounds.
+      double step_bound = kInf;
+      for (Eigen::Index i = 0; i < m; ++i) {
+        const double rate = -direction * alpha(i);  // d z_B(i) / d step
+        if (std::abs(alpha(i)) <= kPivotTolerance) continue;
+        const Eigen::Index k = head_of(i);
+        const double target = blocking_bound(phase1, rate, k, ptol);
+        if (!std::isfinite(target)) continue;
+        const double room = rate < 0.0 ? z(k) - target : target - z(k);
+        step_bound = std::min(step_bound, std::max(0.0, room + ptol) / std::abs(rate));
+      }
+      const double range = upper(entering) - lower(entering);
+      double step;
+      Eigen::Index leaving_row = -1;
+      double leaving_target = 0.0;
+      if (range <= step_bound) {
+        if (!std::isfinite(range)) return phase1 ? Outcome::singular : Outcome::unbounded;
+        step = range;  // bound flip
+      } else {
+        // Pass 2: among the rows blocking before step_bound, the largest pivot (Bland: the
+        // smallest ratio, ties to the smallest variable index).
+        double best_pivot = 0.0, best_ratio = kInf;
+        for (Eigen::Index i = 0; i < m; ++i) {
+          const double rate = -direction * alpha(i);
+          if (std::abs(alpha(i)) <= kPivotTolerance) continue;
+          const Eigen::Index k = head_of(i);
+          const double target = blocking_bound(phase1, rate, k, ptol);
+          if (!std::isfinite(target)) continue;
+          const double ratio = std::max(0.0, (target - z(k)) / rate);
+          if (ratio > step_bound) continue;
+          const bool better =
+              bland ? (ratio < best_ratio - 1e-12 ||
+                       (ratio <= best_ratio + 1e-12 && leaving_row >= 0 && k < head_of(leaving_row)))
+                    : std::abs(alpha(i)) > best_pivot;
+          if (leaving_row < 0 || better) {
+            leaving_row = i;
+            leaving_target = target;
+            best_pivot = std::abs(alpha(i));
+            best_ratio = ratio;
+          }
+        }
+        step = best_ratio;
+      }
+      // Move: z_entering += direction · step, z_B += rate · step.
+      for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) -= direction * alpha(i) * step;
+      z(entering) += direction * step;
+      fresh = false;
+      const double largest_alpha = m > 0 ? alpha.cwiseAbs().maxCoeff() : 0.0;
+      degenerate_run = step * (1.0 + largest_alpha) <= 1e-12 ? degenerate_run + 1 : 0;
+      if (leaving_row < 0) {
+        set_status(entering, direction > 0 ? VariableStatus::at_upper : VariableStatus::at_lower);
+        z(entering) = nonbasic_value(entering);
+        continue;
+      }
+      const Eigen::Index leaving = head_of(leaving_row);
+      set_status(leaving, leaving_target == lower(leaving) ? VariableStatus::at_lower
+                                                           : VariableStatus::at_upper);
+      z(leaving) = leaving_target;
+      set_status(entering, VariableStatus::basic);
+      head_of(leaving_row) = entering;
+      // Product-form update of the inverse.
+      const double pivot = alpha(leaving_row);
+      Binv.row(leaving_row) /= pivot;
+      for (Eigen::Index i = 0; i < m; ++i)
+        if (i != leaving_row && alpha(i) != 0.0) Binv.row(i) -= alpha(i) * Binv.row(leaving_row);
+      ++updates;
+      if (updates >= options.refactorization_interval ||
+          std::abs(pivot) < 1e-7 * largest_alpha) {
+        if (!refactor()) return Outcome::singular;
+      }
+    }
+  }
+
+  // Reduced costs of the phase 2 cost for the current basis; true if it is dual feasible (no
+  // nonbasic variable may move in an allowed direction with a reduced cost beyond the tolerance).
+  bool dual_feasible() {
+    for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
+    compute_dual();
+    multiply(reduced, Wt, dual);
+    reduced = cost - reduced;
+    score.noalias() = may_increase.cwiseProduct(-reduced).cwiseMax(may_decrease.cwiseProduct(reduced));
+    return N == 0 || score.maxCoeff() <= options.dual_tolerance;
+  }
+
+  // The dual simplex from a dual feasible basis (a warm start for other row bounds; `reduced`
+  // holds its reduced costs, see dual_feasible()): the basic variable with the largest bound
+  // violation leaves at that bound; the entering variable is the one whose reduced cost reaches
+  // zero first (Harris's two passes), so the basis stays dual feasible. Optimal when no bound is
+  // violated (on fresh values). Anything else — a row no variable can repair, a run of degenerate
+  // pivots, the iteration limit — returns singular and leaves the basis to the primal phase 1
+  // (which decides infeasibility).
+  Outcome dual_iterate(int& iterations) {
+    const double ptol = options.primal_tolerance, dtol = options.dual_tolerance;
+    int degenerate_run = 0;
+    while (true) {
+      Eigen::Index r = -1;
+      double worst = ptol, target = 0.0;
+      for (Eigen::Index i = 0; i < m; ++i) {
+        const Eigen::Index k = head_of(i);
+        if (lower(k) - z(k) > worst) worst = lower(k) - z(k), r = i, target = lower(k);
+        if (z(k) - upper(k) > worst) worst = z(k) - upper(k), r = i, target = upper(k);
+      }
+      if (r < 0) {
+        if (fresh) return Outcome::optimal;
+        recompute_basic_values();  // confirm on fresh values
+        continue;
+      }
+      if (iterations >= options.max_iterations || degenerate_run > 2 * kDegenerateRunBeforeBland)
+        return Outcome::singular;
+      const Eigen::Index leaving = head_of(r);
+      const double sense = target > z(leaving) ? 1.0 : -1.0;  // z_leaving must go up (+1) or down
+      ensure_inverse();
+      rho = Binv.row(r).transpose();
+      multiply(row_alpha, Wt, rho);  // row r of B⁻¹W: z_leaving changes by −α_rj per unit of z_j
+      // Variable j may enter moving in direction sign(−sense α_rj) (which moves z_leaving towards
+      // its target) if its status allows that direction; its dual slack is direction · d_j ≥ 0.
+      const auto rate = (-sense * row_alpha).array();
+      const auto magnitude = row_alpha.array().abs();
+      const auto allowed = (rate > kPivotTolerance).select(may_increase.array(), 0.0) +
+                           (rate < -kPivotTolerance).select(may_decrease.array(), 0.0);
+      const auto slack = (rate > 0).select(reduced.array(), -reduced.array()).max(0.0);
+      // Pass 1: the largest dual step keeping every reduced cost within dtol of its sign.
+      const double step_bound =
+          (allowed > 0).select((slack + dtol) / magnitude, kInf).minCoeff();
+      // Pass 2: among the ratios within the bound, the largest |α_rj|.
+      Eigen::Index entering = -1;
+      const double best_pivot =
+          (allowed > 0 && slack / magnitude <= step_bound).select(magnitude, -1.0).maxCoeff(&entering);
+      if (!(best_pivot > 0)) return Outcome::singular;  // no variable repairs row r: phase 1 decides
+      const double entering_direction = rate(entering) > 0 ? 1.0 : -1.0;
+      ++iterations;
+      multiply(alpha, Binv, W.col(entering));
+      const double pivot = alpha(r);
+      if (std::abs(pivot - row_alpha(entering)) > 1e-7 * (1.0 + std::abs(pivot)))
+        return Outcome::singular;  // row and column disagree: phase 1 takes over
+      const double theta = reduced(entering) / row_alpha(entering);  // the dual step
+      degenerate_run = std::abs(theta) <= 1e-12 ? degenerate_run + 1 : 0;
+      reduced -= theta * row_alpha;
+      reduced(entering) = 0.0;
+      // Primal move: z_entering by direction · step brings z_leaving to its target.
+      const double step = (target - z(leaving)) / (-pivot * entering_direction);
+      for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) -= entering_direction * alpha(i) * step;
+      z(entering) += entering_direction * step;
+      fresh = false;
+      set_status(leaving, target == lower(leaving) ? VariableStatus::at_lower : VariableStatus::at_upper);
+      z(leaving) = target;
+      set_status(entering, VariableStatus::basic);
+      head_of(r) = entering;
+      const double largest_alpha = alpha.cwiseAbs().maxCoeff();
+      Binv.row(r) /= pivot;
+      for (Eigen::Index i = 0; i < m; ++i)
+        if (i != r && alpha(i) != 0.0) Binv.row(i) -= alpha(i) * Binv.row(r);
+      ++updates;
+      if (updates >= options.refactorization_interval || std::abs(pivot) < 1e-7 * largest_alpha) {
+        if (!refactor()) return Outcome::singular;
+        static_cast<void>(dual_feasible());  // fresh reduced costs for the new inverse
+      }
+    }
+  }
+
+  // The bound basic variable k runs into when moving at `rate`: the bound ahead of it if it is
+  // feasible; in phase 1 an infeasible variable moving towards its bounds stops at the first it
+  // reaches, and one moving away never blocks. ±inf when nothing blocks.
+  [[nodiscard]] double blocking_bound(bool phase1, double rate, Eigen::Index k, double ptol) const {
+    if (rate < 0.0) {
+      if (phase1 && z(k) < lower(k) - ptol) return -kInf;
+      if (phase1 && z(k) > upper(k) + ptol) return upper(k);
+      return lower(k);
+    }
+    if (phase1 && z(k) > upper(k) + ptol) return kInf;
+    if (phase1 && z(k) < lower(k) - ptol) return lower(k);
+    return upper(k);
+  }
+
+  void run_phase_one() {
+    load_slack_basis();
+    int iterations = 0;
+    refactor();  // the slack basis −I is never singular
+    const Outcome outcome = iterate(true, iterations);
+    LpResult& r = phase_one_result;
+    r.iterations = iterations;
+    r.x = z.head(n).cwiseProduct(scaled.col_scale);
+    std::ostringstream s;
+    s << "BoundedSimplex phase 1: ";
+    switch (outcome) {
+      case Outcome::optimal:
+        r.status = LpStatus::optimal;
+        r.objective = 0.0;
+        r.basis = current_basis();
+        s << "feasible point found after " << iterations << " iterations";
+        break;
+      case Outcome::infeasible:
+        r.status = LpStatus::infeasible;
+        s << "the feasible set is empty (no basis brings every bound violation below the "
+             "primal tolerance; the least infeasible basis found violates a bound by "
+          << primal_infeasibility() << " in scaled units)";
+        break;
+      case Outcome::iteration_limit:
+        r.status = LpStatus::iteration_limit;
+        s << "no feasible point within the iteration limit (" << options.max_iterations
+          << " iterations, LpOptions::max_iterations)";
+        break;
+      default:
+        r.status = LpStatus::numerical_failure;
+        s << "the basis became singular";
+        break;
+    }
+    r.message = s.str();
+  }
+
+  // Row bounds for one solve only (see BoundedSimplex::maximize with row bounds).
+  struct RowBounds {
+    const Eigen::Ref<const Eigen::VectorXd>& lower;
+    const Eigen::Ref<const Eigen::VectorXd>& upper;
+  };
+
+  // The new bounds must keep the program's pattern of infinite entries, so that every basis of the
+  // program (and only those) fits them.
+  void check_row_bounds(const char* where, const RowBounds& rows) const {
+    checks::size(where, "row_lower", rows.lower, m, "(the rows of A)");
+    checks::size(where, "row_upper", rows.upper, m, "(the rows of A)");
+    auto check_pattern = [&](const char* name, double value, double own, Eigen::Index i) {
+      if (std::isnan(value) || std::isfinite(value) != std::isfinite(own) ||
+          (!std::isfinite(own) && value != own)) {
+        std::ostringstream s;
+        s << "has entry " << value << " at " << i << ", expected a finite number exactly where the "
+          << "program's " << name << " is finite";
+        checks::fail(where, name, s.str());
+      }
+    };
+    for (Eigen::Index i = 0; i < m; ++i) {
+      check_pattern("row_lower", rows.lower(i), program.row_lower()(i), i);
+      check_pattern("row_upper", rows.upper(i), program.row_upper()(i), i);
+      if (rows.lower(i) > rows.upper(i)) {
+        std::ostringstream s;
+        s << "is " << rows.upper(i) << " at index " << i << ", below 'row_lower' = " << rows.lower(i)
+          << "; expected row_lower <= row_upper (limits are never swapped)";
+        checks::fail(where, "row_upper", s.str());
+      }
+    }
+  }
+
+  // Phase 1 if needed, then phase 2, from warm_start (else, or if that fails, phase 1's basis).
+  // With `rows`, the row bounds are replaced for this solve, and the fallback is phase 1 from the
+  // slack basis (the constructor's phase 1 was for the program's own bounds).
+  // Writes into `result`, reusing its storage.
+  void solve(const char* where, const Eigen::Ref<const Eigen::VectorXd>& c, double sense,
+             const LpBasis* warm_start, const RowBounds* rows, LpResult& result) {
+    detail::check_objective(where, program, c);
+    if (rows != nullptr) check_row_bounds(where, *rows);
+    // (a warm start held by warm_factor passed this check when it was stored)
+    const bool held = warm_start != nullptr && warm_factor.holds(*warm_start);
+    if (warm_start != nullptr && !held)
+      detail::check_basis(where, "warm_start", program, *warm_start);
+    result.objective = std::numeric_limits<double>::quiet_NaN();
+    result.iterations = 0;
+    result.basis.columns.clear();
+    result.basis.rows.clear();
+    if (rows == nullptr && phase_one_result.status != LpStatus::optimal) {
+      result.status = phase_one_result.status;
+      result.x = phase_one_result.x;
+      result.message = phase_one_result.message;
+      return;
+    }
+    if (rows != nullptr) {
+      lower.tail(m) = rows->lower.cwiseProduct(scaled.row_scale);
+      upper.tail(m) = rows->upper.cwiseProduct(scaled.row_scale);
+    }
+    scaled.objective(c, cost.head(n));  // minimise cost · z
+    cost.head(n) *= -sense;
+    cost.tail(m).setZero();
+    std::string note;  // what happened to the warm start, if anything
+    int iterations = 0;
+    Outcome outcome = Outcome::singular;
+    bool empty = false;  // phase 1 from the slack basis found the (new) feasible set empty
+    // Attempt 0 from the warm start, attempt 1 from phase 1's basis (or the slack basis).
+    for (int attempt = warm_start != nullptr ? 0 : 1; attempt < 2 && outcome == Outcome::singular;
+         ++attempt) {
+      const bool from_warm_start = attempt == 0;
+      bool factorised;
+      if (from_warm_start) {
+        factorised = load_warm_start(*warm_start, held, rows == nullptr);
+      } else {
+        if (rows == nullptr)
+          load_basis(phase_one_result.basis);
+        else
+          load_slack_basis();
+        factorised = refactor();
+      }
+      if (!factorised) {
+        note += "the warm start basis is singular, started from the phase 1 basis; ";
+        continue;
+      }
+      // A basis returned for this feasible set is feasible. One optimal for other row bounds is
+      // still dual feasible: the dual simplex repairs it. Phase 1 repairs any other (drifted,
+      // foreign) one, whatever the dual simplex left, and feasibility lost to round-off in phase 2.
+      if (from_warm_start && primal_infeasibility() > options.primal_tolerance && dual_feasible() &&
+          dual_iterate(iterations) != Outcome::optimal && !refactor()) {
+        note += "the basis became singular in the dual simplex, started from the phase 1 basis; ";
+        continue;
+      }
+      for (int round = 0; round < 3; ++round) {
+        const bool start_infeasible = primal_infeasibility() > options.primal_tolerance;
+        outcome = start_infeasible ? iterate(true, iterations) : Outcome::optimal;
+        if (outcome == Outcome::infeasible && !from_warm_start && rows != nullptr && round == 0)
+          empty = true;  // phase 1 from the slack basis, as in the constructor
+        if (outcome != Outcome::optimal) break;
+        outcome = iterate(false, iterations);
+        if (outcome != Outcome::infeasible) break;
+      }
+      if (outcome == Outcome::infeasible && !empty) {
+        note += (from_warm_start ? "feasibility could not be regained from the warm start, "
+                                "restarted from the phase 1 basis; "
+                              : "feasibility could not be regained; ");
+        outcome = Outcome::singular;
+      }
+    }
+    result.iterations = iterations;
+    result.x = z.head(n).cwiseProduct(scaled.col_scale);
+    result.message.clear();
+    result.message.reserve(note.size() + 96);  // at most one allocation for the message
+    result.message += note;
+    result.message += "BoundedSimplex: ";
+    switch (outcome) {
+      case Outcome::optimal:
+        result.status = LpStatus::optimal;
+        result.objective = c.dot(result.x);
+        result.message += "optimal after ";
+        result.message += std::to_string(iterations);
+        result.message += " iterations";
+        break;
+      case Outcome::infeasible:
+        result.status = LpStatus::infeasible;
+        result.message += "the feasible set is empty for these row bounds (phase 1 from the slack "
+                          "basis leaves a bound violated by " +
+                          std::to_string(primal_infeasibility()) + " in scaled units)";
+        break;
+      case Outcome::unbounded:
+        result.status = LpStatus::unbounded;
+        result.objective = sense * kInf;
+        result.message += "the objective is unbounded on the feasible set";
+        break;
+      case Outcome::iteration_limit:
+        result.status = LpStatus::iteration_limit;
+        result.objective = c.dot(result.x);
+        result.message += "stopped at the iteration limit (" +
+                          std::to_string(options.max_iterations) +
+                          " iterations, LpOptions::max_iterations) before reaching an optimum";
+        break;
+      default:
+        result.status = LpStatus::numerical_failure;
+        result.message += "the basis became singular or feasibility was lost; try ClpSolver";
+        break;
+    }
+    if (outcome == Outcome::optimal || outcome == Outcome::unbounded ||
+        outcome == Outcome::iteration_limit) {
+      result.basis.columns.assign(status.begin(), status.begin() + n);
+      result.basis.rows.assign(status.begin() + n, status.end());
+    }
+    if (rows != nullptr) {  // the program's own bounds again
+      lower.tail(m) = scaled.row_lower;
+      upper.tail(m) = scaled.row_upper;
+    }
+  }
+};
+
+BoundedSimplex::BoundedSimplex(LinearProgram program, LpOptions options) {
+  const std::string where = "BoundedSimplex";
+  if (options.max_iterations < 1)
+    checks::fail(where, "options.max_iterations",
+                 "is " + std::to_string(options.max_iterations) + ", expected at least 1");
+  checks::non_negative(where, "options.primal_tolerance", options.primal_tolerance, true);
+  checks::non_negative(where, "options.dual_tolerance", options.dual_tolerance, true);
+  if (options.refactorization_interval < 1)
+    checks::fail(where, "options.refactorization_interval",
+                 "is " + std::to_string(options.refactorization_interval) + ", expected at least 1");
+  impl_ = std::make_unique<Impl>(std::move(program), options);
+}
+
+BoundedSimplex::~BoundedSimplex() = default;
+BoundedSimplex::BoundedSimplex(const BoundedSimplex& other)
+    : impl_(std::make_unique<Impl>(*other.impl_)) {}
+BoundedSimplex& BoundedSimplex::operator=(const BoundedSimplex& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
+BoundedSimplex::BoundedSimplex(BoundedSimplex&&) noexcept = default;
+BoundedSimplex& BoundedSimplex::operator=(BoundedSimplex&&) noexcept = default;
+
+void BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start,
+                              LpResult& result) {
+  impl_->solve("BoundedSimplex::maximize", c, 1.0, warm_start, nullptr, result);
+}
+
+void BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start,
+                              LpResult& result) {
+  impl_->solve("BoundedSimplex::minimize", c, -1.0, warm_start, nullptr, result);
+}
+
+void BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                              const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                              const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                              const LpBasis* warm_start, LpResult& result) {
+  const Impl::RowBounds rows{row_lower, row_upper};
+  impl_->solve("BoundedSimplex::maximize", c, 1.0, warm_start, &rows, result);
+}
+
+void BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                              const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                              const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                              const LpBasis* warm_start, LpResult& result) {
+  const Impl::RowBounds rows{row_lower, row_upper};
+  impl_->solve("BoundedSimplex::minimize", c, -1.0, warm_start, &rows, result);
+}
+
+LpResult BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                  const LpBasis* warm_start) {
+  LpResult result;
+  maximize(c, warm_start, result);
+  return result;
+}
+
+LpResult BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                  const LpBasis* warm_start) {
+  LpResult result;
+  minimize(c, warm_start, result);
+  return result;
+}
+
+LpResult BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                                  const LpBasis* warm_start) {
+  LpResult result;
+  maximize(c, row_lower, row_upper, warm_start, result);
+  return result;
+}
+
+LpResult BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                                  const Eigen::Ref<const Eigen::VectorXd>& row_upper,
+                                  const LpBasis* warm_start) {
+  LpResult result;
+  minimize(c, row_lower, row_upper, warm_start, result);
+  return result;
+}
+
+const LpResult& BoundedSimplex::phase_one() const { return impl_->phase_one_result; }
+bool BoundedSimplex::feasible() const { return impl_->phase_one_result.status == LpStatus::optimal; }
+const LinearProgram& BoundedSimplex::program() const { return impl_->program; }
+const LpOptions& BoundedSimplex::options() const { return impl_->options; }
+
+}  // namespace capkit

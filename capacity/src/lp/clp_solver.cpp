@@ -1,0 +1,246 @@
+#include "capkit/capacity/lp/clp_solver.hpp"
+
+#include <ClpSimplex.hpp>
+#include <CoinFinite.hpp>
+#include <CoinMessageHandler.hpp>
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "capkit/capacity/checks.hpp"
+#include "lp/lp_scaling.hpp"
+
+namespace capkit {
+namespace {
+
+// Captures CLP's messages instead of printing them.
+class CapturingHandler : public CoinMessageHandler {
+ public:
+  CapturingHandler() { setLogLevel(0); }
+  int print() override {
+    if (!text_.empty()) text_ += "; ";
+    text_ += messageBuffer();
+    return 0;
+  }
+  CoinMessageHandler* clone() const override { return new CapturingHandler(*this); }
+  std::string take() {
+    std::string out;
+    out.swap(text_);
+    return out;
+  }
+
+ private:
+  std::string text_;
+};
+
+double to_coin(double bound) {
+  if (bound == std::numeric_limits<double>::infinity()) return COIN_DBL_MAX;
+  if (bound == -std::numeric_limits<double>::infinity()) return -COIN_DBL_MAX;
+  return bound;
+}
+
+ClpSimplex::Status to_clp(VariableStatus status) {
+  switch (status) {
+    case VariableStatus::basic: return ClpSimplex::basic;
+    case VariableStatus::at_lower: return ClpSimplex::atLowerBound;
+    case VariableStatus::at_upper: return ClpSimplex::atUpperBound;
+    case VariableStatus::at_zero: return ClpSimplex::isFree;
+  }
+  return ClpSimplex::isFree;
+}
+
+// CLP's status of a variable with the given bounds and value, in capkit's terms.
+VariableStatus from_clp(ClpSimplex::Status status, double lower, double upper, double value) {
+  switch (status) {
+    case ClpSimplex::basic: return VariableStatus::basic;
+    case ClpSimplex::atUpperBound:
+      if (std::isfinite(upper)) return VariableStatus::at_upper;
+      break;
+    case ClpSimplex::atLowerBound:
+    case ClpSimplex::isFixed:
+      if (std::isfinite(lower)) return VariableStatus::at_lower;
+      break;
+    default: break;
+  }
+  // Free or superbasic: the nearest finite bound, or zero for a free variable.
+  if (std::isfinite(lower) && (!std::isfinite(upper) || value - lower <= upper - value))
+    return VariableStatus::at_lower;
+  if (std::isfinite(upper)) return VariableStatus::at_upper;
+  return VariableStatus::at_zero;
+}
+
+}  // namespace
+
+struct ClpSolver::Impl {
+  LinearProgram program;
+  LpOptions options;
+  detail::ScaledProgram scaled;
+  CapturingHandler handler;
+  ClpSimplex model;
+  bool solved_once = false;
+
+  Impl(LinearProgram p, LpOptions o) : program(std::move(p)), options(o), scaled(program) {
+    model.passInMessageHandler(&handler);
+    model.setLogLevel(0);
+    const int n = static_cast<int>(program.num_variables());
+    const int m = static_cast<int>(program.num_rows());
+    std::vector<CoinBigIndex> start(static_cast<std::size_t>(n) + 1);
+    std::vector<int> index;
+    std::vector<double> value;
+    for (int j = 0; j < n; ++j) {
+      start[static_cast<std::size_t>(j)] = static_cast<CoinBigIndex>(index.size());
+      for (int i = 0; i < m; ++i)
+        if (scaled.A(i, j) != 0.0) {
+          index.push_back(i);
+          value.push_back(scaled.A(i, j));
+        }
+    }
+    start[static_cast<std::size_t>(n)] = static_cast<CoinBigIndex>(index.size());
+    std::vector<double> col_lower(static_cast<std::size_t>(n)), col_upper(col_lower.size()),
+        objective(col_lower.size(), 0.0), row_lower(static_cast<std::size_t>(m)),
+        row_upper(row_lower.size());
+    for (int j = 0; j < n; ++j) {
+      col_lower[static_cast<std::size_t>(j)] = to_coin(scaled.col_lower(j));
+      col_upper[static_cast<std::size_t>(j)] = to_coin(scaled.col_upper(j));
+    }
+    for (int i = 0; i < m; ++i) {
+      row_lower[static_cast<std::size_t>(i)] = to_coin(scaled.row_lower(i));
+      row_upper[static_cast<std::size_t>(i)] = to_coin(scaled.row_upper(i));
+    }
+    model.loadProblem(n, m, start.data(), index.data(), value.data(), col_lower.data(),
+                      col_upper.data(), objective.data(), row_lower.data(), row_upper.data());
+    model.setMaximumIterations(options.max_iterations);
+    model.setPrimalTolerance(options.primal_tolerance);
+    model.setDualTolerance(options.dual_tolerance);
+    handler.take();
+  }
+
+  void load_basis(const LpBasis& basis) {
+    for (int j = 0; j < model.numberColumns(); ++j)
+      model.setColumnStatus(j, to_clp(basis.columns[static_cast<std::size_t>(j)]));
+    for (int i = 0; i < model.numberRows(); ++i)
+      model.setRowStatus(i, to_clp(basis.rows[static_cast<std::size_t>(i)]));
+  }
+
+  LpBasis current_basis() const {
+    LpBasis basis;
+    const double* x = model.getColSolution();
+    const double* activity = model.getRowActivity();
+    for (int j = 0; j < model.numberColumns(); ++j)
+      basis.columns.push_back(from_clp(model.getColumnStatus(j), program.col_lower()(j),
+                                       program.col_upper()(j), x[j] * scaled.col_scale(j)));
+    for (int i = 0; i < model.numberRows(); ++i)
+      basis.rows.push_back(from_clp(model.getRowStatus(i), program.row_lower()(i),
+                                    program.row_upper()(i), activity[i] / scaled.row_scale(i)));
+    return basis;
+  }
+
+  // Runs CLP on the current objective; returns CLP's problem status.
+  int run(bool warm) {
+    if (warm)
+      model.primal();
+    else
+      model.dual();
+    return model.status();
+  }
+
+  LpResult solve(const char* where, const Eigen::Ref<const Eigen::VectorXd>& c,
+                 double sense, const LpBasis* warm_start) {
+    detail::check_objective(where, program, c);
+    if (warm_start != nullptr) detail::check_basis(where, "warm_start", program, *warm_start);
+    const Eigen::VectorXd objective = -sense * scaled.objective(c);  // CLP minimises
+    model.chgObjCoefficients(objective.data());
+    if (warm_start != nullptr) load_basis(*warm_start);
+    const bool warm = warm_start != nullptr || solved_once;
+    int status = run(warm);
+    int iterations = model.numberIterations();
+    if (status == 1 && !warm) {
+      // CLP's dual simplex can call a feasible but unbounded problem (free variables) primal
+      // infeasible: confirm with the primal simplex from the slack basis, whose phase 1 decides.
+      // Only a definite answer (optimal, unbounded) overrides the dual's verdict.
+      model.allSlackBasis(true);
+      const int primal_status = run(true);
+      iterations += model.numberIterations();
+      if (primal_status == 0 || primal_status == 2) status = primal_status;
+    }
+    LpResult result;
+    if (status == 2 && model.numberPrimalInfeasibilities() > 0) {
+      // Dual infeasible without a feasible point: decide feasibility with a zero objective.
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(program.num_variables());
+      model.chgObjCoefficients(zero.data());
+      status = run(true) == 1 ? 1 : 2;
+      iterations += model.numberIterations();
+      model.chgObjCoefficients(objective.data());
+    }
+    result.iterations = iterations;
+    result.x = Eigen::Map<const Eigen::VectorXd>(model.getColSolution(), program.num_variables())
+                   .cwiseProduct(scaled.col_scale);
+    const std::string clp_words = handler.take();
+    std::ostringstream s;
+    switch (status) {
+      case 0:
+        result.status = LpStatus::optimal;
+        result.objective = c.dot(result.x);
+        s << "CLP: optimal after " << iterations << " iterations";
+        solved_once = true;
+        break;
+      case 1:
+        result.status = LpStatus::infeasible;
+        s << "CLP: the feasible set is empty (primal infeasible)";
+        break;
+      case 2:
+        result.status = LpStatus::unbounded;
+        result.objective = sense * std::numeric_limits<double>::infinity();
+        s << "CLP: the objective is unbounded on the feasible set (dual infeasible)";
+        solved_once = true;
+        break;
+      case 3:
+        result.status = LpStatus::iteration_limit;
+        result.objective = c.dot(result.x);
+        s << "CLP: stopped at the iteration limit (" << options.max_iterations
+          << " iterations, LpOptions::max_iterations) before reaching an optimum";
+        break;
+      default:
+        result.status = LpStatus::numerical_failure;
+        s << "CLP: stopped with status " << status << ", secondary status "
+          << model.secondaryStatus() << " (numerical difficulties); try rescaling the problem";
+        break;
+    }
+    if (result.status != LpStatus::optimal && !clp_words.empty()) s << "; CLP said: " << clp_words;
+    result.message = s.str();
+    if (result.status == LpStatus::optimal || result.status == LpStatus::unbounded ||
+        result.status == LpStatus::iteration_limit)
+      result.basis = current_basis();
+    else
+      solved_once = false;  // restart cold next time
+    return result;
+  }
+};
+
+ClpSolver::ClpSolver(LinearProgram program, LpOptions options) {
+  const std::string where = "ClpSolver";
+  if (options.max_iterations < 1)
+    checks::fail(where, "options.max_iterations",
+                 "is " + std::to_string(options.max_iterations) + ", expected at least 1");
+  checks::non_negative(where, "options.primal_tolerance", options.primal_tolerance, true);
+  checks::non_negative(where, "options.dual_tolerance", options.dual_tolerance, true);
+  impl_ = std::make_unique<Impl>(std::move(program), options);
+}
+
+ClpSolver::~ClpSolver() = default;
+ClpSolver::ClpSolver(ClpSolver&&) noexcept = default;
+ClpSolver& ClpSolver::operator=(ClpSolver&&) noexcept = default;
+
+LpResult ClpSolver::maximize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start) {
+  return impl_->solve("ClpSolver::maximize", c, 1.0, warm_start);
+}
+
+LpResult ClpSolver::minimize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start) {
+  return impl_->solve("ClpSolver::minimize", c, -1.0, warm_start);
+}
+
+const LinearProgram& ClpSolver::program() const { return impl_->program; }
+const LpOptions& ClpSolver::options() const { return impl_->options; }
+
+}  // namespace capkit

@@ -1,0 +1,137 @@
+#include "capkit/capacity/metrics/human_metrics.hpp"
+
+#include <Eigen/Dense>
+#include <sstream>
+
+#include "capkit/capacity/checks.hpp"
+#include "metrics/metric_checks.hpp"
+
+namespace capkit::metrics::human {
+namespace {
+using namespace detail;
+
+void check_moment_arms(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& N,
+                       Eigen::Index joints, const std::string& why) {
+  if (joints >= 0) checks::shape(where, "N", N, joints, N.cols(), why);
+  if (N.rows() < 1 || N.cols() < 1) {
+    std::ostringstream s;
+    s << "is " << N.rows() << "x" << N.cols() << ", expected at least one joint and one muscle";
+    checks::fail(where, "N", s.str());
+  }
+  checks::finite(where, "N", N);
+}
+
+void check_positive(const std::string& where, const std::string& name,
+                    const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::Index size, bool strict) {
+  checks::size(where, name, v, size, "(the columns of N)");
+  checks::finite(where, name, v);
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (v(i) < 0 || (strict && v(i) == 0)) {
+      std::ostringstream s;
+      s << "is " << v(i) << " at index " << i << ", expected limits " << (strict ? "> 0" : ">= 0");
+      checks::fail(where, name, s.str());
+    }
+}
+
+/// U Σ⁻¹ for A = U Σ Vᵀ (n × L, rank n): (A Aᵀ)^{-1/2} up to a rotation.
+Eigen::MatrixXd inverse_square_root_factor(const std::string& where, const std::string& what,
+                                           const Eigen::Ref<const Eigen::MatrixXd>& A) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU);
+  const Eigen::VectorXd& s = svd.singularValues();
+  if (s.size() < A.rows() || !(s(s.size() - 1) > 1e-12 * s(0)))
+    checks::fail(where, "N", "has rank < " + std::to_string(A.rows()) + " (its rows): " + what);
+  return svd.matrixU() * s.cwiseInverse().asDiagonal();
+}
+
+CapacityPolytope<HpsmReport> muscle_zonotope(const Eigen::Ref<const Eigen::MatrixXd>& B,
+                                     const Eigen::Ref<const Eigen::MatrixXd>& N,
+                                     const Eigen::Ref<const Eigen::VectorXd>& F_min,
+                                     const Eigen::Ref<const Eigen::VectorXd>& F_max,
+                                     const HpsmOptions& options) {
+  ZonotopeResult z = hpsm(B, F_min, F_max, options);
+  CapacityPolytope<HpsmReport> r;
+  r.inputs.joint_torques = N * z.inputs;
+  r.polytope = std::move(z.polytope);
+  r.inputs.muscle_forces = std::move(z.inputs);
+  r.report = z.report;
+  return r;
+}
+}  // namespace
+
+CapacityPolytope<HpsmReport> joint_torques_polytope(const Eigen::Ref<const Eigen::MatrixXd>& N,
+                                            const Eigen::Ref<const Eigen::VectorXd>& F_min,
+                                            const Eigen::Ref<const Eigen::VectorXd>& F_max,
+                                            const HpsmOptions& options) {
+  const std::string where = "joint_torques_polytope";
+  check_moment_arms(where, N, -1, "");
+  checks::bounds(where, "F_min", F_min, "F_max", F_max, N.cols(), "(the columns of N)");
+  return muscle_zonotope(N, N, F_min, F_max, options);
+}
+
+CapacityPolytope<HpsmReport> acceleration_polytope(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                           const Eigen::Ref<const Eigen::MatrixXd>& N,
+                                           const Eigen::Ref<const Eigen::MatrixXd>& M,
+                                           const Eigen::Ref<const Eigen::VectorXd>& F_min,
+                                           const Eigen::Ref<const Eigen::VectorXd>& F_max,
+                                           const HpsmOptions& options) {
+  const std::string where = "acceleration_polytope";
+  check_jacobian(where, "J", J);
+  check_moment_arms(where, N, J.cols(), "(rows: the columns of J)");
+  checks::bounds(where, "F_min", F_min, "F_max", F_max, N.cols(), "(the columns of N)");
+  const Eigen::MatrixXd B = J * solve_inertia(where, M, N);
+  return muscle_zonotope(B, N, F_min, F_max, options);
+}
+
+Ellipsoid velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                             const Eigen::Ref<const Eigen::MatrixXd>& N,
+                             const Eigen::Ref<const Eigen::VectorXd>& dl_max) {
+  const std::string where = "velocity_ellipsoid";
+  check_jacobian(where, "J", J);
+  check_moment_arms(where, N, J.cols(), "(rows: the columns of J)");
+  check_positive(where, "dl_max", dl_max, N.cols(), true);
+  Eigen::MatrixXd factor;
+  try {
+    factor = inverse_square_root_factor(where, "", N * dl_max.cwiseInverse().asDiagonal());
+  } catch (const InvalidArgument&) {
+    throw UnboundedSet(where + ": the velocity ellipsoid is unbounded: argument 'N' has rank < " +
+                       std::to_string(N.rows()) +
+                       " (its rows), so some joint velocity stretches no muscle");
+  }
+  Eigen::VectorXd radii;
+  const Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * factor, radii);
+  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), axes, radii);
+}
+
+Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& N,
+                                 const Eigen::Ref<const Eigen::MatrixXd>& M,
+                                 const Eigen::Ref<const Eigen::VectorXd>& F_max) {
+  const std::string where = "acceleration_ellipsoid";
+  check_jacobian(where, "J", J);
+  check_moment_arms(where, N, J.cols(), "(rows: the columns of J)");
+  check_positive(where, "F_max", F_max, N.cols(), false);
+  const Eigen::MatrixXd B = J * solve_inertia(where, M, N);
+  Eigen::VectorXd radii;
+  const Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(B * F_max.asDiagonal(), radii);
+  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), axes, radii);
+}
+
+Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
+                          const Eigen::Ref<const Eigen::MatrixXd>& N,
+                          const Eigen::Ref<const Eigen::VectorXd>& F_max) {
+  const std::string where = "force_ellipsoid";
+  check_jacobian(where, "J", J);
+  check_moment_arms(where, N, J.cols(), "(rows: the columns of J)");
+  check_positive(where, "F_max", F_max, N.cols(), true);
+  const Eigen::MatrixXd factor = inverse_square_root_factor(
+      where, "some joint torque no muscle produces", N * F_max.asDiagonal());
+  Eigen::VectorXd sigma;
+  const Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * factor, sigma);
+  if (!(sigma.minCoeff() > 1e-12 * sigma.maxCoeff()))
+    throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
+                       std::to_string(J.rows()) +
+                       " (its rows), so a force in its left null space costs no joint torque");
+  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), axes, sigma.cwiseInverse());
+}
+
+}  // namespace capkit::metrics::human

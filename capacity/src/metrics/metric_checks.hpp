@@ -1,0 +1,27 @@
+#pragma once
+// Input checks and helpers shared by the robot and human metrics.
+#include <Eigen/Core>
+#include <string>
+
+namespace capkit::detail {
+
+/// J is dim × n with dim >= 1, n >= 1, finite.
+void check_jacobian(const std::string& where, const std::string& name,
+                    const Eigen::Ref<const Eigen::MatrixXd>& J);
+
+/// M⁻¹ X for a joint-space inertia M (n × n, finite, symmetric within 1e-9 relative, positive
+/// definite); throws InvalidArgument naming 'M' otherwise.
+[[nodiscard]] Eigen::MatrixXd solve_inertia(const std::string& where,
+                                            const Eigen::Ref<const Eigen::MatrixXd>& M,
+                                            const Eigen::Ref<const Eigen::MatrixXd>& X);
+
+/// The bias b (size n or empty = none): finite, right size; returns it (zeros when empty).
+[[nodiscard]] Eigen::VectorXd bias_or_zero(const std::string& where, const std::string& name,
+                                           const Eigen::Ref<const Eigen::VectorXd>& b,
+                                           Eigen::Index n, const std::string& why);
+
+/// Ellipsoid {A u | ‖u‖ <= 1} (A dim × k) from the SVD of A: axes U, radii σ (zeros when k < dim).
+[[nodiscard]] Eigen::MatrixXd image_of_unit_ball_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                                            Eigen::VectorXd& radii);
+
+}  // namespace capkit::detail

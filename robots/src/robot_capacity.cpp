@@ -1,0 +1,153 @@
+#include "capkit/robots/robot_capacity.hpp"
+
+#include <cmath>
+#include <exception>
+#include <map>
+#include <string>
+
+#include "capkit/capacity/checks.hpp"
+#include "limit_checks.hpp"
+
+namespace capkit::robots {
+
+void detail::require_finite_limits(const std::string& where, const Robot& robot, const Eigen::VectorXd& min,
+                                   const Eigen::VectorXd& max, const std::string& what) {
+  for (Eigen::Index i = 0; i < min.size(); ++i)
+    if (!std::isfinite(min(i)) || !std::isfinite(max(i)))
+      checks::fail(where, "robot",
+                   "has no finite " + what + " limit for joint '" +
+                       robot.coordinate_names()[static_cast<std::size_t>(i)] + "'");
+}
+
+namespace {
+
+Eigen::VectorXd bias(const musculoskeletal::Evaluation& e, const RobotCapacityOptions& options) {
+  return options.gravity ? e.gravity : Eigen::VectorXd::Zero(e.gravity.size());
+}
+
+void check_limits(const Robot& robot, const std::string& where, bool velocity, bool torque,
+                  bool position) {
+  const RobotLimits& l = robot.limits();
+  if (velocity) detail::require_finite_limits(where, robot, l.dq_min, l.dq_max, "velocity");
+  if (torque) detail::require_finite_limits(where, robot, l.t_min, l.t_max, "torque");
+  if (position) detail::require_finite_limits(where, robot, l.q_min, l.q_max, "position");
+}
+
+CapacityPolytope<IchmReport> reachable_space_at(const Robot& robot, const musculoskeletal::Evaluation& e,
+                                               const RobotCapacityOptions& options) {
+  const RobotLimits& l = robot.limits();
+  metrics::robot::ReachableSpaceProblem p;
+  p.J = e.J;
+  p.M = e.M;
+  p.q0 = e.q;
+  p.x0 = e.position;
+  p.horizon = options.horizon;
+  p.t_min = l.t_min;
+  p.t_max = l.t_max;
+  p.t_bias = bias(e, options);
+  p.dq_min = l.dq_min;
+  p.dq_max = l.dq_max;
+  // Unlimited joints: q ± dq_max·h is implied by the velocity limit (|Δq| ≤ |dq| h / 2).
+  const Eigen::VectorXd reach = options.horizon * l.dq_min.cwiseAbs().cwiseMax(l.dq_max.cwiseAbs());
+  p.q_min = l.q_min.array().isFinite().select(l.q_min, e.q - reach);
+  p.q_max = l.q_max.array().isFinite().select(l.q_max, e.q + reach);
+  p.A_x = options.cartesian_A;
+  p.b_x = options.cartesian_b;
+  return metrics::robot::reachable_space_approximation(p, options.reachable_space);
+}
+
+}  // namespace
+
+namespace {
+// Computes one set into `out` when switched on; a failure (missing limits, a singular posture, an
+// empty set, a solver failure) is recorded under the set's name and the other sets go on.
+template <typename Result, typename Compute>
+void attempt(bool on, const char* name, std::optional<Result>& out, std::map<std::string, std::string>& failures,
+             Compute&& compute) {
+  if (!on) return;
+  try {
+    out = compute();
+  } catch (const std::exception& error) {
+    failures[name] = error.what();
+  }
+}
+}  // namespace
+
+RobotCapacity robot_capacity(const Robot& robot, musculoskeletal::Workspace& workspace,
+                             const Eigen::Ref<const Eigen::VectorXd>& q, const RobotCapacityOptions& options) {
+  const RobotMetricSwitches& on = options.compute;
+  const RobotLimits& l = robot.limits();
+  RobotCapacity out{robot.evaluate(workspace, q), {}, {}, {}, {}, {}, {}, {}, {}};
+  const musculoskeletal::Evaluation& e = out.evaluation;
+  const Eigen::VectorXd t_bias = bias(e, options);
+  const auto velocity_limits = [&](const char* where) { check_limits(robot, where, true, false, false); };
+  const auto torque_limits = [&](const char* where) { check_limits(robot, where, false, true, false); };
+  attempt(on.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures, [&] {
+    velocity_limits("velocity_polytope");
+    return metrics::robot::velocity_polytope(e.J, l.dq_min, l.dq_max, options.hpsm);
+  });
+  attempt(on.acceleration_polytope, "acceleration_polytope", out.acceleration_polytope, out.failures, [&] {
+    torque_limits("acceleration_polytope");
+    return metrics::robot::acceleration_polytope(e.J, e.M, l.t_min, l.t_max, t_bias, options.hpsm);
+  });
+  attempt(on.force_polytope, "force_polytope", out.force_polytope, out.failures, [&] {
+    torque_limits("force_polytope");
+    return metrics::robot::force_polytope(e.J, l.t_min, l.t_max, t_bias, options.vepoli2);
+  });
+  attempt(on.velocity_ellipsoid, "velocity_ellipsoid", out.velocity_ellipsoid, out.failures, [&] {
+    velocity_limits("velocity_ellipsoid");
+    return metrics::robot::velocity_ellipsoid(e.J, l.dq_max);
+  });
+  attempt(on.acceleration_ellipsoid, "acceleration_ellipsoid", out.acceleration_ellipsoid, out.failures, [&] {
+    torque_limits("acceleration_ellipsoid");
+    return metrics::robot::acceleration_ellipsoid(e.J, e.M, l.t_max);
+  });
+  attempt(on.force_ellipsoid, "force_ellipsoid", out.force_ellipsoid, out.failures, [&] {
+    torque_limits("force_ellipsoid");
+    return metrics::robot::force_ellipsoid(e.J, l.t_max);
+  });
+  attempt(on.reachable_space, "reachable_space", out.reachable_space, out.failures, [&] {
+    check_limits(robot, "reachable_space", true, true, false);
+    return reachable_space_at(robot, e, options);
+  });
+  return out;
+}
+
+namespace {
+template <typename F>
+CapacityPolytope<Vepoli2Report> two_arms(const std::string& where, const Robot& robot1,
+                                          const Eigen::Ref<const Eigen::VectorXd>& q1,
+                                          const Eigen::Matrix3d& R1, const Robot& robot2,
+                                          const Eigen::Ref<const Eigen::VectorXd>& q2,
+                                          const Eigen::Matrix3d& R2, const RobotCapacityOptions& options,
+                                          F&& combine) {
+  check_limits(robot1, where, false, true, false);
+  check_limits(robot2, where, false, true, false);
+  checks::rotation(where, "R1", R1);
+  checks::rotation(where, "R2", R2);
+  const musculoskeletal::Evaluation e1 = robot1.evaluate(q1), e2 = robot2.evaluate(q2);
+  const RobotLimits &l1 = robot1.limits(), &l2 = robot2.limits();
+  return combine(Eigen::MatrixXd(R1 * e1.J), Eigen::MatrixXd(R2 * e2.J), l1.t_min, l1.t_max, l2.t_min,
+                 l2.t_max, bias(e1, options), bias(e2, options), options.vepoli2);
+}
+}  // namespace
+
+CapacityPolytope<Vepoli2Report> force_polytope_sum(const Robot& robot1,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& q1,
+                                                    const Eigen::Matrix3d& R1, const Robot& robot2,
+                                                    const Eigen::Ref<const Eigen::VectorXd>& q2,
+                                                    const Eigen::Matrix3d& R2,
+                                                    const RobotCapacityOptions& options) {
+  return two_arms("force_polytope_sum", robot1, q1, R1, robot2, q2, R2, options,
+                  [](auto&&... a) { return metrics::robot::force_polytope_sum(a...); });
+}
+
+CapacityPolytope<Vepoli2Report> force_polytope_intersection(
+    const Robot& robot1, const Eigen::Ref<const Eigen::VectorXd>& q1, const Eigen::Matrix3d& R1,
+    const Robot& robot2, const Eigen::Ref<const Eigen::VectorXd>& q2, const Eigen::Matrix3d& R2,
+    const RobotCapacityOptions& options) {
+  return two_arms("force_polytope_intersection", robot1, q1, R1, robot2, q2, R2, options,
+                  [](auto&&... a) { return metrics::robot::force_polytope_intersection(a...); });
+}
+
+}  // namespace capkit::robots
