@@ -2,6 +2,8 @@
 // Simbody names are always qualified: `using namespace SimTK;` does not compile next to Eigen.
 #include "capkit/musculoskeletal/evaluator.hpp"
 
+#include "capkit/capacity/checks.hpp"
+
 #include "simbody.hpp"
 
 #include <algorithm>

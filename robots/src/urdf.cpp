@@ -129,7 +129,7 @@ Robot build(const UrdfTree& tree, const UrdfChainOptions& options) {
 
   try {
     return Robot(model, msk::EndEffector{tree.tip, options.tool_offset}, limits);
-  } catch (const msk::ModelError& e) {
+  } catch (const capkit::ModelError& e) {
     throw UrdfError(tree.source + ": " + e.what());
   }
 }

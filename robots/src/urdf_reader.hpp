@@ -41,7 +41,7 @@ struct UrdfTree {
 };
 
 /// Parses `xml` (from `source`) and extracts the tree below `base` ("" = the URDF root) with the chain
-/// to `tip` ("" = the only leaf below base). Throws capkit::robots::UrdfError naming source and the
+/// to `tip` ("" = the only leaf below base). Throws capkit::UrdfError naming source and the
 /// link or joint at fault.
 [[nodiscard]] UrdfTree read_urdf(const std::string& xml, const std::string& source,
                                  const std::string& base, const std::string& tip);

@@ -54,7 +54,7 @@ std::string edit(const std::string& from, const std::string& to) {
 std::string error_of(const std::string& yaml) {
   try {
     (void)cm::parse_model(yaml, "mini.yaml");
-  } catch (const cm::ModelError& e) {
+  } catch (const capkit::ModelError& e) {
     return e.what();
   }
   return "no error";
@@ -148,7 +148,7 @@ TEST(ModelYaml, ReportsUnreadableFiles) {
   try {
     (void)cm::load_model("/nonexistent/arm.yaml");
     FAIL() << "no error";
-  } catch (const cm::ModelError& e) {
+  } catch (const capkit::ModelError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/arm.yaml: file: cannot be read");
   }
 }

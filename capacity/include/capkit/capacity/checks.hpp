@@ -7,34 +7,11 @@
 /// Internal bugs are asserts, never exceptions.
 
 #include <Eigen/Core>
-#include <stdexcept>
 #include <string>
 
+#include "capkit/capacity/errors.hpp"
+
 namespace capkit {
-
-/// A user passed an argument that violates the documented contract.
-class InvalidArgument : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
-
-/// The set asked for is empty (e.g. a bias beyond the limits).
-class EmptySet : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// The set asked for is unbounded (e.g. a force polytope with a rank-deficient Jacobian).
-class UnboundedSet : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-/// A numerical library (Qhull, CLP, Ipopt) failed; the message carries its status and its own words.
-class SolverError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 namespace checks {
 

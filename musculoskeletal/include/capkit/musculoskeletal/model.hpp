@@ -23,7 +23,7 @@
 #include <utility>
 #include <vector>
 
-#include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/errors.hpp"
 #include "capkit/musculoskeletal/function.hpp"
 #include "capkit/musculoskeletal/muscle_model.hpp"
 #include "capkit/musculoskeletal/wrapping.hpp"
@@ -32,26 +32,6 @@ namespace capkit::musculoskeletal {
 
 /// The name of the implicit fixed body (the world frame, in which gravity is expressed).
 inline const std::string ground_body = "ground";
-
-/// A model (file or in-memory) that violates an invariant. `field()` names the offending item as a
-/// path into the model (e.g. "joints[1].parent"); the YAML loader prefixes file:line:column.
-class ModelError : public capkit::InvalidArgument {
- public:
-  ModelError(std::string field, const std::string& what)
-      : capkit::InvalidArgument(field + ": " + what), field_(std::move(field)), what_(what) {}
-  /// With a source location prefix, e.g. "arm.yaml:12:7".
-  ModelError(const std::string& location, std::string field, const std::string& what)
-      : capkit::InvalidArgument(location + ": " + field + ": " + what),
-        field_(std::move(field)),
-        what_(what) {}
-  [[nodiscard]] const std::string& field() const { return field_; }
-  /// The message without the field prefix.
-  [[nodiscard]] const std::string& problem() const { return what_; }
-
- private:
-  std::string field_;
-  std::string what_;
-};
 
 struct Body {
   std::string name;

@@ -33,7 +33,7 @@ class Robot {
   /// @param model     the chain (validated, built into Simbody here); base welded to ground.
   /// @param tool      the point of force application (a body, frame or marker of the model + offset).
   /// @param limits    one entry per independent coordinate in each vector; min ≤ max, no NaN.
-  /// @throws musculoskeletal::ModelError for an invalid model; InvalidArgument for limits of the
+  /// @throws capkit::ModelError for an invalid model; InvalidArgument for limits of the
   ///         wrong size, NaN or min > max, or a tool naming nothing in the model.
   Robot(const musculoskeletal::Model& model, musculoskeletal::EndEffector tool, RobotLimits limits);
 

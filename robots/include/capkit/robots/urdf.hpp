@@ -21,21 +21,14 @@
 /// mimic joint stays within its own; the torque limit is the master's.
 
 #include <filesystem>
-#include <stdexcept>
 #include <string>
 
 #include <Eigen/Core>
 
+#include "capkit/capacity/errors.hpp"
 #include "capkit/robots/robot.hpp"
 
 namespace capkit::robots {
-
-/// A URDF file that cannot be used: the message starts with the file name and names the link or joint
-/// at fault, e.g. "arm.urdf: joint 'elbow': lower limit 1.0 > upper limit -1.0".
-class UrdfError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct UrdfChainOptions {
   std::string base_link;  ///< "" = the URDF's root link
