@@ -1,25 +1,25 @@
-# The `capkit` command-line tool. Each subcommand lives in apps/capkit/<name>_command.cpp and registers
-# itself with the command registry (command.hpp); the object library lets tests link the same code.
-file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capkit/*.cpp)
-list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/capkit/main.cpp)
+# The `capkit` command-line tool (namespace capkit::cli, headers included as "cli/<name>.hpp" from
+# the include root apps/). The object library lets tests link the same code.
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 if(NOT TARGET capkit::robots)  # the URDF branch of `capkit analyse` and `capkit compare` need capkit::robots
-  list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/capkit/analyse_robot.cpp
-       ${CMAKE_CURRENT_SOURCE_DIR}/capkit/compare_command.cpp)
+  list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyse_robot.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_command.cpp)
 endif()
-add_library(capkit_app_core OBJECT ${app_sources})
-target_include_directories(capkit_app_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(capkit_app_core PUBLIC capkit::capacity nlohmann_json::nlohmann_json
+add_library(capkit_cli_core OBJECT ${app_sources})
+target_include_directories(capkit_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(capkit_cli_core PUBLIC capkit::capacity nlohmann_json::nlohmann_json
                       PRIVATE capkit_warnings)
 if(TARGET capkit::musculoskeletal)
-  target_link_libraries(capkit_app_core PUBLIC capkit::musculoskeletal)
+  target_link_libraries(capkit_cli_core PUBLIC capkit::musculoskeletal)
 endif()
 if(TARGET capkit::robots)
-  target_link_libraries(capkit_app_core PUBLIC capkit::robots)
-  target_compile_definitions(capkit_app_core PUBLIC CAPKIT_WITH_ROBOTS)
+  target_link_libraries(capkit_cli_core PUBLIC capkit::robots)
+  target_compile_definitions(capkit_cli_core PUBLIC CAPKIT_WITH_ROBOTS)
 endif()
-target_compile_definitions(capkit_app_core PUBLIC
+target_compile_definitions(capkit_cli_core PUBLIC
   CAPKIT_DATA_DIR="${PROJECT_SOURCE_DIR}/data" CAPKIT_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/capkit")
-add_executable(capkit_app capkit/main.cpp)
-target_link_libraries(capkit_app PRIVATE capkit_app_core capkit_warnings)
-set_target_properties(capkit_app PROPERTIES OUTPUT_NAME capkit RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-install(TARGETS capkit_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+add_executable(capkit_cli cli/main.cpp)
+target_link_libraries(capkit_cli PRIVATE capkit_cli_core capkit_warnings)
+set_target_properties(capkit_cli PROPERTIES OUTPUT_NAME capkit RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+install(TARGETS capkit_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -24,8 +24,8 @@ endif()
 if(TARGET capkit::robots)
   capkit_add_test_suite(robots capkit::robots capkit::capacity)
 endif()
-if(TARGET capkit_app)
-  capkit_add_test_suite(apps capkit_app_core capkit::capacity)
+if(TARGET capkit_cli)
+  capkit_add_test_suite(apps capkit_cli_core capkit::capacity)
 endif()
 
 # The exported package: install into the build tree and build a tiny consumer with find_package.

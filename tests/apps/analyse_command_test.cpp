@@ -11,7 +11,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "capkit/command.hpp"
+#include "cli/command.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/human_capacity.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
@@ -33,7 +33,7 @@ Outcome analyse(std::vector<std::string> args) {
   args.insert(args.begin(), "analyse");
   testing::internal::CaptureStdout();
   testing::internal::CaptureStderr();
-  const int code = capkit::app::run_main(args);
+  const int code = capkit::cli::run_main(args);
   std::string out = testing::internal::GetCapturedStdout();
   return {code, out, testing::internal::GetCapturedStderr()};
 }
@@ -55,7 +55,7 @@ TEST(AnalyseCommand, WritesTheEvaluationAtTheGivenPosture) {
   const auto model = capkit::testing::source_dir() / "tests/musculoskeletal/data/test_arm.yaml";
   const auto out = std::filesystem::temp_directory_path() / "capkit_analyse_test";
   std::filesystem::remove_all(out);
-  ASSERT_EQ(capkit::app::run_main({"analyse", "--model", model.string(), "--q", "0.2 -0.1 1.1 0.3", "--frame", "palm",
+  ASSERT_EQ(capkit::cli::run_main({"analyse", "--model", model.string(), "--q", "0.2 -0.1 1.1 0.3", "--frame", "palm",
                                    "--out", out.string()}),
             0);
   std::ifstream in(out / "result.json");
@@ -215,25 +215,25 @@ TEST(AnalyseCommand, RejectsBadTaskAxesNamingTheOption) {
 TEST(AnalyseCommand, UsesNamedAndDefaultPostures) {
   const auto model = capkit::testing::source_dir() / "tests/musculoskeletal/data/test_arm.yaml";
   const auto out = std::filesystem::temp_directory_path() / "capkit_analyse_test_posture";
-  ASSERT_EQ(capkit::app::run_main({"analyse", "--model", model.string(), "--posture", "reference", "--out", out.string()}), 0);
+  ASSERT_EQ(capkit::cli::run_main({"analyse", "--model", model.string(), "--posture", "reference", "--out", out.string()}), 0);
   nlohmann::json r = nlohmann::json::parse(std::ifstream(out / "result.json"));
   EXPECT_EQ(r["posture"]["q"].get<std::vector<double>>(), std::vector<double>({0.3, -0.2, 1.2, 0.0}));
   EXPECT_EQ(r["frame"], "hand_point");
-  ASSERT_EQ(capkit::app::run_main({"analyse", "--model", model.string(), "--out", out.string()}), 0);
+  ASSERT_EQ(capkit::cli::run_main({"analyse", "--model", model.string(), "--out", out.string()}), 0);
   r = nlohmann::json::parse(std::ifstream(out / "result.json"));
   EXPECT_EQ(r["posture"]["q"].get<std::vector<double>>(), std::vector<double>({0.1, -0.2, 0.6, 0.0}));
 }
 
 TEST(AnalyseCommand, RejectsBadCommandLines) {
   const std::string model = (capkit::testing::source_dir() / "tests/musculoskeletal/data/test_arm.yaml").string();
-  EXPECT_EQ(capkit::app::run_main({"analyse", "--out", "/tmp/x"}), 2);
-  EXPECT_EQ(capkit::app::run_main({"analyse", "--model", model}), 2);
-  EXPECT_EQ(capkit::app::run_main({"analyse", "--model", model, "--q", "1 2", "--out", "/tmp/x"}), 2);
-  EXPECT_EQ(capkit::app::run_main({"analyse", "--model", model, "--q", "1 a 2 3", "--out", "/tmp/x"}), 2);
-  EXPECT_EQ(capkit::app::run_main({"analyse", "--model", model, "--q", "0 0 0 0", "--posture", "reference", "--out", "/tmp/x"}), 2);
-  EXPECT_EQ(capkit::app::run_main({"analyse", "--model", "arm.osim", "--out", "/tmp/x"}), 2);
-  EXPECT_EQ(capkit::app::run_main({"analyse", "--model", model, "--frame", "elbow", "--out", "/tmp/x"}), 1);
-  EXPECT_EQ(capkit::app::run_main({"analyse", "--model", model, "--posture", "nope", "--out", "/tmp/x"}), 1);
+  EXPECT_EQ(capkit::cli::run_main({"analyse", "--out", "/tmp/x"}), 2);
+  EXPECT_EQ(capkit::cli::run_main({"analyse", "--model", model}), 2);
+  EXPECT_EQ(capkit::cli::run_main({"analyse", "--model", model, "--q", "1 2", "--out", "/tmp/x"}), 2);
+  EXPECT_EQ(capkit::cli::run_main({"analyse", "--model", model, "--q", "1 a 2 3", "--out", "/tmp/x"}), 2);
+  EXPECT_EQ(capkit::cli::run_main({"analyse", "--model", model, "--q", "0 0 0 0", "--posture", "reference", "--out", "/tmp/x"}), 2);
+  EXPECT_EQ(capkit::cli::run_main({"analyse", "--model", "arm.osim", "--out", "/tmp/x"}), 2);
+  EXPECT_EQ(capkit::cli::run_main({"analyse", "--model", model, "--frame", "elbow", "--out", "/tmp/x"}), 1);
+  EXPECT_EQ(capkit::cli::run_main({"analyse", "--model", model, "--posture", "nope", "--out", "/tmp/x"}), 1);
 }
 
 #ifdef CAPKIT_WITH_ROBOTS

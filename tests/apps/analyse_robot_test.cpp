@@ -1,6 +1,6 @@
 // `capkit analyse --model ROBOT.urdf`: result.json against the robot's own evaluation, and usage errors.
 #ifdef CAPKIT_WITH_ROBOTS
-#include "capkit/analyse_robot.hpp"
+#include "cli/analyse_robot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,12 +8,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "capkit/command.hpp"
+#include "cli/command.hpp"
 #include "capkit/robots/robot_capacity.hpp"
 #include "capkit/robots/urdf.hpp"
 #include "shared_data.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 
 const std::string kPanda = (capkit::testing::source_dir() / "data/robots/panda.urdf").string();
@@ -120,5 +120,5 @@ TEST(AnalyseRobot, UsageErrors) {
 }
 
 }  // namespace
-}  // namespace capkit::app
+}  // namespace capkit::cli
 #endif

@@ -10,13 +10,13 @@
 
 #include "capkit/capacity/algorithms/hpsm.hpp"
 #include "capkit/capacity/metrics/robot_metrics.hpp"
-#include "capkit/case_file.hpp"
-#include "capkit/case_metrics.hpp"
-#include "capkit/command.hpp"
+#include "cli/case_file.hpp"
+#include "cli/case_metrics.hpp"
+#include "cli/command.hpp"
 #include "shared_data.hpp"
 #include "error_message.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 
 using capkit::testing::message_of;
@@ -174,4 +174,4 @@ TEST(CaseCommands, ExactFamiliesMatchTheSharedReferences) {
 }
 
 }  // namespace
-}  // namespace capkit::app
+}  // namespace capkit::cli

@@ -6,10 +6,10 @@
 #include <nlohmann/json.hpp>
 
 #include "capkit/capacity/geometry/hausdorff_distance.hpp"
-#include "capkit/case_file.hpp"
-#include "capkit/case_metrics.hpp"
+#include "cli/case_file.hpp"
+#include "cli/case_metrics.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 
 nlohmann::json rows(const Eigen::MatrixXd& m) {
@@ -72,4 +72,4 @@ TEST(CaseMetricsIchm, TheGenericIchmCaseRespectsItsTolerance) {
 }
 
 }  // namespace
-}  // namespace capkit::app
+}  // namespace capkit::cli

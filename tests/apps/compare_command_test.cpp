@@ -8,13 +8,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "capkit/command.hpp"
+#include "cli/command.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/robots/comparison.hpp"
 #include "capkit/robots/urdf.hpp"
 #include "shared_data.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 
 namespace msk = capkit::musculoskeletal;
@@ -105,5 +105,5 @@ TEST(CompareCommand, UsageErrorsNameTheOption) {
 }
 
 }  // namespace
-}  // namespace capkit::app
+}  // namespace capkit::cli
 #endif

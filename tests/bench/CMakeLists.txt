@@ -11,7 +11,7 @@ foreach(source ${bench_sources})
     target_link_libraries(${name} PRIVATE capkit::robots)
   endif()
   if(name STREQUAL "capacity_cases_bench")  # reads ../shared/bench-cases with the app's case reader
-    target_link_libraries(${name} PRIVATE capkit_app_core)
+    target_link_libraries(${name} PRIVATE capkit_cli_core)
   endif()
   target_compile_definitions(${name} PRIVATE CAPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              CAPKIT_DEFAULT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -13,10 +13,10 @@
 
 #include "capkit/capacity/metrics/human_metrics.hpp"
 #include "capkit/capacity/metrics/robot_metrics.hpp"
-#include "capkit/case_file.hpp"
+#include "cli/case_file.hpp"
 
 namespace {
-using capkit::app::CaseFile;
+using capkit::cli::CaseFile;
 
 std::filesystem::path cases_dir() {
   if (const char* env = std::getenv("CAPKIT_SHARED_DIR")) return std::filesystem::path(env) / "bench-cases";

@@ -20,16 +20,16 @@
 #include <optional>
 #include <sstream>
 
-#include "capkit/arguments.hpp"
-#include "capkit/case_file.hpp"
-#include "capkit/case_metrics.hpp"
-#include "capkit/command.hpp"
-#include "capkit/human_posture.hpp"
+#include "cli/arguments.hpp"
+#include "cli/case_file.hpp"
+#include "cli/case_metrics.hpp"
+#include "cli/command.hpp"
+#include "cli/human_posture.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/robots/comparison.hpp"
 #include "capkit/robots/urdf.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 
 namespace msk = capkit::musculoskeletal;
@@ -162,4 +162,4 @@ const bool registered = register_command(
      &run});
 
 }  // namespace
-}  // namespace capkit::app
+}  // namespace capkit::cli

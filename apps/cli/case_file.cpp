@@ -1,10 +1,10 @@
-#include "capkit/case_file.hpp"
+#include "cli/case_file.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 std::string describe(const nlohmann::json& v) {
   return std::string(v.type_name());
@@ -165,4 +165,4 @@ std::string CaseFile::string_option(const std::string& name, const std::string& 
   return options_[name].get<std::string>();
 }
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

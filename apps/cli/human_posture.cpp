@@ -1,8 +1,8 @@
-#include "capkit/human_posture.hpp"
+#include "cli/human_posture.hpp"
 
-#include "capkit/command.hpp"
+#include "cli/command.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 
 HumanPosture human_posture(const musculoskeletal::Evaluator& evaluator, const std::string& posture,
                            const std::optional<Eigen::VectorXd>& q, const std::string& frame) {
@@ -22,4 +22,4 @@ HumanPosture human_posture(const musculoskeletal::Evaluator& evaluator, const st
   return out;
 }
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

@@ -1,4 +1,4 @@
-#include "analyse_robot.hpp"
+#include "cli/analyse_robot.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -7,15 +7,15 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "capkit/arguments.hpp"
-#include "capkit/case_file.hpp"
-#include "capkit/case_metrics.hpp"
-#include "capkit/command.hpp"
+#include "cli/arguments.hpp"
+#include "cli/case_file.hpp"
+#include "cli/case_metrics.hpp"
+#include "cli/command.hpp"
 #include "capkit/robots/nonlinear_reachable_space.hpp"
 #include "capkit/robots/robot_capacity.hpp"
 #include "capkit/robots/urdf.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 
 using nlohmann::json;
@@ -148,4 +148,4 @@ int analyse_robot(const std::vector<std::string>& args) {
   return 0;
 }
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

@@ -13,11 +13,11 @@
 #include <iostream>
 #include <map>
 
-#include "capkit/case_file.hpp"
-#include "capkit/case_metrics.hpp"
-#include "capkit/command.hpp"
+#include "cli/case_file.hpp"
+#include "cli/case_metrics.hpp"
+#include "cli/command.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 double median(std::vector<double> v) {
   if (v.empty()) return NAN;
@@ -133,4 +133,4 @@ const bool registered = register_command(
     {"cases", "cases DIR... [--json] [--repeat N]",
      "solve every capkit-case/1 file under DIR and compare with the reference: time, ratio, distance", &run});
 }  // namespace
-}  // namespace capkit::app
+}  // namespace capkit::cli

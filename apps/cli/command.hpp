@@ -1,11 +1,11 @@
 #pragma once
 // The registry of `capkit` subcommands. A subcommand file defines its entry point and registers it:
 //
-//   static const bool registered = capkit::app::register_command(
+//   static const bool registered = capkit::cli::register_command(
 //       {"solve", "solve FILE.json [--out RESULT.json]", "solve one capkit-case/1 problem", &run});
 //
 // An entry point receives the arguments after the subcommand name and returns the exit code; it
-// throws capkit::app::UsageError for bad command lines (printed with the usage, exit code 2).
+// throws capkit::cli::UsageError for bad command lines (printed with the usage, exit code 2).
 
 #include <functional>
 #include <map>
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace capkit::app {
+namespace capkit::cli {
 
 struct Command {
   std::string name;
@@ -33,4 +33,4 @@ const std::map<std::string, Command>& commands();
 /// Runs `capkit <args...>`: dispatches to the subcommand, reports errors, returns the exit code.
 int run_main(const std::vector<std::string>& args);
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

@@ -8,7 +8,7 @@
 
 #include "capkit/musculoskeletal/evaluator.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 
 struct HumanPosture {
   Eigen::VectorXd q;
@@ -22,4 +22,4 @@ struct HumanPosture {
 [[nodiscard]] HumanPosture human_posture(const musculoskeletal::Evaluator& evaluator, const std::string& posture,
                                          const std::optional<Eigen::VectorXd>& q, const std::string& frame);
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

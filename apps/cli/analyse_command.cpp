@@ -16,18 +16,18 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "capkit/arguments.hpp"
-#include "capkit/case_metrics.hpp"
-#include "capkit/command.hpp"
-#include "capkit/human_posture.hpp"
+#include "cli/arguments.hpp"
+#include "cli/case_metrics.hpp"
+#include "cli/command.hpp"
+#include "cli/human_posture.hpp"
 #ifdef CAPKIT_WITH_ROBOTS
-#include "capkit/analyse_robot.hpp"
+#include "cli/analyse_robot.hpp"
 #endif
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/human_capacity.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 
 namespace msk = capkit::musculoskeletal;
@@ -221,4 +221,4 @@ const bool registered = register_command(
      "ellipsoids -> DIR/result.json", &run});
 
 }  // namespace
-}  // namespace capkit::app
+}  // namespace capkit::cli

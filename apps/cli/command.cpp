@@ -1,9 +1,9 @@
-#include "capkit/command.hpp"
+#include "cli/command.hpp"
 
 #include <exception>
 #include <iostream>
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 std::map<std::string, Command>& registry() {
   static std::map<std::string, Command> r;
@@ -48,4 +48,4 @@ int run_main(const std::vector<std::string>& args) {
   }
 }
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

@@ -3,8 +3,8 @@
 // capkit-case/1 file. Each metric lives with the code it calls and registers itself statically
 // (the apps are an object library, so every registration is linked in):
 //
-//   static const bool registered = capkit::app::register_case_metric(
-//       "human.force_polytope", [](const capkit::app::CaseFile& c) { ...; return result; });
+//   static const bool registered = capkit::cli::register_case_metric(
+//       "human.force_polytope", [](const capkit::cli::CaseFile& c) { ...; return result; });
 //
 // case_metrics.cpp registers hpsm, vepoli2, robot.* and the HPSM-based human.* metrics; the ICHM
 // metrics register themselves from their own file. A metric with an `algorithm` option may
@@ -20,9 +20,9 @@
 #include "capkit/capacity/geometry/ellipsoid.hpp"
 #include "capkit/capacity/algorithms/ichm.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
-#include "capkit/case_file.hpp"
+#include "cli/case_file.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 
 /// What a metric computed: a polytope or an ellipsoid, and a report (metric-specific fields such as
 /// "lp_count", "tolerance_reached", "vertices").
@@ -64,4 +64,4 @@ bool register_case_metric(const std::string& name, CaseMetric metric);
 [[nodiscard]] std::optional<double> relative_distance_to_reference(const CaseFile& file,
                                                                    const CaseResult& result);
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

@@ -1,4 +1,4 @@
-#include "capkit/case_metrics.hpp"
+#include "cli/case_metrics.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -11,7 +11,7 @@
 #include "capkit/capacity/metrics/robot_metrics.hpp"
 #include "capkit/capacity/algorithms/vepoli2.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 std::map<std::string, CaseMetric>& registry() {
   static std::map<std::string, CaseMetric> r;
@@ -205,4 +205,4 @@ std::optional<double> relative_distance_to_reference(const CaseFile& file, const
   return std::nullopt;
 }
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

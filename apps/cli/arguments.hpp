@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "capkit/command.hpp"
+#include "cli/command.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 
 /// Calls option(key, value) for each "--key value" pair of args, in order.
 /// @throws UsageError "option '<key>' needs a value" for a last key without one.
@@ -31,4 +31,4 @@ void for_each_option(const std::vector<std::string>& args, Option&& option) {
 /// determinant +1 (within 1e-6).
 [[nodiscard]] Eigen::Matrix3d parse_rotation(const std::string& option, const std::string& text);
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace capkit::app {
+namespace capkit::cli {
 
 /// Whether a --model argument names a URDF file (extension .urdf, any case).
 [[nodiscard]] bool is_urdf_model(const std::string& path);
@@ -23,4 +23,4 @@ namespace capkit::app {
 /// for a bad command line, capkit's exceptions for bad files and postures.
 int analyse_robot(const std::vector<std::string>& args);
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

@@ -1,11 +1,11 @@
-#include "capkit/arguments.hpp"
+#include "cli/arguments.hpp"
 
 #include <Eigen/Dense>
 #include <sstream>
 
-#include "capkit/command.hpp"
+#include "cli/command.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 
 std::vector<double> parse_numbers(const std::string& option, const std::string& text) {
   std::istringstream in(text);
@@ -39,4 +39,4 @@ Eigen::Matrix3d parse_rotation(const std::string& option, const std::string& tex
   return R;
 }
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

@@ -17,7 +17,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace capkit::app {
+namespace capkit::cli {
 
 /// A malformed or unusable case file; the message names the file and the field.
 class CaseError : public std::runtime_error {
@@ -87,4 +87,4 @@ class CaseFile {
 [[nodiscard]] nlohmann::json matrix_to_json(const Eigen::Ref<const Eigen::MatrixXd>& M);
 [[nodiscard]] nlohmann::json vector_to_json(const Eigen::Ref<const Eigen::VectorXd>& v);
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

@@ -5,11 +5,11 @@
 #include <fstream>
 #include <iostream>
 
-#include "capkit/case_file.hpp"
-#include "capkit/case_metrics.hpp"
-#include "capkit/command.hpp"
+#include "cli/case_file.hpp"
+#include "cli/case_metrics.hpp"
+#include "cli/command.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 int run(const std::vector<std::string>& args) {
   std::string input, output;
@@ -50,4 +50,4 @@ const bool registered = register_command(
      "solve one capkit-case/1 problem; the result JSON (vertices, H, d, faces, report) to stdout or RESULT.json",
      &run});
 }  // namespace
-}  // namespace capkit::app
+}  // namespace capkit::cli

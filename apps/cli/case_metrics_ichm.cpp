@@ -6,9 +6,9 @@
 #include "capkit/capacity/metrics/human_metrics_ichm.hpp"
 #include "capkit/capacity/algorithms/ichm.hpp"
 #include "capkit/capacity/metrics/reachable_space.hpp"
-#include "capkit/case_metrics.hpp"
+#include "cli/case_metrics.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 namespace {
 
 IchmOptions ichm_options(const CaseFile& c) {
@@ -100,4 +100,4 @@ nlohmann::json ichm_report(const IchmReport& r, const Polytope& p) {
           {"vertices", p.num_vertices()},
           {"facets", p.H().rows()}};
 }
-}  // namespace capkit::app
+}  // namespace capkit::cli
