@@ -201,7 +201,9 @@ int analyse_musculoskeletal(const Arguments& a) {
   return 0;
 }
 
-int run(const std::vector<std::string>& args) {
+}  // namespace
+
+int analyse(const std::vector<std::string>& args) {
 #ifdef CAPKIT_WITH_ROBOTS
   // A URDF robot has its own options (--base, --tip, --tool): dispatch before parsing ours.
   for (std::size_t i = 0; i + 1 < args.size(); ++i)
@@ -213,12 +215,4 @@ int run(const std::vector<std::string>& args) {
   throw UsageError("--model '" + a.model.string() + "': unknown model kind '" + ext + "' (expected .yaml, or .urdf)");
 }
 
-const bool registered = register_command(
-    {"analyse",
-     "analyse --model FILE.yaml|ROBOT.urdf [--posture NAME | --q \"v1 v2 ...\"] [--frame NAME] "
-     "[--task-axes x,y,z] [--base LINK --tip LINK] --out DIR",
-     "evaluate a model at a posture: J, M, gravity, moment arms, muscle bounds, capacity polytopes and "
-     "ellipsoids -> DIR/result.json", &run});
-
-}  // namespace
 }  // namespace capkit::cli

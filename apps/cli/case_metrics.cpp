@@ -1,8 +1,10 @@
+// The metrics of `capkit solve` and `capkit cases` and their table, kCaseMetrics: the name a
+// capkit-case/1 file gives in `metric` → the function that reads the file's inputs and computes the
+// set (the ICHM ones are in case_metrics_ichm.cpp).
 #include "cli/case_metrics.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <map>
 #include <sstream>
 
 #include "capkit/capacity/geometry/hausdorff_distance.hpp"
@@ -10,12 +12,16 @@
 #include "capkit/capacity/metrics/human_metrics.hpp"
 #include "capkit/capacity/metrics/robot_metrics.hpp"
 #include "capkit/capacity/algorithms/vepoli2.hpp"
+#include "cli/case_metrics_ichm.hpp"
 
 namespace capkit::cli {
 namespace {
-std::map<std::string, CaseMetric>& registry() {
-  static std::map<std::string, CaseMetric> r;
-  return r;
+nlohmann::json hpsm_report(const HpsmReport& h) {
+  return {{"algorithm", "hpsm"}, {"rank", h.rank}, {"generators", h.generators},
+          {"facet_candidates", h.facet_candidates}};
+}
+nlohmann::json vepoli2_report(const Vepoli2Report& v) {
+  return {{"algorithm", "vepoli2"}, {"candidates", v.candidates}, {"feasible", v.feasible}};
 }
 
 CaseResult polytope_result(Polytope p, nlohmann::json report = nlohmann::json::object()) {
@@ -31,93 +37,111 @@ CaseResult ellipsoid_result(Ellipsoid e) {
   r.ellipsoid = std::move(e);
   return r;
 }
-nlohmann::json hpsm_report(const HpsmReport& h) {
-  return {{"algorithm", "hpsm"}, {"rank", h.rank}, {"generators", h.generators},
-          {"facet_candidates", h.facet_candidates}};
-}
-nlohmann::json vepoli2_report(const Vepoli2Report& v) {
-  return {{"algorithm", "vepoli2"}, {"candidates", v.candidates}, {"feasible", v.feasible}};
-}
 
 // The robot force-polytope sum / intersection cases give one set of limits for both arms.
 Eigen::VectorXd arm2(const CaseFile& c, const std::string& name) {
   return c.has_input(name + "2") ? c.vector(name + "2") : c.vector(name);
 }
 
-const bool registered = [] {
-  register_case_metric("hpsm", [](const CaseFile& c) {
-    const ZonotopeResult z = hpsm(c.matrix("B"), c.vector("y_min"), c.vector("y_max"));
-    return polytope_result(z.polytope, hpsm_report(z.report));
-  });
-  register_case_metric("vepoli2", [](const CaseFile& c) {
-    const Vepoli2Result v = vepoli2(c.matrix("A"), c.vector("b_min"), c.vector("b_max"));
-    return polytope_result(v.polytope, vepoli2_report(v.report));
-  });
-  register_case_metric("robot.velocity_polytope", [](const CaseFile& c) {
-    return polytope_result(metrics::robot::velocity_polytope(c.matrix("J"), c.vector("dq_min"), c.vector("dq_max")).polytope,
-                           {{"algorithm", "hpsm"}});
-  });
-  register_case_metric("robot.acceleration_polytope", [](const CaseFile& c) {
-    return polytope_result(metrics::robot::acceleration_polytope(c.matrix("J"), c.matrix("M"), c.vector("t_min"),
-                                                        c.vector("t_max"), c.optional_vector("t_bias"))
-                               .polytope,
-                           {{"algorithm", "hpsm"}});
-  });
-  register_case_metric("robot.force_polytope", [](const CaseFile& c) {
-    return polytope_result(
-        metrics::robot::force_polytope(c.matrix("J"), c.vector("t_min"), c.vector("t_max"), c.optional_vector("t_bias"))
-            .polytope,
-        {{"algorithm", "vepoli2"}});
-  });
-  register_case_metric("robot.force_polytope_sum", [](const CaseFile& c) {
-    return polytope_result(metrics::robot::force_polytope_sum(c.matrix("J"), c.matrix("J2"), c.vector("t_min"),
-                                                     c.vector("t_max"), arm2(c, "t_min"), arm2(c, "t_max"),
-                                                     c.optional_vector("t_bias"), c.optional_vector("t_bias2"))
-                               .polytope,
-                           {{"algorithm", "vepoli2 + Minkowski sum (Qhull)"}});
-  });
-  register_case_metric("robot.force_polytope_intersection", [](const CaseFile& c) {
-    return polytope_result(
-        metrics::robot::force_polytope_intersection(c.matrix("J"), c.matrix("J2"), c.vector("t_min"), c.vector("t_max"),
-                                           arm2(c, "t_min"), arm2(c, "t_max"), c.optional_vector("t_bias"),
-                                           c.optional_vector("t_bias2"))
-            .polytope,
-        {{"algorithm", "vepoli2 on the stacked limits"}});
-  });
-  register_case_metric("robot.velocity_ellipsoid", [](const CaseFile& c) {
-    return ellipsoid_result(metrics::robot::velocity_ellipsoid(c.matrix("J"), c.vector("dq_max")));
-  });
-  register_case_metric("robot.acceleration_ellipsoid", [](const CaseFile& c) {
-    return ellipsoid_result(metrics::robot::acceleration_ellipsoid(c.matrix("J"), c.matrix("M"), c.vector("t_max")));
-  });
-  register_case_metric("robot.force_ellipsoid", [](const CaseFile& c) {
-    return ellipsoid_result(metrics::robot::force_ellipsoid(c.matrix("J"), c.vector("t_max")));
-  });
-  register_case_metric("human.joint_torques_polytope", [](const CaseFile& c) {
-    const CapacityPolytope<HpsmReport> r =
-        metrics::human::joint_torques_polytope(c.matrix("N"), c.vector("F_min"), c.vector("F_max"));
-    return polytope_result(r.polytope, hpsm_report(r.report));
-  });
-  register_case_metric("human.acceleration_polytope", [](const CaseFile& c) {
-    const std::string algorithm = c.string_option("algorithm", "hpsm");
-    if (algorithm == "ichm") return case_metric(c, "human.acceleration_polytope.ichm")(c);
-    if (algorithm != "hpsm") throw c.error("options.algorithm", "is '" + algorithm + "', expected 'hpsm' or 'ichm'");
-    const CapacityPolytope<HpsmReport> r = metrics::human::acceleration_polytope(
-        c.matrix("J"), c.matrix("N"), c.matrix("M"), c.vector("F_min"), c.vector("F_max"));
-    return polytope_result(r.polytope, hpsm_report(r.report));
-  });
-  register_case_metric("human.velocity_ellipsoid", [](const CaseFile& c) {
-    return ellipsoid_result(metrics::human::velocity_ellipsoid(c.matrix("J"), c.matrix("N"), c.vector("dl_max")));
-  });
-  register_case_metric("human.acceleration_ellipsoid", [](const CaseFile& c) {
-    return ellipsoid_result(
-        metrics::human::acceleration_ellipsoid(c.matrix("J"), c.matrix("N"), c.matrix("M"), c.vector("F_max")));
-  });
-  register_case_metric("human.force_ellipsoid", [](const CaseFile& c) {
-    return ellipsoid_result(metrics::human::force_ellipsoid(c.matrix("J"), c.matrix("N"), c.vector("F_max")));
-  });
-  return true;
-}();
+CaseResult hpsm_case(const CaseFile& c) {
+  const ZonotopeResult z = hpsm(c.matrix("B"), c.vector("y_min"), c.vector("y_max"));
+  return polytope_result(z.polytope, hpsm_report(z.report));
+}
+CaseResult vepoli2_case(const CaseFile& c) {
+  const Vepoli2Result v = vepoli2(c.matrix("A"), c.vector("b_min"), c.vector("b_max"));
+  return polytope_result(v.polytope, vepoli2_report(v.report));
+}
+CaseResult robot_velocity_polytope_case(const CaseFile& c) {
+  return polytope_result(
+      metrics::robot::velocity_polytope(c.matrix("J"), c.vector("dq_min"), c.vector("dq_max")).polytope,
+      {{"algorithm", "hpsm"}});
+}
+CaseResult robot_acceleration_polytope_case(const CaseFile& c) {
+  return polytope_result(metrics::robot::acceleration_polytope(c.matrix("J"), c.matrix("M"), c.vector("t_min"),
+                                                               c.vector("t_max"), c.optional_vector("t_bias"))
+                             .polytope,
+                         {{"algorithm", "hpsm"}});
+}
+CaseResult robot_force_polytope_case(const CaseFile& c) {
+  return polytope_result(
+      metrics::robot::force_polytope(c.matrix("J"), c.vector("t_min"), c.vector("t_max"), c.optional_vector("t_bias"))
+          .polytope,
+      {{"algorithm", "vepoli2"}});
+}
+CaseResult robot_force_polytope_sum_case(const CaseFile& c) {
+  return polytope_result(metrics::robot::force_polytope_sum(c.matrix("J"), c.matrix("J2"), c.vector("t_min"),
+                                                            c.vector("t_max"), arm2(c, "t_min"), arm2(c, "t_max"),
+                                                            c.optional_vector("t_bias"), c.optional_vector("t_bias2"))
+                             .polytope,
+                         {{"algorithm", "vepoli2 + Minkowski sum (Qhull)"}});
+}
+CaseResult robot_force_polytope_intersection_case(const CaseFile& c) {
+  return polytope_result(metrics::robot::force_polytope_intersection(
+                             c.matrix("J"), c.matrix("J2"), c.vector("t_min"), c.vector("t_max"), arm2(c, "t_min"),
+                             arm2(c, "t_max"), c.optional_vector("t_bias"), c.optional_vector("t_bias2"))
+                             .polytope,
+                         {{"algorithm", "vepoli2 on the stacked limits"}});
+}
+CaseResult robot_velocity_ellipsoid_case(const CaseFile& c) {
+  return ellipsoid_result(metrics::robot::velocity_ellipsoid(c.matrix("J"), c.vector("dq_max")));
+}
+CaseResult robot_acceleration_ellipsoid_case(const CaseFile& c) {
+  return ellipsoid_result(metrics::robot::acceleration_ellipsoid(c.matrix("J"), c.matrix("M"), c.vector("t_max")));
+}
+CaseResult robot_force_ellipsoid_case(const CaseFile& c) {
+  return ellipsoid_result(metrics::robot::force_ellipsoid(c.matrix("J"), c.vector("t_max")));
+}
+CaseResult human_joint_torques_polytope_case(const CaseFile& c) {
+  const CapacityPolytope<HpsmReport> r =
+      metrics::human::joint_torques_polytope(c.matrix("N"), c.vector("F_min"), c.vector("F_max"));
+  return polytope_result(r.polytope, hpsm_report(r.report));
+}
+// options.algorithm "hpsm" (the default, exact) or "ichm" (human_acceleration_polytope_ichm_case).
+CaseResult human_acceleration_polytope_case(const CaseFile& c) {
+  const std::string algorithm = c.string_option("algorithm", "hpsm");
+  if (algorithm == "ichm") return human_acceleration_polytope_ichm_case(c);
+  if (algorithm != "hpsm") throw c.error("options.algorithm", "is '" + algorithm + "', expected 'hpsm' or 'ichm'");
+  const CapacityPolytope<HpsmReport> r = metrics::human::acceleration_polytope(
+      c.matrix("J"), c.matrix("N"), c.matrix("M"), c.vector("F_min"), c.vector("F_max"));
+  return polytope_result(r.polytope, hpsm_report(r.report));
+}
+CaseResult human_velocity_ellipsoid_case(const CaseFile& c) {
+  return ellipsoid_result(metrics::human::velocity_ellipsoid(c.matrix("J"), c.matrix("N"), c.vector("dl_max")));
+}
+CaseResult human_acceleration_ellipsoid_case(const CaseFile& c) {
+  return ellipsoid_result(
+      metrics::human::acceleration_ellipsoid(c.matrix("J"), c.matrix("N"), c.matrix("M"), c.vector("F_max")));
+}
+CaseResult human_force_ellipsoid_case(const CaseFile& c) {
+  return ellipsoid_result(metrics::human::force_ellipsoid(c.matrix("J"), c.matrix("N"), c.vector("F_max")));
+}
+
+// Every metric of a capkit-case/1 file, by name (sorted).
+struct NamedCaseMetric {
+  const char* name;
+  CaseMetric solve;
+};
+const NamedCaseMetric kCaseMetrics[] = {
+    {"hpsm", &hpsm_case},
+    {"human.acceleration_ellipsoid", &human_acceleration_ellipsoid_case},
+    {"human.acceleration_polytope", &human_acceleration_polytope_case},
+    {"human.force_ellipsoid", &human_force_ellipsoid_case},
+    {"human.force_polytope", &human_force_polytope_case},
+    {"human.joint_torques_polytope", &human_joint_torques_polytope_case},
+    {"human.velocity_ellipsoid", &human_velocity_ellipsoid_case},
+    {"human.velocity_polytope", &human_velocity_polytope_case},
+    {"ichm", &ichm_case},
+    {"robot.acceleration_ellipsoid", &robot_acceleration_ellipsoid_case},
+    {"robot.acceleration_polytope", &robot_acceleration_polytope_case},
+    {"robot.force_ellipsoid", &robot_force_ellipsoid_case},
+    {"robot.force_polytope", &robot_force_polytope_case},
+    {"robot.force_polytope_intersection", &robot_force_polytope_intersection_case},
+    {"robot.force_polytope_sum", &robot_force_polytope_sum_case},
+    {"robot.reachable_space_approximation", &robot_reachable_space_approximation_case},
+    {"robot.velocity_ellipsoid", &robot_velocity_ellipsoid_case},
+    {"robot.velocity_polytope", &robot_velocity_polytope_case},
+    {"vepoli2", &vepoli2_case},
+};
 
 double ellipsoid_distance(const Eigen::VectorXd& r1, const Eigen::MatrixXd& R1, const Eigen::VectorXd& r2,
                           const Eigen::MatrixXd& R2) {
@@ -140,27 +164,23 @@ double ellipsoid_distance(const Eigen::VectorXd& r1, const Eigen::MatrixXd& R1, 
 }
 }  // namespace
 
-bool register_case_metric(const std::string& name, CaseMetric metric) {
-  registry()[name] = std::move(metric);
-  return true;
+bool has_case_metric(const std::string& name) {
+  return std::any_of(std::begin(kCaseMetrics), std::end(kCaseMetrics),
+                     [&](const NamedCaseMetric& m) { return name == m.name; });
 }
 
-bool has_case_metric(const std::string& name) { return registry().count(name) > 0; }
-
-const CaseMetric& case_metric(const CaseFile& file, const std::string& name) {
-  const auto it = registry().find(name);
-  if (it == registry().end()) {
-    std::ostringstream s;
-    s << "is '" << name << "', which capkit does not know; known metrics:";
-    for (const auto& n : case_metric_names()) s << " " << n;
-    throw file.error("metric", s.str());
-  }
-  return it->second;
+CaseMetric case_metric(const CaseFile& file, const std::string& name) {
+  for (const NamedCaseMetric& m : kCaseMetrics)
+    if (name == m.name) return m.solve;
+  std::ostringstream s;
+  s << "is '" << name << "', which capkit does not know; known metrics:";
+  for (const NamedCaseMetric& m : kCaseMetrics) s << " " << m.name;
+  throw file.error("metric", s.str());
 }
 
 std::vector<std::string> case_metric_names() {
   std::vector<std::string> names;
-  for (const auto& [name, m] : registry()) names.push_back(name);
+  for (const NamedCaseMetric& m : kCaseMetrics) names.emplace_back(m.name);
   return names;
 }
 

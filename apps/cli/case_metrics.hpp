@@ -1,17 +1,10 @@
 #pragma once
 // The metrics that `capkit solve` and `capkit cases` can compute, by the `metric` name of a
-// capkit-case/1 file. Each metric lives with the code it calls and registers itself statically
-// (the apps are an object library, so every registration is linked in):
-//
-//   static const bool registered = capkit::cli::register_case_metric(
-//       "human.force_polytope", [](const capkit::cli::CaseFile& c) { ...; return result; });
-//
-// case_metrics.cpp registers hpsm, vepoli2, robot.* and the HPSM-based human.* metrics; the ICHM
-// metrics register themselves from their own file. A metric with an `algorithm` option may
-// delegate: human.acceleration_polytope with algorithm "ichm" calls the metric registered as
-// "human.acceleration_polytope.ichm".
+// capkit-case/1 file. All of them are listed in one table, kCaseMetrics in case_metrics.cpp
+// (metric name → function); the ICHM metrics' functions are in case_metrics_ichm.hpp. A metric with
+// an `algorithm` option chooses there: human.acceleration_polytope is HPSM by default and ICHM with
+// algorithm "ichm".
 
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -32,16 +25,15 @@ struct CaseResult {
   nlohmann::json report = nlohmann::json::object();
 };
 
-using CaseMetric = std::function<CaseResult(const CaseFile&)>;
+/// A metric: reads the file's inputs and options, computes the set.
+using CaseMetric = CaseResult (*)(const CaseFile& file);
 
-/// Registers `metric` under `name` (a later registration of the same name replaces it).
-bool register_case_metric(const std::string& name, CaseMetric metric);
-/// The metric registered as `name`. @throws CaseError naming the file's field 'metric' and listing
-/// the known metrics.
-[[nodiscard]] const CaseMetric& case_metric(const CaseFile& file, const std::string& name);
-/// Whether a metric of that name is registered.
+/// The metric called `name`. @throws CaseError naming the file's field 'metric' and listing the
+/// known metrics.
+[[nodiscard]] CaseMetric case_metric(const CaseFile& file, const std::string& name);
+/// Whether capkit knows a metric of that name.
 [[nodiscard]] bool has_case_metric(const std::string& name);
-/// The registered names, sorted.
+/// The known names, sorted.
 [[nodiscard]] std::vector<std::string> case_metric_names();
 
 /// Runs the file's metric.

@@ -30,10 +30,12 @@ struct Family {
   std::vector<double> ours, reference;
   std::optional<double> worst;
   int instances = 0;
-  std::string error;  ///< why the family was not computed (a metric capkit does not register)
+  std::string error;  ///< why the family was not computed (a metric capkit does not know, a bad option)
 };
 
-int run(const std::vector<std::string>& args) {
+}  // namespace
+
+int cases(const std::vector<std::string>& args) {
   bool json = false;
   int repeat = 5;
   std::vector<std::filesystem::path> dirs;
@@ -68,10 +70,10 @@ int run(const std::vector<std::string>& args) {
     if (!has_case_metric(file.metric())) {  // reported in the table, the other families still run
       Family& f = families[file.case_name()];
       ++f.instances;
-      f.error = "metric '" + file.metric() + "' is not available in this build";
+      f.error = "metric '" + file.metric() + "' is not one capkit knows";
       continue;
     }
-    const CaseMetric& metric = case_metric(file, file.metric());
+    const CaseMetric metric = case_metric(file, file.metric());
     std::vector<double> times;
     CaseResult result;
     try {
@@ -81,7 +83,7 @@ int run(const std::vector<std::string>& args) {
         result = metric(file);
         times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
       }
-    } catch (const CaseError& e) {  // e.g. a delegated algorithm that this build does not register
+    } catch (const CaseError& e) {  // e.g. an algorithm option the metric does not know
       Family& f = families[file.case_name()];
       ++f.instances;
       f.error = e.what();
@@ -129,8 +131,5 @@ int run(const std::vector<std::string>& args) {
                "bounding-box diagonal)\n";
   return 0;
 }
-const bool registered = register_command(
-    {"cases", "cases DIR... [--json] [--repeat N]",
-     "solve every capkit-case/1 file under DIR and compare with the reference: time, ratio, distance", &run});
-}  // namespace
+
 }  // namespace capkit::cli

@@ -1,14 +1,9 @@
 #pragma once
-// The registry of `capkit` subcommands. A subcommand file defines its entry point and registers it:
-//
-//   static const bool registered = capkit::cli::register_command(
-//       {"solve", "solve FILE.json [--out RESULT.json]", "solve one capkit-case/1 problem", &run});
-//
-// An entry point receives the arguments after the subcommand name and returns the exit code; it
-// throws capkit::cli::UsageError for bad command lines (printed with the usage, exit code 2).
+// The `capkit` subcommands. Every one is listed, with its usage and summary, in the table of
+// commands.cpp; run_main dispatches to it. An entry point receives the arguments after the
+// subcommand name and returns the exit code; it throws UsageError for a bad command line (printed
+// with the usage, exit code 2) and capkit's exceptions for bad files (exit code 1).
 
-#include <functional>
-#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,10 +11,10 @@
 namespace capkit::cli {
 
 struct Command {
-  std::string name;
-  std::string usage;    ///< e.g. "solve FILE.json [--out RESULT.json]"
-  std::string summary;  ///< one line for `capkit --help`
-  std::function<int(const std::vector<std::string>&)> run;
+  const char* name;
+  const char* usage;    ///< e.g. "solve FILE.json [--out RESULT.json]"
+  const char* summary;  ///< one line for `capkit --help`
+  int (*run)(const std::vector<std::string>& args);
 };
 
 class UsageError : public std::runtime_error {
@@ -27,10 +22,15 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-bool register_command(Command command);
-const std::map<std::string, Command>& commands();
-
 /// Runs `capkit <args...>`: dispatches to the subcommand, reports errors, returns the exit code.
 int run_main(const std::vector<std::string>& args);
+
+// The entry points, one file each (<name>_command.cpp).
+int analyse(const std::vector<std::string>& args);
+int solve(const std::vector<std::string>& args);
+int cases(const std::vector<std::string>& args);
+#ifdef CAPKIT_WITH_ROBOTS
+int compare(const std::vector<std::string>& args);
+#endif
 
 }  // namespace capkit::cli

@@ -82,7 +82,9 @@ Arguments parse(const std::vector<std::string>& args) {
 
 json polytope(const Polytope& p, json report) { return result_to_json({p, std::nullopt, std::move(report)}); }
 
-int run(const std::vector<std::string>& args) {
+}  // namespace
+
+int compare(const std::vector<std::string>& args) {
   const Arguments a = parse(args);
   const msk::Evaluator human(msk::load_model(a.human));
   const HumanPosture chosen = human_posture(human, a.posture, a.q, a.frame);
@@ -152,14 +154,4 @@ int run(const std::vector<std::string>& args) {
   return 0;
 }
 
-const bool registered = register_command(
-    {"compare",
-     "compare --human MODEL.yaml [--posture NAME | --q \"...\"] [--frame NAME] [--human-rotation \"9 numbers\"] "
-     "--robot ROBOT.urdf [--robot-q \"...\"] [--base LINK --tip LINK] [--tool \"x y z\"] "
-     "[--robot-rotation \"9 numbers\"] [--force \"fx fy fz\"]... [--tolerance N] [--gravity on|off] --out DIR",
-     "a human arm and a robot side by side: force polytopes, their sum, maximal forces, required forces "
-     "-> DIR/result.json",
-     &run});
-
-}  // namespace
 }  // namespace capkit::cli

@@ -10,8 +10,8 @@
 #include "cli/command.hpp"
 
 namespace capkit::cli {
-namespace {
-int run(const std::vector<std::string>& args) {
+
+int solve(const std::vector<std::string>& args) {
   std::string input, output;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--out") {
@@ -45,9 +45,5 @@ int run(const std::vector<std::string>& args) {
   }
   return 0;
 }
-const bool registered = register_command(
-    {"solve", "solve FILE.json [--out RESULT.json]",
-     "solve one capkit-case/1 problem; the result JSON (vertices, H, d, faces, report) to stdout or RESULT.json",
-     &run});
-}  // namespace
+
 }  // namespace capkit::cli

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -92,6 +93,30 @@ TEST(CaseFile, ErrorsNameTheFileAndTheField) {
             std::string::npos);
   EXPECT_EQ(message_of<CaseError>([&] { (void)CaseFile::read(dir / "missing.json"); }),
             (dir / "missing.json").string() + ": cannot open the file");
+}
+
+// The table lists each metric once, sorted (the order of the "known metrics" list in errors), and
+// the metrics of every case family of ../shared are in it.
+TEST(CaseMetrics, TheTableIsSortedAndKnowsTheSharedFamilies) {
+  const std::vector<std::string> names = case_metric_names();
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  EXPECT_EQ(std::adjacent_find(names.begin(), names.end()), names.end());
+  for (const char* name : {"hpsm", "vepoli2", "ichm", "robot.force_polytope", "robot.force_ellipsoid",
+                           "robot.reachable_space_approximation", "human.force_polytope",
+                           "human.acceleration_polytope", "human.joint_torques_polytope"})
+    EXPECT_TRUE(has_case_metric(name)) << name;
+  EXPECT_FALSE(has_case_metric("human.acceleration_polytope.ichm"));  // an option of the metric, not a metric
+}
+
+TEST(Commands, HelpListsEveryCommandWithItsUsage) {
+  std::string out;
+  ASSERT_EQ(run_capturing({"--help"}, out), 0);
+  for (const char* usage : {"  analyse --model ", "  cases DIR... ", "  solve FILE.json "})
+    EXPECT_NE(out.find(usage), std::string::npos) << usage << " in " << out;
+#ifdef CAPKIT_WITH_ROBOTS
+  EXPECT_NE(out.find("  compare --human "), std::string::npos) << out;
+#endif
+  EXPECT_EQ(run_main({"nonsense"}), 2);
 }
 
 TEST(CaseCommands, SolveWritesTheResultJson) {

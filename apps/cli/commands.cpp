@@ -1,0 +1,69 @@
+// The table of `capkit` subcommands (command.hpp), `capkit --help` and the dispatch.
+#include <exception>
+#include <iostream>
+
+#include "cli/command.hpp"
+
+namespace capkit::cli {
+namespace {
+
+const Command kCommands[] = {
+    {"analyse",
+     "analyse --model FILE.yaml|ROBOT.urdf [--posture NAME | --q \"v1 v2 ...\"] [--frame NAME] "
+     "[--task-axes x,y,z] [--base LINK --tip LINK] --out DIR",
+     "evaluate a model at a posture: J, M, gravity, moment arms, muscle bounds, capacity polytopes and "
+     "ellipsoids -> DIR/result.json",
+     &analyse},
+    {"cases", "cases DIR... [--json] [--repeat N]",
+     "solve every capkit-case/1 file under DIR and compare with the reference: time, ratio, distance", &cases},
+#ifdef CAPKIT_WITH_ROBOTS
+    {"compare",
+     "compare --human MODEL.yaml [--posture NAME | --q \"...\"] [--frame NAME] [--human-rotation \"9 numbers\"] "
+     "--robot ROBOT.urdf [--robot-q \"...\"] [--base LINK --tip LINK] [--tool \"x y z\"] "
+     "[--robot-rotation \"9 numbers\"] [--force \"fx fy fz\"]... [--tolerance N] [--gravity on|off] --out DIR",
+     "a human arm and a robot side by side: force polytopes, their sum, maximal forces, required forces "
+     "-> DIR/result.json",
+     &compare},
+#endif
+    {"solve", "solve FILE.json [--out RESULT.json]",
+     "solve one capkit-case/1 problem; the result JSON (vertices, H, d, faces, report) to stdout or RESULT.json",
+     &solve},
+};
+
+void print_help(std::ostream& os) {
+  os << "capkit — task-space capacity of human and robot arms\n\nusage: capkit COMMAND [ARGS]\n\n"
+        "commands:\n";
+  for (const Command& c : kCommands) os << "  " << c.usage << "\n      " << c.summary << "\n";
+}
+
+const Command* find(const std::string& name) {
+  for (const Command& c : kCommands)
+    if (name == c.name) return &c;
+  return nullptr;
+}
+
+}  // namespace
+
+int run_main(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    print_help(args.empty() ? std::cerr : std::cout);
+    return args.empty() ? 2 : 0;
+  }
+  const Command* command = find(args[0]);
+  if (!command) {
+    std::cerr << "capkit: unknown command '" << args[0] << "'\n\n";
+    print_help(std::cerr);
+    return 2;
+  }
+  try {
+    return command->run(std::vector<std::string>(args.begin() + 1, args.end()));
+  } catch (const UsageError& e) {
+    std::cerr << "capkit " << command->name << ": " << e.what() << "\nusage: capkit " << command->usage << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "capkit " << command->name << ": error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace capkit::cli
