@@ -196,6 +196,7 @@ nlohmann::json result_to_json(const CaseResult& result) {
     out["faces"] = matrix_to_json(p.faces().cast<double>());
     for (auto& row : out["faces"])
       for (auto& x : row) x = static_cast<int>(x.get<double>());
+    out["affine_dimension"] = p.affine_dim();
   }
   if (result.ellipsoid) {
     out["center"] = vector_to_json(result.ellipsoid->center());

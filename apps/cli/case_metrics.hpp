@@ -39,7 +39,9 @@ using CaseMetric = CaseResult (*)(const CaseFile& file);
 /// Runs the file's metric.
 [[nodiscard]] CaseResult solve_case(const CaseFile& file);
 
-/// The result as JSON: polytope → "vertices" (dim × n, list of rows), "H", "d", "faces" (k × 3);
+/// The result as JSON: polytope → "vertices" (dim × n, list of rows), "H", "d", "faces" (k × 3),
+/// "affine_dimension" (k = dim of its affine hull: a flat set of dimension k < dim has its facets
+/// in the hull first in H, then one ± row pair per normal of the hull, conventions.md);
 /// ellipsoid → "center", "radii", "rotation" (columns are the axes); always "report".
 [[nodiscard]] nlohmann::json result_to_json(const CaseResult& result);
 

@@ -26,7 +26,8 @@ const Command kCommands[] = {
      &compare},
 #endif
     {"solve", "solve FILE.json [--out RESULT.json]",
-     "solve one capkit-case/1 problem; the result JSON (vertices, H, d, faces, report) to stdout or RESULT.json",
+     "solve one capkit-case/1 problem; the result JSON (vertices, H, d, faces, affine_dimension, report) to "
+     "stdout or RESULT.json",
      &solve},
 };
 

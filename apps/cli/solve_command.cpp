@@ -1,6 +1,6 @@
 // `capkit solve FILE.json [--out RESULT.json]`: computes one capkit-case/1 problem and writes the
-// result JSON (vertices dim × n, H, d, faces, report; or center, radii, rotation) to RESULT.json
-// or stdout.
+// result JSON (vertices dim × n, H, d, faces, affine_dimension, report; or center, radii, rotation)
+// to RESULT.json or stdout.
 #include <chrono>
 #include <fstream>
 #include <iostream>

@@ -136,6 +136,7 @@ TEST(CaseCommands, SolveWritesTheResultJson) {
   EXPECT_EQ(r["d"].size(), static_cast<std::size_t>(P.H().rows()));
   EXPECT_EQ(r["faces"].size(), static_cast<std::size_t>(P.faces().rows()));
   EXPECT_EQ(r["faces"][0].size(), 3u);
+  EXPECT_EQ(r["affine_dimension"], 3);
   EXPECT_EQ(r["metric"], "robot.force_polytope");
   EXPECT_EQ(r["report"]["algorithm"], "vepoli2");
   EXPECT_TRUE(r["report"]["time_ms"].is_number());
@@ -150,6 +151,42 @@ TEST(CaseCommands, SolveWritesTheResultJson) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(re["radii"][i].get<double>(), E.radii()(i), 1e-12);
   EXPECT_EQ(re["rotation"].size(), 3u);
   EXPECT_EQ(run_main({"solve"}), 2);  // usage error
+}
+
+// A flat zonotope in 3-D, {B y | -1 <= y <= 1} with B of rank k < 3: the result says it is
+// k-dimensional, its vertices lie in the plane (line) of B's columns, and the last 2 (3 - k) rows
+// of H are the ± pairs of the normals of that hull (Bᵀ n = 0) with d = ± n·o = 0.
+TEST(CaseCommands, SolveStatesTheAffineDimensionOfAFlatSet) {
+  const fs::path dir = scratch("flat");
+  Eigen::MatrixXd plane(3, 4);
+  plane << 1, 0, 2, -1, 0, 1, 1, 3, 1, 1, 3, 2;  // row 3 = row 1 + row 2: rank 2
+  const Eigen::MatrixXd line = Eigen::Vector3d(1, -2, 0.5) * Eigen::RowVector3d(1, 0.3, -2);
+  for (const auto& [B, k] : {std::pair{plane, 2}, std::pair{line, 1}}) {
+    const Eigen::Index n = B.cols();
+    nlohmann::json c = {{"format", "capkit-case/1"}, {"case", "flat"}, {"metric", "hpsm"},
+                        {"inputs", {{"B", matrix_to_json(B)},
+                                    {"y_min", vector_to_json(-Eigen::VectorXd::Ones(n))},
+                                    {"y_max", vector_to_json(Eigen::VectorXd::Ones(n))}}}};
+    write(dir / "flat.json", c);
+    std::string out;
+    ASSERT_EQ(run_capturing({"solve", (dir / "flat.json").string()}, out), 0);
+    const nlohmann::json r = nlohmann::json::parse(out);
+    EXPECT_EQ(r["affine_dimension"], k);
+    bool is_vector = false;
+    const Eigen::MatrixXd H = json_to_matrix(r["H"], "r", "H", is_vector);
+    const Eigen::MatrixXd d = json_to_matrix(r["d"], "r", "d", is_vector);
+    const Eigen::Index pairs = 3 - k, m = H.rows();
+    ASSERT_GE(m, 2 * pairs);
+    for (Eigen::Index p = 0; p < pairs; ++p) {
+      const Eigen::Index row = m - 2 * pairs + 2 * p;
+      EXPECT_LE((H.row(row) * B).norm(), 1e-12) << "row " << row << " is not a normal of the hull";
+      EXPECT_LE((H.row(row) + H.row(row + 1)).norm(), 1e-15);
+      EXPECT_LE(std::abs(d(row, 0)), 1e-12);
+      EXPECT_LE(std::abs(d(row + 1, 0)), 1e-12);
+    }
+    const Eigen::MatrixXd V = json_to_matrix(r["vertices"], "r", "vertices", is_vector);
+    EXPECT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(V).rank(), k);
+  }
 }
 
 TEST(CaseCommands, CasesTablesTimesRatiosAndDistances) {
