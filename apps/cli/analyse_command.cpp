@@ -1,23 +1,24 @@
 // `capkit analyse --model FILE [--posture NAME | --q "v1 v2 ..."] [--frame NAME] [--task-axes x,y,z]
-// --out DIR`: evaluates a model at a posture and writes DIR/result.json (posture, J, J6, M, gravity,
-// joint limits, muscles, l, N, F_min, F_max, dl_min, dl_max, the task space and the human metrics:
-// force, velocity, acceleration polytopes and ellipsoids, human_capacity.hpp) plus a short readable
-// summary on stdout. The task space is --task-axes, or automatic (a planar model's plane).
+// --out DIR`: evaluates a model at a posture and writes DIR/result.json, a capkit-analysis/1 result
+// (analysis_result.hpp, docs/analysis.schema.json): the fields of every kind, then for a human model
+// muscles, l, N, F_min, F_max, dl_min, dl_max, the task space, and the metrics of human_capacity.hpp
+// (force, velocity, acceleration polytopes and ellipsoids) in that task space; plus a short
+// readable summary on stdout. The task space is --task-axes, or automatic (a planar model's plane).
 //
-// The model kinds are dispatched on the file extension (load_analysis): .yaml/.yml are capkit
-// musculoskeletal models; another kind (e.g. .urdf) adds one branch there.
+// The model kinds are dispatched on the file extension: .yaml/.yml are capkit musculoskeletal
+// models, .urdf robots (analyse_robot.hpp).
 #include <Eigen/Core>
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/analysis_result.hpp"
 #include "cli/arguments.hpp"
-#include "cli/case_metrics.hpp"
+#include "cli/case_file.hpp"
 #include "cli/command.hpp"
 #include "cli/human_posture.hpp"
 #ifdef CAPKIT_WITH_ROBOTS
@@ -78,13 +79,6 @@ Arguments parse(const std::vector<std::string>& args) {
   return a;
 }
 
-// One set as in `capkit solve` (case_metrics.hpp's writer): a polytope's vertices, H, d, faces, or
-// an ellipsoid's center, radii, rotation; its report; the set in words.
-json to_json(const capkit::CapacityPolytope<capkit::IchmReport>& r) {
-  return result_to_json({r.polytope, std::nullopt, ichm_report(r.report, r.polytope)});
-}
-json to_json(const capkit::Ellipsoid& e) { return result_to_json({std::nullopt, e, {{"algorithm", "closed form"}}}); }
-
 std::string numbers(const Eigen::Ref<const Eigen::VectorXd>& v) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(3);
@@ -123,18 +117,9 @@ int analyse_musculoskeletal(const Arguments& a) {
   const msk::Evaluation ev = msk::evaluate(evaluator, q, {frame});
   const msk::TaskSpace task = msk::task_space(ev, a.task_axes);
 
-  json result;
-  result["format"] = "capkit-analysis/1";
-  result["model"] = {{"file", a.model.string()}, {"name", model.name}, {"kind", "musculoskeletal"}};
-  result["posture"] = {{"name", posture_name}, {"coordinates", evaluator.coordinate_names()}, {"q", vector_to_json(q)}};
-  result["frame"] = frame;
-  result["position"] = vector_to_json(ev.position);
-  result["J"] = matrix_to_json(ev.J);
-  result["J6"] = matrix_to_json(ev.J6);
-  result["M"] = matrix_to_json(ev.M);
-  result["gravity"] = vector_to_json(ev.gravity);
-  result["q_min"] = vector_to_json(evaluator.q_min());
-  result["q_max"] = vector_to_json(evaluator.q_max());
+  json result = analysis_result({a.model.string(), model.name, "musculoskeletal"},
+                                {posture_name, evaluator.coordinate_names(), q}, frame, ev, evaluator.q_min(),
+                                evaluator.q_max());
   result["muscles"] = evaluator.muscle_names();
   result["l"] = vector_to_json(ev.l);
   result["N"] = matrix_to_json(ev.N);
@@ -157,16 +142,11 @@ int analyse_musculoskeletal(const Arguments& a) {
   json metrics = json::object();
   std::ostringstream lines;
   const auto metric = [&](const char* name, const char* set, const auto& value) {
-    const auto failure = capacity.failures.find(name);
-    if (value) {
-      metrics[name] = to_json(*value);
-      lines << "  human." << name << ": " << summary(task.axes, *value) << "\n";
-    } else if (failure != capacity.failures.end()) {
-      const std::string error = "posture '" + posture_name + "': " + failure->second;
-      metrics[name] = {{"error", error}};
-      lines << "  human." << name << ": error: " << error << "\n";
-    }
-    metrics[name]["set"] = set;
+    const json* entry = add_metric(metrics, name, set, value, capacity.failures, posture_name);
+    if (!entry) return;
+    lines << "  human." << name << ": ";
+    if (value) lines << summary(task.axes, *value) << "\n";
+    else lines << "error: " << (*entry)["error"].get<std::string>() << "\n";
   };
   metric("force_polytope", "{f | J_t^T f = N F - gravity, F_min <= F <= F_max} [N]", capacity.force_polytope);
   metric("velocity_polytope", "{J_t dq | dl_min <= -N^T dq <= dl_max} [m/s]", capacity.velocity_polytope);
@@ -176,10 +156,7 @@ int analyse_musculoskeletal(const Arguments& a) {
   metric("velocity_ellipsoid", "{J_t dq | |N^T dq / dl_max| <= 1} [m/s]", capacity.velocity_ellipsoid);
   metric("acceleration_ellipsoid", "{J_t M^-1 N F | |F / F_max| <= 1} [m/s^2]", capacity.acceleration_ellipsoid);
   result["metrics"] = metrics;
-
-  std::filesystem::create_directories(a.out);
-  const std::filesystem::path file = a.out / "result.json";
-  std::ofstream(file) << result.dump(1) << "\n";
+  const std::filesystem::path file = write_analysis(a.out, result);
 
   // Maximal isometric joint torques: tau_j in [sum min(N F_min, N F_max), sum max(...)].
   const Eigen::MatrixXd lo = ev.N.array().rowwise() * ev.F_min.transpose().array();

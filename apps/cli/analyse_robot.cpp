@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
 
+#include "cli/analysis_result.hpp"
 #include "cli/arguments.hpp"
 #include "cli/case_file.hpp"
 #include "cli/case_metrics.hpp"
@@ -20,9 +21,79 @@ namespace {
 
 using nlohmann::json;
 
-// A polytope as in `capkit solve` (vertices, H, d, faces, report) with the algorithm that made it.
-json polytope(const Polytope& p, const std::string& algorithm) {
-  return result_to_json({p, std::nullopt, {{"algorithm", algorithm}}});
+struct RobotArguments {
+  std::string model, out;
+  std::optional<std::vector<double>> q;
+  robots::UrdfChainOptions chain;
+  robots::NonlinearReachableOptions nonlinear;
+};
+
+RobotArguments parse(const std::vector<std::string>& args) {
+  RobotArguments r;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--model") r.model = value();
+    else if (a == "--q") r.q = parse_numbers("--q", value());
+    else if (a == "--base") r.chain.base_link = value();
+    else if (a == "--tip") r.chain.tip_link = value();
+    else if (a == "--out") r.out = value();
+    else if (a == "--tool") {
+      const std::vector<double> t = parse_numbers("--tool", value());
+      if (t.size() != 3) throw UsageError("--tool takes 3 numbers (x y z in the tip link, m)");
+      r.chain.tool_offset = Eigen::Vector3d(t[0], t[1], t[2]);
+    } else if (a == "--horizon") {
+      const std::vector<double> t = parse_numbers("--horizon", value());
+      if (t.size() != 1 || !(t[0] > 0)) throw UsageError("--horizon takes one time > 0 (s)");
+      r.nonlinear.horizon = t[0];
+    } else {
+      throw UsageError("unknown argument '" + a + "'");
+    }
+  }
+  if (r.model.empty()) throw UsageError("--model is required");
+  if (r.out.empty()) throw UsageError("--out is required");
+  return r;
+}
+
+// --q, or the robot's default posture.
+AnalysedPosture robot_posture(const robots::Robot& robot, const std::optional<std::vector<double>>& q) {
+  AnalysedPosture posture{"default", robot.coordinate_names(), robot.default_posture()};
+  if (q) {
+    if (static_cast<Eigen::Index>(q->size()) != robot.dof())
+      throw UsageError("--q has " + std::to_string(q->size()) + " values, the robot has " +
+                       std::to_string(robot.dof()) + " joints");
+    posture.name = "q";
+    posture.q = Eigen::Map<const Eigen::VectorXd>(q->data(), robot.dof());
+  }
+  return posture;
+}
+
+// The robot metrics under the names of the human ones; a set that fails at the posture (a singular
+// posture: an unbounded force set) is reported, the others are still written.
+json robot_metrics(const robots::RobotCapacity& capacity, const std::string& posture, double horizon) {
+  json metrics = json::object();
+  const auto& failures = capacity.failures;
+  add_metric(metrics, "velocity_polytope", "{J dq | dq_min <= dq <= dq_max} [m/s]", capacity.velocity_polytope,
+             failures, posture);
+  add_metric(metrics, "acceleration_polytope", "{J M^-1 (t - gravity) | t_min <= t <= t_max} [m/s^2]",
+             capacity.acceleration_polytope, failures, posture);
+  add_metric(metrics, "force_polytope", "{f | J^T f + gravity = t, t_min <= t <= t_max} [N]",
+             capacity.force_polytope, failures, posture);
+  add_metric(metrics, "velocity_ellipsoid", "{J dq | |dq / dq_max| <= 1} [m/s]", capacity.velocity_ellipsoid,
+             failures, posture);
+  add_metric(metrics, "acceleration_ellipsoid", "{J M^-1 t | |t / t_max| <= 1} [m/s^2]",
+             capacity.acceleration_ellipsoid, failures, posture);
+  add_metric(metrics, "force_ellipsoid", "{f | |J^T f / t_max| <= 1} [N]", capacity.force_ellipsoid, failures,
+             posture);
+  add_metric(metrics, "reachable_space",
+             "{x(q) + J dq | dq = M^-1 (t - gravity) h^2/2, t_min <= t <= t_max, "
+             "dq_min <= M^-1 (t - gravity) h <= dq_max, q_min <= q + dq <= q_max} (ICHM, 1 mm) [m]",
+             capacity.reachable_space, failures, posture);
+  if (metrics.contains("reachable_space")) metrics["reachable_space"]["horizon"] = horizon;
+  return metrics;
 }
 
 }  // namespace
@@ -34,115 +105,48 @@ bool is_urdf_model(const std::string& path) {
 }
 
 int analyse_robot(const std::vector<std::string>& args) {
-  std::string model, q_text, out_dir;
-  robots::UrdfChainOptions chain;
-  robots::NonlinearReachableOptions nonlinear;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--model") model = value();
-    else if (a == "--q") q_text = value();
-    else if (a == "--base") chain.base_link = value();
-    else if (a == "--tip") chain.tip_link = value();
-    else if (a == "--out") out_dir = value();
-    else if (a == "--tool") {
-      const std::vector<double> t = parse_numbers("--tool", value());
-      if (t.size() != 3) throw UsageError("--tool takes 3 numbers (x y z in the tip link, m)");
-      chain.tool_offset = Eigen::Vector3d(t[0], t[1], t[2]);
-    } else if (a == "--horizon") {
-      const std::vector<double> t = parse_numbers("--horizon", value());
-      if (t.size() != 1 || !(t[0] > 0)) throw UsageError("--horizon takes one time > 0 (s)");
-      nonlinear.horizon = t[0];
-    } else {
-      throw UsageError("unknown argument '" + a + "'");
-    }
-  }
-  if (model.empty()) throw UsageError("--model is required");
-  if (out_dir.empty()) throw UsageError("--out is required");
-
-  const robots::Robot robot = robots::load_urdf(model, chain);
-  Eigen::VectorXd q = robot.default_posture();
-  if (!q_text.empty()) {
-    const std::vector<double> v = parse_numbers("--q", q_text);
-    if (static_cast<Eigen::Index>(v.size()) != robot.dof())
-      throw UsageError("--q has " + std::to_string(v.size()) + " values, the robot has " +
-                       std::to_string(robot.dof()) + " joints");
-    q = Eigen::Map<const Eigen::VectorXd>(v.data(), robot.dof());
-  }
-
+  const RobotArguments a = parse(args);
+  const robots::Robot robot = robots::load_urdf(a.model, a.chain);
+  const AnalysedPosture posture = robot_posture(robot, a.q);
   musculoskeletal::Workspace workspace(robot.evaluator());
-  const musculoskeletal::Evaluation e = robot.evaluate(workspace, q);
-  const robots::RobotLimits& l = robot.limits();
-  json result = {{"model", robot.name()},
-                 {"file", model},
-                 {"kind", "robot"},
-                 {"tip", robot.tool().frame},
-                 {"tool_offset", vector_to_json(robot.tool().offset)},
-                 {"coordinates", robot.coordinate_names()},
-                 {"q", vector_to_json(q)},
-                 {"position", vector_to_json(e.position)},
-                 {"J", matrix_to_json(e.J)},
-                 {"J6", matrix_to_json(e.J6)},
-                 {"M", matrix_to_json(e.M)},
-                 {"gravity", vector_to_json(e.gravity)},
-                 {"q_min", vector_to_json(l.q_min)},
-                 {"q_max", vector_to_json(l.q_max)},
-                 {"dq_min", vector_to_json(l.dq_min)},
-                 {"dq_max", vector_to_json(l.dq_max)},
-                 {"t_min", vector_to_json(l.t_min)},
-                 {"t_max", vector_to_json(l.t_max)}};
-
   robots::RobotCapacityOptions options;
-  options.horizon = nonlinear.horizon;
-  const robots::RobotCapacity capacity = robots::robot_capacity(robot, workspace, q, options);
-  json metrics = json::object();
-  // Each set on its own: a singular posture (unbounded force set) is reported, not fatal.
-  const auto record = [&](const std::string& name, const std::string& set, const auto& value, auto&& to_json) {
-    if (value) metrics[name] = to_json(*value);
-    else metrics[name] = {{"error", capacity.failures.at(name)}};
-    metrics[name]["set"] = set;
-  };
-  const auto hpsm = [&](const auto& r) { return polytope(r.polytope, "hpsm"); };
-  const auto vepoli2 = [&](const auto& r) { return polytope(r.polytope, "vepoli2"); };
-  // Ellipsoids with the writer of `capkit solve` and the human branch (center, radii, rotation).
-  const auto ellipsoid = [](const Ellipsoid& E) {
-    return result_to_json({std::nullopt, E, {{"algorithm", "closed form"}}});
-  };
-  record("velocity_polytope", "{J dq | dq_min <= dq <= dq_max}", capacity.velocity_polytope, hpsm);
-  record("acceleration_polytope", "{J M^-1 (t - gravity) | t_min <= t <= t_max}", capacity.acceleration_polytope,
-         hpsm);
-  record("force_polytope", "{f | J^T f + gravity = t, t_min <= t <= t_max}", capacity.force_polytope, vepoli2);
-  record("velocity_ellipsoid", "{J dq | |dq / dq_max| <= 1}", capacity.velocity_ellipsoid, ellipsoid);
-  record("acceleration_ellipsoid", "{J M^-1 t | |t / t_max| <= 1}", capacity.acceleration_ellipsoid, ellipsoid);
-  record("force_ellipsoid", "{f | |J^T f / t_max| <= 1}", capacity.force_ellipsoid, ellipsoid);
-  record("reachable_space",
-         "{x(q) + J dq | dq = M^-1 (t - gravity) h^2/2, t_min <= t <= t_max, "
-         "dq_min <= M^-1 (t - gravity) h <= dq_max, q_min <= q + dq <= q_max} (ICHM, 1 mm)",
-         capacity.reachable_space, [&](const CapacityPolytope<IchmReport>& r) {
-           json out = result_to_json({r.polytope, std::nullopt, ichm_report(r.report, r.polytope)});
-           out["horizon"] = options.horizon;
-           return out;
-         });
+  options.horizon = a.nonlinear.horizon;
+  const robots::RobotCapacity capacity = robots::robot_capacity(robot, workspace, posture.q, options);
+  const musculoskeletal::Evaluation& e = capacity.evaluation;
+  const robots::RobotLimits& l = robot.limits();
+
+  json result = analysis_result({a.model, robot.name(), "robot"}, posture, robot.tool().frame, e, l.q_min, l.q_max);
+  result["tool_offset"] = vector_to_json(robot.tool().offset);
+  result["dq_min"] = vector_to_json(l.dq_min);
+  result["dq_max"] = vector_to_json(l.dq_max);
+  result["t_min"] = vector_to_json(l.t_min);
+  result["t_max"] = vector_to_json(l.t_max);
+  result["conventions"] = {
+      {"J6", "angular rows first, base frame axes"},
+      {"gravity", "dV/dq: the joint torque that holds the posture (M ddq + c + gravity = t)"},
+      {"limits", "null for an infinite limit"},
+      {"metrics", "in the base frame; polytopes with gravity (t_bias = gravity), ellipsoids centred at 0 "
+                  "without gravity (pycapacity's); the reachable spaces over `horizon` s from rest at q"}};
+  json metrics = robot_metrics(capacity, posture.name, options.horizon);
+  const robots::NonlinearReachableSpace reach = robots::nonlinear_reachable_space(robot, posture.q, a.nonlinear);
+  metrics["nonlinear_reachable_space"] = result_to_json(
+      {reach.polytope, std::nullopt, {{"algorithm", "convex hull of the sampled tool positions"}}});
+  metrics["nonlinear_reachable_space"]["set"] =
+      "conv{x(p) | p sampled in max(q_min, q + dq_min h) <= p <= min(q_max, q + dq_max h)} (forward "
+      "kinematics, h the horizon) [m]";
+  metrics["nonlinear_reachable_space"]["horizon"] = a.nonlinear.horizon;
+  metrics["nonlinear_reachable_space"]["samples"] = reach.points.cols();
+  result["metrics"] = metrics;
+  const std::filesystem::path file = write_analysis(a.out, result);
+
   const std::string linear_summary =
       capacity.reachable_space ? std::to_string(capacity.reachable_space->polytope.num_vertices()) + " vertices, " +
                                      capacity.reachable_space->report.summary()
-                               : capacity.failures.at("reachable_space");
-  const robots::NonlinearReachableSpace reach = robots::nonlinear_reachable_space(robot, q, nonlinear);
-  metrics["nonlinear_reachable_space"] = polytope(reach.polytope, "convex hull of the sampled tool positions");
-  metrics["nonlinear_reachable_space"]["horizon"] = nonlinear.horizon;
-  metrics["nonlinear_reachable_space"]["samples"] = reach.points.cols();
-  result["metrics"] = metrics;
-
-  std::filesystem::create_directories(out_dir);
-  const std::filesystem::path file = std::filesystem::path(out_dir) / "result.json";
-  std::ofstream(file) << result.dump(1) << "\n";
-  std::cout << "robot " << robot.name() << " (" << model << "), " << robot.dof() << " joints, tool on "
-            << robot.tool().frame << "\n  q = " << q.transpose() << "\n  tool position = "
-            << e.position.transpose() << " m\n  reachable space (" << nonlinear.horizon
-            << " s, linearised, ICHM): " << linear_summary << "\n  reachable space (" << nonlinear.horizon
+                               : metrics["reachable_space"]["error"].get<std::string>();
+  std::cout << "robot " << robot.name() << " (" << a.model << "), " << robot.dof() << " joints, tool on "
+            << robot.tool().frame << "\n  q = " << posture.q.transpose() << "\n  tool position = "
+            << e.position.transpose() << " m\n  reachable space (" << a.nonlinear.horizon
+            << " s, linearised, ICHM): " << linear_summary << "\n  reachable space (" << a.nonlinear.horizon
             << " s, non-linear): " << reach.polytope.num_vertices() << " vertices\n  wrote " << file.string()
             << "\n";
   return 0;

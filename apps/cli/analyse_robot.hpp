@@ -4,12 +4,13 @@
 //   capkit analyse --model ROBOT.urdf [--q "v1 v2 ..."] [--base LINK] [--tip LINK]
 //                  [--tool "x y z"] [--horizon T] --out DIR
 //
-// Prints a short summary and writes DIR/result.json: the posture (`coordinates`, `q`), the model
-// quantities at q (`position`, `J` 3 × n, `J6` 6 × n angular rows first, `M`, `gravity`), the limits
-// (`q_min`, `q_max`, `dq_min`, `dq_max`, `t_min`, `t_max`; ±∞ as null) and the robot metrics
-// (`metrics`: each a polytope with `vertices` dim × n, `H`, `d`, `faces` and its report, or an
-// ellipsoid with `center`, `radii`, `rotation` as `capkit solve` writes them). Matrices are lists of
-// rows. Without --q the robot's default posture is used.
+// Prints a short summary and writes DIR/result.json, the capkit-analysis/1 result of a human model's
+// analysis (analysis_result.hpp, docs/analysis.schema.json) for model kind "robot": the posture
+// (`posture`: name, coordinates, q; without --q the robot's default posture), the model quantities
+// at q (`frame` the tip link, `position`, `J`, `J6`, `M`, `gravity`), the limits (`q_min`, `q_max`,
+// `dq_min`, `dq_max`, `t_min`, `t_max`; ±∞ as null), `tool_offset`, and the metrics of
+// robots::robot_capacity under the human metrics' names, plus `reachable_space` (linearised, ICHM)
+// and `nonlinear_reachable_space` (sampled).
 
 #include <string>
 #include <vector>

@@ -16,13 +16,6 @@
 
 namespace capkit::cli {
 namespace {
-nlohmann::json hpsm_report(const HpsmReport& h) {
-  return {{"algorithm", "hpsm"}, {"rank", h.rank}, {"generators", h.generators},
-          {"facet_candidates", h.facet_candidates}};
-}
-nlohmann::json vepoli2_report(const Vepoli2Report& v) {
-  return {{"algorithm", "vepoli2"}, {"candidates", v.candidates}, {"feasible", v.feasible}};
-}
 
 CaseResult polytope_result(Polytope p, nlohmann::json report = nlohmann::json::object()) {
   CaseResult r;
@@ -45,11 +38,11 @@ Eigen::VectorXd arm2(const CaseFile& c, const std::string& name) {
 
 CaseResult hpsm_case(const CaseFile& c) {
   const ZonotopeResult z = hpsm(c.matrix("B"), c.vector("y_min"), c.vector("y_max"));
-  return polytope_result(z.polytope, hpsm_report(z.report));
+  return polytope_result(z.polytope, hpsm_report(z.report, z.polytope));
 }
 CaseResult vepoli2_case(const CaseFile& c) {
   const Vepoli2Result v = vepoli2(c.matrix("A"), c.vector("b_min"), c.vector("b_max"));
-  return polytope_result(v.polytope, vepoli2_report(v.report));
+  return polytope_result(v.polytope, vepoli2_report(v.report, v.polytope));
 }
 CaseResult robot_velocity_polytope_case(const CaseFile& c) {
   return polytope_result(
@@ -94,7 +87,7 @@ CaseResult robot_force_ellipsoid_case(const CaseFile& c) {
 CaseResult human_joint_torques_polytope_case(const CaseFile& c) {
   const CapacityPolytope<HpsmReport> r =
       metrics::human::joint_torques_polytope(c.matrix("N"), c.vector("F_min"), c.vector("F_max"));
-  return polytope_result(r.polytope, hpsm_report(r.report));
+  return polytope_result(r.polytope, hpsm_report(r.report, r.polytope));
 }
 // options.algorithm "hpsm" (the default, exact) or "ichm" (human_acceleration_polytope_ichm_case).
 CaseResult human_acceleration_polytope_case(const CaseFile& c) {
@@ -103,7 +96,7 @@ CaseResult human_acceleration_polytope_case(const CaseFile& c) {
   if (algorithm != "hpsm") throw c.error("options.algorithm", "is '" + algorithm + "', expected 'hpsm' or 'ichm'");
   const CapacityPolytope<HpsmReport> r = metrics::human::acceleration_polytope(
       c.matrix("J"), c.matrix("N"), c.matrix("M"), c.vector("F_min"), c.vector("F_max"));
-  return polytope_result(r.polytope, hpsm_report(r.report));
+  return polytope_result(r.polytope, hpsm_report(r.report, r.polytope));
 }
 CaseResult human_velocity_ellipsoid_case(const CaseFile& c) {
   return ellipsoid_result(metrics::human::velocity_ellipsoid(c.matrix("J"), c.matrix("N"), c.vector("dl_max")));
@@ -182,6 +175,20 @@ std::vector<std::string> case_metric_names() {
   std::vector<std::string> names;
   for (const NamedCaseMetric& m : kCaseMetrics) names.emplace_back(m.name);
   return names;
+}
+
+nlohmann::json hpsm_report(const HpsmReport& h, const Polytope& p) {
+  return {{"algorithm", "hpsm"},          {"rank", h.rank},
+          {"generators", h.generators},   {"facet_candidates", h.facet_candidates},
+          {"vertices", p.num_vertices()}, {"facets", p.H().rows()}};
+}
+
+nlohmann::json vepoli2_report(const Vepoli2Report& v, const Polytope& p) {
+  return {{"algorithm", "vepoli2"},
+          {"candidates", v.candidates},
+          {"feasible", v.feasible},
+          {"vertices", p.num_vertices()},
+          {"facets", p.H().rows()}};
 }
 
 CaseResult solve_case(const CaseFile& file) { return case_metric(file, file.metric())(file); }

@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "capkit/capacity/geometry/ellipsoid.hpp"
+#include "capkit/capacity/algorithms/hpsm.hpp"
 #include "capkit/capacity/algorithms/ichm.hpp"
+#include "capkit/capacity/algorithms/vepoli2.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
 #include "cli/case_file.hpp"
 
@@ -44,6 +46,12 @@ using CaseMetric = CaseResult (*)(const CaseFile& file);
 /// in the hull first in H, then one ± row pair per normal of the hull, conventions.md);
 /// ellipsoid → "center", "radii", "rotation" (columns are the axes); always "report".
 [[nodiscard]] nlohmann::json result_to_json(const CaseResult& result);
+
+/// An HPSM report as JSON ("algorithm": "hpsm", "rank", "generators", "facet_candidates", and the
+/// polytope's "vertices" and "facets"), a VEPOLI² report ("algorithm": "vepoli2", "candidates",
+/// "feasible", "vertices", "facets").
+[[nodiscard]] nlohmann::json hpsm_report(const HpsmReport& report, const Polytope& polytope);
+[[nodiscard]] nlohmann::json vepoli2_report(const Vepoli2Report& report, const Polytope& polytope);
 
 /// An ICHM report as JSON ("algorithm": "ichm", "lp_count", "simplex_iterations",
 /// "tolerance_requested", "tolerance_reached", "converged", "lp_budget_exhausted", "summary",

@@ -266,4 +266,45 @@ TEST(AnalyseCommand, RobotEllipsoidsHaveTheHumanBranchFields) {
       Eigen::JacobiSVD<Eigen::MatrixXd>(numbers(r["t_max"]).cwiseInverse().asDiagonal() * J.transpose()).singularValues();
   EXPECT_TRUE(f.isApprox(sf.cwiseInverse(), 1e-9)) << f.transpose() << " vs " << sf.cwiseInverse().transpose();
 }
+
+// One result layout for both kinds: the shared fields and the six metrics under the same names, each
+// with its set in words and the set's own fields; only the kind-specific fields differ.
+TEST(AnalyseCommand, HumanAndRobotResultsShareTheirLayout) {
+  const auto human_out = std::filesystem::temp_directory_path() / "capkit_analyse_test_layout_human";
+  const auto robot_out = std::filesystem::temp_directory_path() / "capkit_analyse_test_layout_robot";
+  const std::string human = (capkit::testing::source_dir() / "data/models/planar_arm.yaml").string();
+  const std::string robot = (capkit::testing::source_dir() / "data/robots/panda.urdf").string();
+  ASSERT_EQ(analyse({"--model", human, "--out", human_out.string()}).code, 0);
+  ASSERT_EQ(analyse({"--model", robot, "--out", robot_out.string()}).code, 0);
+  const nlohmann::json h = nlohmann::json::parse(std::ifstream(human_out / "result.json"));
+  const nlohmann::json r = nlohmann::json::parse(std::ifstream(robot_out / "result.json"));
+  EXPECT_EQ(h["model"]["kind"], "musculoskeletal");
+  EXPECT_EQ(r["model"]["kind"], "robot");
+  for (const nlohmann::json* result : {&h, &r}) {
+    const nlohmann::json& x = *result;
+    EXPECT_EQ(x["format"], "capkit-analysis/1");
+    for (const char* field : {"model", "posture", "frame", "position", "J", "J6", "M", "gravity", "q_min", "q_max",
+                              "conventions", "metrics"})
+      EXPECT_TRUE(x.contains(field)) << x["model"]["kind"] << " lacks " << field;
+    EXPECT_EQ(x["posture"]["name"], "default");
+    EXPECT_EQ(x["posture"]["coordinates"].size(), x["posture"]["q"].size());
+    for (const char* name : kMetrics) {
+      const nlohmann::json& m = x["metrics"][name];
+      EXPECT_TRUE(m["set"].is_string()) << name;
+      const bool ellipsoid = std::string(name).find("ellipsoid") != std::string::npos;
+      EXPECT_TRUE(m.contains("error") || m.contains(ellipsoid ? "radii" : "vertices")) << name;
+      EXPECT_TRUE(m.contains("error") || m["report"]["algorithm"].is_string()) << name;
+    }
+  }
+  for (const char* field : {"muscles", "l", "N", "F_min", "F_max", "dl_min", "dl_max", "task_space"}) {
+    EXPECT_TRUE(h.contains(field)) << field;
+    EXPECT_FALSE(r.contains(field)) << field;
+  }
+  for (const char* field : {"dq_min", "dq_max", "t_min", "t_max", "tool_offset"}) {
+    EXPECT_TRUE(r.contains(field)) << field;
+    EXPECT_FALSE(h.contains(field)) << field;
+  }
+  EXPECT_TRUE(r["metrics"].contains("reachable_space") && r["metrics"].contains("nonlinear_reachable_space"));
+  EXPECT_FALSE(h["metrics"].contains("reachable_space"));
+}
 #endif

@@ -30,9 +30,14 @@ TEST(AnalyseRobot, WritesTheRobotQuantitiesAndMetrics) {
   Eigen::VectorXd qv(7);
   qv << 0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398;
   const musculoskeletal::Evaluation e = robot.evaluate(qv);
-  EXPECT_EQ(r["kind"], "robot");
-  EXPECT_EQ(r["coordinates"].size(), 7u);
-  EXPECT_EQ(r["coordinates"][0], "panda_joint1");
+  EXPECT_EQ(r["format"], "capkit-analysis/1");
+  EXPECT_EQ(r["model"], nlohmann::json({{"file", kPanda}, {"name", "panda"}, {"kind", "robot"}}));
+  EXPECT_EQ(r["posture"]["name"], "q");
+  EXPECT_EQ(r["posture"]["coordinates"].size(), 7u);
+  EXPECT_EQ(r["posture"]["coordinates"][0], "panda_joint1");
+  EXPECT_EQ(r["posture"]["q"].get<std::vector<double>>(), std::vector<double>(qv.data(), qv.data() + 7));
+  EXPECT_EQ(r["frame"], "panda_link8");
+  EXPECT_EQ(r["tool_offset"], nlohmann::json({0, 0, 0.1}));
   ASSERT_EQ(r["J"].size(), 3u);
   ASSERT_EQ(r["J6"].size(), 6u);
   for (int i = 0; i < 3; ++i)
@@ -90,7 +95,8 @@ TEST(AnalyseRobot, TheAnalyseCommandDispatchesUrdfModelsToTheRobotBranch) {
   ASSERT_EQ(analyse_robot(with_out(direct)), 0);
   std::ifstream a(via_command / "result.json"), b(direct / "result.json");
   const nlohmann::json ra = nlohmann::json::parse(a), rb = nlohmann::json::parse(b);
-  EXPECT_EQ(ra["kind"], "robot");
+  EXPECT_EQ(ra["model"]["kind"], "robot");
+  EXPECT_EQ(ra["posture"]["name"], "default");
   EXPECT_EQ(ra["J"], rb["J"]);
   EXPECT_EQ(ra["M"], rb["M"]);
   EXPECT_EQ(ra["t_max"], rb["t_max"]);
