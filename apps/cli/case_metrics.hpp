@@ -1,28 +1,23 @@
 #pragma once
 // The metrics that `capkit solve` and `capkit cases` can compute, by the `metric` name of a
-// capkit-case/1 file. Each metric lives with the code it calls and registers itself statically
-// (the apps are an object library, so every registration is linked in):
-//
-//   static const bool registered = capkit::app::register_case_metric(
-//       "human.force_polytope", [](const capkit::app::CaseFile& c) { ...; return result; });
-//
-// case_metrics.cpp registers hpsm, vepoli2, robot.* and the HPSM-based human.* metrics; the ICHM
-// metrics register themselves from their own file. A metric with an `algorithm` option may
-// delegate: human.acceleration_polytope with algorithm "ichm" calls the metric registered as
-// "human.acceleration_polytope.ichm".
+// capkit-case/1 file. All of them are listed in one table, kCaseMetrics in case_metrics.cpp
+// (metric name → function); the ICHM metrics' functions are in case_metrics_ichm.hpp. A metric with
+// an `algorithm` option chooses there: human.acceleration_polytope is HPSM by default and ICHM with
+// algorithm "ichm".
 
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "capkit/capacity/geometry/ellipsoid.hpp"
+#include "capkit/capacity/algorithms/hpsm.hpp"
 #include "capkit/capacity/algorithms/ichm.hpp"
+#include "capkit/capacity/algorithms/vepoli2.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
-#include "capkit/case_file.hpp"
+#include "cli/case_file.hpp"
 
-namespace capkit::app {
+namespace capkit::cli {
 
 /// What a metric computed: a polytope or an ellipsoid, and a report (metric-specific fields such as
 /// "lp_count", "tolerance_reached", "vertices").
@@ -32,24 +27,31 @@ struct CaseResult {
   nlohmann::json report = nlohmann::json::object();
 };
 
-using CaseMetric = std::function<CaseResult(const CaseFile&)>;
+/// A metric: reads the file's inputs and options, computes the set.
+using CaseMetric = CaseResult (*)(const CaseFile& file);
 
-/// Registers `metric` under `name` (a later registration of the same name replaces it).
-bool register_case_metric(const std::string& name, CaseMetric metric);
-/// The metric registered as `name`. @throws CaseError naming the file's field 'metric' and listing
-/// the known metrics.
-[[nodiscard]] const CaseMetric& case_metric(const CaseFile& file, const std::string& name);
-/// Whether a metric of that name is registered.
+/// The metric called `name`. @throws CaseError naming the file's field 'metric' and listing the
+/// known metrics.
+[[nodiscard]] CaseMetric case_metric(const CaseFile& file, const std::string& name);
+/// Whether capkit knows a metric of that name.
 [[nodiscard]] bool has_case_metric(const std::string& name);
-/// The registered names, sorted.
+/// The known names, sorted.
 [[nodiscard]] std::vector<std::string> case_metric_names();
 
 /// Runs the file's metric.
 [[nodiscard]] CaseResult solve_case(const CaseFile& file);
 
-/// The result as JSON: polytope → "vertices" (dim × n, list of rows), "H", "d", "faces" (k × 3);
+/// The result as JSON: polytope → "vertices" (dim × n, list of rows), "H", "d", "faces" (k × 3),
+/// "affine_dimension" (k = dim of its affine hull: a flat set of dimension k < dim has its facets
+/// in the hull first in H, then one ± row pair per normal of the hull, conventions.md);
 /// ellipsoid → "center", "radii", "rotation" (columns are the axes); always "report".
 [[nodiscard]] nlohmann::json result_to_json(const CaseResult& result);
+
+/// An HPSM report as JSON ("algorithm": "hpsm", "rank", "generators", "facet_candidates", and the
+/// polytope's "vertices" and "facets"), a VEPOLI² report ("algorithm": "vepoli2", "candidates",
+/// "feasible", "vertices", "facets").
+[[nodiscard]] nlohmann::json hpsm_report(const HpsmReport& report, const Polytope& polytope);
+[[nodiscard]] nlohmann::json vepoli2_report(const Vepoli2Report& report, const Polytope& polytope);
 
 /// An ICHM report as JSON ("algorithm": "ichm", "lp_count", "simplex_iterations",
 /// "tolerance_requested", "tolerance_reached", "converged", "lp_budget_exhausted", "summary",
@@ -64,4 +66,4 @@ bool register_case_metric(const std::string& name, CaseMetric metric);
 [[nodiscard]] std::optional<double> relative_distance_to_reference(const CaseFile& file,
                                                                    const CaseResult& result);
 
-}  // namespace capkit::app
+}  // namespace capkit::cli

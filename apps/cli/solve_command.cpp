@@ -1,17 +1,17 @@
 // `capkit solve FILE.json [--out RESULT.json]`: computes one capkit-case/1 problem and writes the
-// result JSON (vertices dim × n, H, d, faces, report; or center, radii, rotation) to RESULT.json
-// or stdout.
+// result JSON (vertices dim × n, H, d, faces, affine_dimension, report; or center, radii, rotation)
+// to RESULT.json or stdout.
 #include <chrono>
 #include <fstream>
 #include <iostream>
 
-#include "capkit/case_file.hpp"
-#include "capkit/case_metrics.hpp"
-#include "capkit/command.hpp"
+#include "cli/case_file.hpp"
+#include "cli/case_metrics.hpp"
+#include "cli/command.hpp"
 
-namespace capkit::app {
-namespace {
-int run(const std::vector<std::string>& args) {
+namespace capkit::cli {
+
+int solve(const std::vector<std::string>& args) {
   std::string input, output;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--out") {
@@ -45,9 +45,5 @@ int run(const std::vector<std::string>& args) {
   }
   return 0;
 }
-const bool registered = register_command(
-    {"solve", "solve FILE.json [--out RESULT.json]",
-     "solve one capkit-case/1 problem; the result JSON (vertices, H, d, faces, report) to stdout or RESULT.json",
-     &run});
-}  // namespace
-}  // namespace capkit::app
+
+}  // namespace capkit::cli

@@ -1,0 +1,36 @@
+#pragma once
+// The `capkit` subcommands. Every one is listed, with its usage and summary, in the table of
+// commands.cpp; run_main dispatches to it. An entry point receives the arguments after the
+// subcommand name and returns the exit code; it throws UsageError for a bad command line (printed
+// with the usage, exit code 2) and capkit's exceptions for bad files (exit code 1).
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace capkit::cli {
+
+struct Command {
+  const char* name;
+  const char* usage;    ///< e.g. "solve FILE.json [--out RESULT.json]"
+  const char* summary;  ///< one line for `capkit --help`
+  int (*run)(const std::vector<std::string>& args);
+};
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Runs `capkit <args...>`: dispatches to the subcommand, reports errors, returns the exit code.
+int run_main(const std::vector<std::string>& args);
+
+// The entry points, one file each (<name>_command.cpp).
+int analyse(const std::vector<std::string>& args);
+int solve(const std::vector<std::string>& args);
+int cases(const std::vector<std::string>& args);
+#ifdef CAPKIT_WITH_ROBOTS
+int compare(const std::vector<std::string>& args);
+#endif
+
+}  // namespace capkit::cli
