@@ -4,12 +4,12 @@
 
 #include <limits>
 
-#include "lp_test_support.hpp"
+#include "error_message.hpp"
 
 namespace capkit {
 namespace {
 
-using testing::invalid_argument_message;
+using testing::message_of;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -28,7 +28,7 @@ TEST(LinearProgram, HoldsTheFeasibleSetAndMeasuresViolations) {
   // Row 0: activity 3 against the equality 1 → (3 − 1) / (1 + 1) = 1; column 1 above 1 by 1.5 →
   // 1.5 / 2 = 0.75; row 1: 2.5 − 1 = 1.5 ≤ 2.
   EXPECT_DOUBLE_EQ(lp.max_relative_violation(Eigen::Vector3d(0.5, 2.5, -1)), 1.0);
-  EXPECT_EQ(invalid_argument_message([&] { (void)lp.max_relative_violation(Eigen::Vector2d(0, 0)); }),
+  EXPECT_EQ(message_of([&] { (void)lp.max_relative_violation(Eigen::Vector2d(0, 0)); }),
             "LinearProgram::max_relative_violation: argument 'x' has size 2, expected 3");
 }
 
@@ -49,32 +49,32 @@ TEST(LinearProgram, StacksEqualitiesAndInequalities) {
       Eigen::MatrixXd(0, 2), Eigen::VectorXd(0), Eigen::MatrixXd(0, 2), Eigen::VectorXd(0), lo, hi);
   EXPECT_EQ(box.num_rows(), 0);
   const std::string where = "LinearProgram::from_equalities_and_inequalities: argument ";
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(message_of([&] {
               (void)LinearProgram::from_equalities_and_inequalities(Eigen::MatrixXd::Ones(1, 3),
                                                                     b_eq, G, h, lo, hi);
             }),
             where + "'A_eq' is 1x3, expected 1x2 (the size of col_lower)");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(message_of([&] {
               (void)LinearProgram::from_equalities_and_inequalities(A_eq, b_eq, G.leftCols(1), h,
                                                                     lo, hi);
             }),
             where + "'G' is 2x1, expected 2x2 (the size of col_lower)");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(message_of([&] {
               (void)LinearProgram::from_equalities_and_inequalities(A_eq, Eigen::Vector2d(1, 1), G,
                                                                     h, lo, hi);
             }),
             where + "'b_eq' has size 2, expected 1 (the rows of A_eq)");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(message_of([&] {
               (void)LinearProgram::from_equalities_and_inequalities(
                   A_eq, b_eq, G, Eigen::VectorXd::Ones(3), lo, hi);
             }),
             where + "'h' has size 3, expected 2 (the rows of G)");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(message_of([&] {
               (void)LinearProgram::from_equalities_and_inequalities(
                   A_eq, Eigen::VectorXd::Constant(1, kInf), G, h, lo, hi);
             }),
             where + "'b_eq' has a non-finite entry inf at (0, 0), expected finite numbers");
-  EXPECT_EQ(invalid_argument_message([&] {
+  EXPECT_EQ(message_of([&] {
               (void)LinearProgram::from_equalities_and_inequalities(
                   A_eq, b_eq, G, Eigen::Vector2d(1, -kInf), lo, hi);
             }),
@@ -87,7 +87,7 @@ TEST(LinearProgram, RejectsMalformedDataNamingArgumentAndIndex) {
   const Eigen::Vector3d cl(0, 0, 0), cu(1, 1, 1);
   auto message = [](const Eigen::MatrixXd& a, const Eigen::VectorXd& r_lo, const Eigen::VectorXd& r_hi,
                     const Eigen::VectorXd& c_lo, const Eigen::VectorXd& c_hi) {
-    return invalid_argument_message([&] { LinearProgram(a, r_lo, r_hi, c_lo, c_hi); });
+    return message_of([&] { LinearProgram(a, r_lo, r_hi, c_lo, c_hi); });
   };
   EXPECT_EQ(message(Eigen::MatrixXd(2, 0), rl, ru, Eigen::VectorXd(0), Eigen::VectorXd(0)),
             "LinearProgram: argument 'A' has 0 columns, expected at least one variable");
@@ -131,35 +131,6 @@ TEST(LinearProgram, StatusesHaveNames) {
   EXPECT_EQ(to_string(LpStatus::unbounded), "unbounded");
   EXPECT_EQ(to_string(LpStatus::iteration_limit), "iteration_limit");
   EXPECT_EQ(to_string(LpStatus::numerical_failure), "numerical_failure");
-}
-
-TEST(LinearProgram, BasisChecksNameTheProblem) {
-  Eigen::MatrixXd A(1, 2);
-  A << 1, 1;
-  const LinearProgram lp(A, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1),
-                         Eigen::Vector2d(0, -kInf), Eigen::Vector2d(1, kInf));
-  using S = VariableStatus;
-  auto message = [&](const LpBasis& basis) {
-    return invalid_argument_message([&] { detail::check_basis("f", "warm_start", lp, basis); });
-  };
-  EXPECT_EQ(message(LpBasis{{S::basic, S::at_zero}, {S::at_lower}}), "(no exception)");
-  EXPECT_EQ(message(LpBasis{{S::basic}, {S::at_lower}}),
-            "f: argument 'warm_start' has 1 column and 1 row statuses, expected 2 and 1 (the size "
-            "of the LinearProgram)");
-  EXPECT_EQ(message(LpBasis{{S::basic, S::at_upper}, {S::at_lower}}),
-            "f: argument 'warm_start' puts column 1 at a bound it does not have (lower -inf, upper "
-            "inf)");
-  EXPECT_EQ(message(LpBasis{{S::at_zero, S::basic}, {S::at_lower}}),
-            "f: argument 'warm_start' puts column 0 at a bound it does not have (lower 0, upper 1)");
-  EXPECT_EQ(message(LpBasis{{S::at_lower, S::at_zero}, {S::basic}}), "(no exception)");
-  EXPECT_EQ(message(LpBasis{{S::basic, S::basic}, {S::at_upper}}),
-            "f: argument 'warm_start' has 2 basic entries, expected 1 (the rows of A)");
-  EXPECT_EQ(invalid_argument_message(
-                [&] { detail::check_objective("f", lp, Eigen::Vector3d(1, 2, 3)); }),
-            "f: argument 'c' has size 3, expected 2 (the variables of the LinearProgram)");
-  EXPECT_EQ(invalid_argument_message(
-                [&] { detail::check_objective("f", lp, Eigen::Vector2d(1, kNaN)); }),
-            "f: argument 'c' has a non-finite entry nan at (1, 0), expected finite numbers");
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
 #pragma once
-// Test helpers shared by the LP solver tests: a brute-force vertex-enumeration oracle and
-// exception-message capture.
+// Test helpers shared by the LP solver tests: a brute-force vertex-enumeration oracle, random
+// (generic, degenerate, partly free) programs and objectives, and scale-free error measures.
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -11,20 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/lp/linear_program.hpp"
 
 namespace capkit::testing {
-
-template <class F>
-std::string invalid_argument_message(F&& f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
 
 /// max cᵀx over a bounded LinearProgram by enumerating every choice of n linearly independent
 /// active bounds (rows or columns at a finite lower or upper bound): the maximum over the feasible
@@ -148,6 +138,91 @@ inline Eigen::VectorXd random_direction(std::mt19937& rng, Eigen::Index n) {
   Eigen::VectorXd c(n);
   for (Eigen::Index j = 0; j < n; ++j) c(j) = normal(rng);
   return c;
+}
+
+/// A feasible degenerate LP: small integer data, some zero-width boxes, duplicated (possibly
+/// scaled) rows (rank-deficient A), and rows through one vertex of the box (a degenerate vertex).
+inline LinearProgram random_degenerate_program(std::mt19937& rng, Eigen::Index n, Eigen::Index m) {
+  std::uniform_int_distribution<int> entry(-1, 2), coin(0, 1), die(0, 9);
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::MatrixXd A(m, n);
+  Eigen::VectorXd lower(n), upper(n), corner(n), row_lower(m), row_upper(m);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    lower(j) = -coin(rng);
+    const int kind = die(rng);
+    upper(j) = kind < 2 ? lower(j) : (kind < 6 ? lower(j) + 1 : 1.0);  // some zero-width boxes
+    corner(j) = coin(rng) ? upper(j) : lower(j);                        // a vertex of the box
+  }
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const int kind = die(rng);
+    if (i > 0 && kind < 3) {  // a duplicated (possibly scaled) row: rank-deficient rows
+      std::uniform_int_distribution<Eigen::Index> pick(0, i - 1);
+      const Eigen::Index k = pick(rng);
+      const double f = coin(rng) ? 1.0 : 2.0;
+      A.row(i) = f * A.row(k);
+      row_lower(i) = f * row_lower(k);
+      row_upper(i) = f * row_upper(k);
+      continue;
+    }
+    for (Eigen::Index j = 0; j < n; ++j) A(i, j) = entry(rng) == 2 ? 0.0 : entry(rng);
+    const double through = A.row(i).dot(corner);  // rows through the corner: degenerate vertex
+    row_lower(i) = kind < 6 ? through : (kind < 8 ? -inf : through - 1.0);
+    row_upper(i) = kind < 6 ? through : (kind < 8 ? through : inf);
+  }
+  return LinearProgram(A, row_lower, row_upper, lower, upper);
+}
+
+/// An objective with ties for a degenerate program: parallel to a row normal (a whole face is
+/// optimal), small integers (ties everywhere) or, else, a random direction.
+inline Eigen::VectorXd random_degenerate_objective(std::mt19937& rng, const LinearProgram& lp) {
+  std::uniform_int_distribution<int> die(0, 9), small(-1, 1);
+  const Eigen::Index n = lp.num_variables();
+  const int kind = die(rng);
+  if (kind < 3 && lp.num_rows() > 0) {
+    std::uniform_int_distribution<Eigen::Index> pick(0, lp.num_rows() - 1);
+    return lp.A().row(pick(rng)).transpose();
+  }
+  if (kind < 6) {
+    Eigen::VectorXd c(n);
+    for (Eigen::Index j = 0; j < n; ++j) c(j) = small(rng);
+    return c;
+  }
+  return random_direction(rng, n);
+}
+
+/// The magnitude an objective value is compared against: Σ |c_j| · (|x_j| + finite |bounds|).
+inline double objective_scale(const LinearProgram& lp, const Eigen::VectorXd& c,
+                              const Eigen::VectorXd& x) {
+  double s = 0.0;
+  for (Eigen::Index j = 0; j < c.size(); ++j) {
+    double b = std::abs(x(j));
+    for (double v : {lp.col_lower()(j), lp.col_upper()(j)})
+      if (std::isfinite(v)) b = std::max(b, std::abs(v));
+    s += std::abs(c(j)) * b;
+  }
+  return s;
+}
+
+/// Largest violation of any bound by x, relative to the magnitude of its terms: Σ_j |A_ij| m_j for
+/// row i, m_j for column j, where m_j = max(|x_j|, finite |bounds of x_j|). Scale-free.
+inline double scaled_violation(const LinearProgram& lp, const Eigen::VectorXd& x) {
+  Eigen::VectorXd size = x.cwiseAbs();
+  for (Eigen::Index j = 0; j < x.size(); ++j)
+    for (double b : {lp.col_lower()(j), lp.col_upper()(j)})
+      if (std::isfinite(b)) size(j) = std::max(size(j), std::abs(b));
+  double worst = 0.0;
+  auto account = [&worst](double v, double lower, double upper, double magnitude) {
+    if (magnitude == 0.0) magnitude = 1.0;
+    if (v < lower) worst = std::max(worst, (lower - v) / magnitude);
+    if (v > upper) worst = std::max(worst, (v - upper) / magnitude);
+  };
+  const Eigen::VectorXd activity = lp.A() * x;
+  const Eigen::VectorXd magnitude = lp.A().cwiseAbs() * size;
+  for (Eigen::Index i = 0; i < lp.num_rows(); ++i)
+    account(activity(i), lp.row_lower()(i), lp.row_upper()(i), magnitude(i));
+  for (Eigen::Index j = 0; j < lp.num_variables(); ++j)
+    account(x(j), lp.col_lower()(j), lp.col_upper()(j), size(j));
+  return worst;
 }
 
 }  // namespace capkit::testing

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
+#include "lp/lp_checks.hpp"
 #include "lp/lp_scaling.hpp"
 
 namespace capkit {
@@ -35,7 +36,6 @@ enum class Outcome { optimal, infeasible, unbounded, iteration_limit, singular }
 }  // namespace
 
 struct BoundedSimplex::Impl {
-  LinearProgram program;
   LpOptions options;
   detail::ScaledProgram scaled;
   Eigen::Index n, m, N;        // variables, rows, variables + slacks
@@ -79,9 +79,8 @@ struct BoundedSimplex::Impl {
   } warm_factor;
   bool factor_is_warm = false;  // lu is warm_factor.lu (no refactorisation since)
 
-  Impl(LinearProgram p, LpOptions o)
-      : program(std::move(p)),
-        options(o),
+  Impl(const LinearProgram& program, const LpOptions& o)
+      : options(o),
         scaled(program),
         n(program.num_variables()),
         m(program.num_rows()),
@@ -295,47 +294,154 @@ struct BoundedSimplex::Impl {
     return worst;
   }
 
+  // Phase 1's basic costs: −1 below its lower bound, +1 above its upper bound, 0 within (ptol).
+  // False if every basic variable is within its bounds.
+  bool set_phase_one_costs() {
+    const double ptol = options.primal_tolerance;
+    bool infeasible = false;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const Eigen::Index k = head_of(i);
+      cost_basic(i) = z(k) < lower(k) - ptol ? -1.0 : (z(k) > upper(k) + ptol ? 1.0 : 0.0);
+      infeasible = infeasible || cost_basic(i) != 0.0;
+    }
+    return infeasible;
+  }
+
+  void set_phase_two_costs() {
+    for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
+  }
+
+  // The reduced costs for cost_basic (phase 1: −Wᵀπ; phase 2: cost − Wᵀπ) and their pricing
+  // scores: how much a nonbasic variable improves the objective per unit in an allowed direction.
+  void price(bool phase1) {
+    compute_dual();
+    multiply(reduced, Wt, dual);
+    if (phase1)
+      reduced = -reduced;
+    else
+      reduced = cost - reduced;
+    score.noalias() = may_increase.cwiseProduct(-reduced).cwiseMax(may_decrease.cwiseProduct(reduced));
+  }
+
+  // The entering variable after price(): Dantzig's largest score, or Bland's smallest index
+  // (after a run of degenerate pivots); −1 if no score exceeds the dual tolerance.
+  [[nodiscard]] Eigen::Index entering_variable(bool bland) const {
+    const double dtol = options.dual_tolerance;
+    if (bland) {
+      for (Eigen::Index k = 0; k < N; ++k)
+        if (score(k) > dtol) return k;
+      return -1;
+    }
+    Eigen::Index best = 0;
+    return N > 0 && score.maxCoeff(&best) > dtol ? best : -1;
+  }
+
+  // The outcome of a primal ratio test: a step of `length` along the entering direction, then
+  // the basic variable of `leaving_row` leaves at `target` (leaving_row < 0: a bound flip of the
+  // entering variable). `unbounded`: nothing blocks and the entering range is infinite.
+  struct Step {
+    double length = 0.0;
+    Eigen::Index leaving_row = -1;
+    double target = 0.0;
+    bool unbounded = false;
+  };
+
+  // Harris's two-pass ratio test for z_entering moving in `direction`, alpha = B⁻¹ W_entering.
+  // Pass 1: the largest step keeping every basic variable within ptol of its bounds. A bound flip
+  // when the entering range is no longer; else pass 2: among the rows blocking before that step,
+  // the largest pivot (Bland: the smallest ratio, ties to the smallest variable index).
+  [[nodiscard]] Step ratio_test(bool phase1, bool bland, Eigen::Index entering,
+                                double direction) const {
+    const double ptol = options.primal_tolerance;
+    double step_bound = kInf;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const double rate = -direction * alpha(i);  // d z_B(i) / d step
+      if (std::abs(alpha(i)) <= kPivotTolerance) continue;
+      const Eigen::Index k = head[static_cast<std::size_t>(i)];
+      const double target = blocking_bound(phase1, rate, k, ptol);
+      if (!std::isfinite(target)) continue;
+      const double room = rate < 0.0 ? z(k) - target : target - z(k);
+      step_bound = std::min(step_bound, std::max(0.0, room + ptol) / std::abs(rate));
+    }
+    Step step;
+    const double range = upper(entering) - lower(entering);
+    if (range <= step_bound) {
+      step.length = range;  // bound flip
+      step.unbounded = !std::isfinite(range);
+      return step;
+    }
+    double best_pivot = 0.0, best_ratio = kInf;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const double rate = -direction * alpha(i);
+      if (std::abs(alpha(i)) <= kPivotTolerance) continue;
+      const Eigen::Index k = head[static_cast<std::size_t>(i)];
+      const double target = blocking_bound(phase1, rate, k, ptol);
+      if (!std::isfinite(target)) continue;
+      const double ratio = std::max(0.0, (target - z(k)) / rate);
+      if (ratio > step_bound) continue;
+      const bool better =
+          bland ? (ratio < best_ratio - 1e-12 ||
+                   (ratio <= best_ratio + 1e-12 && step.leaving_row >= 0 &&
+                    k < head[static_cast<std::size_t>(step.leaving_row)]))
+                : std::abs(alpha(i)) > best_pivot;
+      if (step.leaving_row < 0 || better) {
+        step.leaving_row = i;
+        step.target = target;
+        best_pivot = std::abs(alpha(i));
+        best_ratio = ratio;
+      }
+    }
+    step.length = best_ratio;
+    return step;
+  }
+
+  // z_entering += direction · step; the basic variables follow (z_B −= direction · step · alpha).
+  void move(Eigen::Index entering, double direction, double step) {
+    for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) -= direction * alpha(i) * step;
+    z(entering) += direction * step;
+    fresh = false;
+  }
+
+  enum class Exchange { updated, refactorised, singular };
+
+  // The basis exchange after move(): the basic variable of row r leaves at `target`, `entering`
+  // takes its row; product-form update of the inverse (alpha = B⁻¹ W_entering, `largest_alpha`
+  // its largest magnitude), or a fresh LU every refactorization_interval updates and after a
+  // small pivot.
+  Exchange exchange(Eigen::Index r, Eigen::Index entering, double target, double largest_alpha) {
+    const Eigen::Index leaving = head_of(r);
+    set_status(leaving, target == lower(leaving) ? VariableStatus::at_lower : VariableStatus::at_upper);
+    z(leaving) = target;
+    set_status(entering, VariableStatus::basic);
+    head_of(r) = entering;
+    const double pivot = alpha(r);
+    Binv.row(r) /= pivot;
+    for (Eigen::Index i = 0; i < m; ++i)
+      if (i != r && alpha(i) != 0.0) Binv.row(i) -= alpha(i) * Binv.row(r);
+    ++updates;
+    if (!(updates >= options.refactorization_interval || std::abs(pivot) < 1e-7 * largest_alpha))
+      return Exchange::updated;
+    return refactor() ? Exchange::refactorised : Exchange::singular;
+  }
+
   // One phase of the primal simplex: minimises Σ infeasibilities (phase1) or cost·z.
   Outcome iterate(bool phase1, int& iterations) {
-    const double ptol = options.primal_tolerance, dtol = options.dual_tolerance;
     int degenerate_run = 0;
     while (true) {
-      if (phase1) {
-        bool infeasible = false;
-        for (Eigen::Index i = 0; i < m; ++i) {
-          const Eigen::Index k = head_of(i);
-          cost_basic(i) = z(k) < lower(k) - ptol ? -1.0 : (z(k) > upper(k) + ptol ? 1.0 : 0.0);
-          infeasible = infeasible || cost_basic(i) != 0.0;
-        }
-        if (!infeasible) {
-          if (fresh) return Outcome::optimal;
-          recompute_basic_values();  // confirm on fresh values
-          continue;
-        }
-      } else {
-        for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
+      if (phase1 && !set_phase_one_costs()) {
+        if (fresh) return Outcome::optimal;
+        recompute_basic_values();  // confirm on fresh values
+        continue;
       }
-      compute_dual();
-      multiply(reduced, Wt, dual);
-      if (phase1)
-        reduced = -reduced;
-      else
-        reduced = cost - reduced;
-      // Entering variable: Dantzig's largest |d_j|, or Bland's smallest index after degeneracy.
+      if (!phase1) set_phase_two_costs();
+      price(phase1);
       const bool bland = degenerate_run >= kDegenerateRunBeforeBland;
-      score.noalias() = may_increase.cwiseProduct(-reduced).cwiseMax(may_decrease.cwiseProduct(reduced));
-      Eigen::Index entering = -1;
-      if (bland) {
-        for (Eigen::Index k = 0; k < N && entering < 0; ++k)
-          if (score(k) > dtol) entering = k;
-      } else if (N > 0) {
-        Eigen::Index best = 0;
-        if (score.maxCoeff(&best) > dtol) entering = best;
-      }
+      const Eigen::Index entering = entering_variable(bland);
       if (entering < 0) {
         // Optimal on fresh values; phase 2 reports lost feasibility (drift) as infeasible.
         if (fresh)
-          return phase1 || primal_infeasibility() > ptol ? Outcome::infeasible : Outcome::optimal;
+          return phase1 || primal_infeasibility() > options.primal_tolerance ? Outcome::infeasible
+                                                                             : Outcome::optimal;
         recompute_basic_values();  // confirm on fresh values
         continue;
       }
@@ -344,88 +450,60 @@ struct BoundedSimplex::Impl {
       const double direction = reduced(entering) < 0.0 ? 1.0 : -1.0;
       ensure_inverse();
       multiply(alpha, Binv, W.col(entering));
-      // Harris pass 1: the largest step keeping every basic variable within ptol of its bounds.
-      double step_bound = kInf;
-      for (Eigen::Index i = 0; i < m; ++i) {
-        const double rate = -direction * alpha(i);  // d z_B(i) / d step
-        if (std::abs(alpha(i)) <= kPivotTolerance) continue;
-        const Eigen::Index k = head_of(i);
-        const double target = blocking_bound(phase1, rate, k, ptol);
-        if (!std::isfinite(target)) continue;
-        const double room = rate < 0.0 ? z(k) - target : target - z(k);
-        step_bound = std::min(step_bound, std::max(0.0, room + ptol) / std::abs(rate));
-      }
-      const double range = upper(entering) - lower(entering);
-      double step;
-      Eigen::Index leaving_row = -1;
-      double leaving_target = 0.0;
-      if (range <= step_bound) {
-        if (!std::isfinite(range)) return phase1 ? Outcome::singular : Outcome::unbounded;
-        step = range;  // bound flip
-      } else {
-        // Pass 2: among the rows blocking before step_bound, the largest pivot (Bland: the
-        // smallest ratio, ties to the smallest variable index).
-        double best_pivot = 0.0, best_ratio = kInf;
-        for (Eigen::Index i = 0; i < m; ++i) {
-          const double rate = -direction * alpha(i);
-          if (std::abs(alpha(i)) <= kPivotTolerance) continue;
-          const Eigen::Index k = head_of(i);
-          const double target = blocking_bound(phase1, rate, k, ptol);
-          if (!std::isfinite(target)) continue;
-          const double ratio = std::max(0.0, (target - z(k)) / rate);
-          if (ratio > step_bound) continue;
-          const bool better =
-              bland ? (ratio < best_ratio - 1e-12 ||
-                       (ratio <= best_ratio + 1e-12 && leaving_row >= 0 && k < head_of(leaving_row)))
-                    : std::abs(alpha(i)) > best_pivot;
-          if (leaving_row < 0 || better) {
-            leaving_row = i;
-            leaving_target = target;
-            best_pivot = std::abs(alpha(i));
-            best_ratio = ratio;
-          }
-        }
-        step = best_ratio;
-      }
-      // Move: z_entering += direction · step, z_B += rate · step.
-      for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) -= direction * alpha(i) * step;
-      z(entering) += direction * step;
-      fresh = false;
+      const Step step = ratio_test(phase1, bland, entering, direction);
+      if (step.unbounded) return phase1 ? Outcome::singular : Outcome::unbounded;
+      move(entering, direction, step.length);
       const double largest_alpha = m > 0 ? alpha.cwiseAbs().maxCoeff() : 0.0;
-      degenerate_run = step * (1.0 + largest_alpha) <= 1e-12 ? degenerate_run + 1 : 0;
-      if (leaving_row < 0) {
+      degenerate_run = step.length * (1.0 + largest_alpha) <= 1e-12 ? degenerate_run + 1 : 0;
+      if (step.leaving_row < 0) {  // bound flip
         set_status(entering, direction > 0 ? VariableStatus::at_upper : VariableStatus::at_lower);
         z(entering) = nonbasic_value(entering);
         continue;
       }
-      const Eigen::Index leaving = head_of(leaving_row);
-      set_status(leaving, leaving_target == lower(leaving) ? VariableStatus::at_lower
-                                                           : VariableStatus::at_upper);
-      z(leaving) = leaving_target;
-      set_status(entering, VariableStatus::basic);
-      head_of(leaving_row) = entering;
-      // Product-form update of the inverse.
-      const double pivot = alpha(leaving_row);
-      Binv.row(leaving_row) /= pivot;
-      for (Eigen::Index i = 0; i < m; ++i)
-        if (i != leaving_row && alpha(i) != 0.0) Binv.row(i) -= alpha(i) * Binv.row(leaving_row);
-      ++updates;
-      if (updates >= options.refactorization_interval ||
-          std::abs(pivot) < 1e-7 * largest_alpha) {
-        if (!refactor()) return Outcome::singular;
-      }
+      if (exchange(step.leaving_row, entering, step.target, largest_alpha) == Exchange::singular)
+        return Outcome::singular;
     }
   }
 
   // Reduced costs of the phase 2 cost for the current basis; true if it is dual feasible (no
   // nonbasic variable may move in an allowed direction with a reduced cost beyond the tolerance).
   bool dual_feasible() {
-    for (Eigen::Index i = 0; i < m; ++i) cost_basic(i) = cost(head_of(i));
-    compute_dual();
-    multiply(reduced, Wt, dual);
-    reduced = cost - reduced;
-    score.noalias() = may_increase.cwiseProduct(-reduced).cwiseMax(may_decrease.cwiseProduct(reduced));
+    set_phase_two_costs();
+    price(false);
     return N == 0 || score.maxCoeff() <= options.dual_tolerance;
+  }
+
+  // The dual simplex's leaving row: the basic variable with the largest bound violation beyond
+  // ptol, and the bound it leaves at; −1 when none.
+  [[nodiscard]] Eigen::Index dual_leaving_row(double& target) const {
+    Eigen::Index r = -1;
+    double worst = options.primal_tolerance;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const Eigen::Index k = head[static_cast<std::size_t>(i)];
+      if (lower(k) - z(k) > worst) worst = lower(k) - z(k), r = i, target = lower(k);
+      if (z(k) - upper(k) > worst) worst = z(k) - upper(k), r = i, target = upper(k);
+    }
+    return r;
+  }
+
+  // The dual simplex's entering variable for leaving row r, whose basic variable must move up
+  // (sense +1) or down (−1); row_alpha = row r of B⁻¹W. Variable j may enter moving in direction
+  // sign(−sense α_rj) (which moves z_leaving towards its target) if its status allows that
+  // direction; its dual slack is direction · d_j ≥ 0. Harris's two passes: the largest dual step
+  // keeping every reduced cost within dtol of its sign, then among the ratios within it the
+  // largest |α_rj|. −1 if no variable can repair row r.
+  [[nodiscard]] Eigen::Index dual_entering_variable(double sense) const {
+    const double dtol = options.dual_tolerance;
+    const auto rate = (-sense * row_alpha).array();
+    const auto magnitude = row_alpha.array().abs();
+    const auto allowed = (rate > kPivotTolerance).select(may_increase.array(), 0.0) +
+                         (rate < -kPivotTolerance).select(may_decrease.array(), 0.0);
+    const auto slack = (rate > 0).select(reduced.array(), -reduced.array()).max(0.0);
+    const double step_bound = (allowed > 0).select((slack + dtol) / magnitude, kInf).minCoeff();
+    Eigen::Index entering = -1;
+    const double best_pivot =
+        (allowed > 0 && slack / magnitude <= step_bound).select(magnitude, -1.0).maxCoeff(&entering);
+    return best_pivot > 0 ? entering : -1;
   }
 
   // The dual simplex from a dual feasible basis (a warm start for other row bounds; `reduced`
@@ -436,16 +514,10 @@ struct BoundedSimplex::Impl {
   // pivots, the iteration limit — returns singular and leaves the basis to the primal phase 1
   // (which decides infeasibility).
   Outcome dual_iterate(int& iterations) {
-    const double ptol = options.primal_tolerance, dtol = options.dual_tolerance;
     int degenerate_run = 0;
     while (true) {
-      Eigen::Index r = -1;
-      double worst = ptol, target = 0.0;
-      for (Eigen::Index i = 0; i < m; ++i) {
-        const Eigen::Index k = head_of(i);
-        if (lower(k) - z(k) > worst) worst = lower(k) - z(k), r = i, target = lower(k);
-        if (z(k) - upper(k) > worst) worst = z(k) - upper(k), r = i, target = upper(k);
-      }
+      double target = 0.0;
+      const Eigen::Index r = dual_leaving_row(target);
       if (r < 0) {
         if (fresh) return Outcome::optimal;
         recompute_basic_values();  // confirm on fresh values
@@ -458,22 +530,9 @@ struct BoundedSimplex::Impl {
       ensure_inverse();
       rho = Binv.row(r).transpose();
       multiply(row_alpha, Wt, rho);  // row r of B⁻¹W: z_leaving changes by −α_rj per unit of z_j
-      // Variable j may enter moving in direction sign(−sense α_rj) (which moves z_leaving towards
-      // its target) if its status allows that direction; its dual slack is direction · d_j ≥ 0.
-      const auto rate = (-sense * row_alpha).array();
-      const auto magnitude = row_alpha.array().abs();
-      const auto allowed = (rate > kPivotTolerance).select(may_increase.array(), 0.0) +
-                           (rate < -kPivotTolerance).select(may_decrease.array(), 0.0);
-      const auto slack = (rate > 0).select(reduced.array(), -reduced.array()).max(0.0);
-      // Pass 1: the largest dual step keeping every reduced cost within dtol of its sign.
-      const double step_bound =
-          (allowed > 0).select((slack + dtol) / magnitude, kInf).minCoeff();
-      // Pass 2: among the ratios within the bound, the largest |α_rj|.
-      Eigen::Index entering = -1;
-      const double best_pivot =
-          (allowed > 0 && slack / magnitude <= step_bound).select(magnitude, -1.0).maxCoeff(&entering);
-      if (!(best_pivot > 0)) return Outcome::singular;  // no variable repairs row r: phase 1 decides
-      const double entering_direction = rate(entering) > 0 ? 1.0 : -1.0;
+      const Eigen::Index entering = dual_entering_variable(sense);
+      if (entering < 0) return Outcome::singular;  // no variable repairs row r: phase 1 decides
+      const double entering_direction = -sense * row_alpha(entering) > 0 ? 1.0 : -1.0;
       ++iterations;
       multiply(alpha, Binv, W.col(entering));
       const double pivot = alpha(r);
@@ -484,23 +543,11 @@ struct BoundedSimplex::Impl {
       reduced -= theta * row_alpha;
       reduced(entering) = 0.0;
       // Primal move: z_entering by direction · step brings z_leaving to its target.
-      const double step = (target - z(leaving)) / (-pivot * entering_direction);
-      for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) -= entering_direction * alpha(i) * step;
-      z(entering) += entering_direction * step;
-      fresh = false;
-      set_status(leaving, target == lower(leaving) ? VariableStatus::at_lower : VariableStatus::at_upper);
-      z(leaving) = target;
-      set_status(entering, VariableStatus::basic);
-      head_of(r) = entering;
-      const double largest_alpha = alpha.cwiseAbs().maxCoeff();
-      Binv.row(r) /= pivot;
-      for (Eigen::Index i = 0; i < m; ++i)
-        if (i != r && alpha(i) != 0.0) Binv.row(i) -= alpha(i) * Binv.row(r);
-      ++updates;
-      if (updates >= options.refactorization_interval || std::abs(pivot) < 1e-7 * largest_alpha) {
-        if (!refactor()) return Outcome::singular;
+      move(entering, entering_direction, (target - z(leaving)) / (-pivot * entering_direction));
+      const Exchange e = exchange(r, entering, target, alpha.cwiseAbs().maxCoeff());
+      if (e == Exchange::singular) return Outcome::singular;
+      if (e == Exchange::refactorised)
         static_cast<void>(dual_feasible());  // fresh reduced costs for the new inverse
-      }
     }
   }
 
@@ -554,46 +601,15 @@ struct BoundedSimplex::Impl {
     r.message = s.str();
   }
 
-  // Row bounds for one solve only (see BoundedSimplex::maximize with row bounds).
-  struct RowBounds {
-    const Eigen::Ref<const Eigen::VectorXd>& lower;
-    const Eigen::Ref<const Eigen::VectorXd>& upper;
-  };
-
-  // The new bounds must keep the program's pattern of infinite entries, so that every basis of the
-  // program (and only those) fits them.
-  void check_row_bounds(const char* where, const RowBounds& rows) const {
-    checks::size(where, "row_lower", rows.lower, m, "(the rows of A)");
-    checks::size(where, "row_upper", rows.upper, m, "(the rows of A)");
-    auto check_pattern = [&](const char* name, double value, double own, Eigen::Index i) {
-      if (std::isnan(value) || std::isfinite(value) != std::isfinite(own) ||
-          (!std::isfinite(own) && value != own)) {
-        std::ostringstream s;
-        s << "has entry " << value << " at " << i << ", expected a finite number exactly where the "
-          << "program's " << name << " is finite";
-        checks::fail(where, name, s.str());
-      }
-    };
-    for (Eigen::Index i = 0; i < m; ++i) {
-      check_pattern("row_lower", rows.lower(i), program.row_lower()(i), i);
-      check_pattern("row_upper", rows.upper(i), program.row_upper()(i), i);
-      if (rows.lower(i) > rows.upper(i)) {
-        std::ostringstream s;
-        s << "is " << rows.upper(i) << " at index " << i << ", below 'row_lower' = " << rows.lower(i)
-          << "; expected row_lower <= row_upper (limits are never swapped)";
-        checks::fail(where, "row_upper", s.str());
-      }
-    }
-  }
-
   // Phase 1 if needed, then phase 2, from warm_start (else, or if that fails, phase 1's basis).
   // With `rows`, the row bounds are replaced for this solve, and the fallback is phase 1 from the
-  // slack basis (the constructor's phase 1 was for the program's own bounds).
-  // Writes into `result`, reusing its storage.
-  void solve(const char* where, const Eigen::Ref<const Eigen::VectorXd>& c, double sense,
-             const LpBasis* warm_start, const RowBounds* rows, LpResult& result) {
+  // slack basis (the constructor's phase 1 was for the program's own bounds). `sense`: +1 to
+  // maximise, −1 to minimise. Writes into `result`, reusing its storage.
+  void solve(const char* where, const LinearProgram& program, double sense,
+             const Eigen::Ref<const Eigen::VectorXd>& c, const LpSolver::RowBounds* rows,
+             const LpBasis* warm_start, LpResult& result) {
     detail::check_objective(where, program, c);
-    if (rows != nullptr) check_row_bounds(where, *rows);
+    if (rows != nullptr) detail::check_row_bounds(where, program, rows->lower, rows->upper);
     // (a warm start held by warm_factor passed this check when it was stored)
     const bool held = warm_start != nullptr && warm_factor.holds(*warm_start);
     if (warm_start != nullptr && !held)
@@ -617,17 +633,30 @@ struct BoundedSimplex::Impl {
     cost.tail(m).setZero();
     std::string note;  // what happened to the warm start, if anything
     int iterations = 0;
+    const Outcome outcome = run_phases(warm_start, held, rows == nullptr, iterations, note);
+    report(outcome, c, sense, iterations, note, result);
+    if (rows != nullptr) {  // the program's own bounds again
+      lower.tail(m) = scaled.row_lower;
+      upper.tail(m) = scaled.row_upper;
+    }
+  }
+
+  // The simplex phases of a solve whose costs and bounds are set: attempt 0 from the warm start
+  // (`held`: warm_factor holds it), attempt 1 — or the first, without one — from phase 1's basis
+  // (`own_bounds`: the program's row bounds) or the slack basis. What went wrong with an attempt
+  // is appended to `note`.
+  Outcome run_phases(const LpBasis* warm_start, bool held, bool own_bounds, int& iterations,
+                     std::string& note) {
     Outcome outcome = Outcome::singular;
     bool empty = false;  // phase 1 from the slack basis found the (new) feasible set empty
-    // Attempt 0 from the warm start, attempt 1 from phase 1's basis (or the slack basis).
     for (int attempt = warm_start != nullptr ? 0 : 1; attempt < 2 && outcome == Outcome::singular;
          ++attempt) {
       const bool from_warm_start = attempt == 0;
       bool factorised;
       if (from_warm_start) {
-        factorised = load_warm_start(*warm_start, held, rows == nullptr);
+        factorised = load_warm_start(*warm_start, held, own_bounds);
       } else {
-        if (rows == nullptr)
+        if (own_bounds)
           load_basis(phase_one_result.basis);
         else
           load_slack_basis();
@@ -648,7 +677,7 @@ struct BoundedSimplex::Impl {
       for (int round = 0; round < 3; ++round) {
         const bool start_infeasible = primal_infeasibility() > options.primal_tolerance;
         outcome = start_infeasible ? iterate(true, iterations) : Outcome::optimal;
-        if (outcome == Outcome::infeasible && !from_warm_start && rows != nullptr && round == 0)
+        if (outcome == Outcome::infeasible && !from_warm_start && !own_bounds && round == 0)
           empty = true;  // phase 1 from the slack basis, as in the constructor
         if (outcome != Outcome::optimal) break;
         outcome = iterate(false, iterations);
@@ -661,6 +690,13 @@ struct BoundedSimplex::Impl {
         outcome = Outcome::singular;
       }
     }
+    return outcome;
+  }
+
+  // The result of a solve that ended with `outcome`: status, x, objective, message (after
+  // `note`), and the final basis where it means something.
+  void report(Outcome outcome, const Eigen::Ref<const Eigen::VectorXd>& c, double sense,
+              int iterations, const std::string& note, LpResult& result) const {
     result.iterations = iterations;
     result.x = z.head(n).cwiseProduct(scaled.col_scale);
     result.message.clear();
@@ -703,97 +739,38 @@ struct BoundedSimplex::Impl {
       result.basis.columns.assign(status.begin(), status.begin() + n);
       result.basis.rows.assign(status.begin() + n, status.end());
     }
-    if (rows != nullptr) {  // the program's own bounds again
-      lower.tail(m) = scaled.row_lower;
-      upper.tail(m) = scaled.row_upper;
-    }
   }
 };
 
-BoundedSimplex::BoundedSimplex(LinearProgram program, LpOptions options) {
-  const std::string where = "BoundedSimplex";
-  if (options.max_iterations < 1)
-    checks::fail(where, "options.max_iterations",
-                 "is " + std::to_string(options.max_iterations) + ", expected at least 1");
-  checks::non_negative(where, "options.primal_tolerance", options.primal_tolerance, true);
-  checks::non_negative(where, "options.dual_tolerance", options.dual_tolerance, true);
+BoundedSimplex::BoundedSimplex(LinearProgram program, LpOptions options)
+    : LpSolver("BoundedSimplex", std::move(program), options) {
   if (options.refactorization_interval < 1)
-    checks::fail(where, "options.refactorization_interval",
+    checks::fail("BoundedSimplex", "options.refactorization_interval",
                  "is " + std::to_string(options.refactorization_interval) + ", expected at least 1");
-  impl_ = std::make_unique<Impl>(std::move(program), options);
+  impl_ = std::make_unique<Impl>(this->program(), options);
 }
 
 BoundedSimplex::~BoundedSimplex() = default;
 BoundedSimplex::BoundedSimplex(const BoundedSimplex& other)
-    : impl_(std::make_unique<Impl>(*other.impl_)) {}
+    : LpSolver(other), impl_(std::make_unique<Impl>(*other.impl_)) {}
 BoundedSimplex& BoundedSimplex::operator=(const BoundedSimplex& other) {
-  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  if (this != &other) {
+    impl_ = std::make_unique<Impl>(*other.impl_);
+    LpSolver::operator=(other);
+  }
   return *this;
 }
 BoundedSimplex::BoundedSimplex(BoundedSimplex&&) noexcept = default;
 BoundedSimplex& BoundedSimplex::operator=(BoundedSimplex&&) noexcept = default;
 
-void BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start,
-                              LpResult& result) {
-  impl_->solve("BoundedSimplex::maximize", c, 1.0, warm_start, nullptr, result);
-}
-
-void BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start,
-                              LpResult& result) {
-  impl_->solve("BoundedSimplex::minimize", c, -1.0, warm_start, nullptr, result);
-}
-
-void BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
-                              const Eigen::Ref<const Eigen::VectorXd>& row_lower,
-                              const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                              const LpBasis* warm_start, LpResult& result) {
-  const Impl::RowBounds rows{row_lower, row_upper};
-  impl_->solve("BoundedSimplex::maximize", c, 1.0, warm_start, &rows, result);
-}
-
-void BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
-                              const Eigen::Ref<const Eigen::VectorXd>& row_lower,
-                              const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                              const LpBasis* warm_start, LpResult& result) {
-  const Impl::RowBounds rows{row_lower, row_upper};
-  impl_->solve("BoundedSimplex::minimize", c, -1.0, warm_start, &rows, result);
-}
-
-LpResult BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
-                                  const LpBasis* warm_start) {
-  LpResult result;
-  maximize(c, warm_start, result);
-  return result;
-}
-
-LpResult BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
-                                  const LpBasis* warm_start) {
-  LpResult result;
-  minimize(c, warm_start, result);
-  return result;
-}
-
-LpResult BoundedSimplex::maximize(const Eigen::Ref<const Eigen::VectorXd>& c,
-                                  const Eigen::Ref<const Eigen::VectorXd>& row_lower,
-                                  const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                                  const LpBasis* warm_start) {
-  LpResult result;
-  maximize(c, row_lower, row_upper, warm_start, result);
-  return result;
-}
-
-LpResult BoundedSimplex::minimize(const Eigen::Ref<const Eigen::VectorXd>& c,
-                                  const Eigen::Ref<const Eigen::VectorXd>& row_lower,
-                                  const Eigen::Ref<const Eigen::VectorXd>& row_upper,
-                                  const LpBasis* warm_start) {
-  LpResult result;
-  minimize(c, row_lower, row_upper, warm_start, result);
-  return result;
+void BoundedSimplex::solve(Sense sense, const Eigen::Ref<const Eigen::VectorXd>& c,
+                           const RowBounds* rows, const LpBasis* warm_start, LpResult& result) {
+  const bool max = sense == Sense::maximize;
+  impl_->solve(max ? "BoundedSimplex::maximize" : "BoundedSimplex::minimize", program(),
+               max ? 1.0 : -1.0, c, rows, warm_start, result);
 }
 
 const LpResult& BoundedSimplex::phase_one() const { return impl_->phase_one_result; }
 bool BoundedSimplex::feasible() const { return impl_->phase_one_result.status == LpStatus::optimal; }
-const LinearProgram& BoundedSimplex::program() const { return impl_->program; }
-const LpOptions& BoundedSimplex::options() const { return impl_->options; }
 
 }  // namespace capkit

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
+#include "lp/lp_checks.hpp"
 #include "lp/lp_scaling.hpp"
 
 namespace capkit {
@@ -73,14 +74,13 @@ VariableStatus from_clp(ClpSimplex::Status status, double lower, double upper, d
 }  // namespace
 
 struct ClpSolver::Impl {
-  LinearProgram program;
   LpOptions options;
   detail::ScaledProgram scaled;
   CapturingHandler handler;
   ClpSimplex model;
   bool solved_once = false;
 
-  Impl(LinearProgram p, LpOptions o) : program(std::move(p)), options(o), scaled(program) {
+  Impl(const LinearProgram& program, const LpOptions& o) : options(o), scaled(program) {
     model.passInMessageHandler(&handler);
     model.setLogLevel(0);
     const int n = static_cast<int>(program.num_variables());
@@ -123,17 +123,27 @@ struct ClpSolver::Impl {
       model.setRowStatus(i, to_clp(basis.rows[static_cast<std::size_t>(i)]));
   }
 
-  LpBasis current_basis() const {
-    LpBasis basis;
+  // The row bounds of the model, scaled (the program's own, or those of one solve).
+  void set_row_bounds(const Eigen::Ref<const Eigen::VectorXd>& lower,
+                      const Eigen::Ref<const Eigen::VectorXd>& upper) {
+    for (int i = 0; i < model.numberRows(); ++i)
+      model.setRowBounds(i, to_coin(lower(i)), to_coin(upper(i)));
+  }
+
+  // CLP's final basis in capkit's terms; the statuses of the bounds `program` has, with
+  // `row_lower`, `row_upper` those of the solve.
+  void write_basis(const LinearProgram& program, const Eigen::Ref<const Eigen::VectorXd>& row_lower,
+                   const Eigen::Ref<const Eigen::VectorXd>& row_upper, LpBasis& basis) const {
     const double* x = model.getColSolution();
     const double* activity = model.getRowActivity();
+    basis.columns.clear();
+    basis.rows.clear();
     for (int j = 0; j < model.numberColumns(); ++j)
       basis.columns.push_back(from_clp(model.getColumnStatus(j), program.col_lower()(j),
                                        program.col_upper()(j), x[j] * scaled.col_scale(j)));
     for (int i = 0; i < model.numberRows(); ++i)
-      basis.rows.push_back(from_clp(model.getRowStatus(i), program.row_lower()(i),
-                                    program.row_upper()(i), activity[i] / scaled.row_scale(i)));
-    return basis;
+      basis.rows.push_back(from_clp(model.getRowStatus(i), row_lower(i), row_upper(i),
+                                    activity[i] / scaled.row_scale(i)));
   }
 
   // Runs CLP on the current objective; returns CLP's problem status.
@@ -145,16 +155,15 @@ struct ClpSolver::Impl {
     return model.status();
   }
 
-  LpResult solve(const char* where, const Eigen::Ref<const Eigen::VectorXd>& c,
-                 double sense, const LpBasis* warm_start) {
-    detail::check_objective(where, program, c);
-    if (warm_start != nullptr) detail::check_basis(where, "warm_start", program, *warm_start);
-    const Eigen::VectorXd objective = -sense * scaled.objective(c);  // CLP minimises
+  // CLP on the objective −sense · (scaled c), from the warm start or CLP's current basis; CLP's
+  // problem status (0 optimal, 1 infeasible, 2 unbounded, 3 iteration limit), its pivots added
+  // to `iterations`.
+  int run_clp(const Eigen::VectorXd& objective, const LpBasis* warm_start, int& iterations) {
     model.chgObjCoefficients(objective.data());
     if (warm_start != nullptr) load_basis(*warm_start);
     const bool warm = warm_start != nullptr || solved_once;
     int status = run(warm);
-    int iterations = model.numberIterations();
+    iterations = model.numberIterations();
     if (status == 1 && !warm) {
       // CLP's dual simplex can call a feasible but unbounded problem (free variables) primal
       // infeasible: confirm with the primal simplex from the slack basis, whose phase 1 decides.
@@ -164,26 +173,58 @@ struct ClpSolver::Impl {
       iterations += model.numberIterations();
       if (primal_status == 0 || primal_status == 2) status = primal_status;
     }
-    LpResult result;
     if (status == 2 && model.numberPrimalInfeasibilities() > 0) {
       // Dual infeasible without a feasible point: decide feasibility with a zero objective.
-      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(program.num_variables());
+      const Eigen::VectorXd zero = Eigen::VectorXd::Zero(objective.size());
       model.chgObjCoefficients(zero.data());
       status = run(true) == 1 ? 1 : 2;
       iterations += model.numberIterations();
       model.chgObjCoefficients(objective.data());
     }
-    result.iterations = iterations;
+    return status;
+  }
+
+  void solve(const char* where, const LinearProgram& program, double sense,
+             const Eigen::Ref<const Eigen::VectorXd>& c, const LpSolver::RowBounds* rows,
+             const LpBasis* warm_start, LpResult& result) {
+    detail::check_objective(where, program, c);
+    if (rows != nullptr) detail::check_row_bounds(where, program, rows->lower, rows->upper);
+    if (warm_start != nullptr) detail::check_basis(where, "warm_start", program, *warm_start);
+    if (rows != nullptr)
+      set_row_bounds(rows->lower.cwiseProduct(scaled.row_scale),
+                     rows->upper.cwiseProduct(scaled.row_scale));
+    const Eigen::VectorXd objective = -sense * scaled.objective(c);  // CLP minimises
+    const int status = run_clp(objective, warm_start, result.iterations);
     result.x = Eigen::Map<const Eigen::VectorXd>(model.getColSolution(), program.num_variables())
                    .cwiseProduct(scaled.col_scale);
+    result.objective = std::numeric_limits<double>::quiet_NaN();
+    report(status, c, sense, result);
+    if (result.status == LpStatus::optimal || result.status == LpStatus::unbounded)
+      solved_once = true;
+    if (result.status == LpStatus::optimal || result.status == LpStatus::unbounded ||
+        result.status == LpStatus::iteration_limit) {
+      if (rows != nullptr)
+        write_basis(program, rows->lower, rows->upper, result.basis);
+      else
+        write_basis(program, program.row_lower(), program.row_upper(), result.basis);
+    } else {
+      solved_once = false;  // restart cold next time
+      result.basis.columns.clear();
+      result.basis.rows.clear();
+    }
+    if (rows != nullptr) set_row_bounds(scaled.row_lower, scaled.row_upper);  // the program's own
+  }
+
+  // Status, objective (x set) and message of a solve that ended with CLP's `status`.
+  void report(int status, const Eigen::Ref<const Eigen::VectorXd>& c, double sense,
+              LpResult& result) {
     const std::string clp_words = handler.take();
     std::ostringstream s;
     switch (status) {
       case 0:
         result.status = LpStatus::optimal;
         result.objective = c.dot(result.x);
-        s << "CLP: optimal after " << iterations << " iterations";
-        solved_once = true;
+        s << "CLP: optimal after " << result.iterations << " iterations";
         break;
       case 1:
         result.status = LpStatus::infeasible;
@@ -193,7 +234,6 @@ struct ClpSolver::Impl {
         result.status = LpStatus::unbounded;
         result.objective = sense * std::numeric_limits<double>::infinity();
         s << "CLP: the objective is unbounded on the feasible set (dual infeasible)";
-        solved_once = true;
         break;
       case 3:
         result.status = LpStatus::iteration_limit;
@@ -209,38 +249,22 @@ struct ClpSolver::Impl {
     }
     if (result.status != LpStatus::optimal && !clp_words.empty()) s << "; CLP said: " << clp_words;
     result.message = s.str();
-    if (result.status == LpStatus::optimal || result.status == LpStatus::unbounded ||
-        result.status == LpStatus::iteration_limit)
-      result.basis = current_basis();
-    else
-      solved_once = false;  // restart cold next time
-    return result;
   }
 };
 
-ClpSolver::ClpSolver(LinearProgram program, LpOptions options) {
-  const std::string where = "ClpSolver";
-  if (options.max_iterations < 1)
-    checks::fail(where, "options.max_iterations",
-                 "is " + std::to_string(options.max_iterations) + ", expected at least 1");
-  checks::non_negative(where, "options.primal_tolerance", options.primal_tolerance, true);
-  checks::non_negative(where, "options.dual_tolerance", options.dual_tolerance, true);
-  impl_ = std::make_unique<Impl>(std::move(program), options);
-}
+ClpSolver::ClpSolver(LinearProgram program, LpOptions options)
+    : LpSolver("ClpSolver", std::move(program), options),
+      impl_(std::make_unique<Impl>(this->program(), options)) {}
 
 ClpSolver::~ClpSolver() = default;
 ClpSolver::ClpSolver(ClpSolver&&) noexcept = default;
 ClpSolver& ClpSolver::operator=(ClpSolver&&) noexcept = default;
 
-LpResult ClpSolver::maximize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start) {
-  return impl_->solve("ClpSolver::maximize", c, 1.0, warm_start);
+void ClpSolver::solve(Sense sense, const Eigen::Ref<const Eigen::VectorXd>& c,
+                      const RowBounds* rows, const LpBasis* warm_start, LpResult& result) {
+  const bool max = sense == Sense::maximize;
+  impl_->solve(max ? "ClpSolver::maximize" : "ClpSolver::minimize", program(), max ? 1.0 : -1.0,
+               c, rows, warm_start, result);
 }
-
-LpResult ClpSolver::minimize(const Eigen::Ref<const Eigen::VectorXd>& c, const LpBasis* warm_start) {
-  return impl_->solve("ClpSolver::minimize", c, -1.0, warm_start);
-}
-
-const LinearProgram& ClpSolver::program() const { return impl_->program; }
-const LpOptions& ClpSolver::options() const { return impl_->options; }
 
 }  // namespace capkit

@@ -9,8 +9,9 @@
 ///
 /// Any bound may be infinite (−∞ for a lower bound, +∞ for an upper bound); row_lower(i) ==
 /// row_upper(i) makes row i an equality row, col_lower(j) == col_upper(j) fixes variable j.
-/// Solvers: ClpSolver (clp_solver.hpp, general, COIN-OR CLP) and BoundedSimplex
-/// (bounded_simplex.hpp, dense, for small LPs solved many times). See docs/linear-programming.md.
+/// Solvers: the LpSolver interface (lp_solver.hpp), implemented by ClpSolver (clp_solver.hpp,
+/// general, COIN-OR CLP) and BoundedSimplex (bounded_simplex.hpp, dense, for small LPs solved many
+/// times). See docs/linear-programming.md.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -96,7 +97,7 @@ enum class VariableStatus : std::uint8_t {
 
 /// A simplex basis: one status per variable and per row; exactly num_rows() entries are basic.
 /// Any basis returned by any solver for a LinearProgram may be passed back as a warm start for any
-/// objective to ClpSolver or BoundedSimplex built on the same feasible set.
+/// objective to any LpSolver (ClpSolver, BoundedSimplex) built on the same feasible set.
 struct LpBasis {
   std::vector<VariableStatus> columns;  ///< n statuses of x
   std::vector<VariableStatus> rows;     ///< m statuses of A x
@@ -113,15 +114,5 @@ struct LpResult {
   LpBasis basis;        ///< the final basis (empty if the solver has none), for warm starts
   [[nodiscard]] bool optimal() const { return status == LpStatus::optimal; }
 };
-
-namespace detail {
-/// Checks that `basis` fits `program` (sizes, exactly m basic entries, at_lower/at_upper only on a
-/// finite bound, at_zero only on a free variable); throws InvalidArgument naming `name` otherwise.
-void check_basis(const char* where, const char* name, const LinearProgram& program,
-                 const LpBasis& basis);
-/// Checks an objective vector: n entries, finite.
-void check_objective(const char* where, const LinearProgram& program,
-                     const Eigen::Ref<const Eigen::VectorXd>& c);
-}  // namespace detail
 
 }  // namespace capkit
