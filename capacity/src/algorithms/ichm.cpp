@@ -6,7 +6,6 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <csetjmp>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -17,10 +16,7 @@
 #include "capkit/capacity/lp/bounded_simplex.hpp"
 #include "capkit/capacity/lp/linear_program.hpp"
 #include "geometry/polytope_internal.hpp"
-
-extern "C" {
-#include <libqhull_r/qhull_ra.h>
-}
+#include "geometry/qhull.hpp"
 
 namespace capkit {
 namespace {
@@ -486,8 +482,8 @@ class SupportSolver {
 };
 
 // ------------------------------------------------------------------------------------------------
-// Qhull (reentrant), kept alive across rounds: new vertices are added with qh_addpoint, so the hull
-// is never rebuilt. Qhull's messages go to a memory stream and into the exception text.
+// The inner hull, kept alive across rounds: new vertices are added to it one by one, so it is
+// never rebuilt.
 // ------------------------------------------------------------------------------------------------
 
 // The (≤ 6-D) hull coordinates: the hull is read every round.
@@ -505,24 +501,6 @@ struct HullFacet {
   std::vector<int> ring;  // 3-D: the point indices of its vertices in order around it
 };
 
-// qh_addpoint in the setjmp frame Qhull's error handling needs (no C++ objects in this frame).
-// Returns 1 if the point was added, 0 if it is inside the hull (or coplanar), -1 on a Qhull error.
-int add_point_c(qhT* qh, pointT* point) {
-  const int exitcode = setjmp(qh->errexit);
-  if (exitcode != 0) {
-    qh->NOerrexit = True;
-    return -1;
-  }
-  qh->NOerrexit = False;
-  boolT isoutside = False;
-  realT bestdist = 0;
-  facetT* facet = qh_findbestfacet(qh, point, !qh_ALL, &bestdist, &isoutside);
-  int added = 0;
-  if (isoutside) added = qh_addpoint(qh, point, facet, False) ? 1 : -1;
-  qh->NOerrexit = True;
-  return added;
-}
-
 class IncrementalHull {
  public:
   // The hull of the columns of `points` (k × n, k >= 2); `ids` gives each column's point index.
@@ -532,110 +510,65 @@ class IncrementalHull {
   // the units; offsets are returned in the units of the points.
   IncrementalHull(const Eigen::MatrixXd& points, const std::vector<int>& ids, double merge_distance,
                   double scale)
-      : k_(static_cast<int>(points.rows())), scale_(scale), initial_(points / scale),
-        initial_ids_(ids) {
-    merge_distance /= scale;
-    errfile_ = open_memstream(&buffer_, &buffer_size_);
-    qh_zero(qh_, errfile_);
-    char flags[64];
-    std::snprintf(flags, sizeof flags, "qhull C-%.17g", merge_distance);
-    const int exitcode = qh_new_qhull(qh_, k_, static_cast<int>(initial_.cols()), initial_.data(),
-                                      False, flags, nullptr, errfile_);
-    started_ = true;
-    if (exitcode != 0) fail("building the initial hull", exitcode);
-  }
-  ~IncrementalHull() {
-    if (started_) {
-      qh_freeqhull(qh_, !qh_ALL);
-      int curlong = 0, totlong = 0;
-      qh_memfreeshort(qh_, &curlong, &totlong);
-    }
-    std::fclose(errfile_);
-    std::free(buffer_);
-  }
-  IncrementalHull(const IncrementalHull&) = delete;
-  IncrementalHull& operator=(const IncrementalHull&) = delete;
+      : k_(static_cast<int>(points.rows())), scale_(scale),
+        qhull_(kWhere, points / scale, merge_option(merge_distance / scale)), ids_(ids) {}
 
   // Adds point ξ with index `id`; false if it lies inside the current hull.
-  // The point is stored with its index after its k coordinates (Qhull reads only those k).
   bool add(const HullVector& xi, int id) {
-    added_.push_back(std::make_unique<double[]>(static_cast<std::size_t>(k_) + 1));
-    double* point = added_.back().get();
-    for (int i = 0; i < k_; ++i) point[i] = xi(i) / scale_;
-    point[k_] = id;
-    const int status = add_point_c(qh_, point);
-    if (status < 0) fail("adding a vertex", status);
-    return status == 1;
+    HullVector scaled = xi / scale_;
+    ids_.push_back(id);
+    return qhull_.add(scaled.data());
   }
 
   // The current facets' planes, into `out` (its storage reused round after round).
-  void planes(std::vector<FacetPlane>& out) const {
+  void planes(std::vector<FacetPlane>& out) {
+    qhull_.facets(facets_);
     out.clear();
-    facetT* facet;
-    FORALLfacet_(qh_->facet_list) {
-      if (!facet->visible) out.push_back(plane_of(facet));
-    }
+    for (const detail::Qhull::Facet& f : facets_) out.push_back(plane_of(f));
   }
 
   // The current facets with (3-D) their ordered rings of vertices.
-  [[nodiscard]] std::vector<HullFacet> facets() const {
+  [[nodiscard]] std::vector<HullFacet> facets() {
+    qhull_.facets(facets_);
+    std::vector<std::vector<int>> rings;
+    if (k_ == 3) rings = qhull_.facet_vertices(true);
     std::vector<HullFacet> out;
-    out.reserve(static_cast<std::size_t>(qh_->num_facets));
-    facetT* facet;
-    vertexT *vertex, **vertexp;
-    FORALLfacet_(qh_->facet_list) {
-      if (facet->visible) continue;
-      HullFacet f{plane_of(facet), {}};
-      if (k_ == 3) {
-        setT* ordered = qh_facet3vertex(qh_, facet);
-        FOREACHvertex_(ordered) f.ring.push_back(id(vertex->point));
-        qh_settempfree(qh_, &ordered);
-      }
-      out.push_back(std::move(f));
+    out.reserve(facets_.size());
+    for (std::size_t f = 0; f < facets_.size(); ++f) {
+      out.push_back(HullFacet{plane_of(facets_[f]), {}});
+      if (k_ == 3)
+        for (int number : rings[f]) out.back().ring.push_back(ids_[static_cast<std::size_t>(number)]);
     }
     return out;
   }
 
   [[nodiscard]] std::vector<int> vertices() const {
-    std::vector<int> out;
-    vertexT* vertex;
-    FORALLvertex_(qh_->vertex_list) out.push_back(id(vertex->point));
+    std::vector<int> out = qhull_.vertices();
+    for (int& v : out) v = ids_[static_cast<std::size_t>(v)];
     std::sort(out.begin(), out.end());
     return out;
   }
 
  private:
-  FacetPlane plane_of(const facetT* facet) const {
+  static std::string merge_option(double merge_distance) {
+    char option[64];
+    std::snprintf(option, sizeof option, "C-%.17g", merge_distance);
+    return option;
+  }
+  FacetPlane plane_of(const detail::Qhull::Facet& facet) const {
     FacetPlane p;
-    p.id = facet->id;
-    p.normal = Eigen::Map<const Eigen::VectorXd>(facet->normal, k_);
-    p.offset = -facet->offset * scale_;
-    p.first_vertex = id(SETfirstt_(facet->vertices, vertexT)->point);
+    p.id = facet.id;
+    p.normal = Eigen::Map<const Eigen::VectorXd>(facet.normal, k_);
+    p.offset = -facet.offset * scale_;
+    p.first_vertex = ids_[static_cast<std::size_t>(facet.first_vertex)];
     return p;
-  }
-  int id(const double* point) const {
-    const double* first = initial_.data();
-    if (point >= first && point < first + initial_.size())
-      return initial_ids_[static_cast<std::size_t>((point - first) / k_)];
-    return static_cast<int>(point[k_]);
-  }
-  [[noreturn]] void fail(const char* what, int exitcode) {
-    std::fflush(errfile_);
-    throw SolverError(std::string("ichm: Qhull failed ") + what + " (exit code " +
-                      std::to_string(exitcode) + "): " + std::string(buffer_ ? buffer_ : "", buffer_size_));
   }
 
   int k_;
   double scale_;
-  Eigen::MatrixXd initial_;                  // Qhull points into it: never resized
-  std::vector<int> initial_ids_;             // the point index of each column of initial_
-  std::vector<std::unique_ptr<double[]>> added_;  // k coordinates and the point index each
-  qhT qh_storage_{};
-  qhT* qh_ = &qh_storage_;
-  bool started_ = false;
-  char* buffer_ = nullptr;
-  std::size_t buffer_size_ = 0;
-  FILE* errfile_ = nullptr;
+  detail::Qhull qhull_;
+  std::vector<int> ids_;  // the point index of each of Qhull's point numbers
+  std::vector<detail::Qhull::Facet> facets_;
 };
 
 struct MeasuredFacet {

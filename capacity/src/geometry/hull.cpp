@@ -1,17 +1,13 @@
-// Polytope::from_vertices and Polytope::from_halfspaces: Qhull (reentrant) and the Chebyshev LP.
+// Polytope::from_vertices and Polytope::from_halfspaces: Qhull and the Chebyshev LP.
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/lp/clp_solver.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
 #include "geometry/polytope_internal.hpp"
-
-extern "C" {
-#include <libqhull_r/qhull_ra.h>
-}
+#include "geometry/qhull.hpp"
 
 #include <Eigen/SVD>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <cassert>
 #include <iomanip>
 #include <limits>
 #include <memory>
@@ -20,92 +16,28 @@ extern "C" {
 
 namespace capkit {
 namespace detail {
-namespace {
-
-/// Qhull's messages go to a memory stream, never to stdout/stderr.
-class CapturedStream {
- public:
-  CapturedStream() : file_(open_memstream(&buffer_, &size_)) {}
-  ~CapturedStream() {
-    if (file_) std::fclose(file_);
-    std::free(buffer_);
-  }
-  CapturedStream(const CapturedStream&) = delete;
-  CapturedStream& operator=(const CapturedStream&) = delete;
-  FILE* file() const { return file_; }
-  std::string text() {
-    if (!file_) return "";
-    std::fflush(file_);
-    return std::string(buffer_, size_);
-  }
-
- private:
-  char* buffer_ = nullptr;
-  std::size_t size_ = 0;
-  FILE* file_ = nullptr;
-};
-
-std::string trimmed(std::string text) {
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
-  return text;
-}
-
-}  // namespace
 
 QhullHull run_qhull(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& points,
                     double tolerance, bool volume) {
-  const int k = static_cast<int>(points.rows());
-  const int n = static_cast<int>(points.cols());
-  assert(k >= 2 && n > k);
-  std::vector<coordT> data(static_cast<std::size_t>(k) * static_cast<std::size_t>(n));
-  Eigen::Map<Eigen::MatrixXd>(data.data(), k, n) = points;
-  std::ostringstream command;
-  command << "qhull Pp C-" << std::setprecision(3) << std::max(tolerance, 1e-14)
-          << (volume ? " Qt" : "");
-  std::string command_text = command.str();
-
-  CapturedStream messages;
-  if (!messages.file()) throw SolverError(where + ": cannot open a memory stream for Qhull's messages");
-  auto state = std::make_unique<qhT>();
-  qhT* qh = state.get();
-  qh_zero(qh, messages.file());
-  const int exit_code = qh_new_qhull(qh, k, n, data.data(), False, command_text.data(), nullptr,
-                                     messages.file());
+  const Eigen::Index k = points.rows();
+  assert(k >= 2 && points.cols() > k);
+  std::ostringstream options;
+  options << "Pp C-" << std::setprecision(3) << std::max(tolerance, 1e-14) << (volume ? " Qt" : "");
+  Qhull qhull(where, points, options.str());
   QhullHull hull;
-  if (exit_code == 0) {
-    facetT* facet = nullptr;
-    vertexT* vertex = nullptr;
-    vertexT** vertexp = nullptr;
-    FORALLvertices hull.vertex_points.push_back(qh_pointid(qh, vertex->point));
-    const int facets = qh->num_facets;
-    hull.normals.resize(facets, k);
-    hull.offsets.resize(facets);
-    hull.facet_points.reserve(static_cast<std::size_t>(facets));
-    int f = 0;
-    FORALLfacets {
-      for (int i = 0; i < k; ++i) hull.normals(f, i) = facet->normal[i];
-      hull.offsets(f) = facet->offset;
-      std::vector<int> ids;
-      FOREACHvertex_(facet->vertices) ids.push_back(qh_pointid(qh, vertex->point));
-      hull.facet_points.push_back(std::move(ids));
-      ++f;
-    }
-    hull.normals.conservativeResize(f, k);
-    hull.offsets.conservativeResize(f);
-    if (volume) {
-      qh_getarea(qh, qh->facet_list);
-      hull.volume = qh->totvol;
-    }
+  hull.vertex_points = qhull.vertices();
+  std::vector<Qhull::Facet> facets;
+  qhull.facets(facets);
+  const auto count = static_cast<Eigen::Index>(facets.size());
+  hull.normals.resize(count, k);
+  hull.offsets.resize(count);
+  for (Eigen::Index f = 0; f < count; ++f) {
+    const Qhull::Facet& facet = facets[static_cast<std::size_t>(f)];
+    hull.normals.row(f) = Eigen::Map<const Eigen::RowVectorXd>(facet.normal, k);
+    hull.offsets(f) = facet.offset;
   }
-  qh_freeqhull(qh, !qh_ALL);
-  int long_count = 0, long_bytes = 0;
-  qh_memfreeshort(qh, &long_count, &long_bytes);
-  if (exit_code != 0) {
-    std::ostringstream s;
-    s << where << ": Qhull failed (exit code " << exit_code << ", '" << command_text
-      << "'): " << trimmed(messages.text());
-    throw SolverError(s.str());
-  }
+  hull.facet_points = qhull.facet_vertices(false);
+  if (volume) hull.volume = qhull.volume();
   return hull;
 }
 

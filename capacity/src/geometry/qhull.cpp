@@ -1,0 +1,177 @@
+#include "geometry/qhull.hpp"
+
+#include "capkit/capacity/errors.hpp"
+
+extern "C" {
+#include <libqhull_r/qhull_ra.h>
+}
+
+#include <cassert>
+#include <csetjmp>
+#include <cstdio>
+#include <cstdlib>
+
+namespace capkit::detail {
+namespace {
+
+/// Qhull's messages go to a memory stream, never to stdout/stderr.
+class CapturedStream {
+ public:
+  CapturedStream() : file_(open_memstream(&buffer_, &size_)) {}
+  ~CapturedStream() {
+    if (file_) std::fclose(file_);
+    std::free(buffer_);
+  }
+  CapturedStream(const CapturedStream&) = delete;
+  CapturedStream& operator=(const CapturedStream&) = delete;
+  FILE* file() const { return file_; }
+  std::string text() {
+    if (!file_) return "";
+    std::fflush(file_);
+    std::string text(buffer_, size_);
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    return text;
+  }
+
+ private:
+  char* buffer_ = nullptr;
+  std::size_t size_ = 0;
+  FILE* file_ = nullptr;
+};
+
+/// qh_addpoint in the setjmp frame Qhull's error handling needs (no C++ objects in this frame).
+/// Returns 1 if the point was added, 0 if it is inside the hull (or coplanar), -1 on a Qhull error.
+int add_point_c(qhT* qh, pointT* point) {
+  const int exitcode = setjmp(qh->errexit);
+  if (exitcode != 0) {
+    qh->NOerrexit = True;
+    return -1;
+  }
+  qh->NOerrexit = False;
+  boolT isoutside = False;
+  realT bestdist = 0;
+  facetT* facet = qh_findbestfacet(qh, point, !qh_ALL, &bestdist, &isoutside);
+  int added = 0;
+  if (isoutside) added = qh_addpoint(qh, point, facet, False) ? 1 : -1;
+  qh->NOerrexit = True;
+  return added;
+}
+
+}  // namespace
+
+struct Qhull::State {
+  std::string where;
+  std::string command;
+  int k = 0;
+  std::vector<coordT> initial;                    // Qhull points into it: never resized
+  std::vector<std::unique_ptr<coordT[]>> added;   // k coordinates and the point's number each
+  CapturedStream messages;
+  qhT qh{};
+  bool started = false;
+
+  int number(const coordT* point) const {
+    const coordT* first = initial.data();
+    if (point >= first && point < first + initial.size()) return static_cast<int>((point - first) / k);
+    return static_cast<int>(point[k]);
+  }
+  [[noreturn]] void fail(const char* what, int exitcode) {
+    throw SolverError(where + ": Qhull failed " + what + " (exit code " + std::to_string(exitcode) +
+                      ", '" + command + "'): " + messages.text());
+  }
+};
+
+Qhull::Qhull(std::string where, const Eigen::Ref<const Eigen::MatrixXd>& points,
+             const std::string& options)
+    : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  s.where = std::move(where);
+  s.command = "qhull " + options;
+  s.k = static_cast<int>(points.rows());
+  assert(s.k >= 2);
+  const auto n = static_cast<int>(points.cols());
+  s.initial.resize(static_cast<std::size_t>(s.k) * static_cast<std::size_t>(n));
+  Eigen::Map<Eigen::MatrixXd>(s.initial.data(), s.k, n) = points;
+  if (!s.messages.file()) throw SolverError(s.where + ": cannot open a memory stream for Qhull's messages");
+  qh_zero(&s.qh, s.messages.file());
+  const int exitcode = qh_new_qhull(&s.qh, s.k, n, s.initial.data(), False, s.command.data(), nullptr,
+                                    s.messages.file());
+  s.started = true;
+  if (exitcode != 0) s.fail("building the hull", exitcode);
+}
+
+Qhull::~Qhull() {
+  if (!state_->started) return;
+  qhT* qh = &state_->qh;
+  qh_freeqhull(qh, !qh_ALL);
+  int long_count = 0, long_bytes = 0;
+  qh_memfreeshort(qh, &long_count, &long_bytes);
+}
+
+int Qhull::dimension() const { return state_->k; }
+
+int Qhull::num_points() const {
+  return static_cast<int>(state_->initial.size()) / state_->k + static_cast<int>(state_->added.size());
+}
+
+bool Qhull::add(const double* point) {
+  State& s = *state_;
+  const int number = num_points();
+  s.added.push_back(std::make_unique<coordT[]>(static_cast<std::size_t>(s.k) + 1));
+  coordT* stored = s.added.back().get();
+  for (int i = 0; i < s.k; ++i) stored[i] = point[i];
+  stored[s.k] = number;  // Qhull reads only the k coordinates before it
+  const int status = add_point_c(&s.qh, stored);
+  if (status < 0) s.fail("adding a point", status);
+  return status == 1;
+}
+
+void Qhull::facets(std::vector<Facet>& out) const {
+  const State& s = *state_;
+  out.clear();
+  facetT* facet = nullptr;
+  FORALLfacet_(s.qh.facet_list) {
+    if (facet->visible) continue;
+    out.push_back(Facet{facet->id, facet->normal, facet->offset,
+                        s.number(SETfirstt_(facet->vertices, vertexT)->point)});
+  }
+}
+
+std::vector<std::vector<int>> Qhull::facet_vertices(bool ordered) const {
+  State& s = *state_;
+  assert(!ordered || s.k == 3);
+  qhT* qh = &s.qh;
+  std::vector<std::vector<int>> out;
+  out.reserve(static_cast<std::size_t>(qh->num_facets));
+  facetT* facet = nullptr;
+  vertexT* vertex = nullptr;
+  vertexT** vertexp = nullptr;
+  FORALLfacet_(qh->facet_list) {
+    if (facet->visible) continue;
+    std::vector<int> ids;
+    if (ordered) {
+      setT* ring = qh_facet3vertex(qh, facet);
+      FOREACHvertex_(ring) ids.push_back(s.number(vertex->point));
+      qh_settempfree(qh, &ring);
+    } else {
+      FOREACHvertex_(facet->vertices) ids.push_back(s.number(vertex->point));
+    }
+    out.push_back(std::move(ids));
+  }
+  return out;
+}
+
+std::vector<int> Qhull::vertices() const {
+  const State& s = *state_;
+  std::vector<int> out;
+  vertexT* vertex = nullptr;
+  FORALLvertex_(s.qh.vertex_list) out.push_back(s.number(vertex->point));
+  return out;
+}
+
+double Qhull::volume() {
+  qhT* qh = &state_->qh;
+  qh_getarea(qh, qh->facet_list);
+  return qh->totvol;
+}
+
+}  // namespace capkit::detail
