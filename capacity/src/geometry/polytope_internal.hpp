@@ -68,21 +68,6 @@ Eigen::MatrixXi faces_from_incidence(const Eigen::Ref<const Eigen::MatrixXd>& V,
 /// Stacks rows into a k × 3 matrix.
 Eigen::MatrixXi to_matrix(const std::vector<Eigen::Vector3i>& triangles);
 
-/// A convex hull computed by Qhull on the columns of a k × n point matrix (k >= 2).
-struct QhullHull {
-  std::vector<int> vertex_points;                ///< column indices of the hull vertices
-  Eigen::MatrixXd normals;                       ///< F × k unit outward facet normals (rows)
-  Eigen::VectorXd offsets;                       ///< F: normal·y + offset <= 0 inside
-  std::vector<std::vector<int>> facet_points;    ///< column indices of each facet's vertices
-  double volume = 0;                             ///< k-volume, when asked for
-};
-
-/// Runs Qhull (reentrant, messages captured) on the columns of `points` (k × n, k >= 2, points of
-/// unit scale); `tolerance` is the pre-merge centrum radius ('C-'). With `volume`, the output is
-/// triangulated ('Qt') and the volume computed. @throws SolverError naming `where` with Qhull's text.
-QhullHull run_qhull(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& points,
-                    double tolerance, bool volume = false);
-
 /// A polytope known in the coordinates t of a frame: vertices (k × n), facets normals·t <= offsets
 /// (rows of unit norm), and (3-D only) the vertex indices of each facet.
 struct FramePolytope {

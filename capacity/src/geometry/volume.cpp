@@ -2,6 +2,7 @@
 
 #include "capkit/capacity/checks.hpp"
 #include "geometry/polytope_internal.hpp"
+#include "geometry/qhull.hpp"
 
 #include <cmath>
 
@@ -16,7 +17,7 @@ double volume(const Polytope& P) {
   const Eigen::VectorXd centroid = V.rowwise().mean();
   const double scale = detail::extent_of(V);
   const Eigen::MatrixXd unit = (V.colwise() - centroid) / scale;
-  const double unit_volume = detail::run_qhull("volume", unit, 1e-13, true).volume;
+  const double unit_volume = detail::Qhull("volume", unit, "Pp C-1e-13 Qt").volume();
   return unit_volume * std::pow(scale, static_cast<double>(P.dim()));
 }
 

@@ -1,30 +1,45 @@
-// Polytope::from_vertices and Polytope::from_halfspaces: Qhull and the Chebyshev LP.
+// Polytope's factories: from_vertices (the convex hull, by Qhull), from_halfspaces (the polar hull
+// about the Chebyshev centre, or the implicit equalities by LP for flat sets) and
+// from_vertices_and_halfspaces (both given, checked).
+#include "capkit/capacity/geometry/polytope.hpp"
+
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/lp/clp_solver.hpp"
-#include "capkit/capacity/geometry/polytope.hpp"
 #include "geometry/polytope_internal.hpp"
 #include "geometry/qhull.hpp"
 
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <cmath>
 #include <cassert>
 #include <iomanip>
 #include <limits>
-#include <memory>
+#include <numeric>
 #include <optional>
 #include <sstream>
 
 namespace capkit {
 namespace detail {
 
-QhullHull run_qhull(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& points,
-                    double tolerance, bool volume) {
+namespace {
+
+/// A hull as Qhull gives it, for the columns of a k × n point matrix (k >= 2, of unit scale).
+struct QhullOutput {
+  std::vector<int> vertex_points;              ///< column indices of the hull vertices
+  Eigen::MatrixXd normals;                     ///< F × k unit outward facet normals (rows)
+  Eigen::VectorXd offsets;                     ///< F: normal·y + offset <= 0 inside
+  std::vector<std::vector<int>> facet_points;  ///< column indices of each facet's vertices
+};
+
+/// Qhull on the columns of `points`; `tolerance` is the pre-merge centrum radius ('C-').
+QhullOutput qhull_of(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& points,
+                     double tolerance) {
   const Eigen::Index k = points.rows();
   assert(k >= 2 && points.cols() > k);
   std::ostringstream options;
-  options << "Pp C-" << std::setprecision(3) << std::max(tolerance, 1e-14) << (volume ? " Qt" : "");
-  Qhull qhull(where, points, options.str());
-  QhullHull hull;
+  options << "Pp C-" << std::setprecision(3) << std::max(tolerance, 1e-14);
+  const Qhull qhull(where, points, options.str());
+  QhullOutput hull;
   hull.vertex_points = qhull.vertices();
   std::vector<Qhull::Facet> facets;
   qhull.facets(facets);
@@ -37,9 +52,10 @@ QhullHull run_qhull(const std::string& where, const Eigen::Ref<const Eigen::Matr
     hull.offsets(f) = facet.offset;
   }
   hull.facet_points = qhull.facet_vertices(false);
-  if (volume) hull.volume = qhull.volume();
   return hull;
 }
+
+}  // namespace
 
 Polytope hull_of_points(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& points,
                         double tolerance, std::vector<Eigen::Index>* vertex_columns) {
@@ -62,7 +78,7 @@ Polytope hull_of_points(const std::string& where, const Eigen::Ref<const Eigen::
     local.offsets = Eigen::Vector2d(t_max, -t_min);
     kept = {lo, hi};
   } else {
-    QhullHull q = run_qhull(where, T, tolerance);
+    QhullOutput q = qhull_of(where, T, tolerance);
     std::vector<int> index_of(static_cast<std::size_t>(points.cols()), -1);
     local.vertices.resize(k, static_cast<Eigen::Index>(q.vertex_points.size()));
     for (std::size_t j = 0; j < q.vertex_points.size(); ++j) {
@@ -115,10 +131,6 @@ void bounding_box(const std::string& where, const Eigen::Ref<const Eigen::Matrix
     }
 }
 
-}  // namespace
-
-namespace {
-
 AffineFrame identity_frame(Eigen::Index dim) {
   return AffineFrame{Eigen::VectorXd::Zero(dim), Eigen::MatrixXd::Identity(dim, dim),
                      Eigen::MatrixXd(dim, 0), 1.0};
@@ -153,7 +165,7 @@ std::optional<Polytope> polar_hull(const std::string& where, const Eigen::Ref<co
   if ((slack.array() < 0.5).any()) return std::nullopt;  // LP noise: r is at roundoff level
   const Eigen::MatrixXd dual = H.transpose() * slack.cwiseInverse().asDiagonal();
   if (frame_of(dual, 1e-10).basis.cols() < dim) return std::nullopt;  // normals do not span
-  QhullHull q = run_qhull(where, dual, std::max(tolerance * 1e-3, 1e-13));
+  QhullOutput q = qhull_of(where, dual, std::max(tolerance * 1e-3, 1e-13));
   const Eigen::Index vertices = q.normals.rows();
   FramePolytope local;
   local.vertices.resize(dim, vertices);
@@ -283,6 +295,75 @@ Polytope Polytope::from_halfspaces(const Eigen::Ref<const Eigen::MatrixXd>& H,
   detail::normalise_halfspaces(where, H, d, H_unit, d_unit);
   checks::non_negative(where, "options.tolerance", options.tolerance);
   return detail::polytope_of_halfspaces(where, H_unit, d_unit, options.tolerance);
+}
+
+Polytope Polytope::from_vertices_and_halfspaces(const Eigen::Ref<const Eigen::MatrixXd>& V,
+                                                const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                                const Eigen::Ref<const Eigen::VectorXd>& d,
+                                                const Eigen::Ref<const Eigen::MatrixXi>& faces) {
+  const std::string where = "Polytope::from_vertices_and_halfspaces";
+  if (V.rows() < 1 || V.cols() < 1) {
+    std::ostringstream s;
+    s << "is " << V.rows() << "x" << V.cols() << ", expected at least one vertex of dimension >= 1";
+    checks::fail(where, "V", s.str());
+  }
+  checks::finite(where, "V", V);
+  if (H.cols() != V.rows()) {
+    std::ostringstream s;
+    s << "has " << H.cols() << " columns, expected " << V.rows() << " (the rows of V)";
+    checks::fail(where, "H", s.str());
+  }
+  checks::finite(where, "H", H);
+  checks::size(where, "d", d, H.rows(), "(the rows of H)");
+  checks::finite(where, "d", d);
+  for (Eigen::Index i = 0; i < H.rows(); ++i) {
+    const double norm = H.row(i).norm();
+    if (std::abs(norm - 1.0) > 1e-6) {
+      std::ostringstream s;
+      s << "row " << i << " has norm " << norm << ", expected unit-norm rows";
+      checks::fail(where, "H", s.str());
+    }
+  }
+  const Eigen::Index dim = V.rows();
+  if (faces.size() > 0) {
+    if (dim != 3) checks::fail(where, "faces", "is given for a polytope of dimension " +
+                                                   std::to_string(dim) + ", expected 3-D only");
+    if (faces.cols() != 3) {
+      std::ostringstream s;
+      s << "is " << faces.rows() << "x" << faces.cols() << ", expected k x 3 (triangles)";
+      checks::fail(where, "faces", s.str());
+    }
+    for (Eigen::Index i = 0; i < faces.rows(); ++i)
+      for (Eigen::Index j = 0; j < 3; ++j)
+        if (faces(i, j) < 0 || faces(i, j) >= V.cols()) {
+          std::ostringstream s;
+          s << "has index " << faces(i, j) << " at (" << i << ", " << j << "), expected 0 to "
+            << V.cols() - 1 << " (the columns of V)";
+          checks::fail(where, "faces", s.str());
+        }
+  }
+  const double scale = detail::extent_of(V);
+  AffineHull hull = detail::affine_hull_of(V, HullOptions{}.tolerance);
+  Eigen::MatrixXi tri(0, 3);
+  Eigen::VectorXi boundary;
+  if (dim == 3) {
+    if (faces.size() > 0) {
+      tri = faces;
+    } else if (hull.basis.cols() == 3) {
+      tri = detail::faces_from_incidence(V, H, d, 1e-7 * scale);
+    } else if (hull.basis.cols() == 2) {
+      std::vector<int> ids(static_cast<std::size_t>(V.cols()));
+      std::iota(ids.begin(), ids.end(), 0);
+      std::vector<Eigen::Vector3i> triangles;
+      const Eigen::Vector3d n =
+          Eigen::Vector3d(hull.basis.col(0)).cross(Eigen::Vector3d(hull.basis.col(1)));
+      detail::triangulate_facet(V, n, ids, triangles);
+      tri = detail::to_matrix(triangles);
+    }
+  } else {
+    boundary = detail::boundary_of(V);
+  }
+  return Polytope(V, H, d, std::move(tri), std::move(boundary), std::move(hull));
 }
 
 }  // namespace capkit
