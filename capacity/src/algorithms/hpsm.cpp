@@ -12,16 +12,13 @@
 #include "algorithms/zonotope.hpp"
 
 namespace capkit {
-
 namespace {
 using namespace detail;
 constexpr const char* kWhere = "hpsm";
 
-}  // namespace
-
-ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
-                    const Eigen::Ref<const Eigen::VectorXd>& y_min,
-                    const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options) {
+void check_arguments(const Eigen::Ref<const Eigen::MatrixXd>& B,
+                     const Eigen::Ref<const Eigen::VectorXd>& y_min,
+                     const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options) {
   const Eigen::Index dim = B.rows();
   const Eigen::Index L = B.cols();
   if (dim < 1 || L < 1) {
@@ -36,41 +33,45 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
   if (!(options.tolerance > 0 && options.tolerance < 1e-2))
     checks::fail(kWhere, "options.tolerance", "is " + std::to_string(options.tolerance) +
                                                   ", expected a number in (0, 1e-2)");
-  const double tol = options.tolerance;
+}
 
-  const Eigen::VectorXd mid = 0.5 * (y_min + y_max);
-  const Eigen::VectorXd half = 0.5 * (y_max - y_min);
-  // The centre and generators are formed from the full y (not from B·y_mid) so that huge limits
-  // with tiny ranges keep their accuracy.
-  const Eigen::VectorXd c = B * mid;
-  const Eigen::MatrixXd g = B * half.asDiagonal();
-  const Eigen::VectorXd g_length = g.colwise().norm();
-  const double scale = g_length.maxCoeff();
-
-  ZonotopeResult result;
-  result.inputs.resize(L, 0);
-
-  // --- rank and hull basis -----------------------------------------------------------------------
+/// The rank k of the generators g (dim × L, longest column `scale`) and a basis U (dim × dim)
+/// whose first k columns span their range, the rest its complement.
+struct HullBasis {
   Eigen::Index k = 0;
-  // dim × dim: the first k columns span the hull, the rest its complement
-  Eigen::MatrixXd U = Eigen::MatrixXd::Identity(dim, dim);
+  Eigen::MatrixXd U;
+};
+
+HullBasis hull_basis(const Eigen::MatrixXd& g, double scale, double tol) {
+  const Eigen::Index dim = g.rows();
+  HullBasis basis{0, Eigen::MatrixXd::Identity(dim, dim)};
   if (scale > 0) {
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(g / scale, Eigen::ComputeFullU);
     const Eigen::VectorXd& sv = svd.singularValues();
-    while (k < sv.size() && sv(k) > tol * std::max(1.0, sv(0))) ++k;
-    if (k < dim) {
-      U = svd.matrixU();
-      if (dim == 3 && k == 2)
-        U.col(2) = Eigen::Vector3d(U.col(0)).cross(Eigen::Vector3d(U.col(1)));  // faces orient along +U.col(2)
+    while (basis.k < sv.size() && sv(basis.k) > tol * std::max(1.0, sv(0))) ++basis.k;
+    if (basis.k < dim) {
+      basis.U = svd.matrixU();
+      if (dim == 3 && basis.k == 2)  // faces orient along +U.col(2)
+        basis.U.col(2) = Eigen::Vector3d(basis.U.col(0)).cross(Eigen::Vector3d(basis.U.col(1)));
     }
   }
-  result.report.rank = k;
-  const bool full = k == dim;
-  const Eigen::MatrixXd gh = full ? g : Eigen::MatrixXd(U.leftCols(k).transpose() * g);
+  return basis;
+}
 
-  // --- merge parallel generators, drop zero ones --------------------------------------------------
-  std::vector<int> group(L, -1);
-  std::vector<int> member_sign(L, 1);
+/// The distinct generator directions: G (k × m) the sums of the parallel generators, generator i
+/// in group[i] (−1 when it is zero) with sign member_sign[i] relative to its group's sum.
+struct MergedGenerators {
+  Eigen::MatrixXd G;
+  std::vector<int> group;
+  std::vector<int> member_sign;
+};
+
+/// gh: the generators in hull coordinates (k × L), g_length their ambient lengths.
+MergedGenerators merge_parallel_generators(const Eigen::MatrixXd& gh,
+                                           const Eigen::VectorXd& g_length, double scale,
+                                           double tol) {
+  const Eigen::Index k = gh.rows(), L = gh.cols();
+  MergedGenerators out{Eigen::MatrixXd(), std::vector<int>(L, -1), std::vector<int>(L, 1)};
   std::vector<Eigen::VectorXd> reps;  // unit directions
   std::vector<Eigen::VectorXd> merged;
   for (Eigen::Index i = 0; i < L && k > 0; ++i) {
@@ -85,26 +86,25 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
       reps.push_back(u);
       merged.push_back(Eigen::VectorXd::Zero(k));
     }
-    member_sign[i] = u.dot(reps[r]) >= 0 ? 1 : -1;
-    group[i] = static_cast<int>(r);
-    merged[r] += member_sign[i] * gh.col(i);
+    out.member_sign[i] = u.dot(reps[r]) >= 0 ? 1 : -1;
+    out.group[i] = static_cast<int>(r);
+    merged[r] += out.member_sign[i] * gh.col(i);
   }
   const Eigen::Index m = static_cast<Eigen::Index>(merged.size());
-  Eigen::MatrixXd G(k, m);
-  for (Eigen::Index r = 0; r < m; ++r) G.col(r) = merged[r];
-  result.report.generators = m;
+  out.G.resize(k, m);
+  for (Eigen::Index r = 0; r < m; ++r) out.G.col(r) = merged[r];
+  return out;
+}
 
-  // --- facets and vertices in hull coordinates ---------------------------------------------------
-  BitKeyTable table(m);
-  std::vector<double> T;      // vertex coordinates t, k per vertex
-  std::vector<double> Hrows;  // facet normals, k per facet
-  std::vector<double> offsets;
-  std::vector<int> faces;
-  std::vector<int> boundary;
-  std::vector<std::uint64_t> key(table.words(), 0);
-  // The vertex t = base + Σ_{r ∈ members} ±G_r, the signs those of `key` (bit r set: +), where
-  // `base` is the sum over the other generators (a facet's centre; zero when members are all).
-  auto add_vertex = [&](const double* base, const std::vector<int>& members) {
+/// The zonotope Σ_r [−1, 1] G_r (G k × m) in hull coordinates as its enumeration finds it: each
+/// vertex once (keyed by its sign vector, bit r set for +), the facets, and the faces (3-D).
+struct ZonotopeParts {
+  explicit ZonotopeParts(const Eigen::MatrixXd& generators)
+      : G(generators), k(G.rows()), m(G.cols()), table(m), key(table.words(), 0) {}
+
+  /// The vertex t = base + Σ_{r ∈ members} ±G_r, the signs those of `key`, where `base` is the sum
+  /// over the other generators (a facet's centre; zero when members are all); its index.
+  int add_vertex(const double* base, const std::vector<int>& members) {
     bool inserted = false;
     const Eigen::Index index = table.insert(key.data(), inserted);
     if (inserted) {
@@ -118,137 +118,176 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
       }
     }
     return static_cast<int>(index);
-  };
-  auto add_facet = [&](const Eigen::VectorXd& n, double offset) {
+  }
+  void add_facet(const Eigen::VectorXd& n, double offset) {
     Hrows.insert(Hrows.end(), n.data(), n.data() + k);
     offsets.push_back(offset);
-  };
-
-  if (k <= 2) {
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(k);
-    std::vector<int> all(static_cast<std::size_t>(m));
-    std::iota(all.begin(), all.end(), 0);
-    if (k == 0) {
-      add_vertex(zero.data(), all);
-    } else if (k == 1) {  // vertices [min max], facets [+1; -1] (the interval convention)
-      for (int side : {-1, 1}) {
-        for (Eigen::Index r = 0; r < m; ++r) set_bit(key.data(), r, side * G(0, r) >= 0);
-        add_vertex(zero.data(), all);
-        add_facet(Eigen::VectorXd::Constant(1, -side), G.row(0).cwiseAbs().sum());
-      }
-    } else {
-      Walk w;
-      walk_polygon(G, w);
-      const Eigen::Index q = m;
-      for (Eigen::Index v = 0; v < 2 * q; ++v) {
-        for (Eigen::Index t = 0; t < q; ++t) set_bit(key.data(), w.order[t], w.sign(v, t) > 0);
-        boundary.push_back(add_vertex(zero.data(), all));
-      }
-      for (Eigen::Index v = 0; v < 2 * q; ++v) {
-        const Eigen::Vector2d a(T[2 * boundary[v]], T[2 * boundary[v] + 1]);
-        const Eigen::Index nv = boundary[(v + 1) % (2 * q)];
-        const Eigen::Vector2d e = Eigen::Vector2d(T[2 * nv], T[2 * nv + 1]) - a;
-        const Eigen::Vector2d n = Eigen::Vector2d(e.y(), -e.x()).normalized();
-        add_facet(n, n.dot(a));
-      }
-      if (dim == 3)  // the flat polygon, triangulated once (counter-clockwise about U.col(2))
-        for (Eigen::Index v = 1; v + 1 < 2 * q; ++v)
-          faces.insert(faces.end(), {boundary[0], boundary[v], boundary[v + 1]});
+  }
+  /// key bit r = (side · p_r >= 0), without a branch per generator, a word at a time.
+  void set_signs(const Eigen::VectorXd& p, int side) {
+    const double* values = p.data();
+    for (std::size_t w = 0; w < key.size(); ++w) {
+      const Eigen::Index begin = 64 * static_cast<Eigen::Index>(w), end = std::min(m, begin + 64);
+      std::uint64_t word = 0;
+      for (Eigen::Index r = begin; r < end; ++r)
+        word |= std::uint64_t{side * values[r] >= 0} << (r - begin);
+      key[w] = word;
     }
-  } else {
-    const std::int64_t candidates = binomial(m, k - 1);
-    result.report.facet_candidates = candidates;
-    if (candidates > options.max_facet_candidates) {
-      std::ostringstream s;
-      s << "has " << m << " distinct generator directions in " << k << " dimensions, giving C(" << m
-        << ", " << k - 1 << ") = " << candidates << " facet candidates, more than "
-        << "options.max_facet_candidates = " << options.max_facet_candidates
-        << " (raise the limit, or use an approximation such as ICHM)";
-      checks::fail(kWhere, "B", s.str());
-    }
-    T.reserve(static_cast<std::size_t>(std::min<std::int64_t>(candidates, 1 << 20)) * 2 * k);
-    // key bit r = (side · p_r >= 0), without a branch per generator, a word at a time
-    auto set_signs = [&](const Eigen::VectorXd& p, int side) {
-      const double* values = p.data();
-      for (std::size_t w = 0; w < key.size(); ++w) {
-        const Eigen::Index begin = 64 * static_cast<Eigen::Index>(w), end = std::min(m, begin + 64);
-        std::uint64_t word = 0;
-        for (Eigen::Index r = begin; r < end; ++r)
-          word |= std::uint64_t{side * values[r] >= 0} << (r - begin);
-        key[w] = word;
-      }
-    };
-    // Reused per facet. The +n facet is centre + the zonotope of its in-plane generators, with
-    // centre = Σ_{r ∉ plane} sign(p_r) G_r; the −n facet is its mirror image −t (every sign flipped).
-    Eigen::VectorXd sigma(m), centre(k), mirrored(k);
-    Eigen::Matrix2Xd h(2, m);
-    Walk w;
-    std::vector<int> polygon;
-    for_each_facet(G, tol, [&](const Eigen::VectorXd& n, const Eigen::VectorXd& p,
-                               const std::vector<int>& in_plane) {
-      const double offset = p.cwiseAbs().sum();
-      add_facet(n, offset);
-      add_facet(-n, offset);
-      for (Eigen::Index r = 0; r < m; ++r) sigma(r) = p(r) >= 0 ? 1.0 : -1.0;
-      for (const int j : in_plane) sigma(j) = 0.0;
-      centre.noalias() = G * sigma;
-      mirrored = -centre;
-      const Eigen::Index q = static_cast<Eigen::Index>(in_plane.size());
-      if (k == 3) {
-        // the facet polygon, counter-clockwise seen from outside; mirrored, it is the −n facet's
-        // polygon with the opposite orientation, so its fan is reversed
-        const Eigen::Matrix<double, 3, 2> E = facet_basis_3d(n);
-        for (Eigen::Index j = 0; j < q; ++j) h.col(j).noalias() = E.transpose() * G.col(in_plane[j]);
-        walk_polygon(h.leftCols(q), w);
-        for (int side : {1, -1}) {
-          set_signs(p, side);
-          polygon.clear();
-          for (Eigen::Index v = 0; v < 2 * q; ++v) {
-            for (Eigen::Index t = 0; t < q; ++t)
-              set_bit(key.data(), in_plane[w.order[t]], side * w.sign(v, t) > 0);
-            polygon.push_back(add_vertex(side > 0 ? centre.data() : mirrored.data(), in_plane));
-          }
-          for (std::size_t v = 1; v + 1 < polygon.size(); ++v)
-            faces.insert(faces.end(), {polygon[0], polygon[side > 0 ? v : v + 1],
-                                       polygon[side > 0 ? v + 1 : v]});
-        }
-        return;
-      }
-      const Eigen::MatrixXd basis = facet_basis(n);
-      Eigen::MatrixXd sub(k - 1, q);
-      for (Eigen::Index j = 0; j < q; ++j) sub.col(j) = basis.transpose() * G.col(in_plane[j]);
-      // a parallelepiped facet: every sign combination is a vertex; otherwise the facet zonotope's
-      // (a symmetric set: the same for both sides)
-      const std::vector<std::vector<signed char>> signs =
-          q == k - 1 ? std::vector<std::vector<signed char>>() : zonotope_sign_vectors(sub, tol);
-      for (int side : {1, -1}) {
-        set_signs(p, side);
-        const double* base = side > 0 ? centre.data() : mirrored.data();
-        if (q == k - 1) {
-          for (std::int64_t mask = 0; mask < (std::int64_t{1} << q); ++mask) {
-            for (Eigen::Index j = 0; j < q; ++j) set_bit(key.data(), in_plane[j], (mask >> j) & 1);
-            add_vertex(base, in_plane);
-          }
-        } else {
-          for (const auto& sv : signs) {
-            for (Eigen::Index j = 0; j < q; ++j) set_bit(key.data(), in_plane[j], sv[j] > 0);
-            add_vertex(base, in_plane);
-          }
-        }
-      }
-    });
   }
 
-  // --- back to the ambient space -----------------------------------------------------------------
-  const Eigen::Index nv = table.size();
-  const Eigen::Map<const Eigen::MatrixXd> Th(T.data(), k, nv);
+  const Eigen::MatrixXd& G;
+  Eigen::Index k, m;
+  BitKeyTable table;
+  std::vector<std::uint64_t> key;
+  std::vector<double> T;      // vertex coordinates t, k per vertex
+  std::vector<double> Hrows;  // facet normals, k per facet
+  std::vector<double> offsets;
+  std::vector<int> faces;     // 3-D: triangles, 3 vertex indices each
+};
+
+/// k <= 2: the point, the interval (vertices [min max], facets [+1; −1]) or the polygon walked
+/// counter-clockwise (in 3-D triangulated once, counter-clockwise about U.col(2)).
+void enumerate_low_dimensional(ZonotopeParts& z, Eigen::Index dim) {
+  const Eigen::Index k = z.k, m = z.m;
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(k);
+  std::vector<int> all(static_cast<std::size_t>(m));
+  std::iota(all.begin(), all.end(), 0);
+  if (k == 0) {
+    z.add_vertex(zero.data(), all);
+    return;
+  }
+  if (k == 1) {
+    for (int side : {-1, 1}) {
+      for (Eigen::Index r = 0; r < m; ++r) set_bit(z.key.data(), r, side * z.G(0, r) >= 0);
+      z.add_vertex(zero.data(), all);
+      z.add_facet(Eigen::VectorXd::Constant(1, -side), z.G.row(0).cwiseAbs().sum());
+    }
+    return;
+  }
+  Walk w;
+  walk_polygon(z.G, w);
+  std::vector<int> boundary;
+  for (Eigen::Index v = 0; v < 2 * m; ++v) {
+    for (Eigen::Index t = 0; t < m; ++t) set_bit(z.key.data(), w.order[t], w.sign(v, t) > 0);
+    boundary.push_back(z.add_vertex(zero.data(), all));
+  }
+  const std::vector<double>& T = z.T;
+  for (Eigen::Index v = 0; v < 2 * m; ++v) {
+    const Eigen::Vector2d a(T[2 * boundary[v]], T[2 * boundary[v] + 1]);
+    const Eigen::Index nv = boundary[(v + 1) % (2 * m)];
+    const Eigen::Vector2d e = Eigen::Vector2d(T[2 * nv], T[2 * nv + 1]) - a;
+    const Eigen::Vector2d n = Eigen::Vector2d(e.y(), -e.x()).normalized();
+    z.add_facet(n, n.dot(a));
+  }
+  if (dim == 3)
+    for (Eigen::Index v = 1; v + 1 < 2 * m; ++v)
+      z.faces.insert(z.faces.end(), {boundary[0], boundary[v], boundary[v + 1]});
+}
+
+/// The scratch of one facet pair (reused: no allocation per facet).
+struct FacetScratch {
+  FacetScratch(Eigen::Index k, Eigen::Index m) : sigma(m), centre(k), mirrored(k), h(2, m) {}
+  Eigen::VectorXd sigma, centre, mirrored;
+  Eigen::Matrix2Xd h;
+  Walk w;
+  std::vector<int> polygon;
+};
+
+/// The facet pair ±n (p = Gᵀn, in_plane its generators) and their vertices. The +n facet is
+/// centre + the zonotope of its in-plane generators, with centre = Σ_{r ∉ plane} sign(p_r) G_r;
+/// the −n facet is its mirror image −t (every sign flipped).
+void add_facet_pair(ZonotopeParts& z, FacetScratch& s, const Eigen::VectorXd& n,
+                    const Eigen::VectorXd& p, const std::vector<int>& in_plane, double tol) {
+  const Eigen::Index k = z.k;
+  const double offset = p.cwiseAbs().sum();
+  z.add_facet(n, offset);
+  z.add_facet(-n, offset);
+  for (Eigen::Index r = 0; r < z.m; ++r) s.sigma(r) = p(r) >= 0 ? 1.0 : -1.0;
+  for (const int j : in_plane) s.sigma(j) = 0.0;
+  s.centre.noalias() = z.G * s.sigma;
+  s.mirrored = -s.centre;
+  const Eigen::Index q = static_cast<Eigen::Index>(in_plane.size());
+  if (k == 3) {
+    // the facet polygon, counter-clockwise seen from outside; mirrored, it is the −n facet's
+    // polygon with the opposite orientation, so its fan is reversed
+    const Eigen::Matrix<double, 3, 2> E = facet_basis_3d(n);
+    for (Eigen::Index j = 0; j < q; ++j)
+      s.h.col(j).noalias() = E.transpose() * z.G.col(in_plane[j]);
+    walk_polygon(s.h.leftCols(q), s.w);
+    for (int side : {1, -1}) {
+      z.set_signs(p, side);
+      s.polygon.clear();
+      for (Eigen::Index v = 0; v < 2 * q; ++v) {
+        for (Eigen::Index t = 0; t < q; ++t)
+          set_bit(z.key.data(), in_plane[s.w.order[t]], side * s.w.sign(v, t) > 0);
+        s.polygon.push_back(z.add_vertex(side > 0 ? s.centre.data() : s.mirrored.data(), in_plane));
+      }
+      for (std::size_t v = 1; v + 1 < s.polygon.size(); ++v)
+        z.faces.insert(z.faces.end(), {s.polygon[0], s.polygon[side > 0 ? v : v + 1],
+                                       s.polygon[side > 0 ? v + 1 : v]});
+    }
+    return;
+  }
+  const Eigen::MatrixXd basis = facet_basis(n);
+  Eigen::MatrixXd sub(k - 1, q);
+  for (Eigen::Index j = 0; j < q; ++j) sub.col(j) = basis.transpose() * z.G.col(in_plane[j]);
+  // a parallelepiped facet: every sign combination is a vertex; otherwise the facet zonotope's
+  // (a symmetric set: the same for both sides)
+  const std::vector<std::vector<signed char>> signs =
+      q == k - 1 ? std::vector<std::vector<signed char>>() : zonotope_sign_vectors(sub, tol);
+  for (int side : {1, -1}) {
+    z.set_signs(p, side);
+    const double* base = side > 0 ? s.centre.data() : s.mirrored.data();
+    if (q == k - 1) {
+      for (std::int64_t mask = 0; mask < (std::int64_t{1} << q); ++mask) {
+        for (Eigen::Index j = 0; j < q; ++j) set_bit(z.key.data(), in_plane[j], (mask >> j) & 1);
+        z.add_vertex(base, in_plane);
+      }
+    } else {
+      for (const auto& sv : signs) {
+        for (Eigen::Index j = 0; j < q; ++j) set_bit(z.key.data(), in_plane[j], sv[j] > 0);
+        z.add_vertex(base, in_plane);
+      }
+    }
+  }
+}
+
+/// k >= 3: every facet pair of the zonotope, after the candidate count is checked.
+void enumerate_by_facets(ZonotopeParts& z, const HpsmOptions& options, HpsmReport& report) {
+  const Eigen::Index k = z.k, m = z.m;
+  const std::int64_t candidates = binomial(m, k - 1);
+  report.facet_candidates = candidates;
+  if (candidates > options.max_facet_candidates) {
+    std::ostringstream s;
+    s << "has " << m << " distinct generator directions in " << k << " dimensions, giving C(" << m
+      << ", " << k - 1 << ") = " << candidates << " facet candidates, more than "
+      << "options.max_facet_candidates = " << options.max_facet_candidates
+      << " (raise the limit, or use an approximation such as ICHM)";
+    checks::fail(kWhere, "B", s.str());
+  }
+  z.T.reserve(static_cast<std::size_t>(std::min<std::int64_t>(candidates, 1 << 20)) * 2 * k);
+  FacetScratch scratch(k, m);
+  for_each_facet(z.G, options.tolerance,
+                 [&](const Eigen::VectorXd& n, const Eigen::VectorXd& p,
+                     const std::vector<int>& in_plane) {
+                   add_facet_pair(z, scratch, n, p, in_plane, options.tolerance);
+                 });
+}
+
+/// The zonotope c + U_k (parts) of ℝ^dim (U's first k columns the hull, the rest its complement).
+Polytope to_ambient(const ZonotopeParts& z, const HullBasis& basis, const Eigen::VectorXd& c) {
+  const Eigen::Index dim = c.size(), k = basis.k;
+  const Eigen::MatrixXd& U = basis.U;
+  const bool full = k == dim;
+  const Eigen::Index nv = z.table.size();
+  const Eigen::Map<const Eigen::MatrixXd> Th(z.T.data(), k, nv);
   Eigen::MatrixXd V(dim, nv);
-  const Eigen::Index nf = static_cast<Eigen::Index>(offsets.size());
+  const Eigen::Index nf = static_cast<Eigen::Index>(z.offsets.size());
   const Eigen::Index complement = dim - k;
   Eigen::MatrixXd H(nf + 2 * complement, dim);
   Eigen::VectorXd d(nf + 2 * complement);
   const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> Hh(
-      Hrows.data(), nf, k);
+      z.Hrows.data(), nf, k);
   if (full) {
     V = Th.colwise() + c;
     H.topRows(nf) = Hh;
@@ -260,37 +299,80 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
       H.row(nf + 2 * j + 1) = -U.col(k + j).transpose();
     }
   }
-  d.head(nf) = Eigen::Map<const Eigen::VectorXd>(offsets.data(), nf) + H.topRows(nf) * c;
+  d.head(nf) = Eigen::Map<const Eigen::VectorXd>(z.offsets.data(), nf) + H.topRows(nf) * c;
   for (Eigen::Index j = 0; j < complement; ++j) {
     d(nf + 2 * j) = U.col(k + j).dot(c);
     d(nf + 2 * j + 1) = -U.col(k + j).dot(c);
   }
-  Eigen::MatrixXi F(static_cast<Eigen::Index>(faces.size()) / 3, 3);
+  Eigen::MatrixXi F(static_cast<Eigen::Index>(z.faces.size()) / 3, 3);
   for (Eigen::Index t = 0; t < F.rows(); ++t)
-    for (int j = 0; j < 3; ++j) F(t, j) = faces[3 * t + j];
-  result.polytope =
-      full ? detail::full_dimensional_polytope(std::move(V), std::move(H), std::move(d), std::move(F))
-           : Polytope::from_vertices_and_halfspaces(V, H, d, F);
+    for (int j = 0; j < 3; ++j) F(t, j) = z.faces[3 * t + j];
+  if (full)
+    return detail::full_dimensional_polytope(std::move(V), std::move(H), std::move(d), std::move(F));
+  return Polytope::from_vertices_and_halfspaces(V, H, d, F);
+}
 
-  // --- the box corner of each vertex ---------------------------------------------------------------
-  // y_i = choice(bit of generator group[i], i): y_max_i where the group's sign agrees with member i's,
-  // y_min_i otherwise, mid_i for a zero generator (either bit); no branch per entry
+/// The box corner y (L × n) of each vertex: y_i = y_max_i where the sign of generator group[i]
+/// agrees with member i's, y_min_i otherwise, mid_i for a zero generator (either bit); no branch
+/// per entry.
+Eigen::MatrixXd box_corners(const BitKeyTable& table, const MergedGenerators& merged,
+                            const Eigen::Ref<const Eigen::VectorXd>& y_min,
+                            const Eigen::Ref<const Eigen::VectorXd>& y_max,
+                            const Eigen::VectorXd& mid) {
+  const Eigen::Index L = y_min.size();
   Eigen::Matrix2Xd choice(2, L);
   std::vector<Eigen::Index> bit(static_cast<std::size_t>(L), 0);
   for (Eigen::Index i = 0; i < L; ++i) {
-    if (group[i] < 0) {
+    if (merged.group[i] < 0) {
       choice.col(i).setConstant(mid(i));
     } else {
-      bit[i] = group[i];
-      choice.col(i) = member_sign[i] > 0 ? Eigen::Vector2d(y_min(i), y_max(i)) : Eigen::Vector2d(y_max(i), y_min(i));
+      bit[i] = merged.group[i];
+      choice.col(i) = merged.member_sign[i] > 0 ? Eigen::Vector2d(y_min(i), y_max(i))
+                                                : Eigen::Vector2d(y_max(i), y_min(i));
     }
   }
-  result.inputs.resize(L, nv);
+  const Eigen::Index nv = table.size();
+  Eigen::MatrixXd Y(L, nv);
   for (Eigen::Index v = 0; v < nv; ++v) {
     const std::uint64_t* s = table.key(v);
-    double* y = result.inputs.col(v).data();
+    double* y = Y.col(v).data();
     for (Eigen::Index i = 0; i < L; ++i) y[i] = choice(get_bit(s, bit[i]) ? 1 : 0, i);
   }
+  return Y;
+}
+
+}  // namespace
+
+ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
+                    const Eigen::Ref<const Eigen::VectorXd>& y_min,
+                    const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options) {
+  check_arguments(B, y_min, y_max, options);
+  const double tol = options.tolerance;
+  const Eigen::VectorXd mid = 0.5 * (y_min + y_max);
+  const Eigen::VectorXd half = 0.5 * (y_max - y_min);
+  // The centre and generators are formed from the full y (not from B·y_mid) so that huge limits
+  // with tiny ranges keep their accuracy.
+  const Eigen::VectorXd c = B * mid;
+  const Eigen::MatrixXd g = B * half.asDiagonal();
+  const Eigen::VectorXd g_length = g.colwise().norm();
+  const double scale = g_length.maxCoeff();
+
+  ZonotopeResult result;
+  const HullBasis basis = hull_basis(g, scale, tol);
+  const Eigen::Index k = basis.k;
+  result.report.rank = k;
+  const Eigen::MatrixXd gh =
+      k == B.rows() ? g : Eigen::MatrixXd(basis.U.leftCols(k).transpose() * g);
+  const MergedGenerators merged = merge_parallel_generators(gh, g_length, scale, tol);
+  result.report.generators = merged.G.cols();
+
+  ZonotopeParts parts(merged.G);
+  if (k <= 2)
+    enumerate_low_dimensional(parts, B.rows());
+  else
+    enumerate_by_facets(parts, options, result.report);
+  result.polytope = to_ambient(parts, basis, c);
+  result.inputs = box_corners(parts.table, merged, y_min, y_max, mid);
   return result;
 }
 

@@ -222,89 +222,105 @@ void build_dual(const Eigen::MatrixXd& R, const Eigen::VectorXd& lower, const Ei
   }
 }
 
-Reduction reduce(const IchmProblem& p) {
-  const Eigen::Index k = p.A.rows(), m = p.A.cols(), L = p.B.cols();
-  const Eigen::MatrixXd P = p.P.size() > 0 ? p.P : Eigen::MatrixXd::Identity(m, m);
-  const Eigen::VectorXd b = p.b.size() > 0 ? p.b : Eigen::VectorXd::Zero(k);
-  Reduction r;
-  r.dim = P.rows();
+// The SVD of A (k × m): its rank, the singular vectors V1 (m × rank), U1 (k × rank) of its range
+// and U2 (k × (k − rank)) of the range's complement, the singular values.
+// @throws UnboundedSet when P maps A's null space to nonzero x (x is then not determined by y).
+struct RangeOfA {
   Eigen::Index rank = 0;
-  Eigen::MatrixXd V1(m, 0), U1(k, 0), U2 = Eigen::MatrixXd::Identity(k, k);
+  Eigen::MatrixXd V1, U1, U2;
   Eigen::VectorXd sigma;
-  if (k > 0) {
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd(p.A, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    sigma = svd.singularValues();
-    const double threshold = 1e-10 * (sigma.size() > 0 ? sigma(0) : 0.0);
-    while (rank < sigma.size() && sigma(rank) > threshold && sigma(rank) > 0) ++rank;
-    V1 = svd.matrixV().leftCols(rank);
-    U1 = svd.matrixU().leftCols(rank);
-    U2 = svd.matrixU().rightCols(k - rank);
-    const Eigen::MatrixXd V2 = svd.matrixV().rightCols(m - rank);
-    const double leak = (P * V2).norm();
-    if (m > rank && leak > 1e-9 * P.norm()) {
-      std::ostringstream s;
-      s << "ichm: the set is unbounded: A has rank " << rank << " < " << m
-        << " (its columns), and P maps A's null space to nonzero x, so x is not determined by y";
-      throw UnboundedSet(s.str());
-    }
-  } else if (P.norm() > 0) {
-    throw UnboundedSet("ichm: the set is unbounded: A has no rows, so z (and x = P z) is free");
-  }
-  Eigen::MatrixXd in_rows;
-  Eigen::VectorXd in_lower, in_upper;
-  merge_inequalities(p.G_in, p.h_in, in_rows, in_lower, in_upper);
-  drop_sides_implied_by_the_box(p.y_min, p.y_max, in_rows, in_lower, in_upper);
+};
 
-  // The z-form when its basis (m rows) is smaller than the y-form's (the equality and ranged
-  // rows on y) and y is determined by z.
-  const Eigen::Index y_form_rows = (k - rank) + p.G_eq.rows() + in_rows.rows();
-  if (rank == m && m < y_form_rows) {
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd_b(p.B, Eigen::ComputeFullU | Eigen::ComputeThinV);
-    const Eigen::VectorXd sb = svd_b.singularValues();
-    Eigen::Index rank_b = 0;
-    while (rank_b < sb.size() && sb(rank_b) > 1e-10 * sb(0) && sb(rank_b) > 0) ++rank_b;
-    if (rank_b == L) {
-      r.z_form = true;
-      r.P = P;
-      // y = B⁺(A z − b), and A z − b must lie in the range of B: U_B2ᵀ(A z − b) = 0.
-      const Eigen::MatrixXd B_pinv = svd_b.matrixV() * sb.cwiseInverse().asDiagonal() *
-                                     svd_b.matrixU().leftCols(L).transpose();
-      r.Yz = B_pinv * p.A;
-      r.y0 = -B_pinv * b;
-      const Eigen::MatrixXd UB2 = svd_b.matrixU().rightCols(k - L);
-      const Eigen::Index s = p.G_eq.rows(), q = in_rows.rows();
-      Eigen::MatrixXd R(L + (k - L) + s + q, m);
-      Eigen::VectorXd lower(R.rows()), upper(R.rows());
-      R.topRows(L) = r.Yz;
-      lower.head(L) = p.y_min - r.y0;
-      upper.head(L) = p.y_max - r.y0;
-      if (k > L) {
-        R.middleRows(L, k - L) = UB2.transpose() * p.A;
-        lower.segment(L, k - L) = upper.segment(L, k - L) = UB2.transpose() * b;
-      }
-      if (s > 0) {
-        R.middleRows(k, s) = p.G_eq * r.Yz;
-        lower.segment(k, s) = upper.segment(k, s) = p.h_eq - p.G_eq * r.y0;
-      }
-      if (q > 0) {
-        R.bottomRows(q) = in_rows * r.Yz;
-        lower.tail(q) = in_lower - in_rows * r.y0;
-        upper.tail(q) = in_upper - in_rows * r.y0;
-      }
-      build_dual(R, lower, upper, r);
-      r.y_min = p.y_min;
-      r.y_max = p.y_max;
-      return r;
-    }
+RangeOfA range_of(const Eigen::MatrixXd& A, const Eigen::MatrixXd& P) {
+  const Eigen::Index k = A.rows(), m = A.cols();
+  RangeOfA range{0, Eigen::MatrixXd(m, 0), Eigen::MatrixXd(k, 0), Eigen::MatrixXd::Identity(k, k),
+                 Eigen::VectorXd()};
+  if (k == 0) {
+    if (P.norm() > 0)
+      throw UnboundedSet("ichm: the set is unbounded: A has no rows, so z (and x = P z) is free");
+    return range;
   }
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  range.sigma = svd.singularValues();
+  const Eigen::VectorXd& sigma = range.sigma;
+  const double threshold = 1e-10 * (sigma.size() > 0 ? sigma(0) : 0.0);
+  Eigen::Index& rank = range.rank;
+  while (rank < sigma.size() && sigma(rank) > threshold && sigma(rank) > 0) ++rank;
+  range.V1 = svd.matrixV().leftCols(rank);
+  range.U1 = svd.matrixU().leftCols(rank);
+  range.U2 = svd.matrixU().rightCols(k - rank);
+  const Eigen::MatrixXd V2 = svd.matrixV().rightCols(m - rank);
+  const double leak = (P * V2).norm();
+  if (m > rank && leak > 1e-9 * P.norm()) {
+    std::ostringstream s;
+    s << "ichm: the set is unbounded: A has rank " << rank << " < " << m
+      << " (its columns), and P maps A's null space to nonzero x, so x is not determined by y";
+    throw UnboundedSet(s.str());
+  }
+  return range;
+}
 
-  // z = V1 Σ⁻¹ U1ᵀ (B y + b)
-  const Eigen::MatrixXd Z = V1 * sigma.head(rank).cwiseInverse().asDiagonal() * U1.transpose();
+// The ranged rows lower ≤ rows y ≤ upper of G_in (pairs g, −g merged, sides the box implies
+// dropped).
+struct RangedRows {
+  Eigen::MatrixXd rows;
+  Eigen::VectorXd lower, upper;
+};
+
+// The z-form (A of full column rank m), when B has full column rank: y = B⁺(A z − b), and A z − b
+// must lie in the range of B (U_B2ᵀ(A z − b) = 0). False (r unchanged) when B is rank-deficient.
+bool reduce_to_z_form(const IchmProblem& p, const Eigen::MatrixXd& P, const Eigen::VectorXd& b,
+                      const RangedRows& in, Reduction& r) {
+  const Eigen::Index k = p.A.rows(), m = p.A.cols(), L = p.B.cols();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd_b(p.B, Eigen::ComputeFullU | Eigen::ComputeThinV);
+  const Eigen::VectorXd sb = svd_b.singularValues();
+  Eigen::Index rank_b = 0;
+  while (rank_b < sb.size() && sb(rank_b) > 1e-10 * sb(0) && sb(rank_b) > 0) ++rank_b;
+  if (rank_b != L) return false;
+  r.z_form = true;
+  r.P = P;
+  const Eigen::MatrixXd B_pinv = svd_b.matrixV() * sb.cwiseInverse().asDiagonal() *
+                                 svd_b.matrixU().leftCols(L).transpose();
+  r.Yz = B_pinv * p.A;
+  r.y0 = -B_pinv * b;
+  const Eigen::MatrixXd UB2 = svd_b.matrixU().rightCols(k - L);
+  const Eigen::Index s = p.G_eq.rows(), q = in.rows.rows();
+  Eigen::MatrixXd R(L + (k - L) + s + q, m);
+  Eigen::VectorXd lower(R.rows()), upper(R.rows());
+  R.topRows(L) = r.Yz;
+  lower.head(L) = p.y_min - r.y0;
+  upper.head(L) = p.y_max - r.y0;
+  if (k > L) {
+    R.middleRows(L, k - L) = UB2.transpose() * p.A;
+    lower.segment(L, k - L) = upper.segment(L, k - L) = UB2.transpose() * b;
+  }
+  if (s > 0) {
+    R.middleRows(k, s) = p.G_eq * r.Yz;
+    lower.segment(k, s) = upper.segment(k, s) = p.h_eq - p.G_eq * r.y0;
+  }
+  if (q > 0) {
+    R.bottomRows(q) = in.rows * r.Yz;
+    lower.tail(q) = in.lower - in.rows * r.y0;
+    upper.tail(q) = in.upper - in.rows * r.y0;
+  }
+  build_dual(R, lower, upper, r);
+  r.y_min = p.y_min;
+  r.y_max = p.y_max;
+  return true;
+}
+
+// The y-form: z = V1 Σ⁻¹ U1ᵀ (B y + b); the LP rows U2ᵀ B y = −U2ᵀ b, G_eq y = h_eq, then the
+// ranged G_in rows. @throws EmptySet when a vanishing equality row has a nonzero right side.
+void reduce_to_y_form(const IchmProblem& p, const Eigen::MatrixXd& P, const Eigen::VectorXd& b,
+                      const RangeOfA& range, const RangedRows& in, Reduction& r) {
+  const Eigen::Index L = p.B.cols();
+  const Eigen::MatrixXd& U2 = range.U2;
+  const Eigen::MatrixXd Z =
+      range.V1 * range.sigma.head(range.rank).cwiseInverse().asDiagonal() * range.U1.transpose();
   r.C = P * Z * p.B;
   r.c0 = P * Z * b;
   r.ZB = Z * p.B;
   r.Zb = Z * b;
-  // LP rows: U2ᵀ B y = −U2ᵀ b, G_eq y = h_eq, then the (merged) G_in rows.
   Eigen::MatrixXd eq(U2.cols() + p.G_eq.rows(), L);
   Eigen::VectorXd eq_rhs(eq.rows());
   if (U2.cols() > 0) {
@@ -335,20 +351,37 @@ Reduction reduce(const IchmProblem& p) {
     }
   }
   const Eigen::Index n_eq = static_cast<Eigen::Index>(live.size());
-  r.rows.resize(n_eq + in_rows.rows(), L);
+  r.rows.resize(n_eq + in.rows.rows(), L);
   r.row_lower.resize(r.rows.rows());
   r.row_upper.resize(r.rows.rows());
   for (Eigen::Index i = 0; i < n_eq; ++i) {
     r.rows.row(i) = eq.row(live[static_cast<std::size_t>(i)]);
     r.row_lower(i) = r.row_upper(i) = eq_rhs(live[static_cast<std::size_t>(i)]);
   }
-  if (in_rows.rows() > 0) {
-    r.rows.bottomRows(in_rows.rows()) = in_rows;
-    r.row_lower.tail(in_rows.rows()) = in_lower;
-    r.row_upper.tail(in_rows.rows()) = in_upper;
+  if (in.rows.rows() > 0) {
+    r.rows.bottomRows(in.rows.rows()) = in.rows;
+    r.row_lower.tail(in.rows.rows()) = in.lower;
+    r.row_upper.tail(in.rows.rows()) = in.upper;
   }
   r.y_min = p.y_min;
   r.y_max = p.y_max;
+}
+
+// The z-form when its basis (m rows) is smaller than the y-form's (the equality and ranged rows
+// on y) and y is determined by z; the y-form otherwise.
+Reduction reduce(const IchmProblem& p) {
+  const Eigen::Index k = p.A.rows(), m = p.A.cols();
+  const Eigen::MatrixXd P = p.P.size() > 0 ? p.P : Eigen::MatrixXd::Identity(m, m);
+  const Eigen::VectorXd b = p.b.size() > 0 ? p.b : Eigen::VectorXd::Zero(k);
+  Reduction r;
+  r.dim = P.rows();
+  const RangeOfA range = range_of(p.A, P);
+  RangedRows in;
+  merge_inequalities(p.G_in, p.h_in, in.rows, in.lower, in.upper);
+  drop_sides_implied_by_the_box(p.y_min, p.y_max, in.rows, in.lower, in.upper);
+  const Eigen::Index y_form_rows = (k - range.rank) + p.G_eq.rows() + in.rows.rows();
+  if (range.rank == m && m < y_form_rows && reduce_to_z_form(p, P, b, in, r)) return r;
+  reduce_to_y_form(p, P, b, range, in, r);
   return r;
 }
 
@@ -571,11 +604,27 @@ class IncrementalHull {
   std::vector<detail::Qhull::Facet> facets_;
 };
 
-struct MeasuredFacet {
-  HullVector normal;
-  double offset = 0;
-  double gap = 0;  // h_X(normal) − offset
-  bool measured = false;
+// Every LP optimum found (the candidate vertices) and every direction solved, with its support
+// value (the outer half-spaces).
+struct Supports {
+  explicit Supports(SupportSolver& solver) : lp(solver) {
+    points.reserve(256);
+    directions.reserve(256);
+    values.reserve(256);
+  }
+  // The optimum in direction u (valid until the next solve).
+  const Optimum& solve(const OutputVector& u, int warm) {
+    points.push_back(lp.maximize(u, warm));
+    directions.push_back(u);
+    values.push_back(points.back().value);
+    return points.back();
+  }
+  [[nodiscard]] int last_basis() const { return points.back().basis; }
+
+  SupportSolver& lp;
+  std::vector<Optimum> points;
+  std::vector<OutputVector> directions;
+  std::vector<double> values;
 };
 
 // Orthonormal basis of the columns of `vectors` (dim × n) whose singular values exceed `eps`.
@@ -601,6 +650,292 @@ Eigen::VectorXd complement_direction(const Eigen::MatrixXd& Q, const Eigen::Matr
   return full.col(known.cols());
 }
 
+// The affine hull of X, x = origin + Q ξ (Q dim × kdim, orthonormal columns); eps = the relative
+// tolerance times the diagonal of X's bounding box: below it a width is zero.
+struct Frame {
+  Eigen::MatrixXd Q;
+  Eigen::VectorXd origin;
+  double diagonal = 0;
+  double eps = 0;
+};
+
+// 1. The bounding box, then the affine hull: every direction orthogonal to the span of the optima
+//    found is tested (max and min) until the span is complete or the rest is flat.
+Frame affine_hull_of_x(Supports& s, Eigen::Index dim, double relative_tolerance) {
+  for (Eigen::Index i = 0; i < dim; ++i) {
+    const int warm = s.points.empty() ? -1 : s.last_basis();
+    s.solve(Eigen::VectorXd::Unit(dim, i), warm);
+    s.solve(-Eigen::VectorXd::Unit(dim, i), s.last_basis());
+  }
+  Frame frame;
+  for (Eigen::Index i = 0; i < dim; ++i) {
+    const double width = s.values[static_cast<std::size_t>(2 * i)] +
+                         s.values[static_cast<std::size_t>(2 * i + 1)];
+    frame.diagonal += width * width;
+  }
+  frame.diagonal = std::sqrt(frame.diagonal);
+  frame.eps = relative_tolerance * frame.diagonal;
+
+  Eigen::MatrixXd flat(dim, 0);
+  frame.origin = Eigen::VectorXd::Zero(dim);
+  while (true) {
+    Eigen::MatrixXd X(dim, static_cast<Eigen::Index>(s.points.size()));
+    for (std::size_t j = 0; j < s.points.size(); ++j)
+      X.col(static_cast<Eigen::Index>(j)) = s.points[j].x;
+    frame.origin = X.rowwise().mean();
+    Eigen::MatrixXd centered = X.colwise() - frame.origin;
+    if (flat.cols() > 0) centered -= flat * (flat.transpose() * centered);
+    frame.Q = span_basis(centered, frame.eps);
+    if (frame.Q.cols() + flat.cols() >= dim) break;
+    const Eigen::VectorXd w = complement_direction(frame.Q, flat);
+    const double high = s.solve(w, s.last_basis()).value;
+    const double low = -s.solve(-w, s.last_basis()).value;
+    if (high - low <= frame.eps) {
+      flat.conservativeResize(dim, flat.cols() + 1);
+      flat.col(flat.cols() - 1) = w;
+    }
+  }
+  return frame;
+}
+
+// The inner polytope: its vertices (indices into Supports::points, ascending) and, in an affine
+// hull of dimension >= 2, its facets; the largest facet gap (measured, or bounded through the
+// outer polytope where the LP budget ran out) and whether it ran out.
+struct Inner {
+  std::vector<int> vertices;
+  std::vector<HullFacet> facets;
+  double reached = 0;
+  bool budget_hit = false;
+};
+
+struct MeasuredFacet {
+  HullVector normal;
+  double offset = 0;
+  double gap = 0;  // h_X(normal) − offset
+  bool measured = false;
+};
+
+// 2. Refinement in the coordinates ξ = Qᵀ(x − origin) of the affine hull (dimension >= 2): each
+//    round measures the gap h_X(n) − d of every facet of the hull and adds the LP optima whose gap
+//    exceeds the tolerance, until no facet has one.
+class Refinement {
+ public:
+  Refinement(Supports& s, const Frame& frame, double tol, int max_lps)
+      : s_(s), frame_(frame), tol_(tol), max_lps_(max_lps) {}
+
+  // One round over the facets of `hull`; false when no new vertex was found (gaps() and unknown()
+  // then describe the hull's facets, in the order of its facets()).
+  bool round(IncrementalHull& hull) {
+    hull.planes(facets_);
+    gaps_.assign(facets_.size(), 0.0);
+    unknown_.assign(facets_.size(), false);
+    fresh_.clear();
+    fresh_xi_.clear();
+    for (std::size_t f = 0; f < facets_.size(); ++f) measure(f);
+    if (fresh_.empty()) return false;
+    // a point found twice, or swallowed, is skipped
+    for (std::size_t i = 0; i < fresh_.size(); ++i) hull.add(fresh_xi_[i], fresh_[i]);
+    return true;
+  }
+  [[nodiscard]] const std::vector<double>& gaps() const { return gaps_; }
+  [[nodiscard]] const std::vector<bool>& unknown() const { return unknown_; }
+  [[nodiscard]] bool budget_hit() const { return budget_hit_; }
+
+ private:
+  // The gap of facet f: remembered when its plane is unchanged, unknown once the budget ran out,
+  // else by LP (warm-started from the basis of one of its vertices).
+  void measure(std::size_t f) {
+    const FacetPlane& facet = facets_[f];
+    if (facet.id >= gap_of_.size()) gap_of_.resize(2 * facet.id + 64);
+    const MeasuredFacet& cached = gap_of_[facet.id];  // the same facet, if its plane is unchanged
+    if (cached.measured && cached.offset == facet.offset && cached.normal == facet.normal) {
+      gaps_[f] = cached.gap;
+      return;
+    }
+    if (s_.lp.lp_count >= max_lps_) {
+      budget_hit_ = true;
+      unknown_[f] = true;
+      return;
+    }
+    if (doomed(facet)) return;
+    const OutputVector u = frame_.Q * facet.normal;
+    const int warm = s_.points[static_cast<std::size_t>(facet.first_vertex)].basis;
+    const Optimum& o = s_.solve(u, warm);
+    const double gap = o.value - u.dot(frame_.origin) - facet.offset;
+    gaps_[f] = gap;
+    gap_of_[facet.id] = MeasuredFacet{facet.normal, facet.offset, gap, true};
+    if (gap > tol_) {
+      fresh_.push_back(static_cast<int>(s_.points.size()) - 1);
+      fresh_xi_.push_back(frame_.Q.transpose() * (o.x - frame_.origin));
+    }
+  }
+  // A facet that one of this round's new vertices sees is deleted when that vertex is added: its
+  // LP would be wasted. (If Qhull keeps it after all, the next round measures it; the last round
+  // has no new vertices, so every final facet is measured.)
+  [[nodiscard]] bool doomed(const FacetPlane& facet) const {
+    for (const HullVector& xi : fresh_xi_)
+      if (facet.normal.dot(xi) - facet.offset > frame_.eps) return true;
+    return false;
+  }
+
+  Supports& s_;
+  const Frame& frame_;
+  double tol_;
+  int max_lps_;
+  bool budget_hit_ = false;
+  std::vector<MeasuredFacet> gap_of_;  // measured facet gaps by Qhull facet id (ids are small)
+  std::vector<FacetPlane> facets_;
+  std::vector<double> gaps_;
+  std::vector<bool> unknown_;
+  std::vector<int> fresh_;            // this round's new vertices (indices into points)
+  std::vector<HullVector> fresh_xi_;  // and their hull coordinates
+};
+
+// An upper bound on the gaps of the facets left unmeasured (`unknown`): the support of the outer
+// polytope (the half-spaces found, in the affine hull) along each one's normal, minus its offset.
+double bound_unmeasured(const Supports& s, const Frame& frame, const std::vector<HullFacet>& facets,
+                        const std::vector<bool>& unknown) {
+  const Eigen::Index kdim = frame.Q.cols();
+  Eigen::MatrixXd Hr(static_cast<Eigen::Index>(s.directions.size()), kdim);
+  Eigen::VectorXd dr(Hr.rows());
+  for (std::size_t i = 0; i < s.directions.size(); ++i) {
+    const Eigen::VectorXd nr = frame.Q.transpose() * s.directions[i];
+    const double norm = nr.norm();
+    const auto row = static_cast<Eigen::Index>(i);
+    if (norm <= 1e-12) {  // a direction across the affine hull: no constraint inside it
+      Hr.row(row).setZero();
+      dr(row) = 1;
+      continue;
+    }
+    Hr.row(row) = nr.transpose() / norm;
+    dr(row) = (s.values[i] - s.directions[i].dot(frame.origin)) / norm;
+  }
+  const Polytope outer_reduced = Polytope::from_halfspaces(Hr, dr);
+  double reached = 0;
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    if (!unknown[f]) continue;
+    const FacetPlane& plane = facets[f].plane;
+    reached = std::max(reached, support(outer_reduced, plane.normal) - plane.offset);
+  }
+  return reached;
+}
+
+// The refinement from the optima found so far (a segment's two ends are exact; a point is itself).
+Inner refine(Supports& s, const Frame& frame, double tol, int max_lps, IchmReport& report) {
+  const Eigen::Index kdim = frame.Q.cols();
+  Inner inner;
+  if (kdim == 1) {
+    const Eigen::VectorXd q = frame.Q.col(0);
+    s.solve(q, s.last_basis());
+    inner.vertices.push_back(static_cast<int>(s.points.size()) - 1);
+    s.solve(-q, s.last_basis());
+    inner.vertices.push_back(static_cast<int>(s.points.size()) - 1);
+    return inner;
+  }
+  if (kdim == 0) {
+    inner.vertices.push_back(0);
+    return inner;
+  }
+  Eigen::MatrixXd Xi(kdim, static_cast<Eigen::Index>(s.points.size()));
+  std::vector<int> ids(s.points.size());
+  for (std::size_t j = 0; j < s.points.size(); ++j) {
+    Xi.col(static_cast<Eigen::Index>(j)) = frame.Q.transpose() * (s.points[j].x - frame.origin);
+    ids[j] = static_cast<int>(j);
+  }
+  IncrementalHull hull(Xi, ids, frame.eps, frame.diagonal > 0 ? frame.diagonal : 1.0);
+  ++report.hull_computations;
+  Refinement refinement(s, frame, tol, max_lps);
+  do ++report.rounds;
+  while (refinement.round(hull));
+  inner.vertices = hull.vertices();
+  inner.facets = hull.facets();
+  inner.budget_hit = refinement.budget_hit();
+  for (double g : refinement.gaps()) inner.reached = std::max(inner.reached, g);
+  const std::vector<bool>& unknown = refinement.unknown();
+  if (std::find(unknown.begin(), unknown.end(), true) != unknown.end())
+    inner.reached = std::max(inner.reached, bound_unmeasured(s, frame, inner.facets, unknown));
+  return inner;
+}
+
+// A full-dimensional inner polytope (dim >= 2) with vertices V (the optima `vertices`) and the
+// facets of the hull, each 3-D facet a fan over its ordered ring, turned outward.
+Polytope with_hull_facets(const Eigen::MatrixXd& V, const std::vector<int>& vertices,
+                          std::size_t point_count, const Frame& frame,
+                          const std::vector<HullFacet>& facets) {
+  const Eigen::Index dim = V.rows();
+  std::vector<int> index_of(point_count, -1);
+  for (std::size_t j = 0; j < vertices.size(); ++j)
+    index_of[static_cast<std::size_t>(vertices[j])] = static_cast<int>(j);
+  std::vector<Eigen::VectorXd> normals;
+  std::vector<double> offsets;
+  std::vector<Eigen::Vector3i> triangles;
+  for (const HullFacet& f : facets) {
+    const Eigen::VectorXd u = frame.Q * f.plane.normal;
+    normals.push_back(u / u.norm());
+    offsets.push_back((f.plane.offset + u.dot(frame.origin)) / u.norm());
+    for (std::size_t i = 1; i + 1 < f.ring.size(); ++i) {
+      Eigen::Vector3i t(index_of[static_cast<std::size_t>(f.ring[0])],
+                        index_of[static_cast<std::size_t>(f.ring[i])],
+                        index_of[static_cast<std::size_t>(f.ring[i + 1])]);
+      const Eigen::Vector3d a = V.col(t(0)), b = V.col(t(1)), c = V.col(t(2));
+      if ((b - a).cross(c - a).dot(Eigen::Vector3d(normals.back())) < 0) std::swap(t(1), t(2));
+      triangles.push_back(t);
+    }
+  }
+  Eigen::MatrixXd H(static_cast<Eigen::Index>(normals.size()), dim);
+  Eigen::VectorXd d(H.rows());
+  for (std::size_t i = 0; i < normals.size(); ++i) {
+    H.row(static_cast<Eigen::Index>(i)) = normals[i].transpose();
+    d(static_cast<Eigen::Index>(i)) = offsets[i];
+  }
+  return detail::full_dimensional_polytope(V, std::move(H), std::move(d),
+                                           detail::to_matrix(triangles));
+}
+
+// 3. The result: the inner polytope with the y and z of its vertices. Full-dimensional (the
+//    affine hull step found dim directions), its facets from Qhull; lower-dimensional (or 1-D),
+//    the geometry layer represents it in its affine hull, and y and z follow its vertex order.
+void set_inner(IchmResult& result, const Supports& s, const Frame& frame, const Inner& inner,
+               const IchmProblem& problem, double relative_tolerance) {
+  const Eigen::Index dim = s.directions.front().size();
+  const Eigen::Index n = static_cast<Eigen::Index>(inner.vertices.size());
+  Eigen::MatrixXd V(dim, n), Y(problem.B.cols(), n), Z(problem.A.cols(), n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const auto point = static_cast<std::size_t>(inner.vertices[static_cast<std::size_t>(j)]);
+    const Optimum& o = s.points[point];
+    V.col(j) = o.x;
+    Y.col(j) = o.y;
+    Z.col(j) = s.lp.z_of(o);
+  }
+  if (frame.Q.cols() == dim && dim >= 2) {
+    result.polytope = with_hull_facets(V, inner.vertices, s.points.size(), frame, inner.facets);
+    result.inputs.y = std::move(Y);
+    result.inputs.z = std::move(Z);
+    return;
+  }
+  result.polytope = Polytope::from_vertices(V, HullOptions{relative_tolerance});
+  const Eigen::MatrixXd& W = result.polytope.vertices();
+  result.inputs.y.resize(Y.rows(), W.cols());
+  result.inputs.z.resize(Z.rows(), W.cols());
+  for (Eigen::Index j = 0; j < W.cols(); ++j) {
+    Eigen::Index nearest = 0;
+    static_cast<void>((V.colwise() - W.col(j)).colwise().squaredNorm().minCoeff(&nearest));
+    result.inputs.y.col(j) = Y.col(nearest);
+    result.inputs.z.col(j) = Z.col(nearest);
+  }
+}
+
+// The outer polytope {x | uᵢᵀx ≤ h_X(uᵢ)} of the directions solved.
+Polytope outer_polytope(const Supports& s, Eigen::Index dim, double relative_tolerance) {
+  Eigen::MatrixXd Ho(static_cast<Eigen::Index>(s.directions.size()), dim);
+  Eigen::VectorXd dout(Ho.rows());
+  for (std::size_t i = 0; i < s.directions.size(); ++i) {
+    Ho.row(static_cast<Eigen::Index>(i)) = s.directions[i].transpose();
+    dout(static_cast<Eigen::Index>(i)) = s.values[i];
+  }
+  return Polytope::from_halfspaces(Ho, dout, HullOptions{relative_tolerance});
+}
+
 }  // namespace
 
 std::string IchmReport::summary() const {
@@ -623,237 +958,26 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
   validate(problem, kWhere);
   check_options(options);
   const Reduction r = reduce(problem);
-  const Eigen::Index dim = r.dim;
   SupportSolver lp(r);
+  Supports s(lp);
   IchmReport report;
   report.tolerance_requested = options.tolerance;
+  const Frame frame = affine_hull_of_x(s, r.dim, options.relative_tolerance);
+  const double tol = std::max(options.tolerance, frame.eps);
+  report.affine_dimension = static_cast<int>(frame.Q.cols());
+  const Inner inner = refine(s, frame, tol, options.max_lps, report);
 
-  std::vector<Optimum> points;               // every LP optimum (the candidate vertices)
-  std::vector<OutputVector> directions;      // every direction solved (outer half-spaces)
-  std::vector<double> supports;
-  points.reserve(256);
-  directions.reserve(256);
-  supports.reserve(256);
-  auto solve = [&](const OutputVector& u, int warm) -> const Optimum& {
-    points.push_back(lp.maximize(u, warm));
-    directions.push_back(u);
-    supports.push_back(points.back().value);
-    return points.back();
-  };
-
-  // 1. The bounding box, then the affine hull: every direction orthogonal to the span of the
-  //    optima found is tested (max and min) until the span is complete or the rest is flat.
-  for (Eigen::Index i = 0; i < dim; ++i) {
-    const int warm = points.empty() ? -1 : points.back().basis;
-    solve(Eigen::VectorXd::Unit(dim, i), warm);
-    solve(-Eigen::VectorXd::Unit(dim, i), points.back().basis);
-  }
-  double diagonal = 0;
-  for (Eigen::Index i = 0; i < dim; ++i) {
-    const double width = supports[static_cast<std::size_t>(2 * i)] +
-                         supports[static_cast<std::size_t>(2 * i + 1)];
-    diagonal += width * width;
-  }
-  diagonal = std::sqrt(diagonal);
-  const double eps = options.relative_tolerance * diagonal;
-  const double tol = std::max(options.tolerance, eps);
-
-  Eigen::MatrixXd Q(dim, 0), flat(dim, 0);
-  Eigen::VectorXd origin = Eigen::VectorXd::Zero(dim);
-  while (true) {
-    Eigen::MatrixXd X(dim, static_cast<Eigen::Index>(points.size()));
-    for (std::size_t j = 0; j < points.size(); ++j) X.col(static_cast<Eigen::Index>(j)) = points[j].x;
-    origin = X.rowwise().mean();
-    Eigen::MatrixXd centered = X.colwise() - origin;
-    if (flat.cols() > 0) centered -= flat * (flat.transpose() * centered);
-    Q = span_basis(centered, eps);
-    if (Q.cols() + flat.cols() >= dim) break;
-    const Eigen::VectorXd w = complement_direction(Q, flat);
-    const double high = solve(w, points.back().basis).value;
-    const double low = -solve(-w, points.back().basis).value;
-    if (high - low <= eps) {
-      flat.conservativeResize(dim, flat.cols() + 1);
-      flat.col(flat.cols() - 1) = w;
-    }
-  }
-  const Eigen::Index kdim = Q.cols();
-  report.affine_dimension = static_cast<int>(kdim);
-
-  // 2. Refinement in the coordinates ξ = Qᵀ(x − origin) of the affine hull.
-  std::vector<int> final_vertices;
-  std::vector<HullFacet> final_facets;
-  std::vector<double> final_gaps;
-  double reached = 0;
-  bool budget_hit = false;
-  if (kdim == 1) {  // a segment: its two ends are exact
-    const Eigen::VectorXd q = Q.col(0);
-    solve(q, points.back().basis);
-    final_vertices.push_back(static_cast<int>(points.size()) - 1);
-    solve(-q, points.back().basis);
-    final_vertices.push_back(static_cast<int>(points.size()) - 1);
-  } else if (kdim == 0) {
-    final_vertices.push_back(0);
-  } else {
-    std::vector<bool> unknown;
-    std::vector<MeasuredFacet> gap_of;  // measured facet gaps by Qhull facet id (ids are small)
-    Eigen::MatrixXd Xi(kdim, static_cast<Eigen::Index>(points.size()));
-    std::vector<int> ids(points.size());
-    for (std::size_t j = 0; j < points.size(); ++j) {
-      Xi.col(static_cast<Eigen::Index>(j)) = Q.transpose() * (points[j].x - origin);
-      ids[j] = static_cast<int>(j);
-    }
-    IncrementalHull hull(Xi, ids, eps, diagonal > 0 ? diagonal : 1.0);
-    ++report.hull_computations;
-    std::vector<FacetPlane> facets;
-    while (true) {
-      ++report.rounds;
-      hull.planes(facets);
-      final_gaps.assign(facets.size(), 0.0);
-      unknown.assign(facets.size(), false);
-      std::vector<int> fresh;  // this round's new vertices (indices into points)
-      std::vector<HullVector> fresh_xi;  // and their hull coordinates
-      for (std::size_t f = 0; f < facets.size(); ++f) {
-        const FacetPlane& facet = facets[f];
-        if (facet.id >= gap_of.size()) gap_of.resize(2 * facet.id + 64);
-        const MeasuredFacet& cached = gap_of[facet.id];  // the same facet, if its plane is unchanged
-        if (cached.measured && cached.offset == facet.offset && cached.normal == facet.normal) {
-          final_gaps[f] = cached.gap;
-          continue;
-        }
-        if (lp.lp_count >= options.max_lps) {
-          budget_hit = true;
-          unknown[f] = true;
-          continue;
-        }
-        // A facet that one of this round's new vertices sees is deleted when that vertex is
-        // added: its LP would be wasted. (If Qhull keeps it after all, the next round measures it;
-        // the last round has no new vertices, so every final facet is measured.)
-        bool doomed = false;
-        for (const HullVector& xi : fresh_xi)
-          if (facet.normal.dot(xi) - facet.offset > eps) {
-            doomed = true;
-            break;
-          }
-        if (doomed) continue;
-        const OutputVector u = Q * facet.normal;
-        const int warm = points[static_cast<std::size_t>(facet.first_vertex)].basis;
-        const Optimum& o = solve(u, warm);
-        const double gap = o.value - u.dot(origin) - facet.offset;
-        final_gaps[f] = gap;
-        gap_of[facet.id] = MeasuredFacet{facet.normal, facet.offset, gap, true};
-        if (gap > tol) {
-          fresh.push_back(static_cast<int>(points.size()) - 1);
-          fresh_xi.push_back(Q.transpose() * (o.x - origin));
-        }
-      }
-      if (fresh.empty()) break;
-      for (std::size_t i = 0; i < fresh.size(); ++i)  // a point found twice, or swallowed, is skipped
-        hull.add(fresh_xi[i], fresh[i]);
-    }
-    final_vertices = hull.vertices();
-    final_facets = hull.facets();
-    // Facets left unmeasured (LP budget): their gap is bounded through the outer polytope.
-    bool any_unknown = std::find(unknown.begin(), unknown.end(), true) != unknown.end();
-    for (double g : final_gaps) reached = std::max(reached, g);
-    if (any_unknown) {
-      Eigen::MatrixXd Hr(static_cast<Eigen::Index>(directions.size()), kdim);
-      Eigen::VectorXd dr(Hr.rows());
-      for (std::size_t i = 0; i < directions.size(); ++i) {
-        const Eigen::VectorXd nr = Q.transpose() * directions[i];
-        const double norm = nr.norm();
-        const auto row = static_cast<Eigen::Index>(i);
-        if (norm <= 1e-12) {  // a direction across the affine hull: no constraint inside it
-          Hr.row(row).setZero();
-          dr(row) = 1;
-          continue;
-        }
-        Hr.row(row) = nr.transpose() / norm;
-        dr(row) = (supports[i] - directions[i].dot(origin)) / norm;
-      }
-      const Polytope outer_reduced = Polytope::from_halfspaces(Hr, dr);
-      for (std::size_t f = 0; f < final_facets.size(); ++f) {
-        if (!unknown[f]) continue;
-        const FacetPlane& plane = final_facets[f].plane;
-        const double bound = support(outer_reduced, plane.normal) - plane.offset;
-        reached = std::max(reached, bound);
-      }
-    }
-  }
-
-  // 3. The result.
   IchmResult result;
-  const Eigen::Index n = static_cast<Eigen::Index>(final_vertices.size());
-  Eigen::MatrixXd V(dim, n), Y(r.y_min.size(), n), Z(problem.A.cols(), n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    const Optimum& o = points[static_cast<std::size_t>(final_vertices[static_cast<std::size_t>(j)])];
-    V.col(j) = o.x;
-    Y.col(j) = o.y;
-    Z.col(j) = lp.z_of(o);
-  }
-  result.inputs.y = Y;
-  if (kdim == dim && dim >= 2) {
-    std::vector<int> index_of(points.size(), -1);
-    for (Eigen::Index j = 0; j < n; ++j) index_of[static_cast<std::size_t>(final_vertices[static_cast<std::size_t>(j)])] = static_cast<int>(j);
-    std::vector<Eigen::VectorXd> normals;
-    std::vector<double> offsets;
-    std::vector<Eigen::Vector3i> triangles;
-    for (const HullFacet& f : final_facets) {
-      const Eigen::VectorXd u = Q * f.plane.normal;
-      normals.push_back(u / u.norm());
-      offsets.push_back((f.plane.offset + u.dot(origin)) / u.norm());
-      for (std::size_t i = 1; i + 1 < f.ring.size(); ++i) {  // 3-D: a fan over the ordered ring
-        Eigen::Vector3i t(index_of[static_cast<std::size_t>(f.ring[0])],
-                          index_of[static_cast<std::size_t>(f.ring[i])],
-                          index_of[static_cast<std::size_t>(f.ring[i + 1])]);
-        const Eigen::Vector3d a = V.col(t(0)), b = V.col(t(1)), c = V.col(t(2));
-        if ((b - a).cross(c - a).dot(Eigen::Vector3d(normals.back())) < 0) std::swap(t(1), t(2));
-        triangles.push_back(t);
-      }
-    }
-    Eigen::MatrixXd H(static_cast<Eigen::Index>(normals.size()), dim);
-    Eigen::VectorXd d(H.rows());
-    for (std::size_t i = 0; i < normals.size(); ++i) {
-      H.row(static_cast<Eigen::Index>(i)) = normals[i].transpose();
-      d(static_cast<Eigen::Index>(i)) = offsets[i];
-    }
-    Eigen::MatrixXi faces(static_cast<Eigen::Index>(triangles.size()), 3);
-    for (std::size_t i = 0; i < triangles.size(); ++i)
-      faces.row(static_cast<Eigen::Index>(i)) = triangles[i].transpose();
-    // Full-dimensional (the affine hull step found dim directions), its facets from Qhull.
-    result.polytope = detail::full_dimensional_polytope(V, std::move(H), std::move(d),
-                                                                 std::move(faces));
-  } else {  // lower-dimensional (or 1-D): the geometry layer represents it in its affine hull
-    result.polytope = Polytope::from_vertices(V, HullOptions{options.relative_tolerance});
-    const Eigen::MatrixXd& W = result.polytope.vertices();  // its order; match y and z to it
-    Eigen::MatrixXd Yw(Y.rows(), W.cols()), Zw(Z.rows(), W.cols());
-    for (Eigen::Index j = 0; j < W.cols(); ++j) {
-      Eigen::Index nearest = 0;
-      static_cast<void>((V.colwise() - W.col(j)).colwise().squaredNorm().minCoeff(&nearest));
-      Yw.col(j) = Y.col(nearest);
-      Zw.col(j) = Z.col(nearest);
-    }
-    result.inputs.y = Yw;
-    Z = Zw;
-  }
-  result.inputs.z = Z;
-  if (options.compute_outer) {
-    Eigen::MatrixXd Ho(static_cast<Eigen::Index>(directions.size()), dim);
-    Eigen::VectorXd dout(Ho.rows());
-    for (std::size_t i = 0; i < directions.size(); ++i) {
-      Ho.row(static_cast<Eigen::Index>(i)) = directions[i].transpose();
-      dout(static_cast<Eigen::Index>(i)) = supports[i];
-    }
-    result.outer = Polytope::from_halfspaces(Ho, dout, HullOptions{options.relative_tolerance});
-  }
+  set_inner(result, s, frame, inner, problem, options.relative_tolerance);
+  if (options.compute_outer) result.outer = outer_polytope(s, r.dim, options.relative_tolerance);
   report.formulation = r.z_form ? IchmFormulation::dual_in_z : IchmFormulation::eliminate_z;
   report.lp_count = lp.lp_count;
   report.simplex_iterations = lp.simplex_iterations;
-  report.tolerance_reached = std::max(0.0, reached);
+  report.tolerance_reached = std::max(0.0, inner.reached);
   report.converged = report.tolerance_reached <= tol;
-  report.lp_budget_exhausted = budget_hit;
+  report.lp_budget_exhausted = inner.budget_hit;
   result.report = report;
   return result;
 }
 
 }  // namespace capkit
-

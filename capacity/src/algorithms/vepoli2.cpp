@@ -68,11 +68,10 @@ void enumerate_vertices(const Eigen::MatrixXd& An, const Eigen::VectorXd& lo, co
   }
 }
 
-}  // namespace
-
-Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                      const Eigen::Ref<const Eigen::VectorXd>& b_min,
-                      const Eigen::Ref<const Eigen::VectorXd>& b_max, const Vepoli2Options& options) {
+void check_arguments(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                     const Eigen::Ref<const Eigen::VectorXd>& b_min,
+                     const Eigen::Ref<const Eigen::VectorXd>& b_max,
+                     const Vepoli2Options& options) {
   const Eigen::Index n = A.rows();
   const Eigen::Index m = A.cols();
   if (n < 1 || m < 1) {
@@ -87,11 +86,11 @@ Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
   if (!(options.tolerance > 0 && options.tolerance < 1e-2))
     checks::fail(kWhere, "options.tolerance", "is " + std::to_string(options.tolerance) +
                                                   ", expected a number in (0, 1e-2)");
-  const double tol = options.tolerance;
+}
 
-  // --- boundedness: rank(A) = m --------------------------------------------------------------------
-  const Eigen::VectorXd row_norm = A.rowwise().norm();
-  const double largest_row = row_norm.maxCoeff();
+/// Boundedness: rank(A) = m. @throws UnboundedSet.
+void check_bounded(const Eigen::Ref<const Eigen::MatrixXd>& A, double largest_row, double tol) {
+  const Eigen::Index m = A.cols();
   Eigen::Index rank = 0;
   if (largest_row > 0) {
     const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(A / largest_row).singularValues();
@@ -99,15 +98,26 @@ Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
   }
   if (rank < m) {
     std::ostringstream s;
-    s << kWhere << ": the set {x | b_min <= A x <= b_max} is unbounded: argument 'A' (" << n << "x"
-      << m << ") has rank " << rank << " < " << m
+    s << kWhere << ": the set {x | b_min <= A x <= b_max} is unbounded: argument 'A' (" << A.rows()
+      << "x" << m << ") has rank " << rank << " < " << m
       << ", so x can grow without bound along its null space without changing b";
     throw UnboundedSet(s.str());
   }
+}
 
-  // --- normalised rows; zero rows only constrain 0 ---------------------------------------------------
+/// The limits lo <= An x <= hi with the non-zero rows of A normalised (An r × m); a zero row only
+/// constrains 0. @throws EmptySet when a zero row's limits exclude 0.
+struct Limits {
+  Eigen::MatrixXd An;
+  Eigen::VectorXd lo, hi;
+};
+
+Limits normalised_limits(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                         const Eigen::Ref<const Eigen::VectorXd>& b_min,
+                         const Eigen::Ref<const Eigen::VectorXd>& b_max,
+                         const Eigen::VectorXd& row_norm, double largest_row, double tol) {
   std::vector<Eigen::Index> rows;
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
     if (row_norm(i) > tol * largest_row) {
       rows.push_back(i);
     } else if (b_min(i) > 0 || b_max(i) < 0) {
@@ -118,42 +128,95 @@ Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
     }
   }
   const Eigen::Index r = static_cast<Eigen::Index>(rows.size());
-  Eigen::MatrixXd An(r, m);
-  Eigen::VectorXd lo(r), hi(r);
+  Limits limits{Eigen::MatrixXd(r, A.cols()), Eigen::VectorXd(r), Eigen::VectorXd(r)};
   for (Eigen::Index j = 0; j < r; ++j) {
-    An.row(j) = A.row(rows[j]) / row_norm(rows[j]);
-    lo(j) = b_min(rows[j]) / row_norm(rows[j]);
-    hi(j) = b_max(rows[j]) / row_norm(rows[j]);
+    limits.An.row(j) = A.row(rows[j]) / row_norm(rows[j]);
+    limits.lo(j) = b_min(rows[j]) / row_norm(rows[j]);
+    limits.hi(j) = b_max(rows[j]) / row_norm(rows[j]);
   }
-  const double size = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
-  const double eps = tol * size;
+  return limits;
+}
 
-  Vepoli2Result result;
+/// C(r, m)·2^m, saturating; @throws InvalidArgument naming 'A' above options.max_candidates.
+std::int64_t checked_candidates(Eigen::Index r, Eigen::Index m, const Vepoli2Options& options) {
   const std::int64_t subsets = binomial(r, m);
   const std::int64_t corners = m < 62 ? (std::int64_t{1} << m) : INT64_MAX;
-  result.report.candidates =
-      subsets > INT64_MAX / corners ? INT64_MAX : subsets * corners;
-  if (result.report.candidates > options.max_candidates) {
+  const std::int64_t candidates = subsets > INT64_MAX / corners ? INT64_MAX : subsets * corners;
+  if (candidates > options.max_candidates) {
     std::ostringstream s;
     s << "has " << r << " non-zero rows and " << m << " columns, giving C(" << r << ", " << m
-      << ")·2^" << m << " = " << result.report.candidates << " candidate vertices, more than "
+      << ")·2^" << m << " = " << candidates << " candidate vertices, more than "
       << "options.max_candidates = " << options.max_candidates
       << " (raise the limit, or use an approximation such as ICHM)";
     checks::fail(kWhere, "A", s.str());
   }
+  return candidates;
+}
 
-  // --- every m-subset of limits, at every lower/upper choice --------------------------------------
+/// The full-dimensional polytope of vertices V (m × nv, m >= 2, their active limits in `table`):
+/// its facets are the limits active at an (m−1)-dimensional set of vertices.
+Polytope with_facets(Eigen::MatrixXd V, const BitKeyTable& table, const Limits& limits,
+                     double tol) {
+  const Eigen::Index r = limits.An.rows(), m = V.rows(), nv = V.cols();
+  std::set<std::vector<int>> seen;
+  std::vector<double> Hrows, offsets;
+  std::vector<Eigen::Vector3i> triangles;
+  std::vector<int> on;
+  for (Eigen::Index j = 0; j < r; ++j)
+    for (int side : {1, -1}) {
+      on.clear();
+      for (Eigen::Index t = 0; t < nv; ++t)
+        if (get_bit(table.key(t), 2 * j + (side > 0 ? 1 : 0))) on.push_back(static_cast<int>(t));
+      if (static_cast<Eigen::Index>(on.size()) < m) continue;
+      Eigen::MatrixXd P(m, on.size());
+      for (std::size_t t = 0; t < on.size(); ++t) P.col(t) = V.col(on[t]);
+      if (affine_rank(P, tol) < m - 1 || !seen.insert(on).second) continue;
+      const Eigen::VectorXd normal = side * limits.An.row(j).transpose();
+      Hrows.insert(Hrows.end(), normal.data(), normal.data() + m);
+      offsets.push_back(side > 0 ? limits.hi(j) : -limits.lo(j));
+      if (m == 3) detail::triangulate_facet(V, normal, on, triangles);
+    }
+  const Eigen::Index nf = static_cast<Eigen::Index>(offsets.size());
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::MatrixXd H = Eigen::Map<const RowMajor>(Hrows.data(), nf, m);
+  return detail::full_dimensional_polytope(std::move(V), std::move(H),
+                                           Eigen::Map<const Eigen::VectorXd>(offsets.data(), nf),
+                                           detail::to_matrix(triangles));
+}
+
+}  // namespace
+
+Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                      const Eigen::Ref<const Eigen::VectorXd>& b_min,
+                      const Eigen::Ref<const Eigen::VectorXd>& b_max, const Vepoli2Options& options) {
+  check_arguments(A, b_min, b_max, options);
+  const Eigen::Index m = A.cols();
+  const double tol = options.tolerance;
+  const Eigen::VectorXd row_norm = A.rowwise().norm();
+  const double largest_row = row_norm.maxCoeff();
+  check_bounded(A, largest_row, tol);
+  const Limits limits = normalised_limits(A, b_min, b_max, row_norm, largest_row, tol);
+  const Eigen::Index r = limits.An.rows();
+  const double size = std::max(limits.lo.cwiseAbs().maxCoeff(), limits.hi.cwiseAbs().maxCoeff());
+  const double eps = tol * size;
+
+  Vepoli2Result result;
+  result.report.candidates = checked_candidates(r, m, options);
+  // every m-subset of limits, at every lower/upper choice
   BitKeyTable table(2 * r);  // active limits: bit 2j lower, bit 2j+1 upper of row j
   std::vector<double> X;
+  const Eigen::MatrixXd& An = limits.An;
+  const Eigen::VectorXd &lo = limits.lo, &hi = limits.hi;
+  std::int64_t& feasible = result.report.feasible;
   switch (m) {  // fixed sizes for the usual 2-D and 3-D outputs
-    case 2: enumerate_vertices<2>(An, lo, hi, tol, eps, table, X, result.report.feasible); break;
-    case 3: enumerate_vertices<3>(An, lo, hi, tol, eps, table, X, result.report.feasible); break;
-    default: enumerate_vertices<Eigen::Dynamic>(An, lo, hi, tol, eps, table, X, result.report.feasible);
+    case 2: enumerate_vertices<2>(An, lo, hi, tol, eps, table, X, feasible); break;
+    case 3: enumerate_vertices<3>(An, lo, hi, tol, eps, table, X, feasible); break;
+    default: enumerate_vertices<Eigen::Dynamic>(An, lo, hi, tol, eps, table, X, feasible);
   }
   const Eigen::Index nv = table.size();
   if (nv == 0) {
     std::ostringstream s;
-    s << kWhere << ": the set {x | b_min <= A x <= b_max} is empty: no x satisfies all " << n
+    s << kWhere << ": the set {x | b_min <= A x <= b_max} is empty: no x satisfies all " << A.rows()
       << " limits at once (the box [b_min, b_max] misses the range of A)";
     throw EmptySet(s.str());
   }
@@ -168,31 +231,7 @@ Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
     H << 1, -1;
     result.polytope = Polytope::from_vertices_and_halfspaces(I, H, Eigen::Vector2d(I(0, 1), -I(0, 0)));
   } else {
-    // --- facets: the limits active at an (m−1)-dimensional set of vertices ------------------------
-    std::set<std::vector<int>> seen;
-    std::vector<double> Hrows, offsets;
-    std::vector<Eigen::Vector3i> triangles;
-    std::vector<int> on;
-    for (Eigen::Index j = 0; j < r; ++j)
-      for (int side : {1, -1}) {
-        on.clear();
-        for (Eigen::Index t = 0; t < nv; ++t)
-          if (get_bit(table.key(t), 2 * j + (side > 0 ? 1 : 0))) on.push_back(static_cast<int>(t));
-        if (static_cast<Eigen::Index>(on.size()) < m) continue;
-        Eigen::MatrixXd P(m, on.size());
-        for (std::size_t t = 0; t < on.size(); ++t) P.col(t) = V.col(on[t]);
-        if (affine_rank(P, tol) < m - 1 || !seen.insert(on).second) continue;
-        const Eigen::VectorXd normal = side * An.row(j).transpose();
-        Hrows.insert(Hrows.end(), normal.data(), normal.data() + m);
-        offsets.push_back(side > 0 ? hi(j) : -lo(j));
-        if (m == 3) detail::triangulate_facet(V, normal, on, triangles);
-      }
-    const Eigen::Index nf = static_cast<Eigen::Index>(offsets.size());
-    Eigen::MatrixXd H = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-        Hrows.data(), nf, m);
-    result.polytope = detail::full_dimensional_polytope(
-        std::move(V), std::move(H), Eigen::Map<const Eigen::VectorXd>(offsets.data(), nf),
-        detail::to_matrix(triangles));
+    result.polytope = with_facets(std::move(V), table, limits, tol);
   }
   result.inputs = A * result.polytope.vertices();
   return result;

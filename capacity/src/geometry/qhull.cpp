@@ -71,7 +71,8 @@ struct Qhull::State {
 
   int number(const coordT* point) const {
     const coordT* first = initial.data();
-    if (point >= first && point < first + initial.size()) return static_cast<int>((point - first) / k);
+    if (point >= first && point < first + initial.size())
+      return static_cast<int>((point - first) / k);
     return static_cast<int>(point[k]);
   }
   [[noreturn]] void fail(const char* what, int exitcode) {
@@ -91,10 +92,11 @@ Qhull::Qhull(std::string where, const Eigen::Ref<const Eigen::MatrixXd>& points,
   const auto n = static_cast<int>(points.cols());
   s.initial.resize(static_cast<std::size_t>(s.k) * static_cast<std::size_t>(n));
   Eigen::Map<Eigen::MatrixXd>(s.initial.data(), s.k, n) = points;
-  if (!s.messages.file()) throw SolverError(s.where + ": cannot open a memory stream for Qhull's messages");
+  if (!s.messages.file())
+    throw SolverError(s.where + ": cannot open a memory stream for Qhull's messages");
   qh_zero(&s.qh, s.messages.file());
-  const int exitcode = qh_new_qhull(&s.qh, s.k, n, s.initial.data(), False, s.command.data(), nullptr,
-                                    s.messages.file());
+  const int exitcode = qh_new_qhull(&s.qh, s.k, n, s.initial.data(), False, s.command.data(),
+                                    nullptr, s.messages.file());
   s.started = true;
   if (exitcode != 0) s.fail("building the hull", exitcode);
 }
@@ -110,7 +112,8 @@ Qhull::~Qhull() {
 int Qhull::dimension() const { return state_->k; }
 
 int Qhull::num_points() const {
-  return static_cast<int>(state_->initial.size()) / state_->k + static_cast<int>(state_->added.size());
+  const State& s = *state_;
+  return static_cast<int>(s.initial.size()) / s.k + static_cast<int>(s.added.size());
 }
 
 bool Qhull::add(const double* point) {

@@ -21,7 +21,7 @@ class Qhull {
   /// A facet {p | normalᵀp + offset <= 0 on the hull's side}, its normal unit and outward.
   struct Facet {
     unsigned id = 0;                ///< Qhull's facet id (never reused within one hull)
-    const double* normal = nullptr;  ///< k coordinates in Qhull's memory, valid until the next add()
+    const double* normal = nullptr;  ///< k coordinates (Qhull's memory: valid until the next add())
     double offset = 0;
     int first_vertex = -1;           ///< the number of one of its vertices
   };
@@ -30,7 +30,8 @@ class Qhull {
   /// "qhull" on its command line, e.g. "Pp C-1e-09").
   /// @throws SolverError "<where>: Qhull failed building the hull (exit code …, 'qhull <options>'):
   ///         <Qhull's messages>".
-  Qhull(std::string where, const Eigen::Ref<const Eigen::MatrixXd>& points, const std::string& options);
+  Qhull(std::string where, const Eigen::Ref<const Eigen::MatrixXd>& points,
+        const std::string& options);
   ~Qhull();
   Qhull(const Qhull&) = delete;
   Qhull& operator=(const Qhull&) = delete;
