@@ -1,8 +1,4 @@
-// minkowski_sum and intersection.
-#include "capkit/capacity/checks.hpp"
-#include "capkit/capacity/geometry/intersection.hpp"
 #include "capkit/capacity/geometry/minkowski_sum.hpp"
-#include "geometry/polytope_internal.hpp"
 
 #include <Eigen/Geometry>
 
@@ -10,34 +6,14 @@
 #include <cmath>
 #include <iterator>
 #include <optional>
-#include <sstream>
 #include <utility>
 #include <vector>
 
+#include "capkit/capacity/checks.hpp"
+#include "geometry/polytope_internal.hpp"
+
 namespace capkit {
-namespace detail {
-
-void check_operands(const std::string& where, const Polytope& P, const Polytope& Q) {
-  if (P.num_vertices() == 0)
-    checks::fail(where, "P", "is a default-constructed placeholder, expected a polytope");
-  if (Q.num_vertices() == 0)
-    checks::fail(where, "Q", "is a default-constructed placeholder, expected a polytope");
-  if (P.dim() != Q.dim()) {
-    std::ostringstream s;
-    s << "has dimension " << Q.dim() << ", expected " << P.dim() << " (the dimension of P)";
-    checks::fail(where, "Q", s.str());
-  }
-}
-
-}  // namespace detail
-
 namespace {
-
-void check_operands(const std::string& where, const Polytope& P, const Polytope& Q,
-                    const HullOptions& options) {
-  detail::check_operands(where, P, Q);
-  checks::non_negative(where, "options.tolerance", options.tolerance);
-}
 
 /// The hull of the vertex sums V.col(i) + W.col(j) over `pairs`, each vertex with its pair.
 detail::VertexSum hull_of_sums(const std::string& where, const Eigen::MatrixXd& V,
@@ -259,22 +235,9 @@ VertexSum minkowski_sum_pairs(const std::string& where, const Polytope& P, const
 
 Polytope minkowski_sum(const Polytope& P, const Polytope& Q, const HullOptions& options) {
   const std::string where = "minkowski_sum";
-  check_operands(where, P, Q, options);
+  detail::check_operands(where, P, Q);
+  checks::non_negative(where, "options.tolerance", options.tolerance);
   return detail::minkowski_sum_pairs(where, P, Q, options.tolerance).polytope;
-}
-
-Polytope intersection(const Polytope& P, const Polytope& Q, const HullOptions& options) {
-  const std::string where = "intersection";
-  check_operands(where, P, Q, options);
-  Eigen::MatrixXd H(P.H().rows() + Q.H().rows(), P.dim());
-  H << P.H(), Q.H();
-  Eigen::VectorXd d(H.rows());
-  d << P.d(), Q.d();
-  try {
-    return detail::polytope_of_halfspaces(where, H, d, options.tolerance);
-  } catch (const EmptySet&) {
-    throw EmptySet(where + ": P and Q do not intersect (their stacked half-spaces are infeasible)");
-  }
 }
 
 }  // namespace capkit
