@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libqhull-dev coinor-libclp-dev coinor-libipopt-dev
   libsimbody-dev libyaml-cpp-dev nlohmann-json3-dev liburdfdom-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3-jsonschema
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -6,15 +6,19 @@ target_include_directories(capkit_test_common INTERFACE ${CMAKE_CURRENT_SOURCE_D
 target_compile_definitions(capkit_test_common INTERFACE
   CAPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CAPKIT_DEFAULT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
+# capkit_add_test_suite(module libraries... [PROPERTIES name value ...]): the PROPERTIES are added to
+# every test of the suite.
 function(capkit_add_test_suite module)
+  cmake_parse_arguments(PARSE_ARGV 1 suite "" "" "PROPERTIES")
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(NOT sources)
     return()
   endif()
   add_executable(${module}_tests ${sources})
-  target_link_libraries(${module}_tests PRIVATE ${ARGN} capkit_test_common capkit_warnings GTest::gtest_main)
+  target_link_libraries(${module}_tests PRIVATE ${suite_UNPARSED_ARGUMENTS} capkit_test_common capkit_warnings
+                        GTest::gtest_main)
   gtest_discover_tests(${module}_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 600 LABELS ${module})
+                       PROPERTIES TIMEOUT 600 LABELS ${module} ${suite_PROPERTIES})
 endfunction()
 
 capkit_add_test_suite(capacity capkit::capacity Qhull::qhull_r PkgConfig::CLP PkgConfig::IPOPT)
@@ -25,7 +29,23 @@ if(TARGET capkit::robots)
   capkit_add_test_suite(robots capkit::robots capkit::capacity)
 endif()
 if(TARGET capkit_cli)
-  capkit_add_test_suite(apps capkit_cli_core capkit::capacity)
+  # The apps tests write their `capkit analyse` results under analysis-results/ (analysis_results.hpp),
+  # emptied first (fixture apps_clean); then apps.analysis_schema validates every one of them against
+  # the published schema and apps.analysis_schema_rejects shows that broken results fail it
+  # (validate_analysis.py, Debian's python3-jsonschema).
+  set(analysis_results ${CMAKE_CURRENT_BINARY_DIR}/analysis-results)
+  set(CAPKIT_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python with jsonschema that validates the analysis results")
+  capkit_add_test_suite(apps capkit_cli_core capkit::capacity
+                        PROPERTIES FIXTURES_REQUIRED apps_clean FIXTURES_SETUP apps_results)
+  target_compile_definitions(apps_tests PRIVATE CAPKIT_ANALYSIS_RESULTS_DIR="${analysis_results}")
+  add_test(NAME apps.analysis_results_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${analysis_results})
+  set_tests_properties(apps.analysis_results_clean PROPERTIES FIXTURES_SETUP apps_clean LABELS apps)
+  set(validate ${CAPKIT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/validate_analysis.py)
+  set(schema ${PROJECT_SOURCE_DIR}/docs/analysis.schema.json)
+  add_test(NAME apps.analysis_schema COMMAND ${validate} ${schema} ${analysis_results})
+  add_test(NAME apps.analysis_schema_rejects COMMAND ${validate} --rejects ${schema} ${analysis_results})
+  set_tests_properties(apps.analysis_schema apps.analysis_schema_rejects
+                       PROPERTIES FIXTURES_REQUIRED apps_results LABELS apps TIMEOUT 120)
 endif()
 
 # The exported package: install into the build tree and build a tiny consumer with find_package.

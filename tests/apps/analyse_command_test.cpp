@@ -15,6 +15,7 @@
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/human_capacity.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
+#include "analysis_results.hpp"
 #include "shared_data.hpp"
 
 namespace cm = capkit::musculoskeletal;
@@ -53,8 +54,7 @@ Eigen::VectorXd numbers(const nlohmann::json& j) {
 
 TEST(AnalyseCommand, WritesTheEvaluationAtTheGivenPosture) {
   const auto model = capkit::testing::source_dir() / "tests/musculoskeletal/data/test_arm.yaml";
-  const auto out = std::filesystem::temp_directory_path() / "capkit_analyse_test";
-  std::filesystem::remove_all(out);
+  const auto out = capkit::testing::analysis_dir("analyse_test");
   ASSERT_EQ(capkit::cli::run_main({"analyse", "--model", model.string(), "--q", "0.2 -0.1 1.1 0.3", "--frame", "palm",
                                    "--out", out.string()}),
             0);
@@ -115,8 +115,7 @@ TEST(AnalyseCommand, WritesTheEvaluationAtTheGivenPosture) {
 // the closed forms of human_capacity.hpp (sizes 2, 2, 2 × 2).
 TEST(AnalyseCommand, AnalysesThePlanarArmInItsPlane) {
   const auto model = capkit::testing::source_dir() / "data/models/planar_arm.yaml";
-  const auto out = std::filesystem::temp_directory_path() / "capkit_analyse_test_planar";
-  std::filesystem::remove_all(out);
+  const auto out = capkit::testing::analysis_dir("analyse_test_planar");
   const Outcome run = analyse({"--model", model.string(), "--out", out.string()});
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("task space x,y (automatic: the end effector cannot move along z"), std::string::npos) << run.out;
@@ -168,7 +167,7 @@ TEST(AnalyseCommand, AnalysesThePlanarArmInItsPlane) {
 // per-metric errors naming the posture and the singularity; the other sets are still written.
 TEST(AnalyseCommand, ReportsSingularPosturesPerMetric) {
   const auto model = (capkit::testing::source_dir() / "data/models/planar_arm.yaml").string();
-  const auto out = std::filesystem::temp_directory_path() / "capkit_analyse_test_singular";
+  const auto out = capkit::testing::analysis_dir("analyse_test_singular");
   Outcome run = analyse({"--model", model, "--task-axes", "x, z", "--out", out.string()});
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_NE(run.out.find("task space x,z (--task-axes)"), std::string::npos) << run.out;
@@ -183,9 +182,10 @@ TEST(AnalyseCommand, ReportsSingularPosturesPerMetric) {
   }
   EXPECT_TRUE(r["metrics"]["velocity_polytope"].contains("vertices"));
 
-  run = analyse({"--model", model, "--q", "0.3 0", "--out", out.string()});
+  const auto stretched = capkit::testing::analysis_dir("analyse_test_stretched");
+  run = analyse({"--model", model, "--q", "0.3 0", "--out", stretched.string()});
   ASSERT_EQ(run.code, 0) << run.err;
-  r = nlohmann::json::parse(std::ifstream(out / "result.json"));
+  r = nlohmann::json::parse(std::ifstream(stretched / "result.json"));
   const std::string error = r["metrics"]["force_polytope"]["error"];
   EXPECT_NE(error.find("posture 'q': force_polytope: the posture q = (0.3, 0) is singular in the task space x,y: "
                        "J has rank 1 < 2"),
@@ -214,13 +214,14 @@ TEST(AnalyseCommand, RejectsBadTaskAxesNamingTheOption) {
 
 TEST(AnalyseCommand, UsesNamedAndDefaultPostures) {
   const auto model = capkit::testing::source_dir() / "tests/musculoskeletal/data/test_arm.yaml";
-  const auto out = std::filesystem::temp_directory_path() / "capkit_analyse_test_posture";
+  const auto out = capkit::testing::analysis_dir("analyse_test_posture");
   ASSERT_EQ(capkit::cli::run_main({"analyse", "--model", model.string(), "--posture", "reference", "--out", out.string()}), 0);
   nlohmann::json r = nlohmann::json::parse(std::ifstream(out / "result.json"));
   EXPECT_EQ(r["posture"]["q"].get<std::vector<double>>(), std::vector<double>({0.3, -0.2, 1.2, 0.0}));
   EXPECT_EQ(r["frame"], "hand_point");
-  ASSERT_EQ(capkit::cli::run_main({"analyse", "--model", model.string(), "--out", out.string()}), 0);
-  r = nlohmann::json::parse(std::ifstream(out / "result.json"));
+  const auto default_out = capkit::testing::analysis_dir("analyse_test_default_posture");
+  ASSERT_EQ(capkit::cli::run_main({"analyse", "--model", model.string(), "--out", default_out.string()}), 0);
+  r = nlohmann::json::parse(std::ifstream(default_out / "result.json"));
   EXPECT_EQ(r["posture"]["q"].get<std::vector<double>>(), std::vector<double>({0.1, -0.2, 0.6, 0.0}));
 }
 
@@ -242,7 +243,7 @@ TEST(AnalyseCommand, RejectsBadCommandLines) {
 // inverses of those of diag(t_max)⁻¹ Jᵀ (from the file's own J and limits).
 TEST(AnalyseCommand, RobotEllipsoidsHaveTheHumanBranchFields) {
   const auto model = (capkit::testing::source_dir() / "data/robots/panda.urdf").string();
-  const auto out = std::filesystem::temp_directory_path() / "capkit_analyse_test_robot";
+  const auto out = capkit::testing::analysis_dir("analyse_test_robot");
   const Outcome run = analyse({"--model", model, "--q", "0 -0.785398 0 -2.356194 0 1.570796 0.785398", "--out", out.string()});
   ASSERT_EQ(run.code, 0) << run.err;
   const nlohmann::json r = nlohmann::json::parse(std::ifstream(out / "result.json"));
@@ -270,8 +271,8 @@ TEST(AnalyseCommand, RobotEllipsoidsHaveTheHumanBranchFields) {
 // One result layout for both kinds: the shared fields and the six metrics under the same names, each
 // with its set in words and the set's own fields; only the kind-specific fields differ.
 TEST(AnalyseCommand, HumanAndRobotResultsShareTheirLayout) {
-  const auto human_out = std::filesystem::temp_directory_path() / "capkit_analyse_test_layout_human";
-  const auto robot_out = std::filesystem::temp_directory_path() / "capkit_analyse_test_layout_robot";
+  const auto human_out = capkit::testing::analysis_dir("analyse_test_layout_human");
+  const auto robot_out = capkit::testing::analysis_dir("analyse_test_layout_robot");
   const std::string human = (capkit::testing::source_dir() / "data/models/planar_arm.yaml").string();
   const std::string robot = (capkit::testing::source_dir() / "data/robots/panda.urdf").string();
   ASSERT_EQ(analyse({"--model", human, "--out", human_out.string()}).code, 0);

@@ -11,6 +11,7 @@
 #include "cli/command.hpp"
 #include "capkit/robots/robot_capacity.hpp"
 #include "capkit/robots/urdf.hpp"
+#include "analysis_results.hpp"
 #include "shared_data.hpp"
 
 namespace capkit::cli {
@@ -19,8 +20,7 @@ namespace {
 const std::string kPanda = (capkit::testing::source_dir() / "data/robots/panda.urdf").string();
 
 TEST(AnalyseRobot, WritesTheRobotQuantitiesAndMetrics) {
-  const auto dir = std::filesystem::temp_directory_path() / "capkit_analyse_robot_test";
-  std::filesystem::remove_all(dir);
+  const auto dir = capkit::testing::analysis_dir("analyse_robot_test");
   const std::string q = "0 -0.785398 0 -2.356194 0 1.570796 0.785398";
   ASSERT_EQ(analyse_robot({"--model", kPanda, "--q", q, "--tool", "0 0 0.1", "--out", dir.string()}), 0);
   std::ifstream in(dir / "result.json");
@@ -74,14 +74,11 @@ TEST(AnalyseRobot, WritesTheRobotQuantitiesAndMetrics) {
     EXPECT_FALSE(r["metrics"][name].contains("error")) << name;
     EXPECT_EQ(r["metrics"][name]["vertices"].size(), 3u) << name;
   }
-  std::filesystem::remove_all(dir);
 }
 
 TEST(AnalyseRobot, TheAnalyseCommandDispatchesUrdfModelsToTheRobotBranch) {
-  const auto via_command = std::filesystem::temp_directory_path() / "capkit_analyse_dispatch_cmd";
-  const auto direct = std::filesystem::temp_directory_path() / "capkit_analyse_dispatch_direct";
-  std::filesystem::remove_all(via_command);
-  std::filesystem::remove_all(direct);
+  const auto via_command = capkit::testing::analysis_dir("analyse_dispatch_cmd");
+  const auto direct = capkit::testing::analysis_dir("analyse_dispatch_direct");
   const std::vector<std::string> args = {"--model", kPanda, "--base", "panda_link0", "--tip",
                                          "panda_link8"};
   auto with_out = [&](const std::filesystem::path& out) {
@@ -100,8 +97,6 @@ TEST(AnalyseRobot, TheAnalyseCommandDispatchesUrdfModelsToTheRobotBranch) {
   EXPECT_EQ(ra["J"], rb["J"]);
   EXPECT_EQ(ra["M"], rb["M"]);
   EXPECT_EQ(ra["t_max"], rb["t_max"]);
-  std::filesystem::remove_all(via_command);
-  std::filesystem::remove_all(direct);
 }
 
 TEST(AnalyseRobot, UsageErrors) {
