@@ -1,15 +1,18 @@
 #include "capkit/capacity/geometry/ellipsoid.hpp"
 
 #include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/metrics/robot_metrics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <Eigen/QR>
+#include <Eigen/SVD>
 #include <cmath>
 #include <limits>
 #include <random>
 #include "error_message.hpp"
+#include "random_matrix.hpp"
 
 namespace capkit {
 namespace {
@@ -116,6 +119,46 @@ TEST(Ellipsoid, FromShapeMatrixRecoversRadiiAndAxes) {
   J << 1, 0, 0, 1, 1, 1;
   const Ellipsoid flat = Ellipsoid::from_shape_matrix(Eigen::Vector3d::Zero(), J * J.transpose());
   EXPECT_NEAR(flat.radii()(2), 0.0, 1e-7);
+}
+
+// The ellipsoids {A u | ‖u‖ <= 1} of the metrics take a fixed-size path for 1-, 2- and 3-row A
+// (one-sided Jacobi from the eigenvectors of A Aᵀ, ellipsoid.cpp) and Eigen's JacobiSVD otherwise.
+// On random J with 1 to 3 rows and 1 to 9 columns (fewer columns than rows: zero radii), scaled by
+// 1e-9 … 1e9, full rank or rank-deficient, the fixed path's velocity ellipsoid of J (limits 1, so
+// A = J) equals the JacobiSVD of J: the radii to 1e-13 of the largest, each separated axis up to its
+// sign; a rank-deficient J keeps a zero radius (~1e-16, where the eigenvalues of J Jᵀ alone would
+// give ~1e-8) and so an unbounded force ellipsoid.
+TEST(Ellipsoid, FixedSizePathEqualsTheGeneralSvd) {
+  std::mt19937 rng(12);
+  for (Eigen::Index dim = 1; dim <= 3; ++dim)
+    for (Eigen::Index k = 1; k <= 9; ++k)
+      for (const double scale : {1e-9, 1.0, 1e9})
+        for (const bool deficient : {false, true}) {
+          if (deficient && (dim == 1 || k < dim)) continue;
+          Eigen::MatrixXd J = scale * testing::random_matrix(rng, dim, k);
+          if (deficient) J.row(dim - 1) = 0.5 * J.row(0) - 2 * J.row(dim - 2);
+          SCOPED_TRACE(::testing::Message() << dim << " x " << k << ", scale " << scale
+                                            << (deficient ? ", rank-deficient" : ""));
+          const Ellipsoid E = metrics::robot::velocity_ellipsoid(J, Eigen::VectorXd::Ones(k));
+          const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU);
+          Eigen::VectorXd sigma = Eigen::VectorXd::Zero(dim);
+          sigma.head(svd.singularValues().size()) = svd.singularValues();
+          const double largest = sigma(0);
+          EXPECT_LE((E.radii() - sigma).cwiseAbs().maxCoeff(), 1e-13 * largest)
+              << E.radii().transpose() << " vs " << sigma.transpose();
+          for (Eigen::Index i = 0; i < dim; ++i) {
+            bool separated = sigma(i) > 1e-6 * largest;
+            for (Eigen::Index j = 0; j < dim; ++j)
+              if (j != i && std::abs(sigma(i) - sigma(j)) < 1e-3 * largest) separated = false;
+            if (separated) {
+              EXPECT_NEAR(std::abs(E.axes().col(i).dot(svd.matrixU().col(i))), 1.0, 1e-10) << "axis " << i;
+            }
+          }
+          if (deficient) {
+            EXPECT_LE(E.radii()(dim - 1), 1e-14 * largest);
+            EXPECT_THROW((void)metrics::robot::force_ellipsoid(J, Eigen::VectorXd::Ones(k)), UnboundedSet);
+          }
+        }
 }
 
 TEST(Ellipsoid, ErrorsNameTheArgument) {

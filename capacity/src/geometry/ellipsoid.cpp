@@ -1,10 +1,13 @@
 #include "capkit/capacity/geometry/ellipsoid.hpp"
 
 #include "capkit/capacity/checks.hpp"
+#include "geometry/ellipsoid_internal.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -14,13 +17,15 @@ Ellipsoid::Ellipsoid(const Eigen::Ref<const Eigen::VectorXd>& center,
                      const Eigen::Ref<const Eigen::MatrixXd>& axes,
                      const Eigen::Ref<const Eigen::VectorXd>& radii)
     : center_(center), axes_(axes), radii_(radii) {
-  const std::string where = "Ellipsoid";
+  // The texts of the checks are made once (the closed-form metrics construct millions of these).
+  static const std::string where = "Ellipsoid", axes_shape = "(dim x dim, dim = size of 'center')",
+                           radii_size = "(the size of 'center')";
   if (center.size() < 1) checks::fail(where, "center", "is empty, expected dimension >= 1");
   checks::finite(where, "center", center);
   const Eigen::Index n = center.size();
-  checks::shape(where, "axes", axes, n, n, "(dim x dim, dim = size of 'center')");
+  checks::shape(where, "axes", axes, n, n, axes_shape);
   checks::finite(where, "axes", axes);
-  checks::size(where, "radii", radii, n, "(the size of 'center')");
+  checks::size(where, "radii", radii, n, radii_size);
   checks::finite(where, "radii", radii);
   for (Eigen::Index i = 0; i < n; ++i)
     if (radii(i) < 0) {
@@ -28,7 +33,10 @@ Ellipsoid::Ellipsoid(const Eigen::Ref<const Eigen::VectorXd>& center,
       s << "has " << radii(i) << " at index " << i << ", expected radii >= 0";
       checks::fail(where, "radii", s.str());
     }
-  const double error = (axes.transpose() * axes - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff();
+  double error = 0;  // max |RᵀR − I|, without a temporary
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j <= i; ++j)
+      error = std::max(error, std::abs(axes.col(i).dot(axes.col(j)) - (i == j ? 1.0 : 0.0)));
   if (error > 1e-8) {
     std::ostringstream s;
     s << "is not orthonormal (max |R^T R - I| = " << error << "), expected unit orthogonal columns";
@@ -153,3 +161,81 @@ Eigen::MatrixXd boundary_points(const Ellipsoid& E, Eigen::Index count) {
 }
 
 }  // namespace capkit
+
+namespace capkit::detail {
+namespace {
+
+constexpr Eigen::Index kMaxFixedColumns = 128;
+
+/// One-sided Jacobi on the rows of A (Dim × k): plane rotations G from the left make the rows of
+/// W = Gᵀ A orthogonal; then A = G W = G diag(σ) V with σ the row norms of W. Each rotation zeroes
+/// the product of two rows; sweeps until every pair is orthogonal to machine precision. G starts as
+/// the eigenvectors of A Aᵀ in closed form (computeDirect): W's rows are then orthogonal up to that
+/// solver's error (~eps κ²), and a sweep or two of rotations bring them to full accuracy.
+template <int Dim>
+Eigen::MatrixXd jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::VectorXd& radii) {
+  using Square = Eigen::Matrix<double, Dim, Dim>;
+  Square S;
+  S.noalias() = A * A.transpose();
+  Eigen::SelfAdjointEigenSolver<Square> eigen;
+  eigen.computeDirect(S);
+  Square G = eigen.eigenvectors();
+  if (!G.allFinite()) G.setIdentity();  // A Aᵀ overflowed: start from the rows themselves
+  Eigen::Matrix<double, Dim, Eigen::Dynamic, Eigen::RowMajor, Dim, kMaxFixedColumns> W(Dim, A.cols());
+  W.noalias() = G.transpose() * A;
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (int sweep = 0; sweep < 30; ++sweep) {
+    bool rotated = false;
+    for (int i = 0; i + 1 < Dim; ++i)
+      for (int j = i + 1; j < Dim; ++j) {
+        const double a = W.row(i).squaredNorm(), b = W.row(j).squaredNorm(), c = W.row(i).dot(W.row(j));
+        if (!(c * c > eps * eps * a * b)) continue;  // |c| <= eps √(ab): orthogonal to machine precision
+        rotated = true;
+        // tan θ = t, the smaller root of t² + 2ζt − 1 = 0: rows i, j orthogonal after the rotation
+        const double zeta = (b - a) / (2 * c);
+        const double t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
+        const double cs = 1 / std::sqrt(1 + t * t), sn = cs * t;
+        for (Eigen::Index k = 0; k < W.cols(); ++k) {
+          const double x = W(i, k), y = W(j, k);
+          W(i, k) = cs * x - sn * y;
+          W(j, k) = sn * x + cs * y;
+        }
+        for (int k = 0; k < Dim; ++k) {
+          const double x = G(k, i), y = G(k, j);
+          G(k, i) = cs * x - sn * y;
+          G(k, j) = sn * x + cs * y;
+        }
+      }
+    if (!rotated) break;
+  }
+  Eigen::Matrix<double, Dim, 1> sigma = W.rowwise().norm();
+  Eigen::MatrixXd axes(Dim, Dim);
+  radii.resize(Dim);
+  for (int i = 0; i < Dim; ++i) {  // decreasing radii: pick the largest left, Dim <= 3 times
+    Eigen::Index largest = 0;
+    sigma.maxCoeff(&largest);
+    radii(i) = sigma(largest);
+    axes.col(i) = G.col(largest);
+    sigma(largest) = -1;
+  }
+  return axes;
+}
+
+}  // namespace
+
+Eigen::MatrixXd image_of_unit_ball_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::VectorXd& radii) {
+  if (A.rows() == 1) {  // a segment: U = [1], σ = ‖A‖
+    radii = Eigen::VectorXd::Constant(1, A.norm());
+    return Eigen::MatrixXd::Ones(1, 1);
+  }
+  if (A.cols() <= kMaxFixedColumns) {
+    if (A.rows() == 2) return jacobi_axes_radii<2>(A, radii);
+    if (A.rows() == 3) return jacobi_axes_radii<3>(A, radii);
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU);
+  radii = Eigen::VectorXd::Zero(A.rows());
+  radii.head(svd.singularValues().size()) = svd.singularValues();
+  return svd.matrixU();
+}
+
+}  // namespace capkit::detail

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "capkit/capacity/checks.hpp"
+#include "geometry/ellipsoid_internal.hpp"
 #include "metrics/metric_checks.hpp"
 
 namespace capkit::metrics::human {

@@ -26,7 +26,7 @@ Eigen::MatrixXd solve_inertia(const std::string& where, const Eigen::Ref<const E
     checks::fail(where, "M", "is not symmetric, expected a symmetric positive definite inertia");
   const Eigen::LLT<Eigen::MatrixXd> llt(M);
   if (llt.info() != Eigen::Success || scale == 0 ||
-      llt.matrixL().toDenseMatrix().diagonal().minCoeff() <= 1e-12 * std::sqrt(scale))
+      llt.matrixLLT().diagonal().minCoeff() <= 1e-12 * std::sqrt(scale))
     checks::fail(where, "M", "is not positive definite, expected a symmetric positive definite inertia");
   return llt.solve(X);
 }
@@ -38,14 +38,6 @@ Eigen::VectorXd bias_or_zero(const std::string& where, const std::string& name,
   checks::size(where, name, b, n, why);
   checks::finite(where, name, b);
   return b;
-}
-
-Eigen::MatrixXd image_of_unit_ball_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                                              Eigen::VectorXd& radii) {
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU);
-  radii = Eigen::VectorXd::Zero(A.rows());
-  radii.head(svd.singularValues().size()) = svd.singularValues();
-  return svd.matrixU();
 }
 
 }  // namespace capkit::detail

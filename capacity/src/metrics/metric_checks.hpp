@@ -20,8 +20,4 @@ void check_jacobian(const std::string& where, const std::string& name,
                                            const Eigen::Ref<const Eigen::VectorXd>& b,
                                            Eigen::Index n, const std::string& why);
 
-/// Ellipsoid {A u | ‖u‖ <= 1} (A dim × k) from the SVD of A: axes U, radii σ (zeros when k < dim).
-[[nodiscard]] Eigen::MatrixXd image_of_unit_ball_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                                                            Eigen::VectorXd& radii);
-
 }  // namespace capkit::detail

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
+#include "geometry/ellipsoid_internal.hpp"
 #include "metrics/metric_checks.hpp"
 #include "geometry/polytope_internal.hpp"
 
@@ -182,9 +183,10 @@ Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   check_jacobian(where, "J", J);
   checks::size(where, "t_max", t_max, J.cols(), "(the columns of J)");
   checks::bounds(where, "0", Eigen::VectorXd::Zero(J.cols()), "t_max", t_max);
-  const Eigen::MatrixXd B = solve_inertia(where, M, J.transpose()).transpose();
+  // J M⁻¹ diag(t_max) = (diag(t_max) M⁻¹ Jᵀ)ᵀ, M symmetric
+  const Eigen::MatrixXd A = (t_max.asDiagonal() * solve_inertia(where, M, J.transpose())).transpose();
   Eigen::VectorXd radii;
-  const Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(B * t_max.asDiagonal(), radii);
+  const Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(A, radii);
   return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), axes, radii);
 }
 
