@@ -18,11 +18,12 @@ function(capkit_add_test_suite module)
 endfunction()
 
 capkit_add_test_suite(capacity capkit::capacity Qhull::qhull_r PkgConfig::CLP PkgConfig::IPOPT)
-if(TARGET capkit::musculoskeletal)
+if(TARGET capkit::musculoskeletal)  # multibody's test models are read by the musculoskeletal YAML reader
+  capkit_add_test_suite(multibody capkit::multibody capkit::musculoskeletal capkit::capacity)
   capkit_add_test_suite(musculoskeletal capkit::musculoskeletal capkit::capacity)
 endif()
-if(TARGET capkit::robots)
-  capkit_add_test_suite(robots capkit::robots capkit::capacity)
+if(TARGET capkit::robots)  # the human of comparison_test is a musculoskeletal model
+  capkit_add_test_suite(robots capkit::robots capkit::musculoskeletal capkit::capacity)
 endif()
 if(TARGET capkit_app)
   capkit_add_test_suite(apps capkit_app_core capkit::capacity)

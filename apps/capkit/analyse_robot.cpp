@@ -73,8 +73,8 @@ int analyse_robot(const std::vector<std::string>& args) {
     q = Eigen::Map<const Eigen::VectorXd>(v.data(), robot.dof());
   }
 
-  musculoskeletal::Workspace workspace(robot.evaluator());
-  const musculoskeletal::Evaluation e = robot.evaluate(workspace, q);
+  multibody::Workspace workspace(robot.evaluator());
+  const multibody::Evaluation e = robot.evaluate(workspace, q);
   const robots::RobotLimits& l = robot.limits();
   json result = {{"model", robot.name()},
                  {"file", model},

@@ -96,9 +96,11 @@ int run(const std::vector<std::string>& args) {
                        std::to_string(robot.dof()) + " joints");
     q_robot = *a.robot_q;
   }
-  msk::Workspace workspace(robot.evaluator());
-  const robots::HumanRobotComparison c =
-      robots::compare_human_and_robot(msk::evaluate(human, q, {frame}), robot, workspace, q_robot, a.options);
+  const msk::Evaluation hand = msk::evaluate(human, q, {frame});
+  multibody::Workspace workspace(robot.evaluator());
+  const robots::HumanRobotComparison c = robots::compare_human_and_robot(
+      metrics::ArmForceModel(hand.J, hand.N, hand.F_min, hand.F_max, hand.gravity), robot, workspace, q_robot,
+      a.options);
 
   json result;
   result["format"] = "capkit-comparison/1";

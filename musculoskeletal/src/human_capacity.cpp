@@ -154,7 +154,7 @@ void attempt(bool on, const char* name, std::optional<Result>& out, std::map<std
 }  // namespace
 
 HumanCapacity human_capacity(const Evaluator& evaluator, const Eigen::Ref<const Eigen::VectorXd>& q,
-                             const EndEffector& end_effector, const HumanCapacityOptions& options) {
+                             const multibody::EndEffector& end_effector, const HumanCapacityOptions& options) {
   EvaluationOptions eval = options.evaluation;
   eval.mass_matrix = true;
   eval.muscles = true;

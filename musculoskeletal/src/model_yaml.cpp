@@ -12,6 +12,18 @@
 namespace capkit::musculoskeletal {
 namespace {
 
+using multibody::Body;
+using multibody::Coordinate;
+using multibody::CoordinateCoupler;
+using multibody::CoordinateType;
+using multibody::Frame;
+using multibody::Function;
+using multibody::Joint;
+using multibody::JointMotion;
+using multibody::JointType;
+using multibody::Marker;
+using multibody::Posture;
+
 // Parses one document, remembering the YAML mark of every field path for validate()'s errors.
 class Reader {
  public:
@@ -150,7 +162,7 @@ class Reader {
     Eigen::Vector3d t = Eigen::Vector3d::Zero(), r = Eigen::Vector3d::Zero();
     if (const auto v = optional(node, field, "translation")) t = vec3(v, field + ".translation");
     if (const auto v = optional(node, field, "rotation")) r = vec3(v, field + ".rotation");
-    return pose_from_xyz(t, r);
+    return multibody::pose_from_xyz(t, r);
   }
   Eigen::Isometry3d pose_field(const YAML::Node& node, const std::string& field, const char* key) {
     const YAML::Node v = optional(node, field, key);
@@ -239,7 +251,7 @@ void read_joints(Reader& r, const YAML::Node& list, Model& model) {
     switch (type) {
       case JointType::weld:
         expect(0), forbid("axis"), forbid("axes"), forbid("transforms");
-        j = weld_joint(name, parent, child, X_PF, X_CM);
+        j = multibody::weld_joint(name, parent, child, X_PF, X_CM);
         break;
       case JointType::pin:
       case JointType::slider: {
@@ -247,8 +259,8 @@ void read_joints(Reader& r, const YAML::Node& list, Model& model) {
         Eigen::Vector3d axis = type == JointType::pin ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
         if (const auto a = r.optional(n, f, "axis")) axis = r.vec3(a, f + ".axis");
         if (!(axis.norm() > 0.0)) r.fail(n["axis"], f + ".axis", "axis must be non-zero");
-        j = type == JointType::pin ? pin_joint(name, parent, child, X_PF, X_CM, names[0], axis)
-                                   : slider_joint(name, parent, child, X_PF, X_CM, names[0], axis);
+        j = type == JointType::pin ? multibody::pin_joint(name, parent, child, X_PF, X_CM, names[0], axis)
+                                   : multibody::slider_joint(name, parent, child, X_PF, X_CM, names[0], axis);
         break;
       }
       case JointType::universal:
@@ -267,7 +279,7 @@ void read_joints(Reader& r, const YAML::Node& list, Model& model) {
             if (!(axes[k].norm() > 0.0)) r.fail(as[k], f + ".axes[" + std::to_string(k) + "]", "axis must be non-zero");
           }
         }
-        j = rotation_joint(type, name, parent, child, X_PF, X_CM, names, axes);
+        j = multibody::rotation_joint(type, name, parent, child, X_PF, X_CM, names, axes);
         break;
       }
       case JointType::custom: {

@@ -18,20 +18,21 @@ std::vector<metrics::NamedDirection> ComparisonOptions::default_directions() {
   return out;
 }
 
-HumanRobotComparison compare_human_and_robot(const musculoskeletal::Evaluation& human, const Robot& robot,
-                                             musculoskeletal::Workspace& robot_workspace,
+HumanRobotComparison compare_human_and_robot(const metrics::ArmForceModel& human, const Robot& robot,
+                                             multibody::Workspace& robot_workspace,
                                              const Eigen::Ref<const Eigen::VectorXd>& q_robot,
                                              const ComparisonOptions& options) {
   const std::string where = "compare_human_and_robot";
-  if (human.N.cols() == 0 || human.N.rows() != human.J.cols())
-    checks::fail(where, "human", "has no moment arms N, expected an evaluation with its muscles");
+  if (human.task_dim() != 3)
+    checks::fail(where, "human", "has a " + std::to_string(human.task_dim()) +
+                                     "-row J, expected 3 (the human model's ground axes)");
   checks::rotation(where, "options.R_human", options.R_human);
   if (options.required_forces.size() > 0 && options.required_forces.rows() != 3)
     checks::fail(where, "options.required_forces",
                  "has " + std::to_string(options.required_forces.rows()) +
                      " rows, expected 3 (one task-frame force per column)");
-  const Eigen::VectorXd g_h = options.gravity ? human.gravity : Eigen::VectorXd::Zero(human.J.cols());
-  const metrics::ArmForceModel h(options.R_human * human.J, human.N, human.F_min, human.F_max, g_h);
+  const Eigen::VectorXd g_h = options.gravity ? human.tau_bias() : Eigen::VectorXd::Zero(human.J().cols());
+  const metrics::ArmForceModel h(options.R_human * human.J(), human.N(), human.u_min(), human.u_max(), g_h);
   const metrics::ArmForceModel r = arm_force_model(robot, robot_workspace, q_robot, options.R_robot, options.gravity);
 
   CapacityPolytope<IchmReport> fh =

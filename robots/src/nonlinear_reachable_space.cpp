@@ -102,7 +102,7 @@ NonlinearReachableSpace nonlinear_reachable_space(const Robot& robot,
     for (int i = 0; i < n; ++i)
       Q(i, column) = out.q_lower(i) + (out.q_upper(i) - out.q_lower(i)) * uniform(rng);
 
-  musculoskeletal::Workspace workspace(robot.evaluator());
+  multibody::Workspace workspace(robot.evaluator());
   out.points.resize(3, Q.cols());
   for (Eigen::Index j = 0; j < Q.cols(); ++j) out.points.col(j) = robot.tool_position(workspace, Q.col(j));
   out.polytope = Polytope::from_vertices(out.points, options.hull);

@@ -25,17 +25,9 @@ void check_range(const std::string& where, const std::string& min_name, const Ei
   }
 }
 
-musculoskeletal::EvaluationOptions kinematics_and_dynamics(bool mass_matrix) {
-  musculoskeletal::EvaluationOptions options;
-  options.mass_matrix = mass_matrix;
-  options.muscles = false;
-  return options;
-}
-
 }  // namespace
 
-Robot::Robot(const musculoskeletal::Model& model, musculoskeletal::EndEffector tool,
-             RobotLimits limits)
+Robot::Robot(const multibody::Model& model, multibody::EndEffector tool, RobotLimits limits)
     : evaluator_(model), tool_(std::move(tool)), limits_(std::move(limits)) {
   const std::string where = "Robot";
   const Eigen::Index n = evaluator_.dof();
@@ -47,19 +39,19 @@ Robot::Robot(const musculoskeletal::Model& model, musculoskeletal::EndEffector t
   (void)evaluate(default_posture());
 }
 
-musculoskeletal::Evaluation Robot::evaluate(musculoskeletal::Workspace& workspace,
-                                            const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  return musculoskeletal::evaluate(evaluator_, workspace, q, tool_, kinematics_and_dynamics(true));
+multibody::Evaluation Robot::evaluate(multibody::Workspace& workspace,
+                                      const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  return multibody::evaluate(evaluator_, workspace, q, tool_, multibody::EvaluationOptions{/*mass_matrix=*/true});
 }
 
-musculoskeletal::Evaluation Robot::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  musculoskeletal::Workspace workspace(evaluator_);
+multibody::Evaluation Robot::evaluate(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  multibody::Workspace workspace(evaluator_);
   return evaluate(workspace, q);
 }
 
-Eigen::Vector3d Robot::tool_position(musculoskeletal::Workspace& workspace,
+Eigen::Vector3d Robot::tool_position(multibody::Workspace& workspace,
                                      const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  return musculoskeletal::evaluate(evaluator_, workspace, q, tool_, kinematics_and_dynamics(false))
+  return multibody::evaluate(evaluator_, workspace, q, tool_, multibody::EvaluationOptions{/*mass_matrix=*/false})
       .position;
 }
 

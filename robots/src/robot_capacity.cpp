@@ -21,7 +21,7 @@ void detail::require_finite_limits(const std::string& where, const Robot& robot,
 
 namespace {
 
-Eigen::VectorXd bias(const musculoskeletal::Evaluation& e, const RobotCapacityOptions& options) {
+Eigen::VectorXd bias(const multibody::Evaluation& e, const RobotCapacityOptions& options) {
   return options.gravity ? e.gravity : Eigen::VectorXd::Zero(e.gravity.size());
 }
 
@@ -33,7 +33,7 @@ void check_limits(const Robot& robot, const std::string& where, bool velocity, b
   if (position) detail::require_finite_limits(where, robot, l.q_min, l.q_max, "position");
 }
 
-CapacityPolytope<IchmReport> reachable_space_at(const Robot& robot, const musculoskeletal::Evaluation& e,
+CapacityPolytope<IchmReport> reachable_space_at(const Robot& robot, const multibody::Evaluation& e,
                                                const RobotCapacityOptions& options) {
   const RobotLimits& l = robot.limits();
   metrics::robot::ReachableSpaceProblem p;
@@ -73,12 +73,12 @@ void attempt(bool on, const char* name, std::optional<Result>& out, std::map<std
 }
 }  // namespace
 
-RobotCapacity robot_capacity(const Robot& robot, musculoskeletal::Workspace& workspace,
+RobotCapacity robot_capacity(const Robot& robot, multibody::Workspace& workspace,
                              const Eigen::Ref<const Eigen::VectorXd>& q, const RobotCapacityOptions& options) {
   const RobotMetricSwitches& on = options.compute;
   const RobotLimits& l = robot.limits();
   RobotCapacity out{robot.evaluate(workspace, q), {}, {}, {}, {}, {}, {}, {}, {}};
-  const musculoskeletal::Evaluation& e = out.evaluation;
+  const multibody::Evaluation& e = out.evaluation;
   const Eigen::VectorXd t_bias = bias(e, options);
   const auto velocity_limits = [&](const char* where) { check_limits(robot, where, true, false, false); };
   const auto torque_limits = [&](const char* where) { check_limits(robot, where, false, true, false); };
@@ -125,7 +125,7 @@ CapacityPolytope<Vepoli2Report> two_arms(const std::string& where, const Robot& 
   check_limits(robot2, where, false, true, false);
   checks::rotation(where, "R1", R1);
   checks::rotation(where, "R2", R2);
-  const musculoskeletal::Evaluation e1 = robot1.evaluate(q1), e2 = robot2.evaluate(q2);
+  const multibody::Evaluation e1 = robot1.evaluate(q1), e2 = robot2.evaluate(q2);
   const RobotLimits &l1 = robot1.limits(), &l2 = robot2.limits();
   return combine(Eigen::MatrixXd(R1 * e1.J), Eigen::MatrixXd(R2 * e2.J), l1.t_min, l1.t_max, l2.t_min,
                  l2.t_max, bias(e1, options), bias(e2, options), options.vepoli2);

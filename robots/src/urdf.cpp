@@ -13,7 +13,7 @@
 namespace capkit::robots {
 namespace {
 
-namespace msk = capkit::musculoskeletal;
+namespace mb = capkit::multibody;
 using detail::UrdfJoint;
 using detail::UrdfJointType;
 using detail::UrdfTree;
@@ -35,30 +35,30 @@ std::string joint_label(const UrdfTree& tree, const UrdfJoint& joint) {
 }
 
 Robot build(const UrdfTree& tree, const UrdfChainOptions& options) {
-  msk::Model model;
+  mb::Model model;
   model.name = tree.robot_name;
   model.description = "URDF " + tree.source + ", chain " + tree.base + " -> " + tree.tip;
   model.gravity = Eigen::Vector3d(0, 0, -9.80665);
   model.end_effector = tree.tip;
   for (std::size_t k = 1; k < tree.links.size(); ++k) {
     const detail::UrdfLink& link = tree.links[k];
-    model.bodies.push_back(msk::Body{link.name, link.mass, link.com, link.inertia});
+    model.bodies.push_back(mb::Body{link.name, link.mass, link.com, link.inertia});
   }
 
   std::map<std::string, const UrdfJoint*> joint_by_name;
   for (const UrdfJoint& joint : tree.joints) joint_by_name[joint.name] = &joint;
   std::map<std::string, double> defaults;
   for (const UrdfJoint& joint : tree.joints) {
-    const std::string parent = joint.parent == tree.base ? msk::ground_body : joint.parent;
+    const std::string parent = joint.parent == tree.base ? mb::ground_body : joint.parent;
     const Eigen::Isometry3d child_frame = Eigen::Isometry3d::Identity();
     if (joint.type == UrdfJointType::fixed) {
-      model.joints.push_back(msk::weld_joint(joint.name, parent, joint.child, joint.origin, child_frame));
+      model.joints.push_back(mb::weld_joint(joint.name, parent, joint.child, joint.origin, child_frame));
       continue;
     }
-    msk::Coordinate c;
+    mb::Coordinate c;
     c.name = joint.name;
-    c.type = joint.type == UrdfJointType::prismatic ? msk::CoordinateType::translational
-                                                    : msk::CoordinateType::rotational;
+    c.type = joint.type == UrdfJointType::prismatic ? mb::CoordinateType::translational
+                                                    : mb::CoordinateType::rotational;
     c.min = bounded(joint.lower);
     c.max = bounded(joint.upper);
     c.default_value = default_value(joint.lower, joint.upper);
@@ -66,9 +66,9 @@ Robot build(const UrdfTree& tree, const UrdfChainOptions& options) {
     defaults[joint.name] = c.default_value;
     model.coordinates.push_back(c);
     model.joints.push_back(joint.type == UrdfJointType::prismatic
-                               ? msk::slider_joint(joint.name, parent, joint.child, joint.origin,
+                               ? mb::slider_joint(joint.name, parent, joint.child, joint.origin,
                                                    child_frame, joint.name, joint.axis)
-                               : msk::pin_joint(joint.name, parent, joint.child, joint.origin,
+                               : mb::pin_joint(joint.name, parent, joint.child, joint.origin,
                                                 child_frame, joint.name, joint.axis));
   }
 
@@ -76,10 +76,10 @@ Robot build(const UrdfTree& tree, const UrdfChainOptions& options) {
   std::map<std::string, double> q_lo, q_hi, v_max;
   for (const UrdfJoint& joint : tree.joints) {
     if (joint.type == UrdfJointType::fixed || !joint.on_chain || joint.mimic.empty()) continue;
-    model.couplers.push_back(msk::CoordinateCoupler{
-        joint.name, joint.mimic, msk::Function::linear(joint.mimic_multiplier, joint.mimic_offset)});
+    model.couplers.push_back(mb::CoordinateCoupler{
+        joint.name, joint.mimic, mb::Function::linear(joint.mimic_multiplier, joint.mimic_offset)});
     auto coordinate = std::find_if(model.coordinates.begin(), model.coordinates.end(),
-                                   [&](const msk::Coordinate& c) { return c.name == joint.name; });
+                                   [&](const mb::Coordinate& c) { return c.name == joint.name; });
     coordinate->locked = false;
     coordinate->default_value =
         std::clamp(joint.mimic_multiplier * defaults.at(joint.mimic) + joint.mimic_offset,
@@ -128,7 +128,7 @@ Robot build(const UrdfTree& tree, const UrdfChainOptions& options) {
   }
 
   try {
-    return Robot(model, msk::EndEffector{tree.tip, options.tool_offset}, limits);
+    return Robot(model, mb::EndEffector{tree.tip, options.tool_offset}, limits);
   } catch (const capkit::ModelError& e) {
     throw UrdfError(tree.source + ": " + e.what());
   }

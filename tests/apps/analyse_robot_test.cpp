@@ -29,7 +29,7 @@ TEST(AnalyseRobot, WritesTheRobotQuantitiesAndMetrics) {
   const robots::Robot robot = robots::load_urdf(kPanda, {"", "", Eigen::Vector3d(0, 0, 0.1)});
   Eigen::VectorXd qv(7);
   qv << 0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398;
-  const musculoskeletal::Evaluation e = robot.evaluate(qv);
+  const multibody::Evaluation e = robot.evaluate(qv);
   EXPECT_EQ(r["kind"], "robot");
   EXPECT_EQ(r["coordinates"].size(), 7u);
   EXPECT_EQ(r["coordinates"][0], "panda_joint1");
@@ -53,7 +53,7 @@ TEST(AnalyseRobot, WritesTheRobotQuantitiesAndMetrics) {
   // The linearised reachable space (ICHM) is the library's, with its report.
   const auto& lin = r["metrics"]["reachable_space"];
   ASSERT_FALSE(lin.contains("error")) << lin.dump();
-  musculoskeletal::Workspace ws(robot.evaluator());
+  multibody::Workspace ws(robot.evaluator());
   const capkit::CapacityPolytope<capkit::IchmReport> expected = *robots::robot_capacity(robot, ws, qv).reachable_space;
   ASSERT_EQ(lin["vertices"].size(), 3u);
   ASSERT_EQ(lin["vertices"][0].size(), static_cast<std::size_t>(expected.polytope.num_vertices()));

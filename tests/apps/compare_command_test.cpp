@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "capkit/command.hpp"
+#include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/robots/comparison.hpp"
 #include "capkit/robots/urdf.hpp"
@@ -48,7 +49,7 @@ TEST(CompareCommand, WritesTheLibrarysComparison) {
 
   const msk::Evaluator human(msk::load_model(kHuman));
   const robots::Robot panda = robots::load_urdf(kPanda);
-  msk::Workspace ws(panda.evaluator());
+  multibody::Workspace ws(panda.evaluator());
   robots::ComparisonOptions options;
   options.R_human = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
   options.R_robot = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -57,8 +58,9 @@ TEST(CompareCommand, WritesTheLibrarysComparison) {
   options.required_forces << 0, 0, 0, 0, 50, 5000;
   Eigen::VectorXd q(7);
   q << 0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398;
+  const msk::Evaluation hand = msk::evaluate(human, human.default_posture(), {"hand_point"});
   const robots::HumanRobotComparison c = robots::compare_human_and_robot(
-      msk::evaluate(human, human.default_posture(), {"hand_point"}), panda, ws, q, options);
+      metrics::ArmForceModel(hand.J, hand.N, hand.F_min, hand.F_max, hand.gravity), panda, ws, q, options);
 
   EXPECT_EQ(r["format"], "capkit-comparison/1");
   ASSERT_EQ(r["max_forces"].size(), 6u);

@@ -25,14 +25,14 @@ Eigen::VectorXd ready() {  // Franka's "ready" posture
 }
 
 void BM_PandaEvaluation(benchmark::State& state) {
-  capkit::musculoskeletal::Workspace workspace(panda().evaluator());
+  capkit::multibody::Workspace workspace(panda().evaluator());
   const Eigen::VectorXd q = ready();
   for (auto _ : state) benchmark::DoNotOptimize(panda().evaluate(workspace, q));
 }
 BENCHMARK(BM_PandaEvaluation)->Unit(benchmark::kMicrosecond);
 
 void BM_PandaForcePolytope(benchmark::State& state) {  // posture → J, gravity → VEPOLI² vertices
-  capkit::musculoskeletal::Workspace workspace(panda().evaluator());
+  capkit::multibody::Workspace workspace(panda().evaluator());
   const Eigen::VectorXd q = ready();
   capkit::robots::RobotCapacityOptions options;
   options.compute = {false, false, true, false, false, false, false};
@@ -41,14 +41,14 @@ void BM_PandaForcePolytope(benchmark::State& state) {  // posture → J, gravity
 BENCHMARK(BM_PandaForcePolytope)->Unit(benchmark::kMicrosecond);
 
 void BM_PandaAllMetrics(benchmark::State& state) {
-  capkit::musculoskeletal::Workspace workspace(panda().evaluator());
+  capkit::multibody::Workspace workspace(panda().evaluator());
   const Eigen::VectorXd q = ready();
   for (auto _ : state) benchmark::DoNotOptimize(capkit::robots::robot_capacity(panda(), workspace, q));
 }
 BENCHMARK(BM_PandaAllMetrics)->Unit(benchmark::kMicrosecond);
 
 void BM_PandaReachableSpace(benchmark::State& state) {  // posture → ICHM, horizon 0.2 s, 1 mm
-  capkit::musculoskeletal::Workspace workspace(panda().evaluator());
+  capkit::multibody::Workspace workspace(panda().evaluator());
   const Eigen::VectorXd q = ready();
   capkit::robots::RobotCapacityOptions options;
   options.compute = {false, false, false, false, false, false, true};

@@ -87,21 +87,21 @@ TEST(Evaluator, MomentArmsMatchFiniteDifferencesOfLengthsWithWrapping) {
 
 TEST(Evaluator, JacobianMatchesFiniteDifferencesOfTheMarker) {
   const cm::Evaluator e(test_arm());
-  for (const cm::EndEffector& ee : {cm::EndEffector{"hand_point"}, cm::EndEffector{"palm", {0.01, 0.02, -0.03}},
-                                   cm::EndEffector{"fore", {0.0, -0.1, 0.0}}}) {
+  for (const capkit::multibody::EndEffector& ee : {capkit::multibody::EndEffector{"hand_point"}, capkit::multibody::EndEffector{"palm", {0.01, 0.02, -0.03}},
+                                   capkit::multibody::EndEffector{"fore", {0.0, -0.1, 0.0}}}) {
     for (const Eigen::VectorXd& q : random_postures(e, 10, 3)) {
       const cm::Evaluation ev = cm::evaluate(e, q, ee);
       const Eigen::MatrixXd D = central_difference(
-          [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return cm::end_effector_pose(e, x, ee).translation(); }, q, 1e-6);
+          [&](const Eigen::VectorXd& x) -> Eigen::VectorXd { return capkit::multibody::end_effector_pose(e, x, ee).translation(); }, q, 1e-6);
       EXPECT_LT(relative_error(ev.J, D), 1e-7) << ee.frame;
       EXPECT_TRUE(ev.J.isApprox(ev.J6.bottomRows<3>()));
-      EXPECT_TRUE(ev.position.isApprox(cm::end_effector_pose(e, q, ee).translation()));
+      EXPECT_TRUE(ev.position.isApprox(capkit::multibody::end_effector_pose(e, q, ee).translation()));
       // Angular rows: ω× = Ṙ Rᵀ, by finite differences of the frame rotation.
       for (Eigen::Index i = 0; i < q.size(); ++i) {
         Eigen::VectorXd a = q, b = q;
         a(i) += 1e-6;
         b(i) -= 1e-6;
-        const Eigen::Matrix3d W = (cm::end_effector_pose(e, a, ee).linear() - cm::end_effector_pose(e, b, ee).linear()) /
+        const Eigen::Matrix3d W = (capkit::multibody::end_effector_pose(e, a, ee).linear() - capkit::multibody::end_effector_pose(e, b, ee).linear()) /
                                   2e-6 * ev.pose.linear().transpose();
         const Eigen::Vector3d omega(W(2, 1), W(0, 2), W(1, 0));
         EXPECT_LT((omega - ev.J6.col(i).head<3>()).norm(), 1e-7 * std::max(1.0, omega.norm()));
@@ -121,7 +121,7 @@ TEST(Evaluator, MassMatrixGivesSimbodysKineticEnergy) {
     for (int k = 0; k < 3; ++k) {
       Eigen::VectorXd u(e.dof());
       for (Eigen::Index i = 0; i < u.size(); ++i) u(i) = n01(rng);
-      const double T = cm::kinetic_energy(e, q, u);
+      const double T = capkit::multibody::kinetic_energy(e, q, u);
       EXPECT_NEAR(0.5 * u.dot(ev.M * u), T, 1e-12 * std::max(1.0, T));
     }
   }
@@ -132,7 +132,7 @@ TEST(Evaluator, GravityIsTheGradientOfThePotentialEnergy) {
   for (const Eigen::VectorXd& q : random_postures(e, 10, 9)) {
     const cm::Evaluation ev = cm::evaluate(e, q, {"hand_point"});
     const Eigen::MatrixXd D = central_difference(
-        [&](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, cm::potential_energy(e, x)); }, q, 1e-6);
+        [&](const Eigen::VectorXd& x) { return Eigen::VectorXd::Constant(1, capkit::multibody::potential_energy(e, x)); }, q, 1e-6);
     EXPECT_LT(relative_error(ev.gravity.transpose(), D), 1e-7) << ev.gravity.transpose() << "\n" << D;
   }
 }

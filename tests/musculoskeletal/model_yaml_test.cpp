@@ -67,7 +67,7 @@ TEST(ModelYaml, LoadsTheBaseModel) {
   ASSERT_EQ(m.bodies.size(), 1u);
   EXPECT_EQ(m.bodies[0].inertia(2, 2), 0.001);
   ASSERT_EQ(m.joints.size(), 1u);
-  EXPECT_EQ(m.joints[0].type, cm::JointType::pin);
+  EXPECT_EQ(m.joints[0].type, capkit::multibody::JointType::pin);
   EXPECT_EQ(m.joints[0].motions[0].axis, Eigen::Vector3d::UnitZ());
   ASSERT_EQ(m.coordinates.size(), 1u);
   EXPECT_EQ(m.coordinates[0].default_value, 0.0);
@@ -82,12 +82,12 @@ TEST(ModelYaml, LoadsTheTestArmWithEveryFeature) {
   EXPECT_TRUE(m.coordinates[2].locked);
   EXPECT_EQ(m.couplers.size(), 1u);
   EXPECT_EQ(m.joints[1].motions.size(), 3u);
-  EXPECT_EQ(m.joints[1].motions[1].function.kind(), cm::Function::Kind::natural_cubic_spline);
+  EXPECT_EQ(m.joints[1].motions[1].function.kind(), capkit::multibody::Function::Kind::natural_cubic_spline);
   EXPECT_EQ(m.muscles[0].path[1].type, cm::PathPoint::Type::conditional);
   EXPECT_EQ(m.muscles[3].path[1].type, cm::PathPoint::Type::moving);
   EXPECT_EQ(m.muscles[3].parameters.curves.active_shape, 0.5);
   EXPECT_EQ(m.wrap_surfaces[0].surface.quadrant(), cm::WrapQuadrant::negative_x);
-  EXPECT_TRUE(m.frames[0].pose.linear().isApprox(cm::pose_from_xyz(Eigen::Vector3d::Zero(), {0.3, -0.2, 0.1}).linear()));
+  EXPECT_TRUE(m.frames[0].pose.linear().isApprox(capkit::multibody::pose_from_xyz(Eigen::Vector3d::Zero(), {0.3, -0.2, 0.1}).linear()));
 }
 
 TEST(ModelYaml, ReportsFileLineColumnAndField) {

@@ -63,7 +63,7 @@ void expect_moment_arms_are_minus_length_gradient(const cm::Evaluator& evaluator
     const Eigen::VectorXd u = (Eigen::VectorXd::Random(lo.size()).array() + 1.0) / 2.0;
     const Eigen::VectorXd q = lo.array() + u.array() * (hi - lo).array();
     const cm::Evaluation e =
-        cm::evaluate(evaluator, q, cm::EndEffector{evaluator.model().end_effector, Eigen::Vector3d::Zero()});
+        cm::evaluate(evaluator, q, capkit::multibody::EndEffector{evaluator.model().end_effector, Eigen::Vector3d::Zero()});
     for (Eigen::Index i = 0; i < q.size(); ++i) {
       constexpr double h = 1e-6;
       Eigen::VectorXd qp = q, qm = q;
@@ -94,7 +94,7 @@ class PlanarArm : public ::testing::Test {
  protected:
   PlanarArm() : evaluator_(cm::load_model(model_file("planar_arm.yaml"))) {}
   cm::Evaluation at(double q1, double q2) const {
-    return cm::evaluate(evaluator_, Eigen::Vector2d(q1, q2), cm::EndEffector{"hand", Eigen::Vector3d::Zero()});
+    return cm::evaluate(evaluator_, Eigen::Vector2d(q1, q2), capkit::multibody::EndEffector{"hand", Eigen::Vector3d::Zero()});
   }
   cm::Evaluator evaluator_;
 };
@@ -179,7 +179,7 @@ class UpperLimb : public ::testing::Test {
  protected:
   UpperLimb() : evaluator_(cm::load_model(model_file("upper_limb_7dof.yaml"))) {}
   cm::Evaluation at(const std::string& posture) const {
-    return cm::evaluate(evaluator_, evaluator_.posture(posture), cm::EndEffector{"hand_point", Eigen::Vector3d::Zero()});
+    return cm::evaluate(evaluator_, evaluator_.posture(posture), capkit::multibody::EndEffector{"hand_point", Eigen::Vector3d::Zero()});
   }
   Eigen::Index coordinate(const std::string& name) const {
     return index_of(evaluator_.coordinate_names(), name);
@@ -311,7 +311,7 @@ TEST_F(UpperLimb, MomentArmsAreMinusTheLengthGradient) {
 
 TEST_F(UpperLimb, EveryMuscleCanPullAtTheDefaultPosture) {
   const cm::Evaluation e = cm::evaluate(evaluator_, evaluator_.default_posture(),
-                                        cm::EndEffector{"hand_point", Eigen::Vector3d::Zero()});
+                                        capkit::multibody::EndEffector{"hand_point", Eigen::Vector3d::Zero()});
   for (Eigen::Index k = 0; k < e.F_max.size(); ++k) {
     EXPECT_GT(e.F_max(k), 0.25 * evaluator_.model().muscles[static_cast<std::size_t>(k)].parameters.max_isometric_force)
         << evaluator_.muscle_names()[static_cast<std::size_t>(k)];
@@ -323,7 +323,7 @@ TEST_F(UpperLimb, EveryMuscleCanPullAtTheDefaultPosture) {
 // every direction (the arm holds itself against gravity and can push and pull everywhere).
 TEST_F(UpperLimb, DefaultPostureHandForcePolytopeIsBoundedAroundTheOrigin) {
   const cm::Evaluation e = cm::evaluate(evaluator_, evaluator_.default_posture(),
-                                        cm::EndEffector{evaluator_.model().end_effector, Eigen::Vector3d::Zero()});
+                                        capkit::multibody::EndEffector{evaluator_.model().end_effector, Eigen::Vector3d::Zero()});
   ASSERT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(e.J).rank(), 3);
   ASSERT_EQ(Eigen::FullPivLU<Eigen::MatrixXd>(e.N).rank(), 7);
   const Eigen::Index n = e.N.rows(), m = e.N.cols();

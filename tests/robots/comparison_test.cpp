@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "capkit/capacity/geometry/volume.hpp"
+#include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/robots/urdf.hpp"
 #include "error_message.hpp"
@@ -21,9 +22,10 @@ namespace ms = capkit::musculoskeletal;
 struct Pair {
   ms::Evaluator human{ms::load_model(capkit::testing::source_dir() / "data/models/upper_limb_7dof.yaml")};
   Robot panda = load_urdf(capkit::testing::source_dir() / "data/robots/panda.urdf");
-  ms::Workspace ws{panda.evaluator()};
+  multibody::Workspace ws{panda.evaluator()};
   Eigen::VectorXd q_panda = (Eigen::VectorXd(7) << 0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398).finished();
-  ms::Evaluation hand = ms::evaluate(human, human.default_posture(), {human.model().end_effector});
+  ms::Evaluation e = ms::evaluate(human, human.default_posture(), {human.model().end_effector});
+  metrics::ArmForceModel hand{e.J, e.N, e.F_min, e.F_max, e.gravity};
   ComparisonOptions options = [] {
     ComparisonOptions o;
     o.R_human = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();  // y up → z up
@@ -93,12 +95,10 @@ TEST(Comparison, GravityWeighsOnTheUpwardForce) {
 TEST(Comparison, ArgumentsAreChecked) {
   Pair p;
   using capkit::testing::message_of;
-  ms::EvaluationOptions no_muscles;
-  no_muscles.muscles = false;
-  const ms::Evaluation bare = ms::evaluate(p.human, p.human.default_posture(), {"hand_point"}, no_muscles);
-  EXPECT_EQ(message_of([&] { (void)compare_human_and_robot(bare, p.panda, p.ws, p.q_panda); }),
-            "compare_human_and_robot: argument 'human' has no moment arms N, expected an evaluation with "
-            "its muscles");
+  const metrics::ArmForceModel planar(p.e.J.topRows(2), p.e.N, p.e.F_min, p.e.F_max, p.e.gravity);
+  EXPECT_EQ(message_of([&] { (void)compare_human_and_robot(planar, p.panda, p.ws, p.q_panda); }),
+            "compare_human_and_robot: argument 'human' has a 2-row J, expected 3 (the human model's ground "
+            "axes)");
   ComparisonOptions o;
   o.R_human = 2 * Eigen::Matrix3d::Identity();
   EXPECT_EQ(message_of([&] { (void)compare_human_and_robot(p.hand, p.panda, p.ws, p.q_panda, o); }),

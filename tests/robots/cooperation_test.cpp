@@ -26,7 +26,7 @@ VectorXd ready() {
 
 TEST(RobotCooperation, ForceModelMatchesTheDenavitHartenbergModel) {
   const Robot panda = load_urdf(capkit::testing::source_dir() / "data/robots/panda.urdf");
-  musculoskeletal::Workspace ws(panda.evaluator());
+  multibody::Workspace ws(panda.evaluator());
   const VectorXd q = ready();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const metrics::ArmForceModel model = arm_force_model(panda, ws, q, R);
@@ -65,7 +65,7 @@ TEST(RobotCooperation, PandaHelpsAWeakHuman) {
   const metrics::ArmForceModel human(MatrixXd::Identity(3, 3), N, VectorXd::Zero(6), VectorXd::Constant(6, 20),
                             VectorXd::Zero(3));
   const Robot panda = load_urdf(capkit::testing::source_dir() / "data/robots/panda.urdf");
-  musculoskeletal::Workspace ws(panda.evaluator());
+  multibody::Workspace ws(panda.evaluator());
   const metrics::ArmForceModel robot = arm_force_model(panda, ws, ready());
   const double robot_up = metrics::max_force_along(robot, Eigen::Vector3d::UnitZ());
   // 30 N up: beyond the human (20 N), feasible with the Panda's help: exactly 10 N of robot force.
@@ -79,7 +79,7 @@ TEST(RobotCooperation, PandaHelpsAWeakHuman) {
 
 TEST(RobotCooperation, ArgumentsAreChecked) {
   const Robot panda = load_urdf(capkit::testing::source_dir() / "data/robots/panda.urdf");
-  musculoskeletal::Workspace ws(panda.evaluator());
+  multibody::Workspace ws(panda.evaluator());
   try {
     (void)arm_force_model(panda, ws, ready(), 2 * Eigen::Matrix3d::Identity());
     ADD_FAILURE();
@@ -93,7 +93,7 @@ TEST(RobotCooperation, ArgumentsAreChecked) {
       "ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link><joint "
       "name=\"c\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/><axis xyz=\"1 0 0\"/>"
       "</joint></robot>");
-  musculoskeletal::Workspace ws2(spinning.evaluator());
+  multibody::Workspace ws2(spinning.evaluator());
   try {
     (void)arm_force_model(spinning, ws2, VectorXd::Zero(1));
     ADD_FAILURE();

@@ -57,12 +57,12 @@ const auto& set_of(const RobotCapacity& c, Member member, const char* name) {
   if (!set) throw std::runtime_error(std::string(name) + " missing: " + (c.failures.count(name) ? c.failures.at(name) : ""));
   return *set;
 }
-CapacityPolytope<Vepoli2Report> force_polytope(const Robot& robot, musculoskeletal::Workspace& ws, const VectorXd& q,
+CapacityPolytope<Vepoli2Report> force_polytope(const Robot& robot, multibody::Workspace& ws, const VectorXd& q,
                                                RobotCapacityOptions options = {}) {
   options.compute = {false, false, true, false, false, false, false};
   return set_of(robot_capacity(robot, ws, q, options), &RobotCapacity::force_polytope, "force_polytope");
 }
-CapacityPolytope<IchmReport> reachable_space(const Robot& robot, musculoskeletal::Workspace& ws, const VectorXd& q,
+CapacityPolytope<IchmReport> reachable_space(const Robot& robot, multibody::Workspace& ws, const VectorXd& q,
                                              RobotCapacityOptions options = {}) {
   options.compute = {false, false, false, false, false, false, true};
   return set_of(robot_capacity(robot, ws, q, options), &RobotCapacity::reachable_space, "reachable_space");
@@ -76,7 +76,7 @@ TEST(RobotCapacity, AllMetricsMatchTheDenavitHartenbergModel) {
   std::mt19937 rng(5);
   for (const auto& [file, arm] : arms()) {
     const Robot robot = load_urdf(capkit::testing::source_dir() / file);
-    musculoskeletal::Workspace ws(robot.evaluator());
+    multibody::Workspace ws(robot.evaluator());
     for (int trial = 0; trial < 2; ++trial) {
       const VectorXd q = posture(arm, rng);
       const MatrixXd J = dh::flange_jacobian(arm, q).bottomRows(3);
@@ -106,7 +106,7 @@ TEST(RobotCapacity, AllMetricsMatchTheDenavitHartenbergModel) {
 // without it, and its tool reaches less far up and further down over the horizon.
 TEST(RobotCapacity, GravityBiasLowersTheUpwardForceAndReach) {
   const Robot panda = load_urdf(capkit::testing::source_dir() / "data/robots/panda.urdf");
-  musculoskeletal::Workspace ws(panda.evaluator());
+  multibody::Workspace ws(panda.evaluator());
   VectorXd q(7);
   q << 0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398;
   RobotCapacityOptions without;
@@ -139,7 +139,7 @@ TEST(RobotCapacity, TwoArmsSumAndIntersection) {
   q1 << 0, -0.785398, 0, -2.356194, 0, 1.570796, 0.785398;
   q2 << 0.3, -1.2, 1.4, -1.7, -1.57, 0.2;
   const Eigen::Matrix3d R2 = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const musculoskeletal::Evaluation e1 = panda.evaluate(q1), e2 = ur5e.evaluate(q2);
+  const multibody::Evaluation e1 = panda.evaluate(q1), e2 = ur5e.evaluate(q2);
   const metrics::ArmForceModel a1 = metrics::ArmForceModel::robot(e1.J, panda.limits().t_min, panda.limits().t_max, e1.gravity);
   const metrics::ArmForceModel a2 =
       metrics::ArmForceModel::robot(R2 * e2.J, ur5e.limits().t_min, ur5e.limits().t_max, e2.gravity);
@@ -166,7 +166,7 @@ TEST(RobotCapacity, ReachableSpaceMatchesIpoptOnTheDenavitHartenbergModel) {
   std::mt19937 rng(11);
   const dh::Arm arm = dh::panda();
   const Robot robot = load_urdf(capkit::testing::source_dir() / "data/robots/panda.urdf");
-  musculoskeletal::Workspace ws(robot.evaluator());
+  multibody::Workspace ws(robot.evaluator());
   const VectorXd q = posture(arm, rng);
   metrics::robot::ReachableSpaceProblem p;
   p.J = dh::flange_jacobian(arm, q).bottomRows(3);
@@ -210,12 +210,12 @@ TEST(RobotCapacity, ReachableSpaceOfAContinuousJointIgnoresItsMissingPositionLim
       "</inertial></link><joint name=\"c\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/>"
       "<axis xyz=\"1 0 0\"/><limit effort=\"5\" velocity=\"2\"/></joint></robot>",
       UrdfChainOptions{"", "a", Eigen::Vector3d(0, 0.5, 0)});
-  musculoskeletal::Workspace ws(wheel.evaluator());
+  multibody::Workspace ws(wheel.evaluator());
   const VectorXd q = VectorXd::Constant(1, 0.3);
   RobotCapacityOptions options;
   options.horizon = 0.5;
   const CapacityPolytope<IchmReport> r = reachable_space(wheel, ws, q, options);
-  const musculoskeletal::Evaluation e = wheel.evaluate(q);
+  const multibody::Evaluation e = wheel.evaluate(q);
   metrics::robot::ReachableSpaceProblem p;
   p.J = e.J;
   p.M = e.M;
@@ -239,7 +239,7 @@ TEST(RobotCapacity, UnlimitedJointsAreNamed) {
       "ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link><joint "
       "name=\"c\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/><axis xyz=\"1 0 0\"/>"
       "</joint></robot>");
-  musculoskeletal::Workspace ws(spinning.evaluator());
+  multibody::Workspace ws(spinning.evaluator());
   const VectorXd q = VectorXd::Zero(1);
   // Each set that needs a missing limit fails, naming the joint; the others are computed.
   const RobotCapacity c = robot_capacity(spinning, ws, q);
@@ -259,7 +259,7 @@ TEST(RobotCapacity, UnlimitedJointsAreNamed) {
   RobotCapacityOptions bad;
   bad.horizon = 0;
   const Robot panda = load_urdf(capkit::testing::source_dir() / "data/robots/panda.urdf");
-  musculoskeletal::Workspace panda_ws(panda.evaluator());
+  multibody::Workspace panda_ws(panda.evaluator());
   expect([&] { (void)reachable_space(panda, panda_ws, panda.default_posture(), bad); },
          "reachable_space missing: reachable_space_approximation: argument 'horizon' is 0, expected a finite horizon > 0 (s)");
 }

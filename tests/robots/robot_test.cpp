@@ -73,10 +73,10 @@ TEST(Robot, KinematicsMatchDenavitHartenberg) {
   const Eigen::Vector3d tool(0.01, -0.02, 0.1);
   for (const Arm& arm : arms()) {
     const Robot robot = load(arm.file, tool);
-    musculoskeletal::Workspace ws(robot.evaluator());
+    multibody::Workspace ws(robot.evaluator());
     for (int trial = 0; trial < 20; ++trial) {
       const VectorXd q = random_posture(arm.oracle, rng);
-      const musculoskeletal::Evaluation e = robot.evaluate(ws, q);
+      const multibody::Evaluation e = robot.evaluate(ws, q);
       const auto T = dh::frames(arm.oracle, q);
       EXPECT_LT((e.position - T.back() * tool).norm(), 1e-12) << arm.file << " " << trial;
       EXPECT_LT((e.pose.linear() - T.back().linear()).norm(), 1e-12) << arm.file;
@@ -92,7 +92,7 @@ TEST(Robot, JacobianMatchesFiniteDifferences) {
   std::mt19937 rng(2);
   for (const Arm& arm : arms()) {
     const Robot robot = load(arm.file, Eigen::Vector3d(0, 0, 0.05));
-    musculoskeletal::Workspace ws(robot.evaluator());
+    multibody::Workspace ws(robot.evaluator());
     for (int trial = 0; trial < 5; ++trial) {
       const VectorXd q = random_posture(arm.oracle, rng);
       const MatrixXd J = robot.evaluate(ws, q).J;
@@ -114,7 +114,7 @@ TEST(Robot, MassMatrixMatchesLinkKineticEnergy) {
   std::normal_distribution<double> N(0, 1);
   for (const Arm& arm : arms()) {
     const Robot robot = load(arm.file);
-    musculoskeletal::Workspace ws(robot.evaluator());
+    multibody::Workspace ws(robot.evaluator());
     for (int trial = 0; trial < 20; ++trial) {
       const VectorXd q = random_posture(arm.oracle, rng);
       const MatrixXd M = robot.evaluate(ws, q).M;
@@ -131,7 +131,7 @@ TEST(Robot, GravityIsTheGradientOfThePotentialEnergy) {
   const Eigen::Vector3d g(0, 0, -9.80665);
   for (const Arm& arm : arms()) {
     const Robot robot = load(arm.file);
-    musculoskeletal::Workspace ws(robot.evaluator());
+    multibody::Workspace ws(robot.evaluator());
     for (int trial = 0; trial < 10; ++trial) {
       const VectorXd q = random_posture(arm.oracle, rng);
       const VectorXd gravity = robot.evaluate(ws, q).gravity;

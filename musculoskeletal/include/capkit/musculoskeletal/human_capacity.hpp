@@ -117,7 +117,7 @@ struct HumanCapacity {
 /// @throws what evaluate() and task_space() throw (a bad q, unknown end effector, bad task axes).
 [[nodiscard]] HumanCapacity human_capacity(const Evaluator& evaluator,
                                            const Eigen::Ref<const Eigen::VectorXd>& q,
-                                           const EndEffector& end_effector,
+                                           const multibody::EndEffector& end_effector,
                                            const HumanCapacityOptions& options = {});
 
 /// The same sets from an evaluation already made (with its muscles and M, e.g. altered by the

@@ -1,9 +1,10 @@
 #pragma once
 /// @file
 /// A human arm and a robot side by side in one task frame (docs/robots.md, "Human and robot side by
-/// side"): the human from a musculoskeletal evaluation at its posture (J, N, F_min, F_max, gravity),
-/// the robot from its URDF model at its posture (J, torque limits, gravity). With R_h rotating the
-/// human model's ground frame and R_r the robot's base frame into the task frame:
+/// side"): the human as the matrices of its arm at its posture (J, N, F_min, F_max and the gravity
+/// torques, in the human model's ground frame: a metrics::ArmForceModel, e.g. from a musculoskeletal
+/// evaluation), the robot from its URDF model at its posture (J, torque limits, gravity). With R_h
+/// rotating the human model's ground frame and R_r the robot's base frame into the task frame:
 ///
 ///   F_h = { f | (R_h J_h)ᵀ f = N F − g_h(q_h),  F_min ≤ F ≤ F_max }   (muscle forces F)
 ///   F_r = { f | (R_r J_r)ᵀ f = τ − g_r(q_r),  t_min ≤ τ ≤ t_max }      (joint torques τ)
@@ -24,7 +25,6 @@
 
 #include "capkit/capacity/metrics/cooperation.hpp"
 #include "capkit/capacity/algorithms/ichm.hpp"
-#include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/robots/robot.hpp"
 
 namespace capkit::robots {
@@ -56,15 +56,17 @@ struct HumanRobotComparison {
   metrics::TaskForceResult tasks;                     ///< per required force (empty when none)
 };
 
-/// Compares the human (an Evaluation with muscles, e.g. musculoskeletal::evaluate at q_h for the hand)
-/// and the robot at q_robot (see the file comment).
-/// @throws InvalidArgument (an evaluation without muscles; R_human or R_robot not a rotation; a bad
+/// Compares the human and the robot at q_robot (see the file comment). `human` is the human's arm in
+/// its model's ground frame: J (3 × n, the hand's Jacobian), N (n × L moment arms), u_min, u_max
+/// (F_min, F_max) and tau_bias = g(q_h), the gravity torques (used when options.gravity), e.g.
+/// ArmForceModel(e.J, e.N, e.F_min, e.F_max, e.gravity) of a musculoskeletal evaluation e.
+/// @throws InvalidArgument (a human J without 3 rows; R_human or R_robot not a rotation; a bad
 ///         q_robot; a robot joint without a finite torque limit; required_forces without 3 rows; a
 ///         zero direction); UnboundedSet (a singular posture: a force set unbounded); EmptySet
 ///         (gravity beyond what the muscles or motors can hold); SolverError.
-[[nodiscard]] HumanRobotComparison compare_human_and_robot(const musculoskeletal::Evaluation& human,
+[[nodiscard]] HumanRobotComparison compare_human_and_robot(const metrics::ArmForceModel& human,
                                                            const Robot& robot,
-                                                           musculoskeletal::Workspace& robot_workspace,
+                                                           multibody::Workspace& robot_workspace,
                                                            const Eigen::Ref<const Eigen::VectorXd>& q_robot,
                                                            const ComparisonOptions& options = {});
 

@@ -17,7 +17,7 @@ namespace capkit::robots {
 
 /// @throws InvalidArgument for a bad q, an R that is not a rotation, or a joint without a finite
 ///         torque limit (naming it).
-[[nodiscard]] metrics::ArmForceModel arm_force_model(const Robot& robot, musculoskeletal::Workspace& workspace,
+[[nodiscard]] metrics::ArmForceModel arm_force_model(const Robot& robot, multibody::Workspace& workspace,
                                             const Eigen::Ref<const Eigen::VectorXd>& q,
                                             const Eigen::Matrix3d& R_task = Eigen::Matrix3d::Identity(),
                                             bool gravity = true);

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// A robot arm: a capkit model (musculoskeletal/model.hpp) of its chain, its tool point and its
-/// actuator limits, evaluated by the same Simbody evaluator as a human model (evaluator.hpp), so the
-/// metrics and apps treat both alike. Built from URDF by load_urdf (urdf.hpp).
+/// A robot arm: a multibody model (capkit/multibody/model.hpp) of its chain, its tool point and its
+/// actuator limits, evaluated by the same Simbody evaluator as a human skeleton
+/// (capkit/multibody/evaluator.hpp), so the metrics and apps treat both alike. Built from URDF by
+/// load_urdf (urdf.hpp).
 ///
 /// At a posture q (the n independent joint coordinates, rad or m) evaluate() gives the tool point's
 /// position, J (3 × n), J6 (6 × n, angular rows first, ground = base axes), M (n × n) and the gravity
@@ -15,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "capkit/musculoskeletal/evaluator.hpp"
-#include "capkit/musculoskeletal/model.hpp"
+#include "capkit/multibody/evaluator.hpp"
+#include "capkit/multibody/model.hpp"
 
 namespace capkit::robots {
 
@@ -35,12 +36,12 @@ class Robot {
   /// @param limits    one entry per independent coordinate in each vector; min ≤ max, no NaN.
   /// @throws capkit::ModelError for an invalid model; InvalidArgument for limits of the
   ///         wrong size, NaN or min > max, or a tool naming nothing in the model.
-  Robot(const musculoskeletal::Model& model, musculoskeletal::EndEffector tool, RobotLimits limits);
+  Robot(const multibody::Model& model, multibody::EndEffector tool, RobotLimits limits);
 
   [[nodiscard]] const std::string& name() const { return evaluator_.model().name; }
-  [[nodiscard]] const musculoskeletal::Model& model() const { return evaluator_.model(); }
-  [[nodiscard]] const musculoskeletal::Evaluator& evaluator() const { return evaluator_; }
-  [[nodiscard]] const musculoskeletal::EndEffector& tool() const { return tool_; }
+  [[nodiscard]] const multibody::Model& model() const { return evaluator_.model(); }
+  [[nodiscard]] const multibody::Evaluator& evaluator() const { return evaluator_; }
+  [[nodiscard]] const multibody::EndEffector& tool() const { return tool_; }
   [[nodiscard]] Eigen::Index dof() const { return evaluator_.dof(); }
   /// The independent coordinates (joint names for a URDF robot), in q order.
   [[nodiscard]] const std::vector<std::string>& coordinate_names() const {
@@ -52,17 +53,17 @@ class Robot {
 
   /// Tool position, J, J6, M and gravity at q (muscle fields empty).
   /// @throws InvalidArgument if q has not dof() finite entries.
-  [[nodiscard]] musculoskeletal::Evaluation evaluate(musculoskeletal::Workspace& workspace,
-                                                     const Eigen::Ref<const Eigen::VectorXd>& q) const;
-  [[nodiscard]] musculoskeletal::Evaluation evaluate(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+  [[nodiscard]] multibody::Evaluation evaluate(multibody::Workspace& workspace,
+                                               const Eigen::Ref<const Eigen::VectorXd>& q) const;
+  [[nodiscard]] multibody::Evaluation evaluate(const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
   /// Forward kinematics only: the tool point in the base frame (m).
-  [[nodiscard]] Eigen::Vector3d tool_position(musculoskeletal::Workspace& workspace,
+  [[nodiscard]] Eigen::Vector3d tool_position(multibody::Workspace& workspace,
                                               const Eigen::Ref<const Eigen::VectorXd>& q) const;
 
  private:
-  musculoskeletal::Evaluator evaluator_;
-  musculoskeletal::EndEffector tool_;
+  multibody::Evaluator evaluator_;
+  multibody::EndEffector tool_;
   RobotLimits limits_;
 };
 

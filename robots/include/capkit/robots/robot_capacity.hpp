@@ -65,7 +65,7 @@ struct RobotCapacityOptions {
 /// velocity polytope, inputs.joint_torques with the bias for the others, and
 /// inputs.joint_displacements for the reachable space).
 struct RobotCapacity {
-  musculoskeletal::Evaluation evaluation;  ///< J, J6, M, gravity at q
+  multibody::Evaluation evaluation;  ///< J, J6, M, gravity at q
   std::optional<CapacityPolytope<HpsmReport>> velocity_polytope, acceleration_polytope;
   std::optional<CapacityPolytope<Vepoli2Report>> force_polytope;
   std::optional<Ellipsoid> velocity_ellipsoid, acceleration_ellipsoid, force_ellipsoid;
@@ -80,7 +80,7 @@ struct RobotCapacity {
 /// the joint; a singular posture for the force sets; gravity beyond the torque limits; q outside
 /// the position limits for the reachable space; a solver failure) and the others go on.
 /// @throws InvalidArgument for a bad q (size, NaN/Inf).
-[[nodiscard]] RobotCapacity robot_capacity(const Robot& robot, musculoskeletal::Workspace& workspace,
+[[nodiscard]] RobotCapacity robot_capacity(const Robot& robot, multibody::Workspace& workspace,
                                            const Eigen::Ref<const Eigen::VectorXd>& q,
                                            const RobotCapacityOptions& options = {});
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Robots from URDF files (parsed with urdfdom): the chain from a base link to a tip link, with a tool
-/// offset, mapped onto capkit's model (musculoskeletal/model.hpp) and evaluated by its Simbody
+/// offset, mapped onto a multibody model (capkit/multibody/model.hpp) and evaluated by its Simbody
 /// evaluator. See docs/robots.md.
 ///
 /// Mapping (URDF → model): every link below the base becomes a body (mass, centre of mass, inertia

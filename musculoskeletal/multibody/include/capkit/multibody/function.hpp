@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-namespace capkit::musculoskeletal {
+namespace capkit::multibody {
 
 class Function {
  public:
@@ -47,4 +47,4 @@ class Function {
   Eigen::VectorXd x_, y_, second_;  // spline knots and second derivatives at the knots
 };
 
-}  // namespace capkit::musculoskeletal
+}  // namespace capkit::multibody

@@ -1,11 +1,11 @@
-#include "capkit/musculoskeletal/function.hpp"
+#include "capkit/multibody/function.hpp"
 
 #include <algorithm>
 #include <string>
 
 #include "capkit/capacity/checks.hpp"
 
-namespace capkit::musculoskeletal {
+namespace capkit::multibody {
 
 Function Function::constant(double value) {
   checks::finite("Function::constant", "value", Eigen::Matrix<double, 1, 1>::Constant(value));
@@ -102,4 +102,4 @@ double Function::derivative(double t) const {
          (-(3.0 * a * a - 1.0) * second_(i) + (3.0 * b * b - 1.0) * second_(i + 1)) * h / 6.0;
 }
 
-}  // namespace capkit::musculoskeletal
+}  // namespace capkit::multibody
