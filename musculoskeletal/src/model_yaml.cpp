@@ -195,118 +195,133 @@ void read_bodies(Reader& r, const YAML::Node& list, Model& model) {
   }
 }
 
-void read_joints(Reader& r, const YAML::Node& list, Model& model) {
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const YAML::Node n = list[i];
-    const std::string f = idx("joints", i);
-    r.map(n, f, {"name", "type", "parent", "child", "parent_frame", "child_frame", "axis", "axes",
-                 "coordinates", "transforms"});
-    const std::string name = r.text(r.required(n, f, "name"), f + ".name");
-    const JointType type = r.choice<JointType>(
-        r.required(n, f, "type"), f + ".type",
-        {{"weld", JointType::weld}, {"pin", JointType::pin}, {"slider", JointType::slider},
-         {"universal", JointType::universal}, {"ball", JointType::ball}, {"custom", JointType::custom}});
-    const std::string parent = r.text(r.required(n, f, "parent"), f + ".parent");
-    const std::string child = r.text(r.required(n, f, "child"), f + ".child");
-    const Eigen::Isometry3d X_PF = r.pose_field(n, f, "parent_frame");
-    const Eigen::Isometry3d X_CM = r.pose_field(n, f, "child_frame");
-
-    // Coordinates (defined here, stored model-wide).
-    std::vector<std::string> names;
-    if (const YAML::Node cs = r.optional(n, f, "coordinates")) {
-      r.sequence(cs, f + ".coordinates");
-      for (std::size_t k = 0; k < cs.size(); ++k) {
-        const YAML::Node c = cs[k];
-        const std::string fc = f + ".coordinates[" + std::to_string(k) + "]";
-        r.map(c, fc, {"name", "type", "range", "default", "locked"});
-        Coordinate co;
-        co.name = r.text(r.required(c, fc, "name"), fc + ".name");
-        co.type = type == JointType::slider ? CoordinateType::translational : CoordinateType::rotational;
-        if (const auto t = r.optional(c, fc, "type")) {
-          if (type != JointType::custom) r.fail(t, fc + ".type", "only custom joints give coordinate types");
-          co.type = r.choice<CoordinateType>(t, fc + ".type", {{"rotational", CoordinateType::rotational},
-                                                               {"translational", CoordinateType::translational}});
-        }
-        const Eigen::VectorXd range = r.numbers(r.required(c, fc, "range"), fc + ".range", 2);
-        co.min = range(0);
-        co.max = range(1);
-        co.default_value = co.min <= 0.0 && 0.0 <= co.max ? 0.0 : co.min;
-        if (const auto d = r.optional(c, fc, "default")) co.default_value = r.number(d, fc + ".default");
-        if (const auto l = r.optional(c, fc, "locked")) co.locked = r.boolean(l, fc + ".locked");
-        r.alias(idx("coordinates", model.coordinates.size()), fc);
-        names.push_back(co.name);
-        model.coordinates.push_back(co);
-      }
+// The coordinates a joint defines (stored model-wide, in file order); their names.
+std::vector<std::string> read_joint_coordinates(Reader& r, const YAML::Node& n, const std::string& f,
+                                                JointType type, Model& model) {
+  std::vector<std::string> names;
+  const YAML::Node cs = r.optional(n, f, "coordinates");
+  if (!cs) return names;
+  r.sequence(cs, f + ".coordinates");
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    const YAML::Node c = cs[k];
+    const std::string fc = idx(f + ".coordinates", k);
+    r.map(c, fc, {"name", "type", "range", "default", "locked"});
+    Coordinate co;
+    co.name = r.text(r.required(c, fc, "name"), fc + ".name");
+    co.type = type == JointType::slider ? CoordinateType::translational : CoordinateType::rotational;
+    if (const auto t = r.optional(c, fc, "type")) {
+      if (type != JointType::custom) r.fail(t, fc + ".type", "only custom joints give coordinate types");
+      co.type = r.choice<CoordinateType>(t, fc + ".type", {{"rotational", CoordinateType::rotational},
+                                                           {"translational", CoordinateType::translational}});
     }
-    const auto expect = [&](std::size_t count) {
-      if (names.size() != count)
-        r.fail(n["coordinates"] ? n["coordinates"] : n, f + ".coordinates",
-               "joint '" + name + "' of this type needs " + std::to_string(count) +
-                   " coordinates, got " + std::to_string(names.size()));
-    };
-    const auto forbid = [&](const char* key) {
-      if (n[key]) r.fail(n[key], f + "." + key, std::string("not a field of a joint of this type"));
-    };
-    Joint j;
-    switch (type) {
-      case JointType::weld:
-        expect(0), forbid("axis"), forbid("axes"), forbid("transforms");
-        j = multibody::weld_joint(name, parent, child, X_PF, X_CM);
-        break;
-      case JointType::pin:
-      case JointType::slider: {
-        expect(1), forbid("axes"), forbid("transforms");
-        Eigen::Vector3d axis = type == JointType::pin ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
-        if (const auto a = r.optional(n, f, "axis")) axis = r.vec3(a, f + ".axis");
-        if (!(axis.norm() > 0.0)) r.fail(n["axis"], f + ".axis", "axis must be non-zero");
-        j = type == JointType::pin ? multibody::pin_joint(name, parent, child, X_PF, X_CM, names[0], axis)
-                                   : multibody::slider_joint(name, parent, child, X_PF, X_CM, names[0], axis);
-        break;
-      }
-      case JointType::universal:
-      case JointType::ball: {
-        const std::size_t count = type == JointType::universal ? 2 : 3;
-        expect(count), forbid("axis"), forbid("transforms");
-        std::vector<Eigen::Vector3d> axes = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                                             Eigen::Vector3d::UnitZ()};
-        axes.resize(count);
-        if (const auto as = r.optional(n, f, "axes")) {
-          r.sequence(as, f + ".axes");
-          if (as.size() != count)
-            r.fail(as, f + ".axes", "expected " + std::to_string(count) + " axes, got " + std::to_string(as.size()));
-          for (std::size_t k = 0; k < count; ++k) {
-            axes[k] = r.vec3(as[k], f + ".axes[" + std::to_string(k) + "]");
-            if (!(axes[k].norm() > 0.0)) r.fail(as[k], f + ".axes[" + std::to_string(k) + "]", "axis must be non-zero");
-          }
-        }
-        j = multibody::rotation_joint(type, name, parent, child, X_PF, X_CM, names, axes);
-        break;
-      }
-      case JointType::custom: {
-        forbid("axis"), forbid("axes");
-        j.name = name, j.type = type, j.parent = parent, j.child = child;
-        j.parent_frame = X_PF, j.child_frame = X_CM, j.coordinates = names;
-        const YAML::Node ts = r.sequence(r.required(n, f, "transforms"), f + ".transforms");
-        for (std::size_t k = 0; k < ts.size(); ++k) {
-          const YAML::Node t = ts[k];
-          const std::string ft = f + ".transforms[" + std::to_string(k) + "]";
-          r.map(t, ft, {"type", "axis", "coordinate", "function"});
-          JointMotion m;
-          m.type = r.choice<JointMotion::Type>(r.required(t, ft, "type"), ft + ".type",
-                                               {{"rotation", JointMotion::Type::rotation},
-                                                {"translation", JointMotion::Type::translation}});
-          const Eigen::Vector3d axis = r.vec3(r.required(t, ft, "axis"), ft + ".axis");
-          if (!(axis.norm() > 0.0)) r.fail(t["axis"], ft + ".axis", "axis must be non-zero");
-          m.axis = axis.normalized();
-          if (const auto c = r.optional(t, ft, "coordinate")) m.coordinate = r.text(c, ft + ".coordinate");
-          m.function = r.function(r.required(t, ft, "function"), ft + ".function");
-          j.motions.push_back(m);
-        }
-        break;
-      }
-    }
-    model.joints.push_back(j);
+    const Eigen::VectorXd range = r.numbers(r.required(c, fc, "range"), fc + ".range", 2);
+    co.min = range(0);
+    co.max = range(1);
+    co.default_value = co.min <= 0.0 && 0.0 <= co.max ? 0.0 : co.min;
+    if (const auto d = r.optional(c, fc, "default")) co.default_value = r.number(d, fc + ".default");
+    if (const auto l = r.optional(c, fc, "locked")) co.locked = r.boolean(l, fc + ".locked");
+    r.alias(idx("coordinates", model.coordinates.size()), fc);
+    names.push_back(co.name);
+    model.coordinates.push_back(co);
   }
+  return names;
+}
+
+// A non-zero axis (a vec3) at `node`.
+Eigen::Vector3d read_axis(Reader& r, const YAML::Node& node, const std::string& field) {
+  const Eigen::Vector3d axis = r.vec3(node, field);
+  if (!(axis.norm() > 0.0)) r.fail(node, field, "axis must be non-zero");
+  return axis;
+}
+
+// The `count` axes of a universal (2) or ball (3) joint: x, y (, z) unless given.
+std::vector<Eigen::Vector3d> read_rotation_axes(Reader& r, const YAML::Node& n, const std::string& f,
+                                                std::size_t count) {
+  std::vector<Eigen::Vector3d> axes = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  axes.resize(count);
+  const YAML::Node as = r.optional(n, f, "axes");
+  if (!as) return axes;
+  r.sequence(as, f + ".axes");
+  if (as.size() != count)
+    r.fail(as, f + ".axes", "expected " + std::to_string(count) + " axes, got " + std::to_string(as.size()));
+  for (std::size_t k = 0; k < count; ++k) axes[k] = read_axis(r, as[k], idx(f + ".axes", k));
+  return axes;
+}
+
+// The motions of a custom joint (its `transforms`).
+std::vector<JointMotion> read_motions(Reader& r, const YAML::Node& n, const std::string& f) {
+  std::vector<JointMotion> motions;
+  const YAML::Node ts = r.sequence(r.required(n, f, "transforms"), f + ".transforms");
+  for (std::size_t k = 0; k < ts.size(); ++k) {
+    const YAML::Node t = ts[k];
+    const std::string ft = idx(f + ".transforms", k);
+    r.map(t, ft, {"type", "axis", "coordinate", "function"});
+    JointMotion m;
+    m.type = r.choice<JointMotion::Type>(r.required(t, ft, "type"), ft + ".type",
+                                         {{"rotation", JointMotion::Type::rotation},
+                                          {"translation", JointMotion::Type::translation}});
+    m.axis = read_axis(r, r.required(t, ft, "axis"), ft + ".axis").normalized();
+    if (const auto c = r.optional(t, ft, "coordinate")) m.coordinate = r.text(c, ft + ".coordinate");
+    m.function = r.function(r.required(t, ft, "function"), ft + ".function");
+    motions.push_back(m);
+  }
+  return motions;
+}
+
+Joint read_joint(Reader& r, const YAML::Node& n, const std::string& f, Model& model) {
+  r.map(n, f, {"name", "type", "parent", "child", "parent_frame", "child_frame", "axis", "axes",
+               "coordinates", "transforms"});
+  const std::string name = r.text(r.required(n, f, "name"), f + ".name");
+  const JointType type = r.choice<JointType>(
+      r.required(n, f, "type"), f + ".type",
+      {{"weld", JointType::weld}, {"pin", JointType::pin}, {"slider", JointType::slider},
+       {"universal", JointType::universal}, {"ball", JointType::ball}, {"custom", JointType::custom}});
+  const std::string parent = r.text(r.required(n, f, "parent"), f + ".parent");
+  const std::string child = r.text(r.required(n, f, "child"), f + ".child");
+  const Eigen::Isometry3d X_PF = r.pose_field(n, f, "parent_frame");
+  const Eigen::Isometry3d X_CM = r.pose_field(n, f, "child_frame");
+  const std::vector<std::string> names = read_joint_coordinates(r, n, f, type, model);
+  const auto expect = [&](std::size_t count) {
+    if (names.size() != count)
+      r.fail(n["coordinates"] ? n["coordinates"] : n, f + ".coordinates",
+             "joint '" + name + "' of this type needs " + std::to_string(count) + " coordinates, got " +
+                 std::to_string(names.size()));
+  };
+  const auto forbid = [&](const char* key) {
+    if (n[key]) r.fail(n[key], f + "." + key, std::string("not a field of a joint of this type"));
+  };
+  switch (type) {
+    case JointType::weld:
+      expect(0), forbid("axis"), forbid("axes"), forbid("transforms");
+      return multibody::weld_joint(name, parent, child, X_PF, X_CM);
+    case JointType::pin:
+    case JointType::slider: {
+      expect(1), forbid("axes"), forbid("transforms");
+      Eigen::Vector3d axis = type == JointType::pin ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+      if (const auto a = r.optional(n, f, "axis")) axis = read_axis(r, a, f + ".axis");
+      return type == JointType::pin ? multibody::pin_joint(name, parent, child, X_PF, X_CM, names[0], axis)
+                                    : multibody::slider_joint(name, parent, child, X_PF, X_CM, names[0], axis);
+    }
+    case JointType::universal:
+    case JointType::ball: {
+      const std::size_t count = type == JointType::universal ? 2 : 3;
+      expect(count), forbid("axis"), forbid("transforms");
+      return multibody::rotation_joint(type, name, parent, child, X_PF, X_CM, names,
+                                       read_rotation_axes(r, n, f, count));
+    }
+    case JointType::custom:
+      break;
+  }
+  forbid("axis"), forbid("axes");
+  Joint j;
+  j.name = name, j.type = type, j.parent = parent, j.child = child;
+  j.parent_frame = X_PF, j.child_frame = X_CM, j.coordinates = names;
+  j.motions = read_motions(r, n, f);
+  return j;
+}
+
+void read_joints(Reader& r, const YAML::Node& list, Model& model) {
+  for (std::size_t i = 0; i < list.size(); ++i) model.joints.push_back(read_joint(r, list[i], idx("joints", i), model));
 }
 
 void read_muscles(Reader& r, const YAML::Node& list, Model& model) {

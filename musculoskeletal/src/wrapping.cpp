@@ -489,6 +489,93 @@ double polyline_length(const std::vector<Eigen::Vector3d>& x) {
   return arc;
 }
 
+// The shortest discrete geodesic found from the starts below (x empty when none converged: then
+// `residual` is the smallest miss and `iterations` the Gauss–Newton iterations spent).
+struct Geodesic {
+  std::vector<Eigen::Vector3d> x;  // the n nodes
+  Eigen::Vector3d e = Eigen::Vector3d::Zero();  // the last chord's direction
+  double length = kInf;  // P_eff → x_0 … x_{n−1} → S_eff
+  double residual = kInf;
+  int iterations = 0;
+};
+
+// Starts: the way chosen on the image, then the sphere billiards of great circles through P's
+// image tilted about it by multiples of 60°, both senses; the shortest valid path wins. On a
+// triaxial ellipsoid several geodesics of one way can join P and S, and the shortest can pass
+// far from the image's great circle (random cases: the principal plane alone, both senses,
+// misses the shortest path in 4.5 % of wrapped cases, by up to 13 mm on a 4:1 ellipsoid; these
+// 6 starts find the same paths as 24 starts on 4 000 cases). A path of image length ℓ has a
+// real length in [min D, max D] · ℓ: a start whose sphere path is longer than the best / min D
+// is skipped, and so is one whose polyline after 4 iterations is 0.5 % longer than the best
+// (heuristics: with them the 6 starts still find the paths of 24 unscreened starts on the 4 000
+// cases, at half the cost). With a side constraint, a tilted start's path must keep its bisector
+// (the mean of its nodes' images) on the allowed side.
+Geodesic shortest_geodesic(const WrapSurface& ell, const Eigen::Vector3d& p, const Eigen::Vector3d& s,
+                           const GreatCircle& g, double tol, const WrapOptions& options) {
+  constexpr int kTilts = 3, kTiltedIterations = 15;
+  constexpr double kScreen = 1.005;
+  const Eigen::Vector3d D = ell.radii();
+  const Eigen::Vector3d P_eff = D.cwiseProduct(p), S_eff = D.cwiseProduct(s);
+  const int n = options.ellipsoid_nodes;
+  const double a_p = std::acos(std::min(1.0, 1.0 / p.norm())), a_s = std::acos(std::min(1.0, 1.0 / s.norm()));
+  const double tangents = std::sqrt(std::max(0.0, p.squaredNorm() - 1.0)) + std::sqrt(std::max(0.0, s.squaredNorm() - 1.0));
+  const Eigen::Vector3d axis = quadrant_axis(ell.quadrant());
+  const Eigen::Vector3d plane_normal = g.e1.cross(g.e2);
+  std::vector<Eigen::Vector3d> x, work;
+  Eigen::Vector3d e = Eigen::Vector3d::Zero();
+  Geodesic best;
+  for (int start = 0; start < 2 * kTilts; ++start) {
+    const double psi = (start / 2) * (kPi / kTilts);
+    const Eigen::Vector3d e2 = std::cos(psi) * g.e2 + std::sin(psi) * plane_normal;
+    double phi = std::atan2(s.dot(e2), s.dot(g.e1));  // counter-clockwise from P's image
+    if (phi < 0.0) phi += kTwoPi;
+    const double sense = start % 2 == 0 ? g.way.sense : -g.way.sense;
+    const double beta = start == 0 ? g.way.beta : (sense > 0.0 ? phi : kTwoPi - phi) - a_p - a_s;
+    if (start > 0 && !(beta > 0.0 && D.minCoeff() * (tangents + beta) < best.length)) continue;
+    double r = kInf;
+    if (!solve_from(D, p, s, sphere_entry(p, s, g.e1, e2, sense, beta, n), sense * g.e1.cross(e2), n, tol,
+                    start == 0 ? options.ellipsoid_max_iterations : std::min(options.ellipsoid_max_iterations, kTiltedIterations),
+                    start == 0, start == 0 ? kInf : best.length * kScreen, x, e, work, best.iterations, r)) {
+      best.residual = std::min(best.residual, r);
+      continue;
+    }
+    if (start > 0 && axis.squaredNorm() > 0.0) {
+      Eigen::Vector3d b = Eigen::Vector3d::Zero();
+      for (const Eigen::Vector3d& xk : x) b += xk.cwiseQuotient(D);
+      if (!(b.dot(axis) > 0.0)) continue;
+    }
+    const double length = (P_eff - x.front()).norm() + polyline_length(x) + (S_eff - x.back()).norm();
+    if (length < best.length) {
+      best.length = length;
+      best.x.swap(x);
+      best.e = e;
+    }
+  }
+  return best;
+}
+
+// `samples` points of the node polyline x, uniform in length (arc_length in all), mapped radially
+// (in the affine image of radii D) onto the surface.
+Eigen::Matrix3Xd sample_arc(const std::vector<Eigen::Vector3d>& x, const Eigen::Vector3d& D, double arc_length,
+                            int samples) {
+  const int n = static_cast<int>(x.size());
+  Eigen::Matrix3Xd out(3, samples);
+  int j = 0;
+  double before = 0.0, seg = (x[1] - x[0]).norm();
+  for (int k = 0; k < samples; ++k) {
+    const double target = arc_length * double(k) / double(samples - 1);
+    while (j < n - 2 && before + seg < target) {
+      before += seg;
+      ++j;
+      seg = (x[j + 1] - x[j]).norm();
+    }
+    const double f = seg > 0.0 ? std::clamp((target - before) / seg, 0.0, 1.0) : 0.0;
+    const Eigen::Vector3d q = ((1.0 - f) * x[j] + f * x[j + 1]).cwiseQuotient(D);
+    out.col(k) = D.cwiseProduct(q.normalized());
+  }
+  return out;
+}
+
 WrapResult wrap_ellipsoid(const WrapSurface& ell, const Eigen::Vector3d& P,
                           const Eigen::Vector3d& S, const WrapOptions& options) {
   const Eigen::Vector3d D = ell.radii();
@@ -502,104 +589,35 @@ WrapResult wrap_ellipsoid(const WrapSurface& ell, const Eigen::Vector3d& P,
   constexpr double kLift = 1.0 + 1e-9;
   if (p.norm() < kLift) p *= kLift / p.norm();
   if (s.norm() < kLift) s *= kLift / s.norm();
-  const Eigen::Vector3d P_eff = D.cwiseProduct(p), S_eff = D.cwiseProduct(s);
   // A wrap this shallow is the straight line to within rounding (the excess is O(r δ³)): the
   // sphere billiard's chord angle δ ≈ β / (n − 2) in the image.
   const int n = options.ellipsoid_nodes;
   if (g.way.beta / (n - 2) < 1e-9) return straight(P, S, WrapStatus::lifted_off);
   const double tol = options.ellipsoid_tolerance * std::max({D.maxCoeff(), P.norm(), S.norm()});
-  const auto total_length = [&](const std::vector<Eigen::Vector3d>& x) {
-    return (P_eff - x.front()).norm() + polyline_length(x) + (S_eff - x.back()).norm();
-  };
-
-  // Starts: the way chosen on the image, then the sphere billiards of great circles through P's
-  // image tilted about it by multiples of 60°, both senses; the shortest valid path wins. On a
-  // triaxial ellipsoid several geodesics of one way can join P and S, and the shortest can pass
-  // far from the image's great circle (random cases: the principal plane alone, both senses,
-  // misses the shortest path in 4.5 % of wrapped cases, by up to 13 mm on a 4:1 ellipsoid; these
-  // 6 starts find the same paths as 24 starts on 4 000 cases). A path of image length ℓ has a
-  // real length in [min D, max D] · ℓ: a start whose sphere path is longer than the best / min D
-  // is skipped, and so is one whose polyline after 4 iterations is 0.5 % longer than the best
-  // (heuristics: with them the 6 starts still find the paths of 24 unscreened starts on the 4 000
-  // cases, at half the cost). With a side constraint, a tilted start's path must keep its bisector
-  // (the mean of its nodes' images) on the allowed side.
-  constexpr int kTilts = 3, kTiltedIterations = 15;
-  constexpr double kScreen = 1.005;
-  const double a_p = std::acos(std::min(1.0, 1.0 / p.norm())), a_s = std::acos(std::min(1.0, 1.0 / s.norm()));
-  const double tangents = std::sqrt(std::max(0.0, p.squaredNorm() - 1.0)) + std::sqrt(std::max(0.0, s.squaredNorm() - 1.0));
-  const Eigen::Vector3d axis = quadrant_axis(ell.quadrant());
-  const Eigen::Vector3d plane_normal = g.e1.cross(g.e2);
-  std::vector<Eigen::Vector3d> x, work, best;
-  Eigen::Vector3d e = Eigen::Vector3d::Zero(), e_best = e;
-  int it = 0;
-  double res = kInf, best_length = kInf;
-  for (int start = 0; start < 2 * kTilts; ++start) {
-    const double psi = (start / 2) * (kPi / kTilts);
-    const Eigen::Vector3d e2 = std::cos(psi) * g.e2 + std::sin(psi) * plane_normal;
-    double phi = std::atan2(s.dot(e2), s.dot(g.e1));  // counter-clockwise from P's image
-    if (phi < 0.0) phi += kTwoPi;
-    const double sense = start % 2 == 0 ? g.way.sense : -g.way.sense;
-    const double beta = start == 0 ? g.way.beta : (sense > 0.0 ? phi : kTwoPi - phi) - a_p - a_s;
-    if (start > 0 && !(beta > 0.0 && D.minCoeff() * (tangents + beta) < best_length)) continue;
-    double r = kInf;
-    if (!solve_from(D, p, s, sphere_entry(p, s, g.e1, e2, sense, beta, n), sense * g.e1.cross(e2), n, tol,
-                    start == 0 ? options.ellipsoid_max_iterations : std::min(options.ellipsoid_max_iterations, kTiltedIterations),
-                    start == 0, start == 0 ? kInf : best_length * kScreen, x, e, work, it, r)) {
-      res = std::min(res, r);
-      continue;
-    }
-    if (start > 0 && axis.squaredNorm() > 0.0) {
-      Eigen::Vector3d b = Eigen::Vector3d::Zero();
-      for (const Eigen::Vector3d& xk : x) b += xk.cwiseQuotient(D);
-      if (!(b.dot(axis) > 0.0)) continue;
-    }
-    const double length = total_length(x);
-    if (length < best_length) {
-      best_length = length;
-      best.swap(x);
-      e_best = e;
-    }
-  }
-  if (!(best_length < kInf)) {
+  const Geodesic best = shortest_geodesic(ell, p, s, g, tol, options);
+  if (best.x.empty()) {
     std::ostringstream msg;
     msg << "wrap_path: the ellipsoid geodesic (billiard shooting, " << n
-        << " nodes) did not converge in " << it << " Gauss-Newton iterations: residual " << res
-        << " > tolerance " << tol << " (radii " << D.transpose() << ", P " << P.transpose()
+        << " nodes) did not converge in " << best.iterations << " Gauss-Newton iterations: residual "
+        << best.residual << " > tolerance " << tol << " (radii " << D.transpose() << ", P " << P.transpose()
         << ", S " << S.transpose()
         << "); try other ellipsoid_nodes, more ellipsoid_max_iterations or a looser "
            "ellipsoid_tolerance";
     throw SolverError(msg.str());
   }
-  x.swap(best);
+  const std::vector<Eigen::Vector3d>& x = best.x;
   WrapResult out;
   out.status = WrapStatus::wrapped;
   out.wrapped = true;
-  out.iterations = it;
+  out.iterations = best.iterations;
   out.tangent_in = x.front();
   out.tangent_out = x.back();
   out.arc_length = polyline_length(x);
-  out.length = best_length;
+  out.length = best.length;
   // P, x_0 and x_1 are collinear by construction; S lies on the last chord's line (to tol).
   out.dlength_dP = -(x[1] - x[0]).normalized();
-  out.dlength_dS = e_best;
-  if (options.arc_samples > 0) {
-    // The node polyline sampled uniformly in length, mapped radially (in the affine image) onto
-    // the surface.
-    out.arc_points.resize(3, options.arc_samples);
-    int j = 0;
-    double before = 0.0, seg = (x[1] - x[0]).norm();
-    for (int k = 0; k < options.arc_samples; ++k) {
-      const double target = out.arc_length * double(k) / double(options.arc_samples - 1);
-      while (j < n - 2 && before + seg < target) {
-        before += seg;
-        ++j;
-        seg = (x[j + 1] - x[j]).norm();
-      }
-      const double f = seg > 0.0 ? std::clamp((target - before) / seg, 0.0, 1.0) : 0.0;
-      const Eigen::Vector3d q = ((1.0 - f) * x[j] + f * x[j + 1]).cwiseQuotient(D);
-      out.arc_points.col(k) = D.cwiseProduct(q.normalized());
-    }
-  }
+  out.dlength_dS = best.e;
+  if (options.arc_samples > 0) out.arc_points = sample_arc(x, D, out.arc_length, options.arc_samples);
   return out;
 }
 
