@@ -140,6 +140,8 @@ Ellipsoid force_ellipsoid(const Evaluation& e, const TaskSpace& task) {
 }
 
 // Computes one set into `out` when switched on; a failure is recorded under the set's name.
+// (robot_capacity.cpp has the same helper: the two layers share no library but capacity/, whose
+// result types are where it would go.)
 template <typename Result, typename Compute>
 void attempt(bool on, const char* name, std::optional<Result>& out, std::map<std::string, std::string>& failures,
              Compute&& compute) {

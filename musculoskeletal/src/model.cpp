@@ -21,14 +21,13 @@ struct Names {
   std::set<std::string> surfaces;
 };
 
-// The surface's own invariants are checked by its constructor.
+// The surface's own invariants are checked by its constructor. (The loop looks like the frames' of
+// multibody::validate: both are the shared model_checks::on_body and pose, over different lists.)
 void validate_wrap_surfaces(const Model& model, Names& names) {
   for (std::size_t i = 0; i < model.wrap_surfaces.size(); ++i) {
     const WrapObject& s = model.wrap_surfaces[i];
     const std::string f = indexed("wrap_surfaces", i);
-    checks::unique(names.surfaces, f + ".name", "wrap surface", s.name);
-    if (!names.bodies.count(s.body))
-      throw ModelError(f + ".body", "wrap surface '" + s.name + "': unknown body '" + s.body + "'");
+    checks::on_body(names.surfaces, "wrap surface", names.bodies, f, "wrap surface", s.name, s.body);
     checks::pose(f, s.pose);
   }
 }

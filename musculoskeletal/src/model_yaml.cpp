@@ -88,23 +88,23 @@ class Reader {
   }
 
   double number(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected a number");
-    try {
-      return node.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(node, field, "expected a number, got '" + node.Scalar() + "'");
-    }
+    return scalar<double>(node, field, "a number");
   }
   std::string text(const YAML::Node& node, const std::string& field) const {
     if (!node.IsScalar()) fail(node, field, "expected a string");
     return node.Scalar();
   }
   bool boolean(const YAML::Node& node, const std::string& field) const {
-    if (!node.IsScalar()) fail(node, field, "expected true or false");
+    return scalar<bool>(node, field, "true or false");
+  }
+  /// A scalar read as T; "expected <what>" (", got '<text>'" when it does not convert).
+  template <class T>
+  T scalar(const YAML::Node& node, const std::string& field, const std::string& what) const {
+    if (!node.IsScalar()) fail(node, field, "expected " + what);
     try {
-      return node.as<bool>();
+      return node.as<T>();
     } catch (const YAML::Exception&) {
-      fail(node, field, "expected true or false, got '" + node.Scalar() + "'");
+      fail(node, field, "expected " + what + ", got '" + node.Scalar() + "'");
     }
   }
   Eigen::VectorXd numbers(const YAML::Node& node, const std::string& field, int expected = -1) const {
@@ -444,6 +444,7 @@ Model read_model(Reader& r, const YAML::Node& root) {
     c.function = r.function(r.required(n, f, "function"), f + ".function");
     model.couplers.push_back(c);
   });
+  // Frames and markers read the same two first fields (name, body), then each its own placement.
   each("frames", {"name", "body", "translation", "rotation"}, [&](const YAML::Node& n, const std::string& f) {
     Frame fr;
     fr.name = r.text(r.required(n, f, "name"), f + ".name");

@@ -61,6 +61,8 @@ CapacityPolytope<IchmReport> reachable_space_at(const Robot& robot, const multib
 namespace {
 // Computes one set into `out` when switched on; a failure (missing limits, a singular posture, an
 // empty set, a solver failure) is recorded under the set's name and the other sets go on.
+// (human_capacity.cpp has the same helper: the two layers share no library but capacity/, whose
+// result types are where it would go.)
 template <typename Result, typename Compute>
 void attempt(bool on, const char* name, std::optional<Result>& out, std::map<std::string, std::string>& failures,
              Compute&& compute) {

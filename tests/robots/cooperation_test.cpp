@@ -10,6 +10,7 @@
 #include "capkit/robots/urdf.hpp"
 #include "dh_oracle.hpp"
 #include "shared_data.hpp"
+#include "unlimited_robot.hpp"
 
 namespace capkit::robots {
 namespace {
@@ -88,11 +89,7 @@ TEST(RobotCooperation, ArgumentsAreChecked) {
               std::string::npos)
         << e.what();
   }
-  const Robot spinning = parse_urdf(
-      "<robot name=\"c\"><link name=\"base\"/><link name=\"a\"><inertial><mass value=\"1\"/><inertia "
-      "ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link><joint "
-      "name=\"c\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/><axis xyz=\"1 0 0\"/>"
-      "</joint></robot>");
+  const Robot spinning = capkit::testing::unlimited_robot();
   multibody::Workspace ws2(spinning.evaluator());
   try {
     (void)arm_force_model(spinning, ws2, VectorXd::Zero(1));

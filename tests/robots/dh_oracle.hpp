@@ -47,6 +47,23 @@ inline Eigen::Isometry3d trans(double x, double y, double z) {
   return Eigen::Isometry3d(Eigen::Translation3d(x, y, z));
 }
 
+/// The links of `arm` from its tables: DH a, d, α, masses, centres of mass and inertia tensors
+/// (the six arguments of symmetric()), one row per link.
+template <std::size_t n>
+void add_links(Arm& arm, const double (&a)[n], const double (&d)[n], const double (&alpha)[n],
+               const double (&m)[n], const double (&c)[n][3], const double (&I)[n][6]) {
+  for (std::size_t i = 0; i < n; ++i) {
+    Link link;
+    link.a = a[i];
+    link.d = d[i];
+    link.alpha = alpha[i];
+    link.mass = m[i];
+    link.com = Eigen::Vector3d(c[i][0], c[i][1], c[i][2]);
+    link.inertia = symmetric(I[i][0], I[i][1], I[i][2], I[i][3], I[i][4], I[i][5]);
+    arm.links.push_back(link);
+  }
+}
+
 /// Franka Emika Panda: Franka's modified DH table, Gaz et al. (RA-L 2019) inertial parameters.
 inline Arm panda() {
   const double h = M_PI / 2;
@@ -67,16 +84,7 @@ inline Arm panda() {
                           {1.2516e-02, -4.2800e-04, -1.1960e-03, 1.0027e-02, -7.4100e-04, 4.8150e-03}};
   Arm arm;
   arm.convention = Convention::modified;
-  for (int i = 0; i < 7; ++i) {
-    Link link;
-    link.a = a[i];
-    link.d = d[i];
-    link.alpha = alpha[i];
-    link.mass = m[i];
-    link.com = Eigen::Vector3d(c[i][0], c[i][1], c[i][2]);
-    link.inertia = symmetric(I[i][0], I[i][1], I[i][2], I[i][3], I[i][4], I[i][5]);
-    arm.links.push_back(link);
-  }
+  add_links(arm, a, d, alpha, m, c, I);
   arm.flange = trans(0, 0, 0.107);
   arm.q_min.resize(7);
   arm.q_max.resize(7);
@@ -107,16 +115,7 @@ inline Arm ur5e() {
       {0.00018694, 0.00000006, -0.00000017, 0.00018908, -0.00000092, 0.00025756}};
   Arm arm;
   arm.convention = Convention::standard;
-  for (int i = 0; i < 6; ++i) {
-    Link link;
-    link.a = a[i];
-    link.d = d[i];
-    link.alpha = alpha[i];
-    link.mass = m[i];
-    link.com = Eigen::Vector3d(c[i][0], c[i][1], c[i][2]);
-    link.inertia = symmetric(I[i][0], I[i][1], I[i][2], I[i][3], I[i][4], I[i][5]);
-    arm.links.push_back(link);
-  }
+  add_links(arm, a, d, alpha, m, c, I);
   arm.q_min = Eigen::VectorXd::Constant(6, -2 * M_PI);
   arm.q_max = Eigen::VectorXd::Constant(6, 2 * M_PI);
   arm.q_min(2) = -M_PI;

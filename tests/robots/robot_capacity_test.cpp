@@ -16,6 +16,7 @@
 #include "dh_oracle.hpp"
 #include "error_message.hpp"
 #include "shared_data.hpp"
+#include "unlimited_robot.hpp"
 
 namespace capkit::robots {
 namespace {
@@ -234,11 +235,7 @@ TEST(RobotCapacity, ReachableSpaceOfAContinuousJointIgnoresItsMissingPositionLim
 }
 
 TEST(RobotCapacity, UnlimitedJointsAreNamed) {
-  const Robot spinning = parse_urdf(
-      "<robot name=\"c\"><link name=\"base\"/><link name=\"a\"><inertial><mass value=\"1\"/><inertia "
-      "ixx=\"0.1\" ixy=\"0\" ixz=\"0\" iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/></inertial></link><joint "
-      "name=\"c\" type=\"continuous\"><parent link=\"base\"/><child link=\"a\"/><axis xyz=\"1 0 0\"/>"
-      "</joint></robot>");
+  const Robot spinning = capkit::testing::unlimited_robot();
   multibody::Workspace ws(spinning.evaluator());
   const VectorXd q = VectorXd::Zero(1);
   // Each set that needs a missing limit fails, naming the joint; the others are computed.

@@ -11,6 +11,7 @@
 
 #include "capkit/robots/urdf.hpp"
 #include "dh_oracle.hpp"
+#include "error_message.hpp"
 #include "shared_data.hpp"
 
 namespace capkit::robots {
@@ -158,37 +159,20 @@ TEST(Robot, EvaluateRejectsBadPostures) {
 }
 
 TEST(Robot, ConstructorChecksLimits) {
+  using capkit::testing::expect_message;
   const Robot panda = load("data/robots/panda.urdf");
   RobotLimits limits = panda.limits();
   limits.t_min.resize(6);
-  try {
-    (void)Robot(panda.model(), panda.tool(), limits);
-    ADD_FAILURE();
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("Robot: argument 't_min' has size 6, expected 7"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_message<InvalidArgument>([&] { (void)Robot(panda.model(), panda.tool(), limits); },
+                                  "Robot: argument 't_min' has size 6, expected 7");
   limits = panda.limits();
   limits.dq_max(2) = -3;
-  try {
-    (void)Robot(panda.model(), panda.tool(), limits);
-    ADD_FAILURE();
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("Robot: argument 'dq_max' is -3 at index 2, below 'dq_min'"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_message<InvalidArgument>([&] { (void)Robot(panda.model(), panda.tool(), limits); },
+                                  "Robot: argument 'dq_max' is -3 at index 2, below 'dq_min'");
   limits = panda.limits();
   limits.q_min(0) = NAN;
-  try {
-    (void)Robot(panda.model(), panda.tool(), limits);
-    ADD_FAILURE();
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("Robot: argument 'q_min' has an invalid entry at index 0"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_message<InvalidArgument>([&] { (void)Robot(panda.model(), panda.tool(), limits); },
+                                  "Robot: argument 'q_min' has an invalid entry at index 0");
   EXPECT_THROW((void)Robot(panda.model(), {"no_such_frame", Eigen::Vector3d::Zero()}, panda.limits()),
                InvalidArgument);
 }

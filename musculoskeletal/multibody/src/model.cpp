@@ -241,17 +241,13 @@ void validate_frames_and_markers(const Model& model, Names& names) {
   for (std::size_t i = 0; i < model.frames.size(); ++i) {
     const Frame& fr = model.frames[i];
     const std::string f = indexed("frames", i);
-    model_checks::unique(names.points, f + ".name", "frame/marker/body", fr.name);
-    if (!names.bodies.count(fr.body))
-      throw ModelError(f + ".body", "frame '" + fr.name + "': unknown body '" + fr.body + "'");
+    model_checks::on_body(names.points, "frame/marker/body", names.bodies, f, "frame", fr.name, fr.body);
     model_checks::pose(f, fr.pose);
   }
   for (std::size_t i = 0; i < model.markers.size(); ++i) {
     const Marker& mk = model.markers[i];
     const std::string f = indexed("markers", i);
-    model_checks::unique(names.points, f + ".name", "frame/marker/body", mk.name);
-    if (!names.bodies.count(mk.body))
-      throw ModelError(f + ".body", "marker '" + mk.name + "': unknown body '" + mk.body + "'");
+    model_checks::on_body(names.points, "frame/marker/body", names.bodies, f, "marker", mk.name, mk.body);
     model_checks::finite(f + ".location", mk.location, "marker '" + mk.name + "' location");
   }
   if (!model.end_effector.empty() && !names.points.count(model.end_effector))

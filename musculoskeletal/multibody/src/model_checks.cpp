@@ -39,6 +39,13 @@ void unique(std::set<std::string>& names, const std::string& field, const std::s
   if (!names.insert(name).second) throw ModelError(field, "duplicate " + kind + " name '" + name + "'");
 }
 
+void on_body(std::set<std::string>& names, const std::string& names_kind, const std::set<std::string>& bodies,
+             const std::string& field, const std::string& kind, const std::string& name, const std::string& body) {
+  unique(names, field + ".name", names_kind, name);
+  if (!bodies.count(body))
+    throw ModelError(field + ".body", kind + " '" + name + "': unknown body '" + body + "'");
+}
+
 void range(const std::string& field, const std::string& who, double min, double max) {
   if (!std::isfinite(min) || !std::isfinite(max))
     throw ModelError(field, who + ": range is not finite");

@@ -33,6 +33,12 @@ void axis(const std::string& field, const Eigen::Vector3d& axis);
 void unique(std::set<std::string>& names, const std::string& field, const std::string& kind,
             const std::string& name);
 
+/// An item of `kind` (e.g. "marker") named `name`, fixed on `body`: `name` is unique among `names`
+/// (a name of `names_kind`, e.g. "frame/marker/body"; inserted) and `body` is one of `bodies`
+/// ("<kind> '<name>': unknown body '<body>'" at field "<field>.body").
+void on_body(std::set<std::string>& names, const std::string& names_kind, const std::set<std::string>& bodies,
+             const std::string& field, const std::string& kind, const std::string& name, const std::string& body);
+
 /// A finite range, min <= max ("<who>: range ...").
 void range(const std::string& field, const std::string& who, double min, double max);
 
