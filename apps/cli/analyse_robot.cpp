@@ -108,11 +108,11 @@ int analyse_robot(const std::vector<std::string>& args) {
   const RobotArguments a = parse(args);
   const robots::Robot robot = robots::load_urdf(a.model, a.chain);
   const AnalysedPosture posture = robot_posture(robot, a.q);
-  musculoskeletal::Workspace workspace(robot.evaluator());
+  multibody::Workspace workspace(robot.evaluator());
   robots::RobotCapacityOptions options;
   options.horizon = a.nonlinear.horizon;
   const robots::RobotCapacity capacity = robots::robot_capacity(robot, workspace, posture.q, options);
-  const musculoskeletal::Evaluation& e = capacity.evaluation;
+  const multibody::Evaluation& e = capacity.evaluation;
   const robots::RobotLimits& l = robot.limits();
 
   json result = analysis_result({a.model, robot.name(), "robot"}, posture, robot.tool().frame, e, l.q_min, l.q_max);

@@ -9,7 +9,7 @@
 namespace capkit::cli {
 
 nlohmann::json analysis_result(const AnalysedModel& model, const AnalysedPosture& posture, const std::string& frame,
-                               const musculoskeletal::Evaluation& evaluation,
+                               const multibody::Evaluation& evaluation,
                                const Eigen::Ref<const Eigen::VectorXd>& q_min,
                                const Eigen::Ref<const Eigen::VectorXd>& q_max) {
   nlohmann::json result;

@@ -25,7 +25,7 @@
 #include "capkit/capacity/algorithms/vepoli2.hpp"
 #include "capkit/capacity/geometry/ellipsoid.hpp"
 #include "capkit/capacity/polytope_result.hpp"
-#include "capkit/musculoskeletal/evaluator.hpp"
+#include "capkit/multibody/evaluator.hpp"
 
 namespace capkit::cli {
 
@@ -45,7 +45,7 @@ struct AnalysedPosture {
 /// frame whose point is evaluation.position); no metrics yet.
 [[nodiscard]] nlohmann::json analysis_result(const AnalysedModel& model, const AnalysedPosture& posture,
                                              const std::string& frame,
-                                             const musculoskeletal::Evaluation& evaluation,
+                                             const multibody::Evaluation& evaluation,
                                              const Eigen::Ref<const Eigen::VectorXd>& q_min,
                                              const Eigen::Ref<const Eigen::VectorXd>& q_max);
 

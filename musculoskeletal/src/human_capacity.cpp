@@ -140,6 +140,8 @@ Ellipsoid force_ellipsoid(const Evaluation& e, const TaskSpace& task) {
 }
 
 // Computes one set into `out` when switched on; a failure is recorded under the set's name.
+// (robot_capacity.cpp has the same helper: the two layers share no library but capacity/, whose
+// result types are where it would go.)
 template <typename Result, typename Compute>
 void attempt(bool on, const char* name, std::optional<Result>& out, std::map<std::string, std::string>& failures,
              Compute&& compute) {
@@ -154,7 +156,7 @@ void attempt(bool on, const char* name, std::optional<Result>& out, std::map<std
 }  // namespace
 
 HumanCapacity human_capacity(const Evaluator& evaluator, const Eigen::Ref<const Eigen::VectorXd>& q,
-                             const EndEffector& end_effector, const HumanCapacityOptions& options) {
+                             const multibody::EndEffector& end_effector, const HumanCapacityOptions& options) {
   EvaluationOptions eval = options.evaluation;
   eval.mass_matrix = true;
   eval.muscles = true;

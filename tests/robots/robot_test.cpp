@@ -11,6 +11,7 @@
 
 #include "capkit/robots/urdf.hpp"
 #include "dh_oracle.hpp"
+#include "error_message.hpp"
 #include "shared_data.hpp"
 
 namespace capkit::robots {
@@ -73,10 +74,10 @@ TEST(Robot, KinematicsMatchDenavitHartenberg) {
   const Eigen::Vector3d tool(0.01, -0.02, 0.1);
   for (const Arm& arm : arms()) {
     const Robot robot = load(arm.file, tool);
-    musculoskeletal::Workspace ws(robot.evaluator());
+    multibody::Workspace ws(robot.evaluator());
     for (int trial = 0; trial < 20; ++trial) {
       const VectorXd q = random_posture(arm.oracle, rng);
-      const musculoskeletal::Evaluation e = robot.evaluate(ws, q);
+      const multibody::Evaluation e = robot.evaluate(ws, q);
       const auto T = dh::frames(arm.oracle, q);
       EXPECT_LT((e.position - T.back() * tool).norm(), 1e-12) << arm.file << " " << trial;
       EXPECT_LT((e.pose.linear() - T.back().linear()).norm(), 1e-12) << arm.file;
@@ -92,7 +93,7 @@ TEST(Robot, JacobianMatchesFiniteDifferences) {
   std::mt19937 rng(2);
   for (const Arm& arm : arms()) {
     const Robot robot = load(arm.file, Eigen::Vector3d(0, 0, 0.05));
-    musculoskeletal::Workspace ws(robot.evaluator());
+    multibody::Workspace ws(robot.evaluator());
     for (int trial = 0; trial < 5; ++trial) {
       const VectorXd q = random_posture(arm.oracle, rng);
       const MatrixXd J = robot.evaluate(ws, q).J;
@@ -114,7 +115,7 @@ TEST(Robot, MassMatrixMatchesLinkKineticEnergy) {
   std::normal_distribution<double> N(0, 1);
   for (const Arm& arm : arms()) {
     const Robot robot = load(arm.file);
-    musculoskeletal::Workspace ws(robot.evaluator());
+    multibody::Workspace ws(robot.evaluator());
     for (int trial = 0; trial < 20; ++trial) {
       const VectorXd q = random_posture(arm.oracle, rng);
       const MatrixXd M = robot.evaluate(ws, q).M;
@@ -131,7 +132,7 @@ TEST(Robot, GravityIsTheGradientOfThePotentialEnergy) {
   const Eigen::Vector3d g(0, 0, -9.80665);
   for (const Arm& arm : arms()) {
     const Robot robot = load(arm.file);
-    musculoskeletal::Workspace ws(robot.evaluator());
+    multibody::Workspace ws(robot.evaluator());
     for (int trial = 0; trial < 10; ++trial) {
       const VectorXd q = random_posture(arm.oracle, rng);
       const VectorXd gravity = robot.evaluate(ws, q).gravity;
@@ -158,37 +159,20 @@ TEST(Robot, EvaluateRejectsBadPostures) {
 }
 
 TEST(Robot, ConstructorChecksLimits) {
+  using capkit::testing::expect_message;
   const Robot panda = load("data/robots/panda.urdf");
   RobotLimits limits = panda.limits();
   limits.t_min.resize(6);
-  try {
-    (void)Robot(panda.model(), panda.tool(), limits);
-    ADD_FAILURE();
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("Robot: argument 't_min' has size 6, expected 7"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_message<InvalidArgument>([&] { (void)Robot(panda.model(), panda.tool(), limits); },
+                                  "Robot: argument 't_min' has size 6, expected 7");
   limits = panda.limits();
   limits.dq_max(2) = -3;
-  try {
-    (void)Robot(panda.model(), panda.tool(), limits);
-    ADD_FAILURE();
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("Robot: argument 'dq_max' is -3 at index 2, below 'dq_min'"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_message<InvalidArgument>([&] { (void)Robot(panda.model(), panda.tool(), limits); },
+                                  "Robot: argument 'dq_max' is -3 at index 2, below 'dq_min'");
   limits = panda.limits();
   limits.q_min(0) = NAN;
-  try {
-    (void)Robot(panda.model(), panda.tool(), limits);
-    ADD_FAILURE();
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find("Robot: argument 'q_min' has an invalid entry at index 0"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_message<InvalidArgument>([&] { (void)Robot(panda.model(), panda.tool(), limits); },
+                                  "Robot: argument 'q_min' has an invalid entry at index 0");
   EXPECT_THROW((void)Robot(panda.model(), {"no_such_frame", Eigen::Vector3d::Zero()}, panda.limits()),
                InvalidArgument);
 }
