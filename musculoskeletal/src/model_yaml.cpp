@@ -407,6 +407,46 @@ void read_muscles(Reader& r, const YAML::Node& list, Model& model) {
   }
 }
 
+// A wrap surface: its body, pose, shape (the fields of that shape only) and quadrant.
+WrapObject read_wrap_surface(Reader& r, const YAML::Node& n, const std::string& f) {
+  WrapObject s;
+  s.name = r.text(r.required(n, f, "name"), f + ".name");
+  s.body = r.text(r.required(n, f, "body"), f + ".body");
+  const WrapShape shape = r.choice<WrapShape>(r.required(n, f, "type"), f + ".type",
+                                              {{"cylinder", WrapShape::cylinder}, {"sphere", WrapShape::sphere},
+                                               {"ellipsoid", WrapShape::ellipsoid}});
+  s.pose = r.pose(n, f);
+  const auto forbid = [&](const char* key) {
+    if (n[key]) r.fail(n[key], f + "." + key, std::string("not a field of this surface type"));
+  };
+  WrapQuadrant quadrant = WrapQuadrant::all;
+  if (const auto q = r.optional(n, f, "quadrant")) {
+    try {
+      quadrant = parse_wrap_quadrant(r.text(q, f + ".quadrant"));
+    } catch (const InvalidArgument& e) {
+      r.fail(q, f + ".quadrant", e.what());
+    }
+  }
+  try {
+    if (shape == WrapShape::ellipsoid) {
+      forbid("radius"), forbid("length");
+      s.surface = WrapSurface::ellipsoid(r.vec3(r.required(n, f, "radii"), f + ".radii"), quadrant);
+    } else if (shape == WrapShape::sphere) {
+      forbid("radii"), forbid("length");
+      s.surface = WrapSurface::sphere(r.number(r.required(n, f, "radius"), f + ".radius"), quadrant);
+    } else {
+      forbid("radii");
+      double length = std::numeric_limits<double>::infinity();
+      if (const auto l = r.optional(n, f, "length")) length = r.number(l, f + ".length");
+      s.surface = WrapSurface::cylinder(r.number(r.required(n, f, "radius"), f + ".radius"), length, quadrant);
+    }
+  } catch (const InvalidArgument& e) {
+    if (dynamic_cast<const ModelError*>(&e)) throw;
+    r.fail(n, f, e.what());
+  }
+  return s;
+}
+
 Model read_model(Reader& r, const YAML::Node& root) {
   r.map(root, "model", {"format", "name", "description", "gravity", "end_effector", "bodies", "joints",
                         "couplers", "frames", "markers", "postures", "wrap_surfaces", "muscles"});
@@ -473,42 +513,7 @@ Model read_model(Reader& r, const YAML::Node& root) {
   });
   each("wrap_surfaces", {"name", "body", "type", "translation", "rotation", "radius", "length", "radii", "quadrant"},
        [&](const YAML::Node& n, const std::string& f) {
-    WrapObject s;
-    s.name = r.text(r.required(n, f, "name"), f + ".name");
-    s.body = r.text(r.required(n, f, "body"), f + ".body");
-    const WrapShape shape = r.choice<WrapShape>(r.required(n, f, "type"), f + ".type",
-                                                {{"cylinder", WrapShape::cylinder}, {"sphere", WrapShape::sphere},
-                                                 {"ellipsoid", WrapShape::ellipsoid}});
-    s.pose = r.pose(n, f);
-    const auto forbid = [&](const char* key) {
-      if (n[key]) r.fail(n[key], f + "." + key, std::string("not a field of this surface type"));
-    };
-    WrapQuadrant quadrant = WrapQuadrant::all;
-    if (const auto q = r.optional(n, f, "quadrant")) {
-      try {
-        quadrant = parse_wrap_quadrant(r.text(q, f + ".quadrant"));
-      } catch (const InvalidArgument& e) {
-        r.fail(q, f + ".quadrant", e.what());
-      }
-    }
-    try {
-      if (shape == WrapShape::ellipsoid) {
-        forbid("radius"), forbid("length");
-        s.surface = WrapSurface::ellipsoid(r.vec3(r.required(n, f, "radii"), f + ".radii"), quadrant);
-      } else if (shape == WrapShape::sphere) {
-        forbid("radii"), forbid("length");
-        s.surface = WrapSurface::sphere(r.number(r.required(n, f, "radius"), f + ".radius"), quadrant);
-      } else {
-        forbid("radii");
-        double length = std::numeric_limits<double>::infinity();
-        if (const auto l = r.optional(n, f, "length")) length = r.number(l, f + ".length");
-        s.surface = WrapSurface::cylinder(r.number(r.required(n, f, "radius"), f + ".radius"), length, quadrant);
-      }
-    } catch (const InvalidArgument& e) {
-      if (dynamic_cast<const ModelError*>(&e)) throw;
-      r.fail(n, f, e.what());
-    }
-    model.wrap_surfaces.push_back(s);
+    model.wrap_surfaces.push_back(read_wrap_surface(r, n, f));
   });
   read_muscles(r, list("muscles"), model);
   return model;

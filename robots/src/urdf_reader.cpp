@@ -165,6 +165,49 @@ std::string join(const std::vector<std::string>& names) {
   return out;
 }
 
+// Mimic joints: a mimic on the chain follows a free joint on the chain; the chain has a movable joint.
+void check_mimics(const UrdfTree& tree, const std::map<std::string, std::size_t>& index_of_joint) {
+  const std::string& source = tree.source;
+  bool movable = false;
+  for (const UrdfJoint& joint : tree.joints) {
+    if (!joint.on_chain || joint.type == UrdfJointType::fixed) continue;
+    if (joint.mimic.empty()) {
+      movable = true;
+      continue;
+    }
+    const auto master = index_of_joint.find(joint.mimic);
+    const std::string who = quoted("joint", joint.name);
+    if (master == index_of_joint.end() || !tree.joints[master->second].on_chain)
+      fail(source, who + " mimics " + quoted("joint", joint.mimic) +
+                       ", which is not on the chain from " + tree.base + " to " + tree.tip);
+    const UrdfJoint& m = tree.joints[master->second];
+    if (m.type == UrdfJointType::fixed || !m.mimic.empty())
+      fail(source, who + " mimics " + quoted("joint", joint.mimic) +
+                       ", which is fixed or itself a mimic joint");
+  }
+  if (!movable)
+    fail(source, "no movable joint between base " + quoted("link", tree.base) + " and tip " +
+                     quoted("link", tree.tip));
+}
+
+// A free joint must move some mass, or the mass matrix is singular.
+void check_masses(const UrdfTree& tree, const std::map<std::string, std::size_t>& index_of_link) {
+  const std::string& source = tree.source;
+  std::vector<double> subtree_mass(tree.links.size(), 0.0);
+  for (std::size_t k = tree.links.size(); k-- > 0;) {
+    subtree_mass[k] += tree.links[k].mass;
+    if (k > 0) subtree_mass[index_of_link.at(tree.joints[k - 1].parent)] += subtree_mass[k];
+  }
+  for (std::size_t k = 0; k < tree.joints.size(); ++k) {
+    const UrdfJoint& joint = tree.joints[k];
+    if (joint.on_chain && joint.type != UrdfJointType::fixed && joint.mimic.empty() &&
+        subtree_mass[k + 1] == 0)
+      fail(source, quoted("joint", joint.name) + " moves no mass (no link from " +
+                       quoted("link", joint.child) +
+                       " on has an inertial): the mass matrix would be singular");
+  }
+}
+
 }  // namespace
 
 UrdfTree read_urdf(const std::string& xml, const std::string& source, const std::string& base,
@@ -232,42 +275,8 @@ UrdfTree read_urdf(const std::string& xml, const std::string& source, const std:
     link = index_of_link.at(joint.parent);
   }
 
-  // Mimic joints: a mimic on the chain follows a free joint on the chain.
-  bool movable = false;
-  for (const UrdfJoint& joint : tree.joints) {
-    if (!joint.on_chain || joint.type == UrdfJointType::fixed) continue;
-    if (joint.mimic.empty()) {
-      movable = true;
-      continue;
-    }
-    const auto master = index_of_joint.find(joint.mimic);
-    const std::string who = quoted("joint", joint.name);
-    if (master == index_of_joint.end() || !tree.joints[master->second].on_chain)
-      fail(source, who + " mimics " + quoted("joint", joint.mimic) +
-                       ", which is not on the chain from " + tree.base + " to " + tree.tip);
-    const UrdfJoint& m = tree.joints[master->second];
-    if (m.type == UrdfJointType::fixed || !m.mimic.empty())
-      fail(source, who + " mimics " + quoted("joint", joint.mimic) +
-                       ", which is fixed or itself a mimic joint");
-  }
-  if (!movable)
-    fail(source, "no movable joint between base " + quoted("link", tree.base) + " and tip " +
-                     quoted("link", tree.tip));
-
-  // A free joint must move some mass, or the mass matrix is singular.
-  std::vector<double> subtree_mass(tree.links.size(), 0.0);
-  for (std::size_t k = tree.links.size(); k-- > 0;) {
-    subtree_mass[k] += tree.links[k].mass;
-    if (k > 0) subtree_mass[index_of_link.at(tree.joints[k - 1].parent)] += subtree_mass[k];
-  }
-  for (std::size_t k = 0; k < tree.joints.size(); ++k) {
-    const UrdfJoint& joint = tree.joints[k];
-    if (joint.on_chain && joint.type != UrdfJointType::fixed && joint.mimic.empty() &&
-        subtree_mass[k + 1] == 0)
-      fail(source, quoted("joint", joint.name) + " moves no mass (no link from " +
-                       quoted("link", joint.child) +
-                       " on has an inertial): the mass matrix would be singular");
-  }
+  check_mimics(tree, index_of_joint);
+  check_masses(tree, index_of_link);
   return tree;
 }
 
