@@ -1,8 +1,10 @@
 #include "capkit/capacity/checks.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace capkit::checks {
 
@@ -79,6 +81,34 @@ void rotation(const std::string& where, const std::string& name, const Eigen::Re
   finite(where, name, R);
   if (!(R.transpose() * R).isIdentity(1e-9) || R.determinant() < 0)
     fail(where, name, "is not a rotation matrix (orthonormal, determinant +1)");
+}
+
+Eigen::LLT<Eigen::MatrixXd> inertia(const std::string& where, const std::string& name,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index n) {
+  shape(where, name, M, n, n, "(the joint-space inertia, n x n)");
+  finite(where, name, M);
+  if (n == 0) return Eigen::LLT<Eigen::MatrixXd>(M);
+  const double scale = M.cwiseAbs().maxCoeff();
+  Eigen::Index row = 0, col = 0;
+  if ((M - M.transpose()).cwiseAbs().maxCoeff(&row, &col) > 1e-9 * scale) {
+    if (row > col) std::swap(row, col);  // named by its entry above the diagonal
+    std::ostringstream s;
+    s << "is not symmetric (" << name << "(" << row << ", " << col << ") = " << M(row, col) << ", "
+      << name << "(" << col << ", " << row << ") = " << M(col, row)
+      << "), expected a symmetric positive definite inertia";
+    fail(where, name, s.str());
+  }
+  // The Cholesky factor proves positive definiteness (L_ii² ≥ the smallest eigenvalue's scale); the
+  // eigenvalues are computed only for the message of a matrix that fails.
+  Eigen::LLT<Eigen::MatrixXd> llt(M);
+  const double pivot = llt.info() == Eigen::Success ? llt.matrixLLT().diagonal().minCoeff() : 0.0;
+  if (scale > 0 && pivot * pivot > 1e-12 * scale) return llt;
+  const Eigen::VectorXd eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues();
+  std::ostringstream s;
+  s << "is not positive definite (eigenvalues from " << eigenvalues(0) << " to " << eigenvalues(n - 1)
+    << "), expected a symmetric positive definite inertia";
+  fail(where, name, s.str());
 }
 
 void non_negative(const std::string& where, const std::string& name, double value, bool strict) {

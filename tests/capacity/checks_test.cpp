@@ -76,5 +76,40 @@ TEST(Checks, NonNegativeScalars) {
             "t: argument 'tolerance' is -1, expected a finite number >= 0");
 }
 
+TEST(Checks, InertiaIsSymmetricPositiveDefiniteWithinRelativeTolerances) {
+  const Eigen::Matrix3d M = (Eigen::Matrix3d() << 2, 0.5, 0, 0.5, 1, 0.1, 0, 0.1, 3).finished();
+  EXPECT_NO_THROW(checks::inertia("f", "M", M, 3));
+  EXPECT_NO_THROW(checks::inertia("f", "M", 1e-6 * M, 3));  // relative: the scale does not matter
+  Eigen::Matrix3d nearly = M;
+  nearly(0, 1) += 1e-10 * 3;  // within 1e-9 of max |M| = 3
+  EXPECT_NO_THROW(checks::inertia("f", "M", nearly, 3));
+  Eigen::Matrix3d skewed = M;
+  skewed(2, 1) = 0.2;
+  EXPECT_EQ(message_of([&] { checks::inertia("f", "Mq", skewed, 3); }),
+            "f: argument 'Mq' is not symmetric (Mq(1, 2) = 0.1, Mq(2, 1) = 0.2), expected a "
+            "symmetric positive definite inertia");
+  EXPECT_EQ(message_of([&] { checks::inertia("f", "M", -M, 3); })
+                .rfind("f: argument 'M' is not positive definite (eigenvalues from -3.", 0),
+            0u);
+  // Semi-definite (eigenvalue 0), and definite but beyond 1e12 in condition: both rejected.
+  const Eigen::Matrix2d flat = (Eigen::Matrix2d() << 1, 1, 1, 1).finished();
+  EXPECT_EQ(message_of([&] { checks::inertia("f", "M", flat, 2); }).rfind(
+                "f: argument 'M' is not positive definite (eigenvalues from ", 0),
+            0u);
+  EXPECT_EQ(message_of([&] { checks::inertia("f", "M", Eigen::Matrix2d(Eigen::Vector2d(1, 1e-13).asDiagonal()), 2); }),
+            "f: argument 'M' is not positive definite (eigenvalues from 1e-13 to 1), expected a "
+            "symmetric positive definite inertia");
+  EXPECT_NO_THROW(checks::inertia("f", "M", Eigen::Matrix2d(Eigen::Vector2d(1, 1e-11).asDiagonal()), 2));
+  EXPECT_EQ(message_of([&] { checks::inertia("f", "M", Eigen::Matrix2d::Zero(), 2); }),
+            "f: argument 'M' is not positive definite (eigenvalues from 0 to 0), expected a "
+            "symmetric positive definite inertia");
+  EXPECT_EQ(message_of([&] { checks::inertia("f", "M", M, 4); }),
+            "f: argument 'M' is 3x3, expected 4x4 (the joint-space inertia, n x n)");
+  Eigen::Matrix3d bad = M;
+  bad(1, 1) = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(message_of([&] { checks::inertia("f", "M", bad, 3); }),
+            "f: argument 'M' has a non-finite entry inf at (1, 1), expected finite numbers");
+}
+
 }  // namespace
 }  // namespace capkit

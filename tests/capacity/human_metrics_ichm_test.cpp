@@ -129,9 +129,12 @@ TEST(HumanAccelerationPolytopeIchm, ToleranceZeroEqualsBruteForceZonotope) {
   EXPECT_EQ(r.polytope.num_vertices(), brute.num_vertices());
   EXPECT_LT(vertex_set_distance(r.polytope.vertices(), brute.vertices()), 1e-9 * extent(brute));
   Eigen::MatrixXd Msing = M;
-  Msing.row(3) = Msing.row(2);
-  EXPECT_EQ(message_of([&] { static_cast<void>(acceleration_polytope_ichm(J, N, Msing, lo, hi, Eigen::VectorXd())); }),
-            "acceleration_polytope_ichm: argument 'M' is singular, expected an invertible inertia matrix");
+  Msing.row(3) = Msing.row(2);  // symmetric positive semi-definite, rank 3
+  Msing.col(3) = Msing.col(2);
+  EXPECT_EQ(message_of([&] { static_cast<void>(acceleration_polytope_ichm(J, N, Msing, lo, hi, Eigen::VectorXd())); })
+                .rfind("acceleration_polytope_ichm: argument 'M' is not positive definite (eigenvalues "
+                       "from ", 0),
+            0u);
 }
 
 TEST(HumanVelocityPolytope, MuscleLimitsMatchIpoptAndRankDeficientJIsFlat) {

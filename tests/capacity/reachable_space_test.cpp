@@ -154,10 +154,12 @@ TEST(ReachableSpace, EmptyAndBadInput) {
             "reachable_space_approximation: argument 'dq_max' is empty while 'dq_min' is given, "
             "expected both or neither");
   bad = good;
-  bad.M.row(4) = bad.M.row(3);
-  EXPECT_EQ(message_of([&] { static_cast<void>(reachable_space_approximation(bad)); }),
-            "reachable_space_approximation: argument 'M' is singular, expected an invertible inertia "
-            "matrix");
+  bad.M.row(4) = bad.M.row(3);  // symmetric positive semi-definite, rank 4
+  bad.M.col(4) = bad.M.col(3);
+  EXPECT_EQ(message_of([&] { static_cast<void>(reachable_space_approximation(bad)); })
+                .rfind("reachable_space_approximation: argument 'M' is not positive definite "
+                       "(eigenvalues from ", 0),
+            0u);
   bad = good;
   bad.t_max(0) = bad.t_min(0) - 1;
   EXPECT_NE(message_of([&] { static_cast<void>(reachable_space_approximation(bad)); })

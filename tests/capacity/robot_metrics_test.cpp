@@ -203,11 +203,11 @@ TEST(RobotMetrics, BadInputIsRejectedNamingTheArgument) {
   Eigen::MatrixXd M = Eigen::MatrixXd::Identity(4, 4);
   M(0, 1) = 0.5;
   EXPECT_EQ(message_of([&] { (void)acceleration_polytope(J, M, lo, hi); }),
-            "acceleration_polytope: argument 'M' is not symmetric, expected a symmetric positive "
-            "definite inertia");
+            "acceleration_polytope: argument 'M' is not symmetric (M(0, 1) = 0.5, M(1, 0) = 0), "
+            "expected a symmetric positive definite inertia");
   EXPECT_EQ(message_of([&] { (void)acceleration_polytope(J, -Eigen::MatrixXd::Identity(4, 4), lo, hi); }),
-            "acceleration_polytope: argument 'M' is not positive definite, expected a symmetric "
-            "positive definite inertia");
+            "acceleration_polytope: argument 'M' is not positive definite (eigenvalues from -1 to "
+            "-1), expected a symmetric positive definite inertia");
   EXPECT_EQ(message_of([&] { (void)acceleration_polytope(J, Eigen::MatrixXd::Identity(3, 3), lo, hi); }),
             "acceleration_polytope: argument 'M' is 3x3, expected 4x4 (the joint-space inertia, n x n)");
   EXPECT_EQ(message_of([&] { (void)force_polytope(J, lo, hi, Eigen::Vector3d::Zero()); }),

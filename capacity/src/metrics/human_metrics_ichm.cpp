@@ -115,15 +115,12 @@ CapacityPolytope<IchmReport> acceleration_polytope_ichm(const Eigen::Ref<const E
   const std::string where = "acceleration_polytope_ichm";
   check_task_jacobian(where, J);
   check_moment_arms(where, J, N);
-  checks::shape(where, "M", M, J.cols(), J.cols(), "(square, the columns of J)");
-  checks::finite(where, "M", M);
+  checks::inertia(where, "M", M, J.cols());
   checks::bounds(where, "F_min", F_min, "F_max", F_max, N.cols(), "(the columns of N)");
   if (tau_bias.size() > 0) {
     checks::size(where, "tau_bias", tau_bias, J.cols(), "(the columns of J), or empty");
     checks::finite(where, "tau_bias", tau_bias);
   }
-  if (numerical_rank(M) < M.rows())
-    checks::fail(where, "M", "is singular, expected an invertible inertia matrix");
   IchmProblem p;
   p.A = M;
   p.B = N;

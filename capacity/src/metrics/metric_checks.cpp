@@ -19,16 +19,7 @@ void check_jacobian(const std::string& where, const std::string& name,
 
 Eigen::MatrixXd solve_inertia(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& M,
                               const Eigen::Ref<const Eigen::MatrixXd>& X) {
-  checks::shape(where, "M", M, X.rows(), X.rows(), "(the joint-space inertia, n x n)");
-  checks::finite(where, "M", M);
-  const double scale = M.cwiseAbs().maxCoeff();
-  if ((M - M.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
-    checks::fail(where, "M", "is not symmetric, expected a symmetric positive definite inertia");
-  const Eigen::LLT<Eigen::MatrixXd> llt(M);
-  if (llt.info() != Eigen::Success || scale == 0 ||
-      llt.matrixLLT().diagonal().minCoeff() <= 1e-12 * std::sqrt(scale))
-    checks::fail(where, "M", "is not positive definite, expected a symmetric positive definite inertia");
-  return llt.solve(X);
+  return checks::inertia(where, "M", M, X.rows()).solve(X);
 }
 
 Eigen::VectorXd bias_or_zero(const std::string& where, const std::string& name,

@@ -9,8 +9,8 @@ namespace capkit::detail {
 void check_jacobian(const std::string& where, const std::string& name,
                     const Eigen::Ref<const Eigen::MatrixXd>& J);
 
-/// M⁻¹ X for a joint-space inertia M (n × n, finite, symmetric within 1e-9 relative, positive
-/// definite); throws InvalidArgument naming 'M' otherwise.
+/// M⁻¹ X for a joint-space inertia M of n = X.rows() joints, checked by checks::inertia (which
+/// names 'M').
 [[nodiscard]] Eigen::MatrixXd solve_inertia(const std::string& where,
                                             const Eigen::Ref<const Eigen::MatrixXd>& M,
                                             const Eigen::Ref<const Eigen::MatrixXd>& X);

@@ -1,7 +1,6 @@
 #include "capkit/capacity/metrics/reachable_space.hpp"
 
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -33,8 +32,7 @@ IchmProblem reachable_space_problem(const ReachableSpaceProblem& p) {
     s << "is " << dim << " × " << n << ", expected dim × n with dim 1 to 6 and n >= 1";
     checks::fail(kWhere, "J", s.str());
   }
-  checks::shape(kWhere, "M", p.M, n, n, "(square, the columns of J)");
-  checks::finite(kWhere, "M", p.M);
+  checks::inertia(kWhere, "M", p.M, n);
   if (!std::isfinite(p.horizon) || p.horizon <= 0) {
     std::ostringstream s;
     s << "is " << p.horizon << ", expected a finite horizon > 0 (s)";
@@ -71,9 +69,6 @@ IchmProblem reachable_space_problem(const ReachableSpaceProblem& p) {
     checks::size(kWhere, "x0", p.x0, dim, "(the rows of J)");
     checks::finite(kWhere, "x0", p.x0);
   }
-  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(p.M).singularValues();
-  if (!(s(n - 1) > 1e-12 * s(0)))
-    checks::fail(kWhere, "M", "is singular, expected an invertible inertia matrix");
 
   const double h = p.horizon;
   const Eigen::VectorXd bias = p.t_bias.size() > 0 ? p.t_bias : Eigen::VectorXd::Zero(n);

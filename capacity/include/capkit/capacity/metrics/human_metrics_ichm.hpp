@@ -3,7 +3,8 @@
 /// Human musculoskeletal capacity polytopes computed by ICHM (ichm.hpp), with pycapacity's names.
 /// All units SI: J the task Jacobian (dim × n, dim 1…6: m per rad, or a 6 × n wrench Jacobian),
 /// N the moment-arm matrix (n × L, m), muscle forces F (N), joint torques τ (N·m), joint velocities
-/// q̇ (rad/s), muscle contraction velocities l̇ (m/s), M the joint-space inertia (n × n, kg·m²).
+/// q̇ (rad/s), muscle contraction velocities l̇ (m/s), M the joint-space inertia (n × n, kg·m², symmetric
+/// positive definite: checks::inertia).
 ///
 /// Bias convention (shared with the robot metrics' t_bias, see docs/algorithms.md): τ_bias is the
 /// joint torque the muscles must ALSO supply, e.g. the gravity compensation g(q) of
@@ -41,7 +42,8 @@ namespace capkit::metrics::human {
 /// HPSM path, without bias, is acceleration_polytope of human_metrics.hpp: the same set for an
 /// empty τ_bias); inputs also hold the joint accelerations q̈ at each vertex.
 /// @param tau_bias n entries, or empty for none (the bias convention above)
-/// @throws InvalidArgument naming the argument; also when M is not square or is singular.
+/// @throws InvalidArgument naming the argument; 'M' when not n × n, not symmetric or not positive
+///         definite (checks::inertia).
 [[nodiscard]] CapacityPolytope<IchmReport> acceleration_polytope_ichm(
     const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::MatrixXd>& N,
     const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::VectorXd>& F_min,

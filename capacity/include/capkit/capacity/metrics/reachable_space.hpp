@@ -26,7 +26,7 @@ namespace capkit::metrics::robot {
 /// The inputs; empty optional vectors/matrices mean "absent" (then that constraint is not imposed).
 struct ReachableSpaceProblem {
   Eigen::MatrixXd J;         ///< dim × n task Jacobian (position part)
-  Eigen::MatrixXd M;         ///< n × n inertia, invertible
+  Eigen::MatrixXd M;         ///< n × n inertia, symmetric positive definite (checks::inertia)
   Eigen::VectorXd q0;        ///< n, the initial joint position (needed with q limits)
   double horizon = 0;        ///< h > 0, s
   Eigen::VectorXd t_min, t_max;    ///< n each, required
@@ -43,8 +43,8 @@ struct ReachableSpaceProblem {
 
 /// Computes X (see the file comment): x0 + Δx, an inner approximation, with the joint displacements
 /// Δq and torques τ at each vertex.
-/// @throws InvalidArgument naming the field (sizes, NaN/Inf, min > max, horizon <= 0, singular M,
-///         only one of a min/max pair given); EmptySet when q0 is outside [q_min, q_max] or the
+/// @throws InvalidArgument naming the field (sizes, NaN/Inf, min > max, horizon <= 0, M not
+///         symmetric positive definite, only one of a min/max pair given); EmptySet when q0 is outside [q_min, q_max] or the
 ///         constraints admit no motion (e.g. a bias beyond the torque limits).
 [[nodiscard]] CapacityPolytope<IchmReport> reachable_space_approximation(
     const ReachableSpaceProblem& problem, const IchmOptions& options = {});
