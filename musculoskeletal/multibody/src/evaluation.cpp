@@ -18,12 +18,11 @@ void station_jacobian(const Kinematics& k, int b, const Eigen::Vector3d& r, Eige
     J.col(s) = Jb.block<3, 1>(3, s) + Jb.block<3, 1>(0, s).cross(r);
 }
 
-// End effector: pose, J6 (angular rows first), J.
-void end_effector(const Impl& impl, const Kinematics& k, const EndEffector& end_effector, Workspace::Data& w,
-                  Evaluation& out) {
-  const Impl::Target& target = impl.target(end_effector.frame);
+// End effector (`offset` in the frame `target`): pose, J6 (angular rows first), J.
+void end_effector(const Kinematics& k, const Impl::Target& target, const Eigen::Vector3d& offset,
+                  Workspace::Data& w, Evaluation& out) {
   const Eigen::Matrix3d& R = k.rotation(target.body);
-  const Eigen::Vector3d r_station = R * (target.X_BF * end_effector.offset);
+  const Eigen::Vector3d r_station = R * (target.X_BF * offset);
   out.position = k.origin(target.body) + r_station;
   out.pose = Eigen::Isometry3d::Identity();
   out.pose.linear() = R * target.X_BF.linear();
@@ -56,30 +55,37 @@ void dynamics(const Impl& impl, const Kinematics& k, bool mass_matrix, Workspace
       for (Eigen::Index j = 0; j < i; ++j) out.M(i, j) = out.M(j, i) = 0.5 * (out.M(i, j) + out.M(j, i));
 }
 
+// Everything from the kinematics the workspace holds, for the point `offset` in the frame `target`.
+Evaluation evaluation_at(Workspace::Data& w, const Impl::Target& target, const Eigen::Vector3d& offset,
+                         const EvaluationOptions& options) {
+  const Kinematics& k = w.kinematics;
+  Evaluation out;
+  out.q = k.q();
+  end_effector(k, target, offset, w, out);
+  dynamics(*w.owner, k, options.mass_matrix, w, out);
+  return out;
+}
+
 }  // namespace
 
 Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Kinematics& kinematics,
-                    const EndEffector& end_effector_point, const EvaluationOptions& options) {
+                    const EndEffector& end_effector, const EvaluationOptions& options) {
   Workspace::Data& w = workspace.memory(evaluator, "evaluate");
   if (&kinematics != &w.kinematics)
     checks::fail("evaluate", "kinematics", "is not the kinematics 'workspace' holds (kinematics(evaluator, "
                                            "workspace, q) returns them)");
-  checks::finite("evaluate", "end_effector.offset", end_effector_point.offset);
-  const Impl& impl = *w.owner;
-  Evaluation out;
-  out.q = kinematics.q();
-  end_effector(impl, kinematics, end_effector_point, w, out);
-  dynamics(impl, kinematics, options.mass_matrix, w, out);
-  return out;
+  checks::finite("evaluate", "end_effector.offset", end_effector.offset);
+  return evaluation_at(w, w.owner->target(end_effector.frame), end_effector.offset, options);
 }
 
 Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& q,
                     const EndEffector& end_effector, const EvaluationOptions& options) {
-  const Workspace::Data& w = workspace.memory(evaluator, "evaluate");
+  Workspace::Data& w = workspace.memory(evaluator, "evaluate");
   evaluator.check_posture("evaluate", q);
   checks::finite("evaluate", "end_effector.offset", end_effector.offset);
-  (void)w.owner->target(end_effector.frame);  // a bad name is reported before any work
-  return evaluate(evaluator, workspace, kinematics(evaluator, workspace, q), end_effector, options);
+  const Impl::Target& target = w.owner->target(end_effector.frame);  // reported before any work
+  w.compute_kinematics(q);
+  return evaluation_at(w, target, end_effector.offset, options);
 }
 
 Evaluation evaluate(const Evaluator& evaluator, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -81,6 +81,9 @@ struct Workspace::Data {
   Eigen::VectorXd coefficient;  // per mobility m: ∂θ_m/∂q_slot(m), the one non-zero of C's row m
   Kinematics kinematics;
   Eigen::Matrix3Xd scratch_linear, scratch_angular;  // 3 × n
+
+  // The kinematics at q (a posture of the owner's model: checked by the caller).
+  const Kinematics& compute_kinematics(const Eigen::Ref<const Eigen::VectorXd>& q);
 };
 
 }  // namespace capkit::multibody

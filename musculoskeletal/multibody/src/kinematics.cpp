@@ -130,13 +130,16 @@ void Kinematics::reject(int body) const {
 const Kinematics& kinematics(const Evaluator& evaluator, Workspace& workspace,
                              const Eigen::Ref<const Eigen::VectorXd>& q) {
   Workspace::Data& w = workspace.memory(evaluator, "kinematics");
-  const Impl& impl = *w.owner;
   evaluator.check_posture("kinematics", q);
-  Kinematics& k = w.kinematics;
+  return w.compute_kinematics(q);
+}
+
+const Kinematics& Workspace::Data::compute_kinematics(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  Kinematics& k = kinematics;
   k.q_ = q;
-  set_coordinates(impl, q, k.coordinates_, k.rates_);
-  set_mobilities(impl, w, k.coordinates_, k.rates_, k.rotation_, k.origin_);
-  body_jacobians(impl, w.coefficient, k.rotation_, k.origin_, k.jacobian_);
+  set_coordinates(*owner, q, k.coordinates_, k.rates_);
+  set_mobilities(*owner, *this, k.coordinates_, k.rates_, k.rotation_, k.origin_);
+  body_jacobians(*owner, coefficient, k.rotation_, k.origin_, k.jacobian_);
   return k;
 }
 
