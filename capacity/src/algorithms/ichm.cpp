@@ -421,9 +421,13 @@ class SupportSolver {
     return o;
   }
 
-  // z at an optimum (in the y-form computed here, for the few optima that become vertices).
-  [[nodiscard]] Eigen::VectorXd z_of(const Optimum& o) const {
-    return r_.z_form ? o.z : Eigen::VectorXd(r_.ZB * o.y + r_.Zb);
+  // z at an optimum, into `z` (in the y-form computed here, for the few optima that become
+  // vertices).
+  void z_of(const Optimum& o, Eigen::Ref<Eigen::VectorXd> z) const {
+    if (r_.z_form)
+      z = o.z;
+    else
+      z = r_.ZB * o.y + r_.Zb;
   }
 
   int lp_count = 0;
@@ -569,8 +573,9 @@ class IncrementalHull {
     out.reserve(facets_.size());
     for (std::size_t f = 0; f < facets_.size(); ++f) {
       out.push_back(HullFacet{plane_of(facets_[f]), {}});
-      if (k_ == 3)
-        for (int number : rings[f]) out.back().ring.push_back(ids_[static_cast<std::size_t>(number)]);
+      if (k_ != 3) continue;
+      for (int& number : rings[f]) number = ids_[static_cast<std::size_t>(number)];
+      out.back().ring = std::move(rings[f]);
     }
     return out;
   }
@@ -866,27 +871,24 @@ Polytope with_hull_facets(const Eigen::MatrixXd& V, const std::vector<int>& vert
   std::vector<int> index_of(point_count, -1);
   for (std::size_t j = 0; j < vertices.size(); ++j)
     index_of[static_cast<std::size_t>(vertices[j])] = static_cast<int>(j);
-  std::vector<Eigen::VectorXd> normals;
-  std::vector<double> offsets;
+  Eigen::MatrixXd H(static_cast<Eigen::Index>(facets.size()), dim);
+  Eigen::VectorXd d(H.rows());
   std::vector<Eigen::Vector3i> triangles;
-  for (const HullFacet& f : facets) {
-    const Eigen::VectorXd u = frame.Q * f.plane.normal;
-    normals.push_back(u / u.norm());
-    offsets.push_back((f.plane.offset + u.dot(frame.origin)) / u.norm());
-    for (std::size_t i = 1; i + 1 < f.ring.size(); ++i) {
-      Eigen::Vector3i t(index_of[static_cast<std::size_t>(f.ring[0])],
-                        index_of[static_cast<std::size_t>(f.ring[i])],
-                        index_of[static_cast<std::size_t>(f.ring[i + 1])]);
+  for (std::size_t f = 0; f < facets.size(); ++f) {
+    const auto row = static_cast<Eigen::Index>(f);
+    const HullFacet& facet = facets[f];
+    const OutputVector u = frame.Q * facet.plane.normal;
+    H.row(row) = u.transpose() / u.norm();
+    d(row) = (facet.plane.offset + u.dot(frame.origin)) / u.norm();
+    for (std::size_t i = 1; i + 1 < facet.ring.size(); ++i) {
+      Eigen::Vector3i t(index_of[static_cast<std::size_t>(facet.ring[0])],
+                        index_of[static_cast<std::size_t>(facet.ring[i])],
+                        index_of[static_cast<std::size_t>(facet.ring[i + 1])]);
       const Eigen::Vector3d a = V.col(t(0)), b = V.col(t(1)), c = V.col(t(2));
-      if ((b - a).cross(c - a).dot(Eigen::Vector3d(normals.back())) < 0) std::swap(t(1), t(2));
+      const Eigen::Vector3d n = H.row(row).transpose();
+      if ((b - a).cross(c - a).dot(n) < 0) std::swap(t(1), t(2));
       triangles.push_back(t);
     }
-  }
-  Eigen::MatrixXd H(static_cast<Eigen::Index>(normals.size()), dim);
-  Eigen::VectorXd d(H.rows());
-  for (std::size_t i = 0; i < normals.size(); ++i) {
-    H.row(static_cast<Eigen::Index>(i)) = normals[i].transpose();
-    d(static_cast<Eigen::Index>(i)) = offsets[i];
   }
   return detail::full_dimensional_polytope(V, std::move(H), std::move(d),
                                            detail::to_matrix(triangles));
@@ -905,7 +907,7 @@ void set_inner(IchmResult& result, const Supports& s, const Frame& frame, const 
     const Optimum& o = s.points[point];
     V.col(j) = o.x;
     Y.col(j) = o.y;
-    Z.col(j) = s.lp.z_of(o);
+    s.lp.z_of(o, Z.col(j));
   }
   if (frame.Q.cols() == dim && dim >= 2) {
     result.polytope = with_hull_facets(V, inner.vertices, s.points.size(), frame, inner.facets);

@@ -64,7 +64,11 @@ struct Qhull::State {
   std::string command;
   int k = 0;
   std::vector<coordT> initial;                    // Qhull points into it: never resized
-  std::vector<std::unique_ptr<coordT[]>> added;   // k coordinates and the point's number each
+  // The added points, k coordinates and the point's number each, in blocks that never move
+  // (Qhull points into them): one allocation per kBlock points.
+  static constexpr int kBlock = 64;
+  std::vector<std::unique_ptr<coordT[]>> blocks;
+  int added = 0;
   CapturedStream messages;
   qhT qh{};
   bool started = false;
@@ -113,14 +117,17 @@ int Qhull::dimension() const { return state_->k; }
 
 int Qhull::num_points() const {
   const State& s = *state_;
-  return static_cast<int>(s.initial.size()) / s.k + static_cast<int>(s.added.size());
+  return static_cast<int>(s.initial.size()) / s.k + s.added;
 }
 
 bool Qhull::add(const double* point) {
   State& s = *state_;
   const int number = num_points();
-  s.added.push_back(std::make_unique<coordT[]>(static_cast<std::size_t>(s.k) + 1));
-  coordT* stored = s.added.back().get();
+  const auto stride = static_cast<std::size_t>(s.k) + 1;
+  if (s.added % State::kBlock == 0)
+    s.blocks.push_back(std::make_unique<coordT[]>(State::kBlock * stride));
+  coordT* stored = s.blocks.back().get() + static_cast<std::size_t>(s.added % State::kBlock) * stride;
+  ++s.added;
   for (int i = 0; i < s.k; ++i) stored[i] = point[i];
   stored[s.k] = number;  // Qhull reads only the k coordinates before it
   const int status = add_point_c(&s.qh, stored);
