@@ -20,12 +20,14 @@ namespace capkit {
 namespace {
 
 using testing::box_section_vertices;
+using testing::for_each_subset;
 using testing::independent_max_facet_gap;
 using testing::json_matrix;
 using testing::json_vector;
 using testing::max_constraint_violation;
 using testing::message_of;
 using testing::random_matrix;
+using testing::side_by_side;
 using testing::vertex_set_distance;
 
 // {f | Jᵀ f = N F + b, F in box} for a random J (dim × n) and N (n × L).
@@ -317,34 +319,23 @@ Eigen::MatrixXd ranged_rows_vertices(const Eigen::MatrixXd& R, const Eigen::Vect
                                      const Eigen::VectorXd& u) {
   const int rows = static_cast<int>(R.rows()), m = static_cast<int>(R.cols());
   std::vector<Eigen::VectorXd> found;
-  std::vector<int> pick(static_cast<std::size_t>(m));
-  std::function<void(int, int)> choose = [&](int from, int depth) {
-    if (depth == m) {
-      Eigen::MatrixXd Rb(m, m);
-      for (int i = 0; i < m; ++i) Rb.row(i) = R.row(pick[static_cast<std::size_t>(i)]);
-      Eigen::FullPivLU<Eigen::MatrixXd> lu(Rb);
-      if (lu.rank() < m) return;
-      for (long mask = 0; mask < (1L << m); ++mask) {
-        Eigen::VectorXd rhs(m);
-        for (int i = 0; i < m; ++i) {
-          const int r = pick[static_cast<std::size_t>(i)];
-          rhs(i) = (mask >> i) & 1 ? u(r) : l(r);
-        }
-        const Eigen::VectorXd z = lu.solve(rhs);
-        const Eigen::VectorXd a = R * z;
-        if (((l - a).array() <= 1e-9).all() && ((a - u).array() <= 1e-9).all()) found.push_back(z);
+  for_each_subset(rows, m, [&](const std::vector<int>& pick) {
+    Eigen::MatrixXd Rb(m, m);
+    for (int i = 0; i < m; ++i) Rb.row(i) = R.row(pick[static_cast<std::size_t>(i)]);
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(Rb);
+    if (lu.rank() < m) return;
+    for (long mask = 0; mask < (1L << m); ++mask) {
+      Eigen::VectorXd rhs(m);
+      for (int i = 0; i < m; ++i) {
+        const int r = pick[static_cast<std::size_t>(i)];
+        rhs(i) = (mask >> i) & 1 ? u(r) : l(r);
       }
-      return;
+      const Eigen::VectorXd z = lu.solve(rhs);
+      const Eigen::VectorXd a = R * z;
+      if (((l - a).array() <= 1e-9).all() && ((a - u).array() <= 1e-9).all()) found.push_back(z);
     }
-    for (int i = from; i < rows; ++i) {
-      pick[static_cast<std::size_t>(depth)] = i;
-      choose(i + 1, depth + 1);
-    }
-  };
-  choose(0, 0);
-  Eigen::MatrixXd Z(m, static_cast<Eigen::Index>(found.size()));
-  for (std::size_t j = 0; j < found.size(); ++j) Z.col(static_cast<Eigen::Index>(j)) = found[j];
-  return Z;
+  });
+  return side_by_side(found, m);
 }
 
 TEST(Ichm, DualInZEqualsClpOnTheOriginalLp) {

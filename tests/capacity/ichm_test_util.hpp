@@ -12,12 +12,14 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace capkit::testing {
 
@@ -128,6 +130,30 @@ inline double max_constraint_violation(const IchmProblem& p, const IchmResult& r
   return worst;
 }
 
+// Calls visit(subset) for every k-subset of {0, …, n − 1} (ascending indices), in lexicographic
+// order.
+inline void for_each_subset(int n, int k, const std::function<void(const std::vector<int>&)>& visit) {
+  std::vector<int> subset(static_cast<std::size_t>(k));
+  std::function<void(int, int)> choose = [&](int from, int depth) {
+    if (depth == k) {
+      visit(subset);
+      return;
+    }
+    for (int i = from; i < n; ++i) {
+      subset[static_cast<std::size_t>(depth)] = i;
+      choose(i + 1, depth + 1);
+    }
+  };
+  choose(0, 0);
+}
+
+// The points side by side (rows × n).
+inline Eigen::MatrixXd side_by_side(const std::vector<Eigen::VectorXd>& points, Eigen::Index rows) {
+  Eigen::MatrixXd M(rows, static_cast<Eigen::Index>(points.size()));
+  for (std::size_t j = 0; j < points.size(); ++j) M.col(static_cast<Eigen::Index>(j)) = points[j];
+  return M;
+}
+
 // All vertices of {y | E y = e, y_min <= y <= y_max} (E has full row rank k): every choice of k
 // basic coordinates and bounds for the others, kept when feasible.
 inline Eigen::MatrixXd box_section_vertices(const Eigen::MatrixXd& E, const Eigen::VectorXd& e,
@@ -135,43 +161,32 @@ inline Eigen::MatrixXd box_section_vertices(const Eigen::MatrixXd& E, const Eige
                                             const Eigen::VectorXd& y_max) {
   const int L = static_cast<int>(y_min.size()), k = static_cast<int>(E.rows());
   std::vector<Eigen::VectorXd> found;
-  std::vector<int> basic(static_cast<std::size_t>(k));
-  std::function<void(int, int)> choose = [&](int start, int depth) {
-    if (depth == k) {
-      std::vector<int> others;
-      for (int i = 0; i < L; ++i)
-        if (std::find(basic.begin(), basic.end(), i) == basic.end()) others.push_back(i);
-      Eigen::MatrixXd Eb(k, k);
-      for (int i = 0; i < k; ++i) Eb.col(i) = E.col(basic[static_cast<std::size_t>(i)]);
-      Eigen::FullPivLU<Eigen::MatrixXd> lu(Eb);
-      if (lu.rank() < k) return;
-      for (long mask = 0; mask < (1L << others.size()); ++mask) {
-        Eigen::VectorXd y(L);
-        for (std::size_t o = 0; o < others.size(); ++o)
-          y(others[o]) = (mask >> o) & 1 ? y_max(others[o]) : y_min(others[o]);
-        Eigen::VectorXd rhs = e;
-        for (int o : others) rhs -= E.col(o) * y(o);
-        const Eigen::VectorXd yb = lu.solve(rhs);
-        bool ok = true;
-        for (int i = 0; i < k; ++i) {
-          const int b = basic[static_cast<std::size_t>(i)];
-          y(b) = yb(i);
-          const double slack = 1e-9 * (1 + std::abs(y_max(b)) + std::abs(y_min(b)));
-          ok &= yb(i) >= y_min(b) - slack && yb(i) <= y_max(b) + slack;
-        }
-        if (ok) found.push_back(y);
+  for_each_subset(L, k, [&](const std::vector<int>& basic) {
+    std::vector<int> others;
+    for (int i = 0; i < L; ++i)
+      if (std::find(basic.begin(), basic.end(), i) == basic.end()) others.push_back(i);
+    Eigen::MatrixXd Eb(k, k);
+    for (int i = 0; i < k; ++i) Eb.col(i) = E.col(basic[static_cast<std::size_t>(i)]);
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(Eb);
+    if (lu.rank() < k) return;
+    for (long mask = 0; mask < (1L << others.size()); ++mask) {
+      Eigen::VectorXd y(L);
+      for (std::size_t o = 0; o < others.size(); ++o)
+        y(others[o]) = (mask >> o) & 1 ? y_max(others[o]) : y_min(others[o]);
+      Eigen::VectorXd rhs = e;
+      for (int o : others) rhs -= E.col(o) * y(o);
+      const Eigen::VectorXd yb = lu.solve(rhs);
+      bool ok = true;
+      for (int i = 0; i < k; ++i) {
+        const int b = basic[static_cast<std::size_t>(i)];
+        y(b) = yb(i);
+        const double slack = 1e-9 * (1 + std::abs(y_max(b)) + std::abs(y_min(b)));
+        ok &= yb(i) >= y_min(b) - slack && yb(i) <= y_max(b) + slack;
       }
-      return;
+      if (ok) found.push_back(y);
     }
-    for (int i = start; i < L; ++i) {
-      basic[static_cast<std::size_t>(depth)] = i;
-      choose(i + 1, depth + 1);
-    }
-  };
-  choose(0, 0);
-  Eigen::MatrixXd Y(L, static_cast<Eigen::Index>(found.size()));
-  for (std::size_t j = 0; j < found.size(); ++j) Y.col(static_cast<Eigen::Index>(j)) = found[j];
-  return Y;
+  });
+  return side_by_side(found, L);
 }
 
 // Symmetric max distance between the vertex sets of two polytopes (vertices of an exact result

@@ -16,25 +16,6 @@ namespace {
 using namespace detail;
 constexpr const char* kWhere = "hpsm";
 
-void check_arguments(const Eigen::Ref<const Eigen::MatrixXd>& B,
-                     const Eigen::Ref<const Eigen::VectorXd>& y_min,
-                     const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options) {
-  const Eigen::Index dim = B.rows();
-  const Eigen::Index L = B.cols();
-  if (dim < 1 || L < 1) {
-    std::ostringstream s;
-    s << "is " << dim << "x" << L << ", expected at least one row and one column";
-    checks::fail(kWhere, "B", s.str());
-  }
-  checks::finite(kWhere, "B", B);
-  checks::size(kWhere, "y_min", y_min, L, "(the columns of B)");
-  checks::size(kWhere, "y_max", y_max, L, "(the columns of B)");
-  checks::bounds(kWhere, "y_min", y_min, "y_max", y_max);
-  if (!(options.tolerance > 0 && options.tolerance < 1e-2))
-    checks::fail(kWhere, "options.tolerance", "is " + std::to_string(options.tolerance) +
-                                                  ", expected a number in (0, 1e-2)");
-}
-
 /// The rank k of the generators g (dim × L, longest column `scale`) and a basis U (dim × dim)
 /// whose first k columns span their range, the rest its complement.
 struct HullBasis {
@@ -346,7 +327,8 @@ Eigen::MatrixXd box_corners(const BitKeyTable& table, const MergedGenerators& me
 ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
                     const Eigen::Ref<const Eigen::VectorXd>& y_min,
                     const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options) {
-  check_arguments(B, y_min, y_max, options);
+  check_matrix_and_limits(kWhere, "B", B, "y_min", y_min, "y_max", y_max, B.cols(),
+                          "(the columns of B)", options.tolerance);
   const double tol = options.tolerance;
   const Eigen::VectorXd mid = 0.5 * (y_min + y_max);
   const Eigen::VectorXd half = 0.5 * (y_max - y_min);

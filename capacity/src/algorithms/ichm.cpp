@@ -29,21 +29,27 @@ using LpEngine = BoundedSimplex;  // dense, warm-started: the LPs here are small
 // ------------------------------------------------------------------------------------------------
 
 void check_options(const IchmOptions& options) {
-  if (!std::isfinite(options.tolerance) || options.tolerance < 0) {
+  auto require = [](bool holds, const char* field, double value, const char* expected) {
+    if (holds) return;
     std::ostringstream s;
-    s << "has tolerance " << options.tolerance << ", expected a finite number >= 0";
+    s << "has " << field << " " << value << ", expected " << expected;
     checks::fail(kWhere, "options", s.str());
-  }
-  if (options.max_lps < 1) {
-    std::ostringstream s;
-    s << "has max_lps " << options.max_lps << ", expected at least 1";
-    checks::fail(kWhere, "options", s.str());
-  }
-  if (!(options.relative_tolerance > 0 && options.relative_tolerance < 1e-2)) {
-    std::ostringstream s;
-    s << "has relative_tolerance " << options.relative_tolerance << ", expected in (0, 1e-2)";
-    checks::fail(kWhere, "options", s.str());
-  }
+  };
+  require(std::isfinite(options.tolerance) && options.tolerance >= 0, "tolerance", options.tolerance,
+          "a finite number >= 0");
+  require(options.max_lps >= 1, "max_lps", options.max_lps, "at least 1");
+  require(options.relative_tolerance > 0 && options.relative_tolerance < 1e-2, "relative_tolerance",
+          options.relative_tolerance, "in (0, 1e-2)");
+}
+
+// Rows G y (<= or =) h on y, when given: G r × L, h r, both finite.
+void check_rows_on_y(const std::string& where, const std::string& G_name, const Eigen::MatrixXd& G,
+                     const std::string& h_name, const Eigen::VectorXd& h, Eigen::Index L) {
+  if (G.size() == 0 && h.size() == 0) return;
+  checks::shape(where, G_name, G, G.rows(), L, "(the columns of B)");
+  checks::finite(where, G_name, G);
+  checks::size(where, h_name, h, G.rows(), "(the rows of " + G_name + ")");
+  checks::finite(where, h_name, h);
 }
 
 }  // namespace
@@ -72,18 +78,8 @@ void validate(const IchmProblem& p, const std::string& where) {
     checks::size(where, "b", p.b, k, "(the rows of A)");
     checks::finite(where, "b", p.b);
   }
-  if (p.G_in.size() > 0 || p.h_in.size() > 0) {
-    checks::shape(where, "G_in", p.G_in, p.G_in.rows(), L, "(the columns of B)");
-    checks::finite(where, "G_in", p.G_in);
-    checks::size(where, "h_in", p.h_in, p.G_in.rows(), "(the rows of G_in)");
-    checks::finite(where, "h_in", p.h_in);
-  }
-  if (p.G_eq.size() > 0 || p.h_eq.size() > 0) {
-    checks::shape(where, "G_eq", p.G_eq, p.G_eq.rows(), L, "(the columns of B)");
-    checks::finite(where, "G_eq", p.G_eq);
-    checks::size(where, "h_eq", p.h_eq, p.G_eq.rows(), "(the rows of G_eq)");
-    checks::finite(where, "h_eq", p.h_eq);
-  }
+  check_rows_on_y(where, "G_in", p.G_in, "h_in", p.h_in, L);
+  check_rows_on_y(where, "G_eq", p.G_eq, "h_eq", p.h_eq, L);
 }
 
 namespace {

@@ -68,26 +68,6 @@ void enumerate_vertices(const Eigen::MatrixXd& An, const Eigen::VectorXd& lo, co
   }
 }
 
-void check_arguments(const Eigen::Ref<const Eigen::MatrixXd>& A,
-                     const Eigen::Ref<const Eigen::VectorXd>& b_min,
-                     const Eigen::Ref<const Eigen::VectorXd>& b_max,
-                     const Vepoli2Options& options) {
-  const Eigen::Index n = A.rows();
-  const Eigen::Index m = A.cols();
-  if (n < 1 || m < 1) {
-    std::ostringstream s;
-    s << "is " << n << "x" << m << ", expected at least one row and one column";
-    checks::fail(kWhere, "A", s.str());
-  }
-  checks::finite(kWhere, "A", A);
-  checks::size(kWhere, "b_min", b_min, n, "(the rows of A)");
-  checks::size(kWhere, "b_max", b_max, n, "(the rows of A)");
-  checks::bounds(kWhere, "b_min", b_min, "b_max", b_max);
-  if (!(options.tolerance > 0 && options.tolerance < 1e-2))
-    checks::fail(kWhere, "options.tolerance", "is " + std::to_string(options.tolerance) +
-                                                  ", expected a number in (0, 1e-2)");
-}
-
 /// Boundedness: rank(A) = m. @throws UnboundedSet.
 void check_bounded(const Eigen::Ref<const Eigen::MatrixXd>& A, double largest_row, double tol) {
   const Eigen::Index m = A.cols();
@@ -189,7 +169,8 @@ Polytope with_facets(Eigen::MatrixXd V, const BitKeyTable& table, const Limits& 
 Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
                       const Eigen::Ref<const Eigen::VectorXd>& b_min,
                       const Eigen::Ref<const Eigen::VectorXd>& b_max, const Vepoli2Options& options) {
-  check_arguments(A, b_min, b_max, options);
+  check_matrix_and_limits(kWhere, "A", A, "b_min", b_min, "b_max", b_max, A.rows(),
+                          "(the rows of A)", options.tolerance);
   const Eigen::Index m = A.cols();
   const double tol = options.tolerance;
   const Eigen::VectorXd row_norm = A.rowwise().norm();

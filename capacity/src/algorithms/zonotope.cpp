@@ -2,15 +2,39 @@
 // planar walk, the facets and sign vectors of a zonotope, facet bases, the affine rank.
 #include "algorithms/zonotope.hpp"
 
+#include "capkit/capacity/checks.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <numeric>
 #include <set>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace capkit::detail {
+
+void check_matrix_and_limits(const char* where, const char* name,
+                             const Eigen::Ref<const Eigen::MatrixXd>& matrix, const char* min_name,
+                             const Eigen::Ref<const Eigen::VectorXd>& min, const char* max_name,
+                             const Eigen::Ref<const Eigen::VectorXd>& max, Eigen::Index count,
+                             const char* count_note, double tolerance) {
+  if (matrix.rows() < 1 || matrix.cols() < 1) {
+    std::ostringstream s;
+    s << "is " << matrix.rows() << "x" << matrix.cols()
+      << ", expected at least one row and one column";
+    checks::fail(where, name, s.str());
+  }
+  checks::finite(where, name, matrix);
+  checks::size(where, min_name, min, count, count_note);
+  checks::size(where, max_name, max, count, count_note);
+  checks::bounds(where, min_name, min, max_name, max);
+  if (!(tolerance > 0 && tolerance < 1e-2))
+    checks::fail(where, "options.tolerance",
+                 "is " + std::to_string(tolerance) + ", expected a number in (0, 1e-2)");
+}
 
 std::int64_t binomial(std::int64_t n, std::int64_t k) {
   if (k < 0 || k > n) return 0;

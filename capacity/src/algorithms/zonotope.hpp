@@ -8,6 +8,16 @@
 
 namespace capkit::detail {
 
+/// The argument checks HPSM and VEPOLI² share, naming `where`: `matrix` (argument `name`) has at
+/// least one row and one column and is finite; the limits `min_name` <= `max_name` have `count`
+/// entries (`count_note` says which); `tolerance` (options.tolerance) is in (0, 1e-2).
+/// @throws InvalidArgument naming the argument.
+void check_matrix_and_limits(const char* where, const char* name,
+                             const Eigen::Ref<const Eigen::MatrixXd>& matrix, const char* min_name,
+                             const Eigen::Ref<const Eigen::VectorXd>& min, const char* max_name,
+                             const Eigen::Ref<const Eigen::VectorXd>& max, Eigen::Index count,
+                             const char* count_note, double tolerance);
+
 /// C(n, k), saturating at INT64_MAX.
 std::int64_t binomial(std::int64_t n, std::int64_t k);
 
