@@ -30,6 +30,14 @@ void multiply(Eigen::VectorXd& y, const Matrix& M, const Vector& x) {
     y.noalias() = M * x;
 }
 
+// For the stages of the simplex loop that it must inline: the pricing, called out of line (GCC
+// does not inline it by itself, as it has two callers), costs ≈ 5 % per pivot on the ICHM LPs.
+#if defined(__GNUC__)
+#define CAPKIT_INLINE_IN_LOOP __attribute__((always_inline)) inline
+#else
+#define CAPKIT_INLINE_IN_LOOP inline
+#endif
+
 // How one simplex phase ended.
 enum class Outcome { optimal, infeasible, unbounded, iteration_limit, singular };
 
@@ -313,7 +321,7 @@ struct BoundedSimplex::Impl {
 
   // The reduced costs for cost_basic (phase 1: −Wᵀπ; phase 2: cost − Wᵀπ) and their pricing
   // scores: how much a nonbasic variable improves the objective per unit in an allowed direction.
-  void price(bool phase1) {
+  CAPKIT_INLINE_IN_LOOP void price(bool phase1) {
     compute_dual();
     multiply(reduced, Wt, dual);
     if (phase1)
