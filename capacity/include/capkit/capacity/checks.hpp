@@ -47,15 +47,15 @@ void bounds(const std::string& where, const std::string& min_name,
 void rotation(const std::string& where, const std::string& name, const Eigen::Ref<const Eigen::MatrixXd>& R);
 
 /// M is a joint-space inertia matrix of n joints: n × n, finite, symmetric within a relative
-/// 1e-9 (|M(i, j) − M(j, i)| <= 1e-9 · max |M|) and positive definite (every eigenvalue of M
-/// above 1e-12 times the largest, which is > 0). The one check of every metric that takes M.
+/// 1e-9 (|M(i, j) − M(j, i)| <= 1e-9 · max |M|) and positive definite: its Cholesky
+/// factorisation M = L Lᵀ exists with every pivot L_ii² > 1e-12 · max |M| (so a numerically
+/// singular M fails too). The one check of every metric that takes M.
 /// Messages: "<where>: argument '<name>' is not symmetric (M(i, j) = a, M(j, i) = b), expected a
 /// symmetric positive definite inertia" (i < j, the pair farthest apart), "… is not positive
 /// definite (eigenvalues from λ_min to λ_max), expected a symmetric positive definite inertia";
 /// shape and finiteness as shape() (expecting "(the joint-space inertia, n x n)") and finite().
-/// Positive definiteness is decided by the Cholesky factorisation (its smallest pivot L_ii with
-/// L_ii² > 1e-12 · max |M|), which is returned so that callers solve with M without factorising it
-/// again.
+/// @returns the factorisation the check computed, so that callers solve with M without
+///          factorising it again.
 Eigen::LLT<Eigen::MatrixXd> inertia(const std::string& where, const std::string& name,
                                     const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index n);
 
