@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/metrics/set_failures.hpp"
 #include "capkit/capacity/metrics/human_metrics.hpp"
 #include "capkit/capacity/metrics/human_metrics_ichm.hpp"
 
@@ -139,19 +140,6 @@ Ellipsoid force_ellipsoid(const Evaluation& e, const TaskSpace& task) {
   return metrics::human::force_ellipsoid(task.J, e.N(Eigen::all, active), e.F_max(active));
 }
 
-// Computes one set into `out` when switched on; a failure is recorded under the set's name.
-// (robot_capacity.cpp has the same helper: the two layers share no library but capacity/, whose
-// result types are where it would go.)
-template <typename Result, typename Compute>
-void attempt(bool on, const char* name, std::optional<Result>& out, std::map<std::string, std::string>& failures,
-             Compute&& compute) {
-  if (!on) return;
-  try {
-    out = compute();
-  } catch (const std::exception& error) {
-    failures[name] = error.what();
-  }
-}
 
 }  // namespace
 
@@ -180,19 +168,19 @@ HumanCapacity human_capacity(Evaluation evaluation, TaskSpace task, const HumanC
   const TaskSpace& t = out.task;
   out.tau_bias = options.gravity_bias ? e.gravity : Eigen::VectorXd::Zero(n);
   const HumanMetricSwitches& c = options.compute;
-  attempt(c.force_polytope, "force_polytope", out.force_polytope, out.failures,
+  metrics::compute_set(c.force_polytope, "force_polytope", out.force_polytope, out.failures,
           [&] { return force_polytope(e, t, out.tau_bias, options.force); });
-  attempt(c.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures,
+  metrics::compute_set(c.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures,
           [&] { return metrics::human::velocity_polytope(t.J, e.N, e.dl_min, e.dl_max, options.velocity); });
-  attempt(c.acceleration_polytope, "acceleration_polytope", out.acceleration_polytope, out.failures, [&] {
+  metrics::compute_set(c.acceleration_polytope, "acceleration_polytope", out.acceleration_polytope, out.failures, [&] {
     return metrics::human::acceleration_polytope_ichm(t.J, e.N, e.M, e.F_min, e.F_max, out.tau_bias,
                                                       options.acceleration);
   });
-  attempt(c.force_ellipsoid, "force_ellipsoid", out.force_ellipsoid, out.failures,
+  metrics::compute_set(c.force_ellipsoid, "force_ellipsoid", out.force_ellipsoid, out.failures,
           [&] { return force_ellipsoid(e, t); });
-  attempt(c.velocity_ellipsoid, "velocity_ellipsoid", out.velocity_ellipsoid, out.failures,
+  metrics::compute_set(c.velocity_ellipsoid, "velocity_ellipsoid", out.velocity_ellipsoid, out.failures,
           [&] { return metrics::human::velocity_ellipsoid(t.J, e.N, e.dl_max); });
-  attempt(c.acceleration_ellipsoid, "acceleration_ellipsoid", out.acceleration_ellipsoid, out.failures,
+  metrics::compute_set(c.acceleration_ellipsoid, "acceleration_ellipsoid", out.acceleration_ellipsoid, out.failures,
           [&] { return metrics::human::acceleration_ellipsoid(t.J, e.N, e.M, e.F_max); });
   return out;
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/metrics/set_failures.hpp"
 #include "limit_checks.hpp"
 
 namespace capkit::robots {
@@ -58,23 +59,6 @@ CapacityPolytope<IchmReport> reachable_space_at(const Robot& robot, const multib
 
 }  // namespace
 
-namespace {
-// Computes one set into `out` when switched on; a failure (missing limits, a singular posture, an
-// empty set, a solver failure) is recorded under the set's name and the other sets go on.
-// (human_capacity.cpp has the same helper: the two layers share no library but capacity/, whose
-// result types are where it would go.)
-template <typename Result, typename Compute>
-void attempt(bool on, const char* name, std::optional<Result>& out, std::map<std::string, std::string>& failures,
-             Compute&& compute) {
-  if (!on) return;
-  try {
-    out = compute();
-  } catch (const std::exception& error) {
-    failures[name] = error.what();
-  }
-}
-}  // namespace
-
 RobotCapacity robot_capacity(const Robot& robot, multibody::Workspace& workspace,
                              const Eigen::Ref<const Eigen::VectorXd>& q, const RobotCapacityOptions& options) {
   const RobotMetricSwitches& on = options.compute;
@@ -84,31 +68,31 @@ RobotCapacity robot_capacity(const Robot& robot, multibody::Workspace& workspace
   const Eigen::VectorXd t_bias = bias(e, options);
   const auto velocity_limits = [&](const char* where) { check_limits(robot, where, true, false, false); };
   const auto torque_limits = [&](const char* where) { check_limits(robot, where, false, true, false); };
-  attempt(on.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures, [&] {
+  metrics::compute_set(on.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures, [&] {
     velocity_limits("velocity_polytope");
     return metrics::robot::velocity_polytope(e.J, l.dq_min, l.dq_max, options.hpsm);
   });
-  attempt(on.acceleration_polytope, "acceleration_polytope", out.acceleration_polytope, out.failures, [&] {
+  metrics::compute_set(on.acceleration_polytope, "acceleration_polytope", out.acceleration_polytope, out.failures, [&] {
     torque_limits("acceleration_polytope");
     return metrics::robot::acceleration_polytope(e.J, e.M, l.t_min, l.t_max, t_bias, options.hpsm);
   });
-  attempt(on.force_polytope, "force_polytope", out.force_polytope, out.failures, [&] {
+  metrics::compute_set(on.force_polytope, "force_polytope", out.force_polytope, out.failures, [&] {
     torque_limits("force_polytope");
     return metrics::robot::force_polytope(e.J, l.t_min, l.t_max, t_bias, options.vepoli2);
   });
-  attempt(on.velocity_ellipsoid, "velocity_ellipsoid", out.velocity_ellipsoid, out.failures, [&] {
+  metrics::compute_set(on.velocity_ellipsoid, "velocity_ellipsoid", out.velocity_ellipsoid, out.failures, [&] {
     velocity_limits("velocity_ellipsoid");
     return metrics::robot::velocity_ellipsoid(e.J, l.dq_max);
   });
-  attempt(on.acceleration_ellipsoid, "acceleration_ellipsoid", out.acceleration_ellipsoid, out.failures, [&] {
+  metrics::compute_set(on.acceleration_ellipsoid, "acceleration_ellipsoid", out.acceleration_ellipsoid, out.failures, [&] {
     torque_limits("acceleration_ellipsoid");
     return metrics::robot::acceleration_ellipsoid(e.J, e.M, l.t_max);
   });
-  attempt(on.force_ellipsoid, "force_ellipsoid", out.force_ellipsoid, out.failures, [&] {
+  metrics::compute_set(on.force_ellipsoid, "force_ellipsoid", out.force_ellipsoid, out.failures, [&] {
     torque_limits("force_ellipsoid");
     return metrics::robot::force_ellipsoid(e.J, l.t_max);
   });
-  attempt(on.reachable_space, "reachable_space", out.reachable_space, out.failures, [&] {
+  metrics::compute_set(on.reachable_space, "reachable_space", out.reachable_space, out.failures, [&] {
     check_limits(robot, "reachable_space", true, true, false);
     return reachable_space_at(robot, e, options);
   });

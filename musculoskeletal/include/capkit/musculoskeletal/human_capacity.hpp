@@ -26,12 +26,12 @@
 /// UnboundedSet naming the posture, the rank and a force direction that costs no joint torque.
 
 #include <Eigen/Core>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "capkit/capacity/geometry/ellipsoid.hpp"
+#include "capkit/capacity/metrics/set_failures.hpp"
 #include "capkit/capacity/algorithms/ichm.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
 
@@ -85,7 +85,7 @@ struct HumanCapacity {
   /// Set name ("force_polytope", …) → why it could not be computed at this posture (the exception
   /// text, e.g. a singular posture: "... J has rank 2 < 3 ... a hand force along (...) needs no
   /// joint torque ...", or no F in its box balancing τ_bias).
-  std::map<std::string, std::string> failures;
+  metrics::SetFailures failures;
 };
 
 /// "x", "y", "z" joined by commas, e.g. "x,y".

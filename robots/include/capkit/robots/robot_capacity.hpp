@@ -23,11 +23,11 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <map>
 #include <optional>
 #include <string>
 
 #include "capkit/capacity/geometry/ellipsoid.hpp"
+#include "capkit/capacity/metrics/set_failures.hpp"
 #include "capkit/capacity/metrics/reachable_space.hpp"
 #include "capkit/capacity/metrics/robot_metrics.hpp"
 #include "capkit/robots/robot.hpp"
@@ -72,7 +72,7 @@ struct RobotCapacity {
   std::optional<CapacityPolytope<IchmReport>> reachable_space;  ///< over options.horizon, base frame
   /// Set name ("force_polytope", …) → why it could not be computed at this posture (the exception
   /// text: missing limits, a singular posture, an empty set, a solver failure).
-  std::map<std::string, std::string> failures;
+  metrics::SetFailures failures;
 };
 
 /// Evaluates the robot at q and computes the sets switched on in options.compute. A set that fails
