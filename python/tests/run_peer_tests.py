@@ -5,8 +5,7 @@ Copies the peer's tests (../shared/peer/pycapacity-2.1.7/tests, or $CAPKIT_SHARE
 into a temporary folder, replaces ``pycapacity`` by ``capkit`` in their import lines and nowhere
 else, and runs them with pytest. Every test must pass except the ones in EXPECTED_FAILURES, which
 feed input that capkit refuses on purpose: each must fail with the capkit exception named there,
-whose message names the argument at fault; and the two of EXACT_COMPARISONS, which assert
-floating-point arrays bit for bit (docs/python.md lists both with the same reasons).
+whose message names the argument at fault (docs/python.md lists them with the same reasons).
 
 Exits 0 when so, 1 otherwise, 77 (skipped) when the peer's tests are absent.
 """
@@ -53,17 +52,6 @@ EXPECTED_FAILURES = {
 }
 
 
-# Two tests compare floating-point results bit for bit with what pycapacity's GLPK and Qhull runs
-# give; capkit's sets are the same, its numbers differ in the last bits (test id -> why).
-EXACT_COMPARISONS = {
-    "testing_algos.py::test_chebyshev_center_random": (
-        "np.array_equal on the centre: capkit's Chebyshev LP (CLP) returns 0.5 within 1e-12, not bit for bit"),
-    "testing_algos.py::test_hspace_to_vertex_random": (
-        "np.array_equal on the vertex array: the same eight cube vertices, exactly, in another order (Qhull's facet "
-        "order about a Chebyshev centre that CLP returns within 1e-12 of 0)"),
-}
-
-
 def copy_with_capkit_imports(source, target):
     """Copies the test files, replacing pycapacity by capkit in the import lines only."""
     for path in sorted(source.glob("*.py")):
@@ -97,11 +85,6 @@ def check(results):
     problems = []
     for key, (outcome, error) in sorted(results.items()):
         expected = EXPECTED_FAILURES.get(key)
-        if key in EXACT_COMPARISONS:
-            if outcome == "passed" or not isinstance(error, AssertionError):
-                problems.append("{}: expected its bit-for-bit assertion to fail, got {} ({!r})".format(
-                    key, outcome, error))
-            continue
         if expected is None:
             if outcome != "passed":
                 problems.append("{}: {} ({!r})".format(key, outcome, error))
@@ -121,7 +104,7 @@ def check(results):
 def check_documented():
     """docs/python.md names every expected failure."""
     doc = (source_dir() / "docs" / "python.md").read_text()
-    return ["{}: not listed in docs/python.md".format(key) for key in list(EXPECTED_FAILURES) + list(EXACT_COMPARISONS)
+    return ["{}: not listed in docs/python.md".format(key) for key in EXPECTED_FAILURES
             if key.split("::")[1] not in doc]
 
 
@@ -138,9 +121,8 @@ def main():
         pytest.main(["-q", "--tb=line", "-p", "no:cacheprovider", "-o", "python_files=testing_*.py", folder], plugins=[outcomes])
     problems = check(outcomes.results) + check_documented()
     passed = sum(1 for outcome, _ in outcomes.results.values() if outcome == "passed")
-    print("pycapacity's tests against capkit: {} run, {} passed, {} refused input as expected, {} bit-for-bit "
-          "comparisons that differ in the last bits".format(len(outcomes.results), passed, len(EXPECTED_FAILURES),
-                                                           len(EXACT_COMPARISONS)))
+    print("pycapacity's tests against capkit: {} run, {} passed, {} refused input as expected".format(
+        len(outcomes.results), passed, len(EXPECTED_FAILURES)))
     for problem in problems:
         print("FAIL " + problem)
     return 1 if problems else 0

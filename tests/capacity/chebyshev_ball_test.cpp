@@ -41,6 +41,31 @@ TEST(ChebyshevBall, BoxAndLowerDimensionalSet) {
   EXPECT_NEAR(chebyshev_ball(H, tiny).radius, 1e-9, 1e-20);
 }
 
+TEST(ChebyshevBall, ExactDataGiveAnExactCentre) {
+  // The cube -0.5 <= x_i <= 1.5: the centre is 0.5 and the radius 1, both representable; the
+  // polished vertex of the LP hits them to the last bit (CLP alone is within 1e-12).
+  Eigen::MatrixXd H(6, 3);
+  H << Eigen::Matrix3d::Identity(), -Eigen::Matrix3d::Identity();
+  Eigen::VectorXd d(6);
+  d << 1.5, 1.5, 1.5, 0.5, 0.5, 0.5;
+  const ChebyshevBall ball = chebyshev_ball(H, d);
+  EXPECT_EQ(ball.center, Eigen::Vector3d::Constant(0.5));
+  EXPECT_EQ(ball.radius, 1.0);
+  // A box whose centre is not unique ([1, 3] x [-10, 10] in the other test) keeps a centre of the
+  // LP's; a simplex, whose centre is unique and irrational, equals the LP's within round-off and
+  // stays inside (both checked against the plain LP bound r = min_i (d_i - H_i c)).
+  Eigen::MatrixXd S(4, 3);
+  S << -1, 0, 0, 0, -1, 0, 0, 0, -1, 1, 1, 1;
+  Eigen::VectorXd e(4);
+  e << 0, 0, 0, 1;
+  const ChebyshevBall simplex = chebyshev_ball(S, e);
+  const double expected = 1.0 / (3.0 + std::sqrt(3.0));  // r = (1 - 3r) / sqrt(3)
+  EXPECT_NEAR(simplex.radius, expected, 1e-15);
+  EXPECT_NEAR((Eigen::Vector3d::Constant(expected) - simplex.center).cwiseAbs().maxCoeff(), 0, 1e-15);
+  const Eigen::VectorXd gap = (e - S * simplex.center).cwiseQuotient(S.rowwise().norm());
+  EXPECT_GE(gap.minCoeff(), simplex.radius - 1e-15);
+}
+
 TEST(ChebyshevBall, EmptyUnboundedAndInvalidInputsAreReported) {
   Eigen::MatrixXd H(2, 1);
   H << 1, -1;

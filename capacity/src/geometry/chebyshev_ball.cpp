@@ -4,12 +4,56 @@
 #include "capkit/capacity/lp/clp_solver.hpp"
 #include "geometry/polytope_internal.hpp"
 
+#include <Eigen/LU>
+#include <Eigen/QR>
+
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 namespace capkit {
 namespace detail {
+namespace {
+
+/// The ball (x, r) solved exactly from the rows active at the LP's optimum, when dim + 1 of them
+/// are independent (the optimum is then the vertex they determine): [H_i 1] (x, r) = d_i over
+/// those rows, by LU on the unscaled data. CLP's answer is only within its tolerances (1e-12 off
+/// for a box with exact bounds); this one is exact where the data are. Kept only if it is a ball
+/// of the set at least as large as CLP's, within round-off; else std::nullopt.
+std::optional<ChebyshevBall> polished(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                      const Eigen::Ref<const Eigen::VectorXd>& d, double scale,
+                                      const ChebyshevBall& lp) {
+  const Eigen::Index m = H.rows(), dim = H.cols();
+  const double tol = 1e-9 * scale;
+  if (!(lp.radius > tol)) return std::nullopt;  // flat: the optimum rests on r >= 0, not on rows
+  const Eigen::VectorXd slack = d - H * lp.center - Eigen::VectorXd::Constant(m, lp.radius);
+  std::vector<Eigen::Index> active;
+  for (Eigen::Index i = 0; i < m; ++i)
+    if (std::abs(slack(i)) <= tol) active.push_back(i);
+  if (static_cast<Eigen::Index>(active.size()) < dim + 1) return std::nullopt;
+  Eigen::MatrixXd At(dim + 1, static_cast<Eigen::Index>(active.size()));  // active rows, as columns
+  for (std::size_t k = 0; k < active.size(); ++k)
+    At.col(static_cast<Eigen::Index>(k)) << H.row(active[k]).transpose(), 1.0;
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(At);
+  if (qr.rank() < dim + 1) return std::nullopt;  // the optimum is not a vertex: keep CLP's point
+  Eigen::MatrixXd A(dim + 1, dim + 1);
+  Eigen::VectorXd b(dim + 1);
+  for (Eigen::Index k = 0; k <= dim; ++k) {
+    const Eigen::Index row = active[static_cast<std::size_t>(qr.colsPermutation().indices()(k))];
+    A.row(k) << H.row(row), 1.0;
+    b(k) = d(row);
+  }
+  const Eigen::VectorXd z = Eigen::PartialPivLU<Eigen::MatrixXd>(A).solve(b);
+  ChebyshevBall ball{z.head(dim), z(dim)};
+  if (!z.allFinite() || ball.radius < lp.radius - tol ||
+      (d - H * ball.center).minCoeff() < ball.radius - tol)
+    return std::nullopt;
+  return ball;
+}
+
+}  // namespace
 
 void normalise_halfspaces(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& H,
                           const Eigen::Ref<const Eigen::VectorXd>& d, Eigen::MatrixXd& H_unit,
@@ -61,7 +105,9 @@ ChebyshevBall unit_chebyshev_ball(const std::string& where, const Eigen::Ref<con
   if (!result.optimal())
     throw SolverError(where + ": the Chebyshev-ball LP failed (CLP status " + to_string(result.status) +
                       "): " + result.message);
-  return ChebyshevBall{scale * result.x.head(dim), scale * std::max(result.x(dim), 0.0)};
+  const ChebyshevBall ball{scale * result.x.head(dim), scale * std::max(result.x(dim), 0.0)};
+  if (std::optional<ChebyshevBall> exact = polished(H, d, scale, ball)) return *std::move(exact);
+  return ball;
 }
 
 }  // namespace detail

@@ -6,7 +6,10 @@
 ///
 /// an LP solved by CLP (ClpSolver). The ball B(c, r) = {x | ‖x − c‖ <= r} ⊂ {x | H x <= d}.
 /// For a lower-dimensional set (e.g. one with a ± pair of rows) the radius is 0 and the centre is a
-/// point of the set. The LP is solved on data scaled by max|d| (scale invariant).
+/// point of the set. The LP is solved on data scaled by max|d| (scale invariant); when the optimum
+/// is a vertex of the LP (dim + 1 independent rows H_i c + ‖H_i‖ r = d_i active there), the ball is
+/// then solved exactly from those rows, so exact data give an exact centre (the box
+/// −0.5 <= x_i <= 1.5 gives c = 0.5 to the last bit, not CLP's 0.5 ± 1e-12).
 
 #include "capkit/capacity/geometry/polytope.hpp"
 
