@@ -142,15 +142,16 @@ const Eigen::MatrixXd& CaseFile::matrix(const std::string& name) const {
   return it->second.value;
 }
 
-Eigen::VectorXd CaseFile::vector(const std::string& name) const {
+Eigen::Ref<const Eigen::VectorXd> CaseFile::vector(const std::string& name) const {
   const auto it = inputs_.find(name);
   if (it == inputs_.end()) throw error("inputs." + name, "is missing (metric " + metric_ + ")");
   if (!it->second.is_vector) throw error("inputs." + name, "is a matrix, expected a list of numbers");
   return it->second.value.col(0);
 }
 
-Eigen::VectorXd CaseFile::optional_vector(const std::string& name) const {
-  return has_input(name) ? vector(name) : Eigen::VectorXd();
+Eigen::Ref<const Eigen::VectorXd> CaseFile::optional_vector(const std::string& name) const {
+  static const Eigen::VectorXd absent;
+  return has_input(name) ? vector(name) : Eigen::Ref<const Eigen::VectorXd>(absent);
 }
 
 double CaseFile::number_option(const std::string& name, double fallback) const {

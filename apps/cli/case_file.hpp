@@ -55,9 +55,9 @@ class CaseFile {
   /// inputs.<name> as a matrix (a list of rows). @throws CaseError when absent or a vector.
   [[nodiscard]] const Eigen::MatrixXd& matrix(const std::string& name) const;
   /// inputs.<name> as a vector (a list of numbers). @throws CaseError when absent or a matrix.
-  [[nodiscard]] Eigen::VectorXd vector(const std::string& name) const;
+  [[nodiscard]] Eigen::Ref<const Eigen::VectorXd> vector(const std::string& name) const;
   /// inputs.<name> as a vector, or an empty vector when absent.
-  [[nodiscard]] Eigen::VectorXd optional_vector(const std::string& name) const;
+  [[nodiscard]] Eigen::Ref<const Eigen::VectorXd> optional_vector(const std::string& name) const;
   /// options.<name> as a number, or `fallback` when absent. @throws CaseError when not a number.
   [[nodiscard]] double number_option(const std::string& name, double fallback) const;
   /// options.<name> as a string, or `fallback` when absent.

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -14,6 +15,7 @@ void fail(const std::string& where, const std::string& name, const std::string& 
 
 void finite(const std::string& where, const std::string& name,
             const Eigen::Ref<const Eigen::MatrixXd>& value) {
+  if (value.allFinite()) return;  // the common case, vectorised; the loop below names the entry
   for (Eigen::Index j = 0; j < value.cols(); ++j)
     for (Eigen::Index i = 0; i < value.rows(); ++i)
       if (!std::isfinite(value(i, j))) {
@@ -83,29 +85,41 @@ void rotation(const std::string& where, const std::string& name, const Eigen::Re
     fail(where, name, "is not a rotation matrix (orthonormal, determinant +1)");
 }
 
-void symmetric_inertia(const std::string& where, const std::string& name,
-                       const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index n) {
+double symmetric_inertia(const std::string& where, const std::string& name,
+                         const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index n) {
   shape(where, name, M, n, n, "(the joint-space inertia, n x n)");
   finite(where, name, M);
-  if (n == 0) return;
-  const double scale = M.cwiseAbs().maxCoeff();
+  if (n == 0) return 0;
+  // one pass over the upper triangle: max |M| and the pair (i < j) farthest apart
+  double scale = 0, asymmetry = 0;
   Eigen::Index row = 0, col = 0;
-  if ((M - M.transpose()).cwiseAbs().maxCoeff(&row, &col) > 1e-9 * scale) {
-    if (row > col) std::swap(row, col);  // named by its entry above the diagonal
+  for (Eigen::Index j = 0; j < n; ++j) {
+    scale = std::max(scale, std::abs(M(j, j)));
+    for (Eigen::Index i = 0; i < j; ++i) {
+      scale = std::max(scale, std::max(std::abs(M(i, j)), std::abs(M(j, i))));
+      const double gap = std::abs(M(i, j) - M(j, i));
+      if (gap > asymmetry) {
+        asymmetry = gap;
+        row = i;
+        col = j;
+      }
+    }
+  }
+  if (asymmetry > 1e-9 * scale) {
     std::ostringstream s;
     s << "is not symmetric (" << name << "(" << row << ", " << col << ") = " << M(row, col) << ", "
       << name << "(" << col << ", " << row << ") = " << M(col, row)
       << "), expected a symmetric positive definite inertia";
     fail(where, name, s.str());
   }
+  return scale;
 }
 
 void positive_definite_inertia(const std::string& where, const std::string& name,
-                               const Eigen::Ref<const Eigen::MatrixXd>& M, bool factorised,
-                               double smallest_pivot) {
+                               const Eigen::Ref<const Eigen::MatrixXd>& M, double scale,
+                               bool factorised, double smallest_pivot) {
   // The Cholesky factor proves positive definiteness (L_ii² ≥ the smallest eigenvalue's scale); the
   // eigenvalues are computed only for the message of a matrix that fails.
-  const double scale = M.cwiseAbs().maxCoeff();
   const double pivot = factorised ? smallest_pivot : 0.0;
   if (scale > 0 && pivot * pivot > 1e-12 * scale) return;
   const Eigen::VectorXd eigenvalues =

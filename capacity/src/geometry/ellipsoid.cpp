@@ -10,33 +10,32 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <utility>
 
 namespace capkit {
 
-Ellipsoid::Ellipsoid(const Eigen::Ref<const Eigen::VectorXd>& center,
-                     const Eigen::Ref<const Eigen::MatrixXd>& axes,
-                     const Eigen::Ref<const Eigen::VectorXd>& radii)
-    : center_(center), axes_(axes), radii_(radii) {
+Ellipsoid::Ellipsoid(Eigen::VectorXd center, Eigen::MatrixXd axes, Eigen::VectorXd radii)
+    : center_(std::move(center)), axes_(std::move(axes)), radii_(std::move(radii)) {
   // The texts of the checks are made once (the closed-form metrics construct millions of these).
   static const std::string where = "Ellipsoid", axes_shape = "(dim x dim, dim = size of 'center')",
                            radii_size = "(the size of 'center')";
-  if (center.size() < 1) checks::fail(where, "center", "is empty, expected dimension >= 1");
-  checks::finite(where, "center", center);
-  const Eigen::Index n = center.size();
-  checks::shape(where, "axes", axes, n, n, axes_shape);
-  checks::finite(where, "axes", axes);
-  checks::size(where, "radii", radii, n, radii_size);
-  checks::finite(where, "radii", radii);
+  if (center_.size() < 1) checks::fail(where, "center", "is empty, expected dimension >= 1");
+  checks::finite(where, "center", center_);
+  const Eigen::Index n = center_.size();
+  checks::shape(where, "axes", axes_, n, n, axes_shape);
+  checks::finite(where, "axes", axes_);
+  checks::size(where, "radii", radii_, n, radii_size);
+  checks::finite(where, "radii", radii_);
   for (Eigen::Index i = 0; i < n; ++i)
-    if (radii(i) < 0) {
+    if (radii_(i) < 0) {
       std::ostringstream s;
-      s << "has " << radii(i) << " at index " << i << ", expected radii >= 0";
+      s << "has " << radii_(i) << " at index " << i << ", expected radii >= 0";
       checks::fail(where, "radii", s.str());
     }
   double error = 0;  // max |RᵀR − I|, without a temporary
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j <= i; ++j)
-      error = std::max(error, std::abs(axes.col(i).dot(axes.col(j)) - (i == j ? 1.0 : 0.0)));
+      error = std::max(error, std::abs(axes_.col(i).dot(axes_.col(j)) - (i == j ? 1.0 : 0.0)));
   if (error > 1e-8) {
     std::ostringstream s;
     s << "is not orthonormal (max |R^T R - I| = " << error << "), expected unit orthogonal columns";
@@ -72,7 +71,7 @@ Ellipsoid Ellipsoid::from_shape_matrix(const Eigen::Ref<const Eigen::VectorXd>& 
     radii(i) = std::sqrt(std::max(lambda, 0.0));
     axes.col(i) = eig.eigenvectors().col(n - 1 - i);
   }
-  return Ellipsoid(center, axes, radii);
+  return Ellipsoid(center, std::move(axes), std::move(radii));
 }
 
 Eigen::MatrixXd Ellipsoid::shape_matrix() const {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <sstream>
+#include <utility>
 
 #include "capkit/capacity/checks.hpp"
 #include "geometry/ellipsoid_internal.hpp"
@@ -93,8 +94,8 @@ Ellipsoid velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
                        " (its rows), so some joint velocity stretches no muscle");
   }
   Eigen::VectorXd radii;
-  const Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * factor, radii);
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), axes, radii);
+  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * factor, radii);
+  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), std::move(radii));
 }
 
 Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
@@ -107,8 +108,8 @@ Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   check_positive(where, "F_max", F_max, N.cols(), false);
   const Eigen::MatrixXd B = J * solve_inertia(where, M, N);
   Eigen::VectorXd radii;
-  const Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(B * F_max.asDiagonal(), radii);
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), axes, radii);
+  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(B * F_max.asDiagonal(), radii);
+  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), std::move(radii));
 }
 
 Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
@@ -121,12 +122,12 @@ Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   const Eigen::MatrixXd factor = inverse_square_root_factor(
       where, "some joint torque no muscle produces", N * F_max.asDiagonal());
   Eigen::VectorXd sigma;
-  const Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * factor, sigma);
+  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * factor, sigma);
   if (!(sigma.minCoeff() > 1e-12 * sigma.maxCoeff()))
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
                        std::to_string(J.rows()) +
                        " (its rows), so a force in its left null space costs no joint torque");
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), axes, sigma.cwiseInverse());
+  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), sigma.cwiseInverse());
 }
 
 }  // namespace capkit::metrics::human

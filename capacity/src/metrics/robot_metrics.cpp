@@ -172,8 +172,8 @@ Ellipsoid velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   checks::size(where, "dq_max", dq_max, J.cols(), "(the columns of J)");
   checks::limits(where, "dq_max", dq_max, false);
   Eigen::VectorXd radii;
-  const Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * dq_max.asDiagonal(), radii);
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), axes, radii);
+  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * dq_max.asDiagonal(), radii);
+  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), std::move(radii));
 }
 
 Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
@@ -184,10 +184,10 @@ Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   checks::size(where, "t_max", t_max, J.cols(), "(the columns of J)");
   checks::limits(where, "t_max", t_max, false);
   Eigen::MatrixXd A = jacobian_inverse_inertia(where, J, M);
-  A = A * t_max.asDiagonal();  // J M⁻¹ diag(t_max), column by column in place
+  A.array().rowwise() *= t_max.transpose().array();  // J M⁻¹ diag(t_max), in place
   Eigen::VectorXd radii;
-  const Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(A, radii);
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), axes, radii);
+  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(A, radii);
+  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), std::move(radii));
 }
 
 Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
@@ -197,12 +197,12 @@ Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   checks::size(where, "t_max", t_max, J.cols(), "(the columns of J)");
   checks::limits(where, "t_max", t_max, true);
   Eigen::VectorXd sigma;
-  const Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * t_max.cwiseInverse().asDiagonal(), sigma);
+  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * t_max.cwiseInverse().asDiagonal(), sigma);
   if (!(sigma.minCoeff() > 1e-12 * sigma.maxCoeff()))
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
                        std::to_string(J.rows()) +
                        " (its rows), so a force in its left null space costs no joint torque");
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), axes, sigma.cwiseInverse());
+  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), sigma.cwiseInverse());
 }
 
 }  // namespace capkit::metrics::robot

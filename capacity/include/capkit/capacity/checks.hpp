@@ -64,22 +64,24 @@ Eigen::LLT<Factor> inertia(const std::string& where, const std::string& name,
                            const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index n);
 
 /// The first half of inertia(): M is n × n, finite and symmetric (same rule and messages).
-void symmetric_inertia(const std::string& where, const std::string& name,
+/// @returns max |M| (0 for n = 0).
+double symmetric_inertia(const std::string& where, const std::string& name,
                        const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index n);
 
 /// The second half of inertia(): the Cholesky factorisation of M succeeded (`factorised`) with its
-/// smallest pivot L_ii = `smallest_pivot`, and L_ii² > 1e-12 · max |M| (same message).
+/// smallest pivot L_ii = `smallest_pivot`, and L_ii² > 1e-12 · `scale` (scale = max |M|, as
+/// symmetric_inertia() returns it; same message).
 void positive_definite_inertia(const std::string& where, const std::string& name,
-                               const Eigen::Ref<const Eigen::MatrixXd>& M, bool factorised,
-                               double smallest_pivot);
+                               const Eigen::Ref<const Eigen::MatrixXd>& M, double scale,
+                               bool factorised, double smallest_pivot);
 
 template <class Factor>
 Eigen::LLT<Factor> inertia(const std::string& where, const std::string& name,
                            const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index n) {
-  symmetric_inertia(where, name, M, n);
+  const double scale = symmetric_inertia(where, name, M, n);
   Eigen::LLT<Factor> llt(M);
   if (n > 0)
-    positive_definite_inertia(where, name, M, llt.info() == Eigen::Success,
+    positive_definite_inertia(where, name, M, scale, llt.info() == Eigen::Success,
                               llt.info() == Eigen::Success ? llt.matrixLLT().diagonal().minCoeff() : 0.0);
   return llt;
 }

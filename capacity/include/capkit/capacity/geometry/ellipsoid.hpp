@@ -22,10 +22,9 @@ class Ellipsoid {
   /// @param axes   R (dim × dim), columns orthonormal within 1e-8 (RᵀR = I); a reflection is
   ///               accepted (det R = −1)
   /// @param radii  r (dim), finite, >= 0
+  /// Taken by value: a caller's temporaries are moved in, not copied.
   /// @throws InvalidArgument naming the offending argument.
-  Ellipsoid(const Eigen::Ref<const Eigen::VectorXd>& center,
-            const Eigen::Ref<const Eigen::MatrixXd>& axes,
-            const Eigen::Ref<const Eigen::VectorXd>& radii);
+  Ellipsoid(Eigen::VectorXd center, Eigen::MatrixXd axes, Eigen::VectorXd radii);
 
   /// E = {c + S^{1/2} u | ‖u‖ <= 1} for a symmetric positive semi-definite shape matrix S
   /// (dim × dim; e.g. J Jᵀ for a velocity ellipsoid): radii = sqrt(eigenvalues) in decreasing
