@@ -175,13 +175,13 @@ template <int Dim>
 Eigen::MatrixXd jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::VectorXd& radii) {
   using Square = Eigen::Matrix<double, Dim, Dim>;
   Square S;
-  S.noalias() = A * A.transpose();
+  S.noalias() = A.lazyProduct(A.transpose());  // coefficient-wise: no GEMM set-up at 3 × 7
   Eigen::SelfAdjointEigenSolver<Square> eigen;
   eigen.computeDirect(S);
   Square G = eigen.eigenvectors();
   if (!G.allFinite()) G.setIdentity();  // A Aᵀ overflowed: start from the rows themselves
   Eigen::Matrix<double, Dim, Eigen::Dynamic, Eigen::RowMajor, Dim, kMaxFixedColumns> W(Dim, A.cols());
-  W.noalias() = G.transpose() * A;
+  W.noalias() = G.transpose().lazyProduct(A);
   const double eps = std::numeric_limits<double>::epsilon();
   for (int sweep = 0; sweep < 30; ++sweep) {
     bool rotated = false;
