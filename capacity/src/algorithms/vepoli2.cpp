@@ -17,6 +17,25 @@ namespace {
 using namespace detail;
 constexpr const char* kWhere = "vepoli2";
 
+/// Up to 4 × 4 at compile time, Eigen inverts by cofactors: no LU, and products coefficient-wise
+/// instead of through the general (packing) kernels, which dominate at this size.
+template <int M>
+constexpr bool kSmall = M != Eigen::Dynamic && M <= 4;
+
+/// Whether the m × m matrix S is regular, |det S| > tol: by cofactors when small, else by `lu`
+/// (which then holds S's factorisation).
+template <int M>
+bool regular(const Eigen::Matrix<double, M, M>& S, Eigen::PartialPivLU<Eigen::Matrix<double, M, M>>& lu,
+             double tol) {
+  if constexpr (kSmall<M>) {
+    static_cast<void>(lu);
+    return std::abs(S.determinant()) > tol;
+  } else {
+    lu.compute(S);
+    return std::abs(lu.determinant()) > tol;
+  }
+}
+
 /// The points of {x | lo <= An x <= hi} (An r × m) where m independent limits are active, each once
 /// in `table` (keyed by all its active limits, within eps) with its coordinates appended to X:
 /// every m-subset of the rows, at every lower/upper choice, kept when it satisfies all limits.
@@ -37,13 +56,17 @@ void enumerate_vertices(const Eigen::MatrixXd& An, const Eigen::VectorXd& lo, co
   Eigen::Matrix<double, Eigen::Dynamic, kCorners> values(r, corners);
   for (;;) {
     for (Eigen::Index j = 0; j < m; ++j) S.row(j) = An.row(subset[j]);
-    lu.compute(S);
-    if (std::abs(lu.determinant()) > tol) {  // rows are unit: |det| <= 1, = 1 when orthogonal
+    if (regular(S, lu, tol)) {  // rows are unit: |det| <= 1, = 1 when orthogonal
       for (Eigen::Index corner = 0; corner < corners; ++corner)
         for (Eigen::Index j = 0; j < m; ++j)
           rhs(j, corner) = ((corner >> j) & 1) ? hi(subset[j]) : lo(subset[j]);
-      points = lu.solve(rhs);
-      values.noalias() = An * points;  // all limits at all corners
+      if constexpr (kSmall<M>) {
+        points.noalias() = S.inverse().lazyProduct(rhs);
+        values.noalias() = An.lazyProduct(points);  // all limits at all corners
+      } else {
+        points = lu.solve(rhs);
+        values.noalias() = An * points;
+      }
       for (Eigen::Index corner = 0; corner < corners; ++corner) {
         const auto v = values.col(corner);
         bool inside = true;
