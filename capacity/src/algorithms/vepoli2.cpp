@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -96,6 +97,14 @@ void check_bounded(const Eigen::Ref<const Eigen::MatrixXd>& A, double largest_ro
   const Eigen::Index m = A.cols();
   Eigen::Index rank = 0;
   if (largest_row > 0) {
+    // Clearly of full rank when the Gram matrix's eigenvalues are (σ_min/σ_max ≥ ~5e-7 ≫ tol):
+    // m × m, cheap; otherwise, and for the rank in the message, the singular values.
+    const Eigen::MatrixXd gram = (A / largest_row).transpose() * (A / largest_row);
+    const Eigen::VectorXd lambda =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(gram, Eigen::EigenvaluesOnly).eigenvalues();
+    if (lambda(0) > 1e3 * std::numeric_limits<double>::epsilon() * lambda(m - 1) &&
+        std::sqrt(lambda(0)) > tol * std::max(1.0, std::sqrt(lambda(m - 1))))
+      return;
     const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(A / largest_row).singularValues();
     while (rank < sv.size() && sv(rank) > tol * std::max(1.0, sv(0))) ++rank;
   }

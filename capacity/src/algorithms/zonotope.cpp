@@ -208,11 +208,12 @@ Eigen::Index affine_rank(const Eigen::Ref<const Eigen::MatrixXd>& P, double tole
   R /= spread;
   // pivoted Gram–Schmidt: the point farthest from the span found so far gives its next direction
   Eigen::Index rank = 0;
+  Eigen::VectorXd q(R.rows());
   for (; rank < R.rows(); ++rank) {
     Eigen::Index far = 0;
     if (!(R.colwise().squaredNorm().maxCoeff(&far) > tolerance * tolerance)) break;
-    const Eigen::VectorXd q = R.col(far).normalized();
-    R -= q * (q.transpose() * R);
+    q = R.col(far).normalized();
+    for (Eigen::Index c = 0; c < R.cols(); ++c) R.col(c) -= q.dot(R.col(c)) * q;  // no temporaries
   }
   return rank;
 }

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <bitset>
+#include <cstdint>
 #include <cmath>
 #include <iterator>
 #include <optional>
@@ -39,23 +41,25 @@ struct Edge {
   Eigen::Vector3d u, n1, n2;
 };
 
-/// The edges of a full-dimensional 3-D polytope: the pairs of facets sharing two or more vertices.
+/// The edges of a full-dimensional 3-D polytope: the pairs of facets sharing two or more vertices
+/// (each facet's vertices as a bit set, so a pair is two word-wise ANDs and a population count).
 std::vector<Edge> edges_of(const Polytope& P, double tol) {
   const Eigen::MatrixXd& V = P.vertices();
   const Eigen::MatrixXd& H = P.H();
-  const Eigen::MatrixXd residual = (H * V).colwise() - P.d();
-  std::vector<std::vector<Eigen::Index>> on(static_cast<std::size_t>(H.rows()));
+  const Eigen::Index words = (V.cols() + 63) / 64;
+  std::vector<std::uint64_t> on(static_cast<std::size_t>(H.rows() * words), 0);
   for (Eigen::Index k = 0; k < H.rows(); ++k)
     for (Eigen::Index i = 0; i < V.cols(); ++i)
-      if (std::abs(residual(k, i)) <= tol) on[static_cast<std::size_t>(k)].push_back(i);
+      if (std::abs(H.row(k).dot(V.col(i)) - P.d()(k)) <= tol)
+        on[static_cast<std::size_t>(k * words + i / 64)] |= std::uint64_t{1} << (i % 64);
   std::vector<Edge> edges;
-  std::vector<Eigen::Index> common;
   for (Eigen::Index k = 0; k < H.rows(); ++k)
     for (Eigen::Index l = k + 1; l < H.rows(); ++l) {
-      const auto &a = on[static_cast<std::size_t>(k)], &b = on[static_cast<std::size_t>(l)];
-      common.clear();
-      std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
-      if (common.size() < 2) continue;
+      int common = 0;
+      for (Eigen::Index w = 0; w < words && common < 2; ++w)
+        common += std::bitset<64>(on[static_cast<std::size_t>(k * words + w)] &
+                                  on[static_cast<std::size_t>(l * words + w)]).count();
+      if (common < 2) continue;
       const Eigen::Vector3d n1 = H.row(k).transpose(), n2 = H.row(l).transpose();
       const Eigen::Vector3d u = n1.cross(n2);
       if (u.norm() < 1e-9) continue;
@@ -94,13 +98,13 @@ bool spans_a_plane(const Eigen::MatrixXd& V, const std::vector<Eigen::Index>& fp
   return false;
 }
 
-/// Whether the unit normals with the given indices span ℝ³.
-bool span_space(const std::vector<Eigen::Vector3d>& normals, const std::vector<int>& ids) {
-  for (std::size_t a = 0; a < ids.size(); ++a)
-    for (std::size_t b = a + 1; b < ids.size(); ++b) {
+/// Whether the unit normals with the indices ids[0..count) span ℝ³.
+bool span_space(const std::vector<Eigen::Vector3d>& normals, const int* ids, std::size_t count) {
+  for (std::size_t a = 0; a < count; ++a)
+    for (std::size_t b = a + 1; b < count; ++b) {
       const Eigen::Vector3d ab = normals[static_cast<std::size_t>(ids[a])].cross(normals[static_cast<std::size_t>(ids[b])]);
       if (ab.norm() < 1e-9) continue;
-      for (std::size_t c = b + 1; c < ids.size(); ++c)
+      for (std::size_t c = b + 1; c < count; ++c)
         if (std::abs(ab.dot(normals[static_cast<std::size_t>(ids[c])])) > 1e-9) return true;
     }
   return false;
@@ -138,13 +142,15 @@ std::optional<detail::VertexSum> minkowski_sum_3d(const Polytope& P, const Polyt
   }
   Eigen::Matrix3Xd C(3, static_cast<Eigen::Index>(normals.size()));
   for (std::size_t k = 0; k < normals.size(); ++k) C.col(static_cast<Eigen::Index>(k)) = normals[k];
-  const Eigen::MatrixXd DP = V.transpose() * C, DQ = W.transpose() * C;
-  // The facets, and for every vertex sum on one the facets it lies on.
+  Eigen::MatrixXd DP(V.cols(), C.cols()), DQ(W.cols(), C.cols());
+  DP.noalias() = V.transpose().lazyProduct(C);  // coefficient-wise: 3-long dot products
+  DQ.noalias() = W.transpose().lazyProduct(C);
+  // The facets, and the incidences (vertex sum, facet) of the sums on them, flat.
   std::vector<Eigen::Vector3d> facet_normals;
   std::vector<double> offsets;
   Eigen::MatrixXi point_of = Eigen::MatrixXi::Constant(V.cols(), W.cols(), -1);
   std::vector<std::pair<Eigen::Index, Eigen::Index>> points;
-  std::vector<std::vector<int>> on;  // facets of each point
+  std::vector<std::pair<int, int>> incidence;  // (point, facet)
   std::vector<Eigen::Index> fp, fq;
   for (Eigen::Index k = 0; k < C.cols(); ++k) {
     const double hp = DP.col(k).maxCoeff(), hq = DQ.col(k).maxCoeff();
@@ -164,18 +170,26 @@ std::optional<detail::VertexSum> minkowski_sum_3d(const Polytope& P, const Polyt
         if (id < 0) {
           id = static_cast<int>(points.size());
           points.emplace_back(i, j);
-          on.emplace_back();
         }
-        on[static_cast<std::size_t>(id)].push_back(facet);
+        incidence.emplace_back(id, facet);
       }
   }
+  // each point's facets, contiguous and in facet order: on[first[id] .. first[id + 1])
+  std::vector<std::size_t> first(points.size() + 1, 0);
+  for (const auto& [id, facet] : incidence) ++first[static_cast<std::size_t>(id) + 1];
+  for (std::size_t id = 0; id < points.size(); ++id) first[id + 1] += first[id];
+  std::vector<int> on(incidence.size());
+  std::vector<std::size_t> next(first.begin(), first.end() - 1);
+  for (const auto& [id, facet] : incidence) on[next[static_cast<std::size_t>(id)]++] = facet;
   std::vector<std::size_t> vertices;
   std::size_t incidences = 0;
-  for (std::size_t id = 0; id < points.size(); ++id)
-    if (span_space(facet_normals, on[id])) {
+  for (std::size_t id = 0; id < points.size(); ++id) {
+    const std::size_t count = first[id + 1] - first[id];
+    if (span_space(facet_normals, on.data() + first[id], count)) {
       vertices.push_back(id);
-      incidences += on[id].size();
+      incidences += count;
     }
+  }
   const long euler = static_cast<long>(vertices.size()) - static_cast<long>(incidences / 2) +
                      static_cast<long>(facet_normals.size());
   if (incidences % 2 != 0 || euler != 2) return std::nullopt;
@@ -193,14 +207,15 @@ std::optional<detail::VertexSum> minkowski_sum_3d(const Polytope& P, const Polyt
     H.row(k) = facet_normals[static_cast<std::size_t>(k)].transpose();
     d(k) = offsets[static_cast<std::size_t>(k)];
   }
-  if ((((H * S).colwise() - d).array() > 1e-7 * scale).any()) return std::nullopt;
+  if (((H.lazyProduct(S).colwise() - d).array() > 1e-7 * scale).any()) return std::nullopt;
   // each facet's fan over the vertices on it (the incidences just certified)
   std::vector<std::vector<int>> facet_vertices(facet_normals.size());
   for (std::size_t k = 0; k < vertices.size(); ++k)
-    for (const int facet : on[vertices[k]]) facet_vertices[static_cast<std::size_t>(facet)].push_back(static_cast<int>(k));
+    for (std::size_t e = first[vertices[k]]; e < first[vertices[k] + 1]; ++e)
+      facet_vertices[static_cast<std::size_t>(on[e])].push_back(static_cast<int>(k));
   std::vector<Eigen::Vector3i> triangles;
   for (std::size_t f = 0; f < facet_vertices.size(); ++f)
-    detail::triangulate_facet(S, facet_normals[f], std::move(facet_vertices[f]), triangles);
+    detail::triangulate_facet(S, facet_normals[f], facet_vertices[f], triangles);
   out.polytope = detail::full_dimensional_polytope(std::move(S), std::move(H), std::move(d),
                                                            detail::to_matrix(triangles));
   return out;

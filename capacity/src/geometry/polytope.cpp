@@ -83,7 +83,7 @@ double pseudo_angle(double x, double y) {
 }  // namespace
 
 void triangulate_facet(const Eigen::Ref<const Eigen::MatrixXd>& V, const Eigen::Vector3d& normal,
-                       std::vector<int> ids, std::vector<Eigen::Vector3i>& triangles) {
+                       const std::vector<int>& ids, std::vector<Eigen::Vector3i>& triangles) {
   if (ids.size() < 3) return;
   const Eigen::Vector3d n = normal.normalized();
   // e1, e2, n right-handed.

@@ -45,7 +45,7 @@ AffineHull affine_hull_of(const Eigen::Ref<const Eigen::MatrixXd>& points, doubl
 /// Triangles (fan) of the convex polygon formed by the columns `ids` of V lying on a plane with
 /// the given normal (3-D), counter-clockwise seen from the side the normal points to.
 void triangulate_facet(const Eigen::Ref<const Eigen::MatrixXd>& V, const Eigen::Vector3d& normal,
-                       std::vector<int> ids, std::vector<Eigen::Vector3i>& triangles);
+                       const std::vector<int>& ids, std::vector<Eigen::Vector3i>& triangles);
 
 /// Indices of the 2-D points (columns of V, in convex position) in counter-clockwise order.
 Eigen::VectorXi counter_clockwise_order(const Eigen::Ref<const Eigen::MatrixXd>& V);
