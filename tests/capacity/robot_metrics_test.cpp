@@ -169,6 +169,24 @@ TEST(RobotMetrics, SumAndIntersectionOfTwoArms) {
             "force_polytope_sum: argument 'J2' has 2 rows, expected 3 (the rows of J1)");
 }
 
+TEST(RobotMetrics, EllipsoidsAtExtremeScales) {
+  std::mt19937 rng(14);
+  const Eigen::MatrixXd J = random_matrix(rng, 3, 7);
+  const Eigen::VectorXd limit = Eigen::VectorXd::LinSpaced(7, 0.5, 3);
+  const Ellipsoid unit = velocity_ellipsoid(J, limit);
+  // J dq_max of order 1e300: A Aᵀ overflows (the rotations then start from the identity) but the
+  // radii do not; they scale exactly with the limits, the axes stay put.
+  for (const double scale : {1e-300, 1e150, 1e300}) {
+    const Ellipsoid big = velocity_ellipsoid(J, limit * scale);
+    EXPECT_LE(((big.radii() / scale) - unit.radii()).cwiseAbs().maxCoeff(), 1e-12 * unit.radii()(0)) << scale;
+    EXPECT_LE(((big.axes().transpose() * unit.axes()).cwiseAbs() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(),
+              1e-9) << scale;
+  }
+  // beyond the doubles' range the radii overflow: an error, not an ellipsoid with infinite radii
+  EXPECT_EQ(message_of<SolverError>([&] { (void)velocity_ellipsoid(J * 1e200, limit * 1e200); }),
+            "velocity_ellipsoid: the ellipsoid's radii overflowed (the inputs' scale is too large)");
+}
+
 TEST(RobotMetrics, EllipsoidBoundariesSatisfyTheirDefinitions) {
   std::mt19937 rng(4);
   const Eigen::MatrixXd J = random_matrix(rng, 3, 7), M = random_inertia(rng, 7);

@@ -223,6 +223,15 @@ Eigen::MatrixXd jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, Ei
 }  // namespace
 
 Eigen::MatrixXd image_of_unit_ball_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::VectorXd& radii) {
+  // Far from 1, A Aᵀ and the rotations' squared norms under- or overflow: work on A / 2^k (exact)
+  // and scale the radii back.
+  const double largest = A.size() > 0 ? A.cwiseAbs().maxCoeff() : 0.0;
+  if (std::isfinite(largest) && largest > 0 && (largest < 0x1p-400 || largest > 0x1p400)) {
+    const double scale = std::exp2(std::round(std::log2(largest)));
+    Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(A / scale, radii);
+    radii *= scale;
+    return axes;
+  }
   if (A.rows() == 1) {  // a segment: U = [1], σ = ‖A‖
     radii = Eigen::VectorXd::Constant(1, A.norm());
     return Eigen::MatrixXd::Ones(1, 1);
@@ -235,6 +244,13 @@ Eigen::MatrixXd image_of_unit_ball_axes_radii(const Eigen::Ref<const Eigen::Matr
   radii = Eigen::VectorXd::Zero(A.rows());
   radii.head(svd.singularValues().size()) = svd.singularValues();
   return svd.matrixU();
+}
+
+Ellipsoid centred_ellipsoid(const std::string& where, Eigen::MatrixXd axes, Eigen::VectorXd radii) {
+  if (!radii.allFinite())
+    throw SolverError(where + ": the ellipsoid's radii overflowed (the inputs' scale is too large)");
+  const Eigen::Index dim = axes.rows();
+  return EllipsoidAccess::make(Eigen::VectorXd::Zero(dim), std::move(axes), std::move(radii));
 }
 
 }  // namespace capkit::detail

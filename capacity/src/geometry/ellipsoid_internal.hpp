@@ -1,7 +1,21 @@
 #pragma once
 // Private helper of the ellipsoid metrics (metrics::robot and metrics::human), not installed.
 
+#include "capkit/capacity/geometry/ellipsoid.hpp"
+
 #include <Eigen/Core>
+
+#include <string>
+
+namespace capkit {
+
+struct EllipsoidAccess {
+  static Ellipsoid make(Eigen::VectorXd center, Eigen::MatrixXd axes, Eigen::VectorXd radii) {
+    return Ellipsoid(Ellipsoid::Unchecked{}, std::move(center), std::move(axes), std::move(radii));
+  }
+};
+
+}  // namespace capkit
 
 namespace capkit::detail {
 
@@ -15,5 +29,11 @@ namespace capkit::detail {
 /// too large to tell a singular force ellipsoid. Otherwise: Eigen's JacobiSVD.
 [[nodiscard]] Eigen::MatrixXd image_of_unit_ball_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A,
                                                             Eigen::VectorXd& radii);
+
+/// The ellipsoid centred at 0 with the axes image_of_unit_ball_axes_radii() returned (orthonormal
+/// by construction) and radii >= 0 derived from its σ, without the public constructor's checks of
+/// those; the radii are still checked finite (an overflow is a SolverError naming `where`).
+[[nodiscard]] Ellipsoid centred_ellipsoid(const std::string& where, Eigen::MatrixXd axes,
+                                          Eigen::VectorXd radii);
 
 }  // namespace capkit::detail

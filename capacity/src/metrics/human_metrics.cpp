@@ -95,7 +95,7 @@ Ellipsoid velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   }
   Eigen::VectorXd radii;
   Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * factor, radii);
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), std::move(radii));
+  return centred_ellipsoid(where, std::move(axes), std::move(radii));
 }
 
 Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
@@ -109,7 +109,7 @@ Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   const Eigen::MatrixXd B = J * solve_inertia(where, M, N);
   Eigen::VectorXd radii;
   Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(B * F_max.asDiagonal(), radii);
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), std::move(radii));
+  return centred_ellipsoid(where, std::move(axes), std::move(radii));
 }
 
 Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
@@ -127,7 +127,7 @@ Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
                        std::to_string(J.rows()) +
                        " (its rows), so a force in its left null space costs no joint torque");
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), sigma.cwiseInverse());
+  return centred_ellipsoid(where, std::move(axes), sigma.cwiseInverse());
 }
 
 }  // namespace capkit::metrics::human

@@ -173,7 +173,7 @@ Ellipsoid velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   checks::limits(where, "dq_max", dq_max, false);
   Eigen::VectorXd radii;
   Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * dq_max.asDiagonal(), radii);
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), std::move(radii));
+  return centred_ellipsoid(where, std::move(axes), std::move(radii));
 }
 
 Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
@@ -187,7 +187,7 @@ Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   A.array().rowwise() *= t_max.transpose().array();  // J M⁻¹ diag(t_max), in place
   Eigen::VectorXd radii;
   Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(A, radii);
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), std::move(radii));
+  return centred_ellipsoid(where, std::move(axes), std::move(radii));
 }
 
 Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
@@ -202,7 +202,7 @@ Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
                        std::to_string(J.rows()) +
                        " (its rows), so a force in its left null space costs no joint torque");
-  return Ellipsoid(Eigen::VectorXd::Zero(J.rows()), std::move(axes), sigma.cwiseInverse());
+  return centred_ellipsoid(where, std::move(axes), sigma.cwiseInverse());
 }
 
 }  // namespace capkit::metrics::robot

@@ -14,6 +14,8 @@
 
 #include <Eigen/Core>
 
+#include <utility>
+
 namespace capkit {
 
 class Ellipsoid {
@@ -44,6 +46,11 @@ class Ellipsoid {
   [[nodiscard]] Eigen::MatrixXd shape_matrix() const;
 
  private:
+  friend struct EllipsoidAccess;  // the metrics in capacity/src, whose parts are valid by construction
+  struct Unchecked {};
+  Ellipsoid(Unchecked, Eigen::VectorXd center, Eigen::MatrixXd axes, Eigen::VectorXd radii)
+      : center_(std::move(center)), axes_(std::move(axes)), radii_(std::move(radii)) {}
+
   Eigen::VectorXd center_;
   Eigen::MatrixXd axes_;
   Eigen::VectorXd radii_;
