@@ -329,6 +329,15 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
                     const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options) {
   check_matrix_and_limits(kWhere, "B", B, "y_min", y_min, "y_max", y_max, B.cols(),
                           "(the columns of B)", options.tolerance);
+  // {B y} = s_B s_y {(B / s_B)(y / s_y)}: far from 1, computed at unit scale (exact powers of two)
+  const double s_B = unit_power_of_two(B.cwiseAbs().maxCoeff());
+  const double s_y = unit_power_of_two(std::max(y_min.cwiseAbs().maxCoeff(), y_max.cwiseAbs().maxCoeff()));
+  if (s_B != 1 || s_y != 1) {
+    ZonotopeResult r = hpsm(B / s_B, y_min / s_y, y_max / s_y, options);
+    r.polytope = scaled(r.polytope, s_B * s_y);
+    r.inputs *= s_y;
+    return r;
+  }
   const double tol = options.tolerance;
   const Eigen::VectorXd mid = 0.5 * (y_min + y_max);
   const Eigen::VectorXd half = 0.5 * (y_max - y_min);

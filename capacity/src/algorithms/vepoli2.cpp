@@ -203,6 +203,16 @@ Vepoli2Result vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A,
                       const Eigen::Ref<const Eigen::VectorXd>& b_max, const Vepoli2Options& options) {
   check_matrix_and_limits(kWhere, "A", A, "b_min", b_min, "b_max", b_max, A.rows(),
                           "(the rows of A)", options.tolerance);
+  // {x | b_min <= A x <= b_max} = (s_b / s_A) {x | b_min / s_b <= (A / s_A) x <= b_max / s_b}: far
+  // from 1, computed at unit scale (exact powers of two)
+  const double s_A = unit_power_of_two(A.cwiseAbs().maxCoeff());
+  const double s_b = unit_power_of_two(std::max(b_min.cwiseAbs().maxCoeff(), b_max.cwiseAbs().maxCoeff()));
+  if (s_A != 1 || s_b != 1) {
+    Vepoli2Result r = vepoli2(A / s_A, b_min / s_b, b_max / s_b, options);
+    r.polytope = scaled(r.polytope, s_b / s_A);
+    r.inputs *= s_b;
+    return r;
+  }
   const Eigen::Index m = A.cols();
   const double tol = options.tolerance;
   const Eigen::VectorXd row_norm = A.rowwise().norm();

@@ -13,6 +13,17 @@
 namespace capkit {
 namespace detail {
 
+double unit_power_of_two(double largest) {
+  if (!std::isfinite(largest) || !(largest > 0) || (largest >= 0x1p-100 && largest <= 0x1p100)) return 1.0;
+  return std::exp2(std::round(std::log2(largest)));
+}
+
+Polytope scaled(const Polytope& P, double s) {
+  const AffineHull& hull = P.affine_hull();
+  return PolytopeAccess::make(P.vertices() * s, P.H(), P.d() * s, P.faces(), P.boundary(),
+                              AffineHull{hull.origin * s, hull.basis});
+}
+
 double extent_of(const Eigen::Ref<const Eigen::MatrixXd>& points) {
   if (points.cols() == 0) return 1.0;
   const Eigen::VectorXd centroid = points.rowwise().mean();

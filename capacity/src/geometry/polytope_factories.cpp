@@ -283,6 +283,8 @@ Polytope Polytope::from_vertices(const Eigen::Ref<const Eigen::MatrixXd>& points
   }
   checks::finite(where, "points", points);
   checks::non_negative(where, "options.tolerance", options.tolerance);
+  if (const double s = detail::unit_power_of_two(points.cwiseAbs().maxCoeff()); s != 1)
+    return detail::scaled(detail::hull_of_points(where, points / s, options.tolerance), s);
   return detail::hull_of_points(where, points, options.tolerance);
 }
 
@@ -294,6 +296,9 @@ Polytope Polytope::from_halfspaces(const Eigen::Ref<const Eigen::MatrixXd>& H,
   Eigen::VectorXd d_unit;
   detail::normalise_halfspaces(where, H, d, H_unit, d_unit);
   checks::non_negative(where, "options.tolerance", options.tolerance);
+  const double s = detail::unit_power_of_two(d_unit.size() > 0 ? d_unit.cwiseAbs().maxCoeff() : 0.0);
+  if (s != 1)
+    return detail::scaled(detail::polytope_of_halfspaces(where, H_unit, d_unit / s, options.tolerance), s);
   return detail::polytope_of_halfspaces(where, H_unit, d_unit, options.tolerance);
 }
 

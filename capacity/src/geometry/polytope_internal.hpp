@@ -21,6 +21,16 @@ struct PolytopeAccess {
 
 namespace detail {
 
+/// The power of two 2^k by which numbers as large as `largest` (a max |entry|) are divided before
+/// a computation whose squares and products would under- or overflow: 1 inside [2^-100, 2^100]
+/// (so ordinary inputs are computed as given, bit for bit), else the nearest 2^k (division by it is
+/// exact). 1 for 0 and non-finite values (those are refused elsewhere).
+double unit_power_of_two(double largest);
+
+/// P with every point multiplied by s > 0 (vertices, offsets, the affine hull's origin; normals,
+/// faces and the boundary order unchanged).
+Polytope scaled(const Polytope& P, double s);
+
 /// max_j ‖p_j − p̄‖ (‖p̄‖ if all points coincide, 1 if they are all 0).
 double extent_of(const Eigen::Ref<const Eigen::MatrixXd>& points);
 
