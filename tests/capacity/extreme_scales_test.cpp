@@ -1,7 +1,8 @@
-// Scale invariance at the ends of the doubles' range: the hull factories, HPSM and VEPOLI² give
+// Scale invariance at the ends of the doubles' range: the hull factories, HPSM, VEPOLI² and ICHM give
 // the set of the unit-scale problem multiplied by the scale (squares and products of inputs near
 // 1e±300 would under- or overflow; the algorithms work at unit scale and scale back).
 #include "capkit/capacity/algorithms/hpsm.hpp"
+#include "capkit/capacity/algorithms/ichm.hpp"
 #include "capkit/capacity/algorithms/vepoli2.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
 
@@ -58,6 +59,31 @@ TEST(ExtremeScales, HpsmAndVepoli2) {
     expect_scaled(v.polytope, section.polytope, s);
     EXPECT_LE((v.inputs / s - section.inputs).cwiseAbs().maxCoeff(), 1e-12 * 3);
     expect_scaled(vepoli2(B.transpose() * s, lo, hi).polytope, section.polytope, 1 / s);
+  }
+}
+
+TEST(ExtremeScales, Ichm) {
+  // a human-like force set {f | Jᵀ f = N F, 0 <= F <= F_max}: A = Jᵀ, B = N, limits and tolerance
+  // scaled together
+  std::mt19937 rng(63);
+  IchmProblem p;
+  p.A = random_matrix(rng, 4, 3);
+  p.B = random_matrix(rng, 4, 10);
+  p.y_min = Eigen::VectorXd::Zero(10);
+  p.y_max = Eigen::VectorXd::LinSpaced(10, 50, 300);
+  IchmOptions options;
+  options.tolerance = 1.0;
+  const IchmResult unit = ichm(p, options);
+  for (const double s : kScales) {
+    IchmProblem q = p;
+    q.y_max *= s;
+    IchmOptions o = options;
+    o.tolerance *= s;
+    const IchmResult r = ichm(q, o);
+    expect_scaled(r.polytope, unit.polytope, s);
+    EXPECT_EQ(r.report.lp_count, unit.report.lp_count) << s;
+    EXPECT_NEAR(r.report.tolerance_reached / s, unit.report.tolerance_reached, 1e-12 * 300) << s;
+    EXPECT_EQ(r.report.tolerance_requested, o.tolerance) << s;
   }
 }
 

@@ -952,9 +952,37 @@ std::string IchmReport::summary() const {
   return s.str();
 }
 
+namespace {
+
+// max |entry| of the problem's right-hand sides (the limits, b, h_in, h_eq): the scale of y and z.
+double limit_scale(const IchmProblem& p) {
+  double largest = std::max(p.y_min.cwiseAbs().maxCoeff(), p.y_max.cwiseAbs().maxCoeff());
+  for (const Eigen::VectorXd* v : {&p.b, &p.h_in, &p.h_eq})
+    if (v->size() > 0) largest = std::max(largest, v->cwiseAbs().maxCoeff());
+  return largest;
+}
+
+}  // namespace
+
 IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
   validate(problem, kWhere);
   check_options(options);
+  // The set is linear in (limits, b, h_in, h_eq) together: far from 1, solved at unit scale (an
+  // exact power of two) and scaled back, tolerances with it.
+  if (const double scale = detail::unit_power_of_two(limit_scale(problem)); scale != 1) {
+    IchmProblem unit = problem;
+    for (Eigen::VectorXd* v : {&unit.y_min, &unit.y_max, &unit.b, &unit.h_in, &unit.h_eq}) *v /= scale;
+    IchmOptions unit_options = options;
+    unit_options.tolerance /= scale;
+    IchmResult r = ichm(unit, unit_options);
+    r.polytope = detail::scaled(r.polytope, scale);
+    if (r.outer) r.outer = detail::scaled(*r.outer, scale);
+    r.inputs.y *= scale;
+    r.inputs.z *= scale;
+    r.report.tolerance_requested = options.tolerance;
+    r.report.tolerance_reached *= scale;
+    return r;
+  }
   const Reduction r = reduce(problem);
   SupportSolver lp(r);
   Supports s(lp);
