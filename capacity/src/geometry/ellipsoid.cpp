@@ -2,6 +2,7 @@
 
 #include "capkit/capacity/checks.hpp"
 #include "geometry/ellipsoid_internal.hpp"
+#include "geometry/polytope_internal.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -225,9 +226,7 @@ Eigen::MatrixXd jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, Ei
 Eigen::MatrixXd image_of_unit_ball_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::VectorXd& radii) {
   // Far from 1, A Aᵀ and the rotations' squared norms under- or overflow: work on A / 2^k (exact)
   // and scale the radii back.
-  const double largest = A.size() > 0 ? A.cwiseAbs().maxCoeff() : 0.0;
-  if (std::isfinite(largest) && largest > 0 && (largest < 0x1p-400 || largest > 0x1p400)) {
-    const double scale = std::exp2(std::round(std::log2(largest)));
+  if (const double scale = unit_power_of_two(A.size() > 0 ? A.cwiseAbs().maxCoeff() : 0.0); scale != 1) {
     Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(A / scale, radii);
     radii *= scale;
     return axes;
