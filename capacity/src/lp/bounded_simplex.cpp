@@ -500,19 +500,36 @@ struct BoundedSimplex::Impl {
   // direction; its dual slack is direction · d_j ≥ 0. Harris's two passes: the largest dual step
   // keeping every reduced cost within dtol of its sign, then among the ratios within it the
   // largest |α_rj|. −1 if no variable can repair row r.
-  [[nodiscard]] Eigen::Index dual_entering_variable(double sense) const {
+  [[nodiscard]] Eigen::Index dual_entering_variable(double sense) {
     const double dtol = options.dual_tolerance;
-    const auto rate = (-sense * row_alpha).array();
-    const auto magnitude = row_alpha.array().abs();
-    const auto allowed = (rate > kPivotTolerance).select(may_increase.array(), 0.0) +
-                         (rate < -kPivotTolerance).select(may_decrease.array(), 0.0);
-    const auto slack = (rate > 0).select(reduced.array(), -reduced.array()).max(0.0);
-    const double step_bound = (allowed > 0).select((slack + dtol) / magnitude, kInf).minCoeff();
+    // pass 1: the candidates (allowed to move that way) with their ratios, and the step bound
+    candidates.clear();
+    double step_bound = kInf;
+    for (Eigen::Index j = 0; j < N; ++j) {
+      const double rate = -sense * row_alpha(j);
+      const bool allowed = rate > kPivotTolerance ? may_increase(j) > 0
+                                                  : rate < -kPivotTolerance && may_decrease(j) > 0;
+      if (!allowed) continue;
+      const double magnitude = std::abs(rate);
+      const double slack = std::max(rate > 0 ? reduced(j) : -reduced(j), 0.0);
+      step_bound = std::min(step_bound, (slack + dtol) / magnitude);
+      candidates.push_back({j, slack / magnitude, magnitude});
+    }
+    // pass 2: among the ratios within the bound, the largest |α_rj| (the first one on ties)
     Eigen::Index entering = -1;
-    const double best_pivot =
-        (allowed > 0 && slack / magnitude <= step_bound).select(magnitude, -1.0).maxCoeff(&entering);
+    double best_pivot = -1.0;
+    for (const Candidate& c : candidates)
+      if (c.ratio <= step_bound && c.magnitude > best_pivot) {
+        best_pivot = c.magnitude;
+        entering = c.index;
+      }
     return best_pivot > 0 ? entering : -1;
   }
+  struct Candidate {
+    Eigen::Index index;
+    double ratio, magnitude;
+  };
+  std::vector<Candidate> candidates;  // dual_entering_variable()'s, storage kept between pivots
 
   // The dual simplex from a dual feasible basis (a warm start for other row bounds; `reduced`
   // holds its reduced costs, see dual_feasible()): the basic variable with the largest bound
