@@ -101,43 +101,54 @@ TaskSpace task_space(const Evaluation& e, const std::optional<std::vector<int>>&
 IchmProblem force_polytope_problem(const Evaluation& e, const TaskSpace& task,
                                    const Eigen::Ref<const Eigen::VectorXd>& tau_bias) {
   checks::size("force_polytope_problem", "tau_bias", tau_bias, e.J.cols(), "(the coordinates of J)");
-  return metrics::human::force_polytope_problem(task.J, e.N, e.F_min, e.F_max, tau_bias);
+  const MovingCoordinates m = moving_coordinates(e, task.J);
+  return metrics::human::force_polytope_problem(m.J, m.N, e.F_min, e.F_max, m.reduce(tau_bias));
 }
 
 IchmProblem velocity_polytope_problem(const Evaluation& e, const TaskSpace& task) {
-  return metrics::human::velocity_polytope_problem(task.J, e.N, e.dl_min, e.dl_max);
+  const MovingCoordinates m = moving_coordinates(e, task.J);
+  return metrics::human::velocity_polytope_problem(m.J, m.N, e.dl_min, e.dl_max);
 }
 
 IchmProblem acceleration_polytope_problem(const Evaluation& e, const TaskSpace& task,
                                           const Eigen::Ref<const Eigen::VectorXd>& tau_bias) {
   checks::size("acceleration_polytope_problem", "tau_bias", tau_bias, e.J.cols(), "(the coordinates of J)");
+  const MovingCoordinates m = moving_coordinates(e, task.J);
   IchmProblem p;
-  p.A = e.M;
-  p.B = e.N;
+  p.A = m.M;
+  p.B = m.N;
   p.y_min = e.F_min;
   p.y_max = e.F_max;
-  p.b = -tau_bias;
-  p.P = task.J;
+  p.b = -m.reduce(tau_bias);
+  p.P = m.J;
   return p;
 }
 
 namespace {
 
-CapacityPolytope<IchmReport> force_polytope(const Evaluation& e, const TaskSpace& task,
+// The joint quantities of a set computed in the moving coordinates, back in q.
+CapacityPolytope<IchmReport> lifted(CapacityPolytope<IchmReport> set, const MovingCoordinates& m) {
+  set.inputs.joint_torques = m.lift(set.inputs.joint_torques);
+  set.inputs.joint_velocities = m.lift(set.inputs.joint_velocities);
+  set.inputs.joint_accelerations = m.lift(set.inputs.joint_accelerations);
+  return set;
+}
+
+CapacityPolytope<IchmReport> force_polytope(const Evaluation& e, const TaskSpace& task, const MovingCoordinates& m,
                                             const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
                                             const IchmOptions& options) {
   require_full_rank("force_polytope", e, task);
-  return metrics::human::force_polytope(task.J, e.N, e.F_min, e.F_max, tau_bias, options);
+  return lifted(metrics::human::force_polytope(m.J, m.N, e.F_min, e.F_max, m.reduce(tau_bias), options), m);
 }
 
-Ellipsoid force_ellipsoid(const Evaluation& e, const TaskSpace& task) {
+Ellipsoid force_ellipsoid(const Evaluation& e, const TaskSpace& task, const MovingCoordinates& m) {
   require_full_rank("force_ellipsoid", e, task);
   // A muscle with F_max = 0 (a fibre far from its optimal length) has F = 0 in the set: leave it out
   // (the same set; capacity/'s closed form asks for F_max > 0 to scale by diag(F_max)⁻¹).
   std::vector<Eigen::Index> active;
   for (Eigen::Index i = 0; i < e.F_max.size(); ++i)
     if (e.F_max(i) != 0) active.push_back(i);
-  return metrics::human::force_ellipsoid(task.J, e.N(Eigen::all, active), e.F_max(active));
+  return metrics::human::force_ellipsoid(m.J, m.N(Eigen::all, active), e.F_max(active));
 }
 
 
@@ -167,21 +178,25 @@ HumanCapacity human_capacity(Evaluation evaluation, TaskSpace task, const HumanC
   const Evaluation& e = out.evaluation;
   const TaskSpace& t = out.task;
   out.tau_bias = options.gravity_bias ? e.gravity : Eigen::VectorXd::Zero(n);
+  out.moving = moving_coordinates(e, t.J);
+  const MovingCoordinates& m = out.moving;
   const HumanMetricSwitches& c = options.compute;
   metrics::compute_set(c.force_polytope, "force_polytope", out.force_polytope, out.failures,
-          [&] { return force_polytope(e, t, out.tau_bias, options.force); }, &out.failure_kinds);
-  metrics::compute_set(c.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures,
-          [&] { return metrics::human::velocity_polytope(t.J, e.N, e.dl_min, e.dl_max, options.velocity); }, &out.failure_kinds);
+          [&] { return force_polytope(e, t, m, out.tau_bias, options.force); }, &out.failure_kinds);
+  metrics::compute_set(c.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures, [&] {
+    return lifted(metrics::human::velocity_polytope(m.J, m.N, e.dl_min, e.dl_max, options.velocity), m);
+  }, &out.failure_kinds);
   metrics::compute_set(c.acceleration_polytope, "acceleration_polytope", out.acceleration_polytope, out.failures, [&] {
-    return metrics::human::acceleration_polytope_ichm(t.J, e.N, e.M, e.F_min, e.F_max, out.tau_bias,
-                                                      options.acceleration);
+    return lifted(metrics::human::acceleration_polytope_ichm(m.J, m.N, m.M, e.F_min, e.F_max, m.reduce(out.tau_bias),
+                                                             options.acceleration),
+                  m);
   }, &out.failure_kinds);
   metrics::compute_set(c.force_ellipsoid, "force_ellipsoid", out.force_ellipsoid, out.failures,
-          [&] { return force_ellipsoid(e, t); }, &out.failure_kinds);
+          [&] { return force_ellipsoid(e, t, m); }, &out.failure_kinds);
   metrics::compute_set(c.velocity_ellipsoid, "velocity_ellipsoid", out.velocity_ellipsoid, out.failures,
-          [&] { return metrics::human::velocity_ellipsoid(t.J, e.N, e.dl_max); }, &out.failure_kinds);
+          [&] { return metrics::human::velocity_ellipsoid(m.J, m.N, e.dl_max); }, &out.failure_kinds);
   metrics::compute_set(c.acceleration_ellipsoid, "acceleration_ellipsoid", out.acceleration_ellipsoid, out.failures,
-          [&] { return metrics::human::acceleration_ellipsoid(t.J, e.N, e.M, e.F_max); }, &out.failure_kinds);
+          [&] { return metrics::human::acceleration_ellipsoid(m.J, m.N, m.M, e.F_max); }, &out.failure_kinds);
   return out;
 }
 

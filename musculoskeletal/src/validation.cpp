@@ -12,6 +12,7 @@
 #include "capkit/capacity/geometry/hausdorff_distance.hpp"
 #include "capkit/capacity/metrics/human_metrics.hpp"
 #include "capkit/capacity/metrics/human_metrics_ichm.hpp"
+#include "capkit/multibody/kinematics.hpp"
 
 namespace capkit::musculoskeletal {
 namespace {
@@ -81,7 +82,8 @@ std::vector<ValidationCheck> cross_algorithm(const Evaluation& ev, const TaskSpa
   std::vector<ValidationCheck> out;
   const char* acceleration = "acceleration polytope ICHM vs HPSM";
   try {
-    const Polytope exact = metrics::human::acceleration_polytope(task.J, ev.N, ev.M, ev.F_min, ev.F_max).polytope;
+    const MovingCoordinates m = moving_coordinates(ev, task.J);
+    const Polytope exact = metrics::human::acceleration_polytope(m.J, m.N, m.M, ev.F_min, ev.F_max).polytope;
     out.push_back(agreement(acceleration, posture, exact,
                             acceleration_polytope_problem(ev, task, Eigen::VectorXd::Zero(ev.q.size())),
                             options.cross_algorithm_tolerance, "m/s^2"));
@@ -192,20 +194,62 @@ ValidationCheck check_gravity_torques(const Evaluator& evaluator, const Evaluati
   return c;
 }
 
-ValidationCheck check_mass_matrix(const Evaluation& ev) {
+ValidationCheck check_mass_matrix(const Evaluator& evaluator, const Evaluation& ev) {
   ValidationCheck c{"mass matrix", ""};
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (ev.M + ev.M.transpose()), Eigen::EigenvaluesOnly);
-  const double largest = eig.eigenvalues().size() ? eig.eigenvalues().maxCoeff() : 0.0;
-  c.figure = largest > 0 ? eig.eigenvalues().minCoeff() / largest : 0.0;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (ev.M + ev.M.transpose()));
+  const Eigen::VectorXd& lambda = eig.eigenvalues();
+  const double largest = lambda.size() ? lambda.maxCoeff() : 0.0;
+  c.figure = largest > 0 ? lambda.minCoeff() / largest : 0.0;
   c.threshold = 1e-12;
   try {
     (void)checks::inertia("mass matrix", "M", ev.M, ev.M.rows());
-    c.detail = "M symmetric positive definite (Cholesky); eigenvalues from " + number(eig.eigenvalues().minCoeff()) +
-               " to " + number(largest) + " kg m^2 (figure: their ratio, above the threshold)";
+    c.detail = "M symmetric positive definite (Cholesky); eigenvalues from " + number(lambda.minCoeff()) + " to " +
+               number(largest) + " kg m^2 (figure: their ratio, above the threshold)";
+    return c;
   } catch (const std::exception& e) {
     c.passed = false;
     c.detail = e.what();
   }
+  const Eigen::Index n = ev.M.rows();
+  Eigen::Index null = 0;
+  while (null < n && lambda(null) <= 1e-10 * largest) ++null;
+  if (null == 0 || null == n || (ev.M - ev.M.transpose()).cwiseAbs().maxCoeff() > 1e-9 * ev.M.cwiseAbs().maxCoeff())
+    return c;  // not symmetric, zero, or singular beyond its null space: as checks::inertia says
+  // M's null directions: a coordinate singularity if they move no body, else bodies without inertia.
+  const Eigen::MatrixXd V0 = eig.eigenvectors().leftCols(null);
+  multibody::Workspace workspace(evaluator);
+  const multibody::Kinematics& k = multibody::kinematics(evaluator, workspace, ev.q);
+  double scale = 0, moved = 0;
+  int mover = 0;
+  for (int b = 1; b < k.bodies(); ++b) {
+    scale = std::max(scale, k.jacobian(b).norm());
+    const double motion = (k.jacobian(b) * V0).norm();
+    if (motion > moved) moved = motion, mover = b;
+  }
+  std::string directions;
+  for (Eigen::Index j = 0; j < null; ++j) {
+    directions += j ? "; (" : "(";
+    bool first = true;
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (std::abs(V0(i, j)) > 1e-6) {
+        directions += (first ? "" : ", ") + evaluator.coordinate_names()[static_cast<std::size_t>(i)] + " " + number(V0(i, j));
+        first = false;
+      }
+    directions += ")";
+  }
+  if (moved > 1e-9 * scale) {
+    c.detail += "; M is singular along " + directions + ", which moves body '" +
+                evaluator.model().bodies[static_cast<std::size_t>(mover - 1)].name +
+                "': a body that moves without inertia (a broken model)";
+    return c;
+  }
+  c.passed = true;
+  c.reported_only = true;
+  c.figure = lambda(null) / largest;
+  c.detail = "a coordinate singularity: M is singular along " + std::to_string(null) + " direction(s) of q that move no "
+             "body, " + directions + " (e.g. two coordinates rotating about one axis at this posture); the sets are "
+             "computed in the other directions (moving_coordinates.hpp), where M is positive definite: eigenvalues "
+             "from " + number(lambda(null)) + " to " + number(largest) + " kg m^2 (figure: their ratio)";
   return c;
 }
 
@@ -233,7 +277,7 @@ std::vector<ValidationCheck> validate_posture(const Evaluator& evaluator, const 
   evaluator.check_posture("validate_posture", q);
   const HumanCapacity h = human_capacity(evaluator, q, end_effector, options.capacity);
   const Evaluation& ev = h.evaluation;
-  std::vector<ValidationCheck> out{posture_in_range(evaluator, posture, q), check_mass_matrix(ev),
+  std::vector<ValidationCheck> out{posture_in_range(evaluator, posture, q), check_mass_matrix(evaluator, ev),
                                    check_gravity_torques(evaluator, ev, options), check_moment_arms(evaluator, ev, options)};
   const HumanCapacityOptions& o = options.capacity;
   const auto support = [&](const char* name, const auto& set, const auto& problem, double tolerance, const char* unit) {

@@ -103,13 +103,23 @@ TEST(ValidateCommand, PlanarArmPassesAtItsNamedPostures) {
   EXPECT_TRUE(std::filesystem::exists(dir / "arm_horizontal_elbow_90.svg"));
 }
 
-TEST(ValidateCommand, SevenDofArmPasses) {
+// At every named posture, two of them at shoulder elevation 0 (the gimbal singularity, where the
+// mass matrix is singular along elv_angle: reported, not failed; the sets computed in the moving
+// coordinates).
+TEST(ValidateCommand, SevenDofArmPassesAtItsNamedPostures) {
   const auto dir = fresh("7dof");
-  const Outcome o = validate({"--model", kArm, "--posture", "reference", "--support-directions", "6", "--out", dir.string()});
+  const Outcome o = validate({"--model", kArm, "--support-directions", "6", "--out", dir.string()});
   EXPECT_EQ(o.code, 0) << o.out << o.err;
   const nlohmann::json r = report(dir);
   expect_report_shape(r);
   EXPECT_TRUE(failing(r).empty()) << o.out;
+  std::set<std::string> postures, reported;
+  for (const nlohmann::json& c : r["checks"]) {
+    if (c["posture"].is_string()) postures.insert(c["posture"].get<std::string>());
+    if (c["name"] == "mass matrix" && c["reported_only"].get<bool>()) reported.insert(c["posture"].get<std::string>());
+  }
+  EXPECT_EQ(postures, (std::set<std::string>{"reference", "arm_at_side_elbow_90", "anatomical"}));
+  EXPECT_EQ(reported, (std::set<std::string>{"arm_at_side_elbow_90", "anatomical"}));
 }
 
 TEST(ValidateCommand, BrokenModelFailsNamingItsChecks) {

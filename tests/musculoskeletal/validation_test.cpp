@@ -5,6 +5,7 @@
 
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/human_capacity.hpp"
+#include "capkit/musculoskeletal/model_file.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/musculoskeletal/validation.hpp"
 #include "evaluator_test_util.hpp"
@@ -48,13 +49,28 @@ TEST_F(Validation, GravityTorquesOfTheWrongSignFail) {
 }
 
 TEST_F(Validation, MassMatrixMustBePositiveDefinite) {
-  EXPECT_TRUE(cm::check_mass_matrix(ev).passed);
+  EXPECT_TRUE(cm::check_mass_matrix(evaluator, ev).passed);
   cm::Evaluation wrong = ev;
   wrong.M.row(0).setZero();
   wrong.M.col(0).setZero();
-  const cm::ValidationCheck check = cm::check_mass_matrix(wrong);
+  const cm::ValidationCheck check = cm::check_mass_matrix(evaluator, wrong);
   EXPECT_FALSE(check.passed);
   EXPECT_NE(check.detail.find("is not positive definite"), std::string::npos) << check.detail;
+  EXPECT_NE(check.detail.find("which moves body"), std::string::npos) << check.detail;
+}
+
+// The 7-DOF arm at shoulder elevation 0: M is singular along elv_angle, which moves no body there (a
+// coordinate singularity): reported, not failed (validate_command_test: every check at the model's
+// named postures passes).
+TEST(ValidationAtASingularity, ACoordinateSingularityIsReportedNotFailed) {
+  const cm::Evaluator arm(cm::load_model(capkit::testing::source_dir() / "data/models/upper_limb_7dof.yaml"));
+  const cm::Evaluation at_side = cm::evaluate(arm, arm.posture("arm_at_side_elbow_90"), {"hand_point"});
+  const cm::ValidationCheck mass = cm::check_mass_matrix(arm, at_side);
+  EXPECT_TRUE(mass.passed) << mass.detail;
+  EXPECT_TRUE(mass.reported_only);
+  EXPECT_NE(mass.detail.find("a coordinate singularity: M is singular along 1 direction(s) of q that move no body, (elv_angle"),
+            std::string::npos) << mass.detail;
+  EXPECT_GT(mass.figure, 1e-6);  // λ_min / λ_max over the other directions
 }
 
 // The force polytope against Ipopt: as computed it passes; 1.2 times larger it sticks out of the set;

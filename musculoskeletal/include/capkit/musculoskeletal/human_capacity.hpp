@@ -24,6 +24,12 @@
 /// force set is a prism unbounded along z; the automatic task space drops such rows (task_space).
 /// A rank-deficient J_t otherwise (a singular posture) makes the force sets unbounded: they throw
 /// UnboundedSet naming the posture, the rank and a force direction that costs no joint torque.
+///
+/// Coordinate singularities: where some direction of q moves nothing (M v = 0, J_t v = 0, Nᵀ v = 0,
+/// gᵀ v = 0: the 7-DOF arm at shoulder elevation 0), every set is computed in the coordinates that
+/// move something (moving_coordinates.hpp) — the same sets, M⁻¹ and N's rank taken there — and the
+/// joint quantities at the vertices are given back in q (HumanCapacity::moving says which
+/// directions were left out). The *_polytope_problem functions pose the same reduced problems.
 
 #include <Eigen/Core>
 #include <optional>
@@ -34,6 +40,7 @@
 #include "capkit/capacity/metrics/set_failures.hpp"
 #include "capkit/capacity/algorithms/ichm.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
+#include "capkit/musculoskeletal/moving_coordinates.hpp"
 
 namespace capkit::musculoskeletal {
 
@@ -73,6 +80,8 @@ struct HumanCapacity {
   Evaluation evaluation;    ///< J, N, M, gravity, bounds at the posture
   TaskSpace task;           ///< the axes of every set below
   Eigen::VectorXd tau_bias; ///< n
+  /// The coordinate directions the sets were computed in (moving.idle: those left out, usually none).
+  MovingCoordinates moving;
   /// inputs: the muscle forces F and joint torques N F at each vertex
   std::optional<CapacityPolytope<IchmReport>> force_polytope;
   /// inputs: the joint velocities q̇ and muscle velocities l̇ = −Nᵀ q̇ at each vertex

@@ -5,7 +5,9 @@
 /// `capkit validate` runs and reports).
 ///
 /// At each posture q (n independent coordinates, L muscles, hand point `end_effector`):
-///  - "mass matrix": M symmetric positive definite (capkit::checks::inertia); figure λ_min/λ_max.
+///  - "mass matrix": M symmetric positive definite (capkit::checks::inertia); figure λ_min/λ_max. A
+///    coordinate singularity (M singular along directions that move no body: the 7-DOF arm at
+///    shoulder elevation 0) is reported, not failed; figure λ_min/λ_max over the other directions.
 ///  - "gravity torques": g(q) = ∂V/∂q (the holding torque, evaluator.hpp) against central finite
 ///    differences of the potential energy V; figure ‖g − ∂V/∂q_FD‖ / max(‖g‖, m_tot·|g|·1 m).
 ///  - "moment arms": N = −(∂l/∂q)ᵀ against central finite differences of the muscle lengths;
@@ -95,8 +97,11 @@ struct ModelValidation {
 /// evaluation.gravity against central differences of multibody::potential_energy(evaluator, ·).
 [[nodiscard]] ValidationCheck check_gravity_torques(const Evaluator& evaluator, const Evaluation& evaluation,
                                                     const ValidationOptions& options = {});
-/// evaluation.M symmetric positive definite.
-[[nodiscard]] ValidationCheck check_mass_matrix(const Evaluation& evaluation);
+/// evaluation.M symmetric positive definite; or, reported and not failed, singular only along
+/// directions of q that move no body of the model at evaluation.q (a coordinate singularity, where
+/// the sets are computed in the moving coordinates, moving_coordinates.hpp). Singular along a
+/// direction that moves a body (a body without mass or inertia) fails, naming the body.
+[[nodiscard]] ValidationCheck check_mass_matrix(const Evaluator& evaluator, const Evaluation& evaluation);
 /// `polytope` against `constraints` by capkit::check_support, passing when every facet gap is at
 /// most `tolerance` (+ 1e-6 × extent) and the polytope lies inside the set.
 [[nodiscard]] ValidationCheck check_polytope_support(const std::string& set, const IchmProblem& constraints,
