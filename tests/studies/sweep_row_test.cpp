@@ -7,6 +7,7 @@
 
 #include "capkit/capacity/geometry/chebyshev_ball.hpp"
 #include "capkit/capacity/geometry/volume.hpp"
+#include "capkit/capacity/lp/bounded_simplex.hpp"
 #include "capkit/capacity/metrics/cooperation.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "error_message.hpp"
@@ -132,4 +133,60 @@ TEST(SweepRow, OptionsAreChecked) {
             std::string::npos);
   EXPECT_EQ(capkit::testing::message_of([] { (void)cs::sweep_set("torque"); }),
             "sweep_set: argument 'name' is 'torque', expected force, velocity or acceleration");
+}
+
+// The bundled grid (data/datasets/upper_limb_7dof_grid.csv, 441 postures, 21 of them at shoulder
+// elevation 0: the gimbal singularity, where the sets are computed in the moving coordinates) has
+// no failed rows but the documented infeasible ones (the arm raised high with the elbow straight
+// cannot be held against gravity); every force polytope computed is 3-D with a ball inside.
+TEST(SweepRow, TheBundledGridHasNoErrorRows) {
+  const cs::Sweep sweep(bundled("upper_limb_7dof.yaml"), force_at(5));
+  const cs::PostureSet grid = cs::read_postures(
+      capkit::testing::source_dir() / "data/datasets/upper_limb_7dof_grid.csv", sweep.evaluator());
+  ASSERT_EQ(grid.postures.size(), 441u);
+  cm::Workspace workspace(sweep.evaluator());
+  int ok = 0, infeasible = 0;
+  for (const cs::Posture& p : grid.postures) {
+    const cs::SweepRow row = sweep.row(workspace, p);
+    if (row.status == cs::PostureStatus::infeasible) {
+      ++infeasible;
+      EXPECT_GE(p.q(1), 1.5) << p.label << ": " << row.message;  // shoulder elevation ≥ 86°
+      continue;
+    }
+    ASSERT_EQ(row.status, cs::PostureStatus::ok) << p.label << ": " << row.message;
+    ++ok;
+    EXPECT_GT(row.sets[0].volume, 0) << p.label;
+    EXPECT_GT(row.sets[0].chebyshev_radius, 0) << p.label;
+    EXPECT_GT(row.sets[0].ellipsoid_isotropy, 0) << p.label;
+  }
+  EXPECT_EQ(ok + infeasible, 441);
+  EXPECT_LE(infeasible, 12);
+}
+
+// The arm at the side (shoulder elevation and elbow flexion 0): a large force polytope whose
+// Chebyshev-ball LP CLP once answered with radius 0 ("optimal" after 0 iterations for its scaled
+// problem, a facet normal holding a 3e-18 component). Oracle: capkit's own simplex on the same LP.
+TEST(SweepRow, TheChebyshevRadiusAtTheArmsSideIsTheLargestBallInside) {
+  const cs::Sweep sweep(bundled("upper_limb_7dof.yaml"), force_at(5));
+  cm::Workspace workspace(sweep.evaluator());
+  Eigen::VectorXd q = sweep.evaluator().posture("reference");
+  q(1) = q(3) = 0;  // sh000_el000 of the grid
+  const cs::SweepRow row = sweep.row(workspace, {"sh000_el000", q});
+  ASSERT_EQ(row.status, cs::PostureStatus::ok) << row.message;
+  const cm::HumanCapacity h = cm::human_capacity(sweep.evaluator(), q, {"hand_point"}, sweep.options().capacity);
+  const capkit::Polytope& P = h.force_polytope->polytope;
+  const Eigen::Index m = P.H().rows();
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::MatrixXd A(m, 4);
+  A << P.H(), Eigen::VectorXd::Ones(m);  // H c + r <= d (unit rows), r >= 0: maximise r
+  Eigen::Vector4d lower = Eigen::Vector4d::Constant(-inf);
+  lower(3) = 0;
+  capkit::BoundedSimplex simplex(
+      capkit::LinearProgram(A, Eigen::VectorXd::Constant(m, -inf), P.d(), lower, Eigen::Vector4d::Constant(inf)));
+  const capkit::LpResult exact = simplex.maximize(Eigen::Vector4d::Unit(3));
+  ASSERT_TRUE(exact.optimal()) << exact.message;
+  EXPECT_GT(exact.objective, 50.0);  // N: the vertex centroid alone is 57 N inside every facet
+  EXPECT_NEAR(row.sets[0].chebyshev_radius, exact.objective, 1e-6 * exact.objective);
+  const capkit::ChebyshevBall ball = capkit::chebyshev_ball(P);
+  EXPECT_GE((P.d() - P.H() * ball.center).minCoeff(), ball.radius * (1 - 1e-9));  // inside
 }

@@ -173,6 +173,19 @@ struct ClpSolver::Impl {
       iterations += model.numberIterations();
       if (primal_status == 0 || primal_status == 2) status = primal_status;
     }
+    if (status == 0 && model.secondaryStatus() >= 2 && model.secondaryStatus() <= 4) {
+      // "Optimal" for CLP's internally scaled problem only: the unscaled one still has primal or
+      // dual infeasibilities (secondary status 2–4). It happens when CLP's geometric scaling is
+      // thrown off by entries near roundoff (a facet normal with a 3e-18 component made the
+      // Chebyshev-ball LP stop at x = 0 after 0 iterations). Finish with the primal simplex on the
+      // unscaled problem from where it stopped; an answer still not optimal is not trusted.
+      const int scaling = model.scalingFlag();
+      model.scaling(0);
+      status = run(true);
+      iterations += model.numberIterations();
+      if (status == 0 && model.secondaryStatus() >= 2 && model.secondaryStatus() <= 4) status = 4;
+      model.scaling(scaling);
+    }
     if (status == 2 && model.numberPrimalInfeasibilities() > 0) {
       // Dual infeasible without a feasible point: decide feasibility with a zero objective.
       const Eigen::VectorXd zero = Eigen::VectorXd::Zero(objective.size());
