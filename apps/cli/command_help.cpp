@@ -118,12 +118,21 @@ const Help kHelp[] = {
      "                      translational ones are in m)\n"},
     {"validate",
      "  --model FILE.yaml       the musculoskeletal model; required\n"
-     "  --postures FILE.csv     postures to check (the posture CSV of capkit sweep, rad or m)\n"
+     "  --postures FILE         postures to check: the posture CSV of capkit sweep (rad or m), or a\n"
+     "                          motion (.mot, .sto: one posture per frame)\n"
      "  --posture NAME          a named posture to check (repeatable); without these two: every\n"
      "                          named posture of the model\n"
      "  --frame NAME            end-effector body, frame or marker (default: the model's end_effector)\n"
+     "  --task-axes x,y,z       the sets' task axes (default: every axis the hand moves along)\n"
      "  --support-directions N  Ipopt support checks: N random directions (seed 1) and up to N facet\n"
-     "                          normals per polytope, 1 <= N <= 10000 (default 24)\n"
+     "                          normals per polytope, 1 <= N <= 10000 (default 24)\n"     "  --opensim-results DIR   also check OpenSim's static-optimisation forces x our moment arms\n"
+     "                          against its inverse-dynamics moments along the --postures motion, per\n"
+     "                          coordinate: max difference <= 2 % of the peak moment. DIR holds\n"
+     "                          <model>_StaticOptimization_force.sto (N) and <model>_InverseDynamics.sto\n"
+     "                          (N m or N)\n"
+     "  --opensim-forces FILE   the force file by name (relative: inside DIR)\n"
+     "  --opensim-inverse-dynamics FILE  the inverse-dynamics file by name (relative: inside DIR)\n"
+     "  --lowpass HZ            low-pass filter the motion first, as OpenSim's tools did (Hz; arm26: 6)\n"
      "  --out DIR               writes DIR/report.json, DIR/report.md and DIR/<posture>.svg; the exit\n"
      "                          code is 1 when a check fails (docs/model-validation.md); required\n"},
     {"sweep-merge",

@@ -51,8 +51,8 @@ const Command kCommands[] = {
     {"sweep-merge", "sweep-merge OUT.csv SHARD.csv...",
      "join the shards of a sweep (--shard K/N) into the output one machine would have written", &sweep_merge},
     {"validate",
-     "validate --model FILE.yaml [--postures FILE.csv] [--posture NAME]... [--frame NAME] "
-     "[--support-directions N] --out DIR",
+     "validate --model FILE.yaml [--postures FILE.csv|.mot] [--posture NAME]... [--frame NAME] [--task-axes x,y,z] "
+     "[--support-directions N] [--opensim-results DIR [--lowpass HZ]] --out DIR",
      "check a model at its postures (Ipopt support of the polytopes, moment arms and gravity by finite "
      "differences, ICHM vs HPSM, model sanity) -> DIR/report.json, DIR/report.md; exit 1 when a check fails",
      &validate},

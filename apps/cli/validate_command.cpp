@@ -1,9 +1,11 @@
-// `capkit validate --model FILE.yaml [--postures FILE.csv] [--posture NAME]... [--frame NAME]
-// [--support-directions N] --out DIR`: runs the model's validation (capkit/musculoskeletal/
+// `capkit validate --model FILE.yaml [--postures FILE.csv|.mot|.sto] [--posture NAME]... [--frame NAME]
+// [--task-axes x,y,z] [--support-directions N] [--opensim-results DIR [--opensim-forces FILE] [--opensim-inverse-dynamics
+// FILE] [--lowpass HZ]] --out DIR`: runs the model's validation (capkit/musculoskeletal/
 // validation.hpp) at every posture — the --postures file (studies/posture_set.hpp, as `capkit sweep`
 // reads it) and the --posture
 // names, or by default every named posture of the model (its default posture when it has none) —
-// and writes
+// with --opensim-results also OpenSim's static-optimisation forces × our moment arms against its
+// inverse dynamics along the --postures motion (musculoskeletal/opensim_results.hpp), and writes
 //   DIR/report.json  {"format": "capkit-validation/1", "model": {"file", "name"}, "passed",
 //                     "checks": [{"name", "posture", "passed", "reported_only", "figure",
 //                     "threshold", "unit", "detail"}...]} (a figure without value is null)
@@ -15,6 +17,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -24,7 +27,9 @@
 #include "cli/picture_output.hpp"
 #include "cli/atomic_file.hpp"
 #include "studies/posture_set.hpp"
+#include "capkit/multibody/motion_kinematics.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
+#include "capkit/musculoskeletal/opensim_results.hpp"
 #include "capkit/musculoskeletal/validation.hpp"
 
 namespace capkit::cli {
@@ -38,6 +43,13 @@ struct Arguments {
   std::vector<std::string> names;
   std::string frame;
   msk::ValidationOptions options;
+  std::filesystem::path opensim_results;  ///< --opensim-results DIR
+  msk::OpenSimResultFiles opensim_files;  ///< --opensim-forces, --opensim-inverse-dynamics
+  std::optional<double> lowpass;          ///< --lowpass HZ, the motion's filter for the OpenSim check
+  [[nodiscard]] bool opensim() const {
+    return !opensim_results.empty() || !opensim_files.static_optimization_forces.empty() ||
+           !opensim_files.inverse_dynamics.empty();
+  }
 };
 
 Arguments parse(const std::vector<std::string>& args) {
@@ -47,8 +59,15 @@ Arguments parse(const std::vector<std::string>& args) {
     else if (key == "--postures") a.postures = value;
     else if (key == "--posture") a.names.push_back(value);
     else if (key == "--frame") a.frame = value;
+    else if (key == "--task-axes") a.options.capacity.task_axes = parse_task_axes(value);
     else if (key == "--out") a.out = value;
-    else if (key == "--support-directions") {
+    else if (key == "--opensim-results") a.opensim_results = value;
+    else if (key == "--opensim-forces") a.opensim_files.static_optimization_forces = value;
+    else if (key == "--opensim-inverse-dynamics") a.opensim_files.inverse_dynamics = value;
+    else if (key == "--lowpass") {
+      a.lowpass = parse_vector(key, value, 1)(0);
+      if (!(*a.lowpass > 0.0)) throw UsageError("--lowpass: expected a cut-off frequency > 0 Hz");
+    } else if (key == "--support-directions") {
       const Eigen::VectorXd n = parse_vector(key, value, 1);
       if (!(n(0) >= 1) || n(0) != std::floor(n(0)) || n(0) > 10000)
         throw UsageError("--support-directions takes a whole number from 1 to 10000");
@@ -62,6 +81,10 @@ Arguments parse(const std::vector<std::string>& args) {
   const std::string ext = a.model.extension().string();
   if (ext != ".yaml" && ext != ".yml" && ext != ".osim")
     throw UsageError("--model '" + a.model.string() + "': validate takes a musculoskeletal model (.yaml or .osim)");
+  const std::string motion = a.postures.extension().string();
+  if (a.opensim() && motion != ".mot" && motion != ".sto")
+    throw UsageError("--opensim-results: give the motion of OpenSim's results as --postures FILE.mot (or .sto)");
+  if (a.lowpass && !a.opensim()) throw UsageError("--lowpass filters the motion of the OpenSim check: give --opensim-results");
   return a;
 }
 
@@ -75,6 +98,22 @@ std::vector<std::pair<std::string, Eigen::VectorXd>> postures(const Arguments& a
     if (out.empty()) out.emplace_back("default", evaluator.default_posture());
   }
   return out;
+}
+
+// The motion (filtered with --lowpass) and OpenSim's results, read before any check runs.
+struct OpenSimInputs {
+  multibody::MotionKinematics motion;
+  msk::OpenSimResults results;
+};
+
+std::optional<OpenSimInputs> opensim_inputs(const Arguments& a, const msk::Evaluator& evaluator) {
+  if (!a.opensim()) return std::nullopt;
+  const msk::OpenSimResultFiles files = msk::opensim_result_files(a.opensim_results, evaluator.model().name, a.opensim_files);
+  multibody::MotionKinematicsOptions filter;
+  filter.lowpass = a.lowpass.has_value();
+  if (a.lowpass) filter.filter.cutoff = *a.lowpass;
+  return OpenSimInputs{multibody::motion_kinematics(multibody::read_motion(a.postures, evaluator.model()), filter),
+                       msk::read_opensim_results(files)};
 }
 
 json value(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
@@ -120,11 +159,17 @@ int validate(const std::vector<std::string>& args) {
   const std::vector<std::pair<std::string, Eigen::VectorXd>> chosen = postures(a, evaluator);
   const std::string frame = a.frame.empty() ? evaluator.model().end_effector : a.frame;
   if (frame.empty()) throw UsageError("model '" + evaluator.model().name + "' names no end_effector: give --frame");
-  const msk::ModelValidation v = msk::validate(evaluator, chosen, {frame}, a.options);
+  const std::optional<OpenSimInputs> opensim = opensim_inputs(a, evaluator);
+  msk::ModelValidation v = msk::validate(evaluator, chosen, {frame}, a.options);
+  if (opensim)
+    for (msk::ValidationCheck& c : msk::check_opensim_moments(evaluator, opensim->motion.time, opensim->motion.q,
+                                                              opensim->results))
+      v.checks.push_back(std::move(c));
 
   std::filesystem::create_directories(a.out);
   std::vector<std::pair<std::string, std::string>> pictures;
   msk::HumanCapacityOptions force_only;
+  force_only.task_axes = a.options.capacity.task_axes;
   force_only.compute = {true, false, false, true, false, false};
   for (const auto& [name, q] : chosen) {
     const HumanPosture posture{q, name, frame};

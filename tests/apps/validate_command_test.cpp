@@ -1,15 +1,20 @@
 // `capkit validate`: passes on the bundled models (exit 0) and fails on a model broken on purpose
 // (tests/apps/data/broken_arm.yaml: a numerically singular mass matrix, a muscle that crosses no
 // coordinate) with the failing checks named (exit 1); report.json has the documented shape,
-// report.md the table and the pictures; --postures tables and their errors.
+// report.md the table and the pictures; --postures tables and their errors; with --opensim-results,
+// OpenSim's arm26 results pass and a tampered copy of them fails (../shared, skipped when absent).
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
+#include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
+#include "capkit/multibody/storage.hpp"
 #include "cli/command.hpp"
 #include "shared_data.hpp"
 
@@ -165,6 +170,97 @@ TEST(ValidateCommand, PostureTablesAndTheirErrors) {
   const Outcome usage = validate({"--model", kPlanar});
   EXPECT_EQ(usage.code, 2);
   EXPECT_NE(usage.err.find("--out is required"), std::string::npos);
+}
+
+// OpenSim's arm26 results along its motion (6 Hz, as OpenSim's setup): OpenSim's static-optimisation
+// forces x our moment arms give its inverse-dynamics moments within 2 % of each coordinate's peak.
+// The hand point: the radius' styloid marker; the task space x, y (the arm moves in a tilted plane,
+// so in x, y, z its force set is unbounded).
+struct Arm26Files {
+  std::filesystem::path model, motion, results;
+};
+#define ARM26_FILES_OR_SKIP(var)                                                     \
+  CAPKIT_SHARED_FILE_OR_SKIP(var##_model, "models/arm26/arm26.osim");                \
+  CAPKIT_SHARED_FILE_OR_SKIP(var##_results, "datasets/arm26_elbow_flex");            \
+  const Arm26Files var{var##_model, var##_results / "arm26_InverseKinematics.mot", var##_results}
+
+std::vector<std::string> arm26_arguments(const Arm26Files& f, const std::filesystem::path& results,
+                                         const std::filesystem::path& out) {
+  return {"--model", f.model.string(), "--frame", "r_radius_styloid", "--task-axes", "x,y", "--postures", f.motion.string(),
+          "--opensim-results", results.string(), "--lowpass", "6", "--support-directions", "2", "--out", out.string()};
+}
+
+std::map<std::string, double> opensim_figures(const nlohmann::json& r) {
+  std::map<std::string, double> figures;
+  for (const nlohmann::json& c : r["checks"])
+    if (c["name"].get<std::string>().rfind("OpenSim moments ", 0) == 0) {
+      EXPECT_TRUE(c["posture"].is_null());
+      EXPECT_EQ(c["unit"], "%");
+      EXPECT_EQ(c["threshold"], 2.0);
+      figures[c["name"].get<std::string>()] = c["figure"].get<double>();
+    }
+  return figures;
+}
+
+TEST(ValidateCommand, OpenSimsArm26ResultsAgreeWithOurMomentArms) {
+  ARM26_FILES_OR_SKIP(arm26);
+  const auto dir = fresh("arm26");
+  const Outcome o = validate(arm26_arguments(arm26, arm26.results, dir));
+  const nlohmann::json r = report(dir);
+  expect_report_shape(r);
+  const std::map<std::string, double> figures = opensim_figures(r);
+  ASSERT_EQ(figures.size(), 2u) << o.out;
+  for (const auto& [name, figure] : figures) {
+    EXPECT_LT(figure, 2.0) << name;
+    std::cout << "arm26 " << name << ": " << figure << " % of the peak moment\n";
+  }
+  // The one finding: OpenSim's inverse kinematics starts the elbow 0.054 deg beyond its range.
+  EXPECT_EQ(failing(r), (std::set<std::string>{"posture in range [0]"})) << o.out;
+  EXPECT_EQ(o.code, 1) << o.out << o.err;
+  std::ifstream md(dir / "report.md");
+  std::stringstream text;
+  text << md.rdbuf();
+  EXPECT_NE(text.str().find("| OpenSim moments r_elbow_flex | (model) | passed |"), std::string::npos);
+}
+
+TEST(ValidateCommand, TamperedOpenSimResultsFailAndBadFilesAreOneErrorLine) {
+  ARM26_FILES_OR_SKIP(arm26);
+  const auto dir = fresh("arm26_tampered");
+  const std::filesystem::path copy = dir / "results";
+  std::filesystem::create_directories(copy);
+  for (const char* file : {"arm26_StaticOptimization_force.sto", "arm26_InverseDynamics.sto"})
+    std::filesystem::copy_file(arm26.results / file, copy / file);
+  // The biceps' long head twice as strong as OpenSim found it: N F no longer gives the moments.
+  capkit::multibody::Storage forces = capkit::multibody::read_storage(copy / "arm26_StaticOptimization_force.sto");
+  forces.data.col(forces.column("BIClong")) *= 2.0;
+  capkit::multibody::write_storage(copy / "arm26_StaticOptimization_force.sto", forces);
+  const Outcome o = validate(arm26_arguments(arm26, copy, dir / "out"));
+  EXPECT_EQ(o.code, 1) << o.out << o.err;
+  const std::set<std::string> failed = failing(report(dir / "out"));
+  EXPECT_EQ(failed.count("OpenSim moments r_elbow_flex"), 1u) << o.out;
+  EXPECT_EQ(failed.count("OpenSim moments r_shoulder_elev"), 1u) << o.out;  // the long head crosses both
+  EXPECT_NE(o.err.find("'OpenSim moments r_elbow_flex'"), std::string::npos) << o.err;
+  EXPECT_GT(opensim_figures(report(dir / "out")).at("OpenSim moments r_elbow_flex"), 10.0);
+
+  // A missing file, a malformed one: one line naming it, exit 1, nothing written.
+  std::filesystem::remove(copy / "arm26_InverseDynamics.sto");
+  const Outcome missing = validate(arm26_arguments(arm26, copy, dir / "missing"));
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_EQ(missing.err, "capkit validate: error: opensim_result_files: " + (copy / "arm26_InverseDynamics.sto").string() +
+                             ": no such file (OpenSim's inverse-dynamics moments, expected under OpenSim's name "
+                             "<model>_InverseDynamics.sto)\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "missing"));
+  std::ofstream(copy / "arm26_InverseDynamics.sto") << "Inverse Dynamics\nversion=1\nendheader\ntime\tr_elbow_flex_moment\n0 abc\n";
+  const Outcome malformed = validate(arm26_arguments(arm26, copy, dir / "malformed"));
+  EXPECT_EQ(malformed.code, 1);
+  EXPECT_EQ(std::count(malformed.err.begin(), malformed.err.end(), '\n'), 1) << malformed.err;
+  EXPECT_NE(malformed.err.find((copy / "arm26_InverseDynamics.sto").string() + ":5:"), std::string::npos) << malformed.err;
+
+  // The results need a motion.
+  const Outcome usage = validate({"--model", arm26.model.string(), "--opensim-results", copy.string(), "--out",
+                                  (dir / "usage").string()});
+  EXPECT_EQ(usage.code, 2);
+  EXPECT_NE(usage.err.find("give the motion of OpenSim's results as --postures FILE.mot"), std::string::npos) << usage.err;
 }
 
 }  // namespace

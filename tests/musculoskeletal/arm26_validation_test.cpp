@@ -13,10 +13,10 @@
 #include <iostream>
 
 #include "capkit/multibody/inverse_dynamics.hpp"
-#include "capkit/multibody/storage.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/model_file.hpp"
 #include "capkit/musculoskeletal/muscle_analysis.hpp"
+#include "capkit/musculoskeletal/opensim_results.hpp"
 #include "capkit/musculoskeletal/static_optimization.hpp"
 #include "shared_data.hpp"
 
@@ -27,7 +27,7 @@ struct Arm26 {
   Evaluator evaluator;
   multibody::Motion motion;
   multibody::MotionKinematics filtered;  // 6 Hz, as OpenSim's setup files
-  multibody::Storage id, so_force;       // OpenSim's results
+  OpenSimResults opensim;                // OpenSim's results
 };
 
 Arm26 load(const std::filesystem::path& model, const std::filesystem::path& data) {
@@ -37,33 +37,13 @@ Arm26 load(const std::filesystem::path& model, const std::filesystem::path& data
   o.lowpass = true;
   o.filter.cutoff = 6.0;
   multibody::MotionKinematics k = multibody::motion_kinematics(m, o);
-  return {std::move(e), std::move(m), std::move(k), multibody::read_storage(data / "arm26_InverseDynamics.sto"),
-          multibody::read_storage(data / "arm26_StaticOptimization_force.sto")};
+  return {std::move(e), std::move(m), std::move(k), read_opensim_results(opensim_result_files(data, "arm26"))};
 }
 
 #define ARM26_OR_SKIP(var)                                                        \
   CAPKIT_SHARED_FILE_OR_SKIP(model_path, "models/arm26/arm26.osim");              \
   CAPKIT_SHARED_FILE_OR_SKIP(data_path, "datasets/arm26_elbow_flex");            \
   const Arm26 var = load(model_path, data_path)
-
-// OpenSim's columns in our order: muscles (force files) or <coordinate>_moment (ID files).
-Eigen::MatrixXd columns(const multibody::Storage& s, const std::vector<std::string>& names, const std::string& suffix) {
-  Eigen::MatrixXd out(s.data.rows(), static_cast<Eigen::Index>(names.size()));
-  for (std::size_t j = 0; j < names.size(); ++j) {
-    const Eigen::Index c = s.column(names[j] + suffix);
-    EXPECT_GE(c, 0) << names[j] + suffix;
-    out.col(static_cast<Eigen::Index>(j)) = s.data.col(std::max<Eigen::Index>(c, 0));
-  }
-  return out;
-}
-
-struct Difference {
-  double rms, max, peak;
-};
-Difference compare(const Eigen::VectorXd& ours, const Eigen::VectorXd& theirs) {
-  const Eigen::VectorXd d = ours - theirs;
-  return {std::sqrt(d.squaredNorm() / static_cast<double>(d.size())), d.cwiseAbs().maxCoeff(), theirs.cwiseAbs().maxCoeff()};
-}
 
 TEST(Arm26, MomentArmsAreSmoothDerivativesOfTheLengths) {
   ARM26_OR_SKIP(a);
@@ -103,30 +83,24 @@ TEST(Arm26, MomentArmsAreSmoothDerivativesOfTheLengths) {
 
 TEST(Arm26, OpenSimsForcesTimesOurMomentArmsGiveOpenSimsMoments) {
   ARM26_OR_SKIP(a);
-  const Evaluator& e = a.evaluator;
-  const Eigen::MatrixXd F = columns(a.so_force, e.muscle_names(), "");
-  const Eigen::MatrixXd tau = columns(a.id, e.coordinate_names(), "_moment");
-  ASSERT_EQ(F.rows(), a.filtered.time.size());
-  Eigen::MatrixXd ours(tau.rows(), 2);
-  for (Eigen::Index k = 0; k < tau.rows(); ++k)
-    ours.row(k) = (evaluate(e, a.filtered.q.col(k), {multibody::ground_body}).N * F.row(k).transpose()).transpose();
-  for (Eigen::Index i = 0; i < 2; ++i) {
-    const Difference d = compare(ours.col(i), tau.col(i));
-    std::cout << "arm26 " << e.coordinate_names()[static_cast<std::size_t>(i)] << ": OpenSim SO forces x our N vs "
-              << "OpenSim ID: RMS " << d.rms << " N m, max " << d.max << " N m, peak " << d.peak << " N m ("
-              << 100 * d.max / d.peak << " % of peak)\n";
-    EXPECT_LT(d.max, 0.02 * d.peak);
+  const std::vector<ValidationCheck> checks =
+      check_opensim_moments(a.evaluator, a.filtered.time, a.filtered.q, a.opensim);
+  ASSERT_EQ(checks.size(), 2u);
+  for (const ValidationCheck& c : checks) {
+    std::cout << "arm26 " << c.name << ": " << c.detail << "\n";
+    EXPECT_TRUE(c.passed) << c.detail;
+    EXPECT_LT(c.figure, 2.0);
   }
 }
 
 TEST(Arm26, InverseDynamicsFollowsOpenSims) {
   ARM26_OR_SKIP(a);
   const Evaluator& e = a.evaluator;
-  const Eigen::MatrixXd tau = columns(a.id, e.coordinate_names(), "_moment");
+  const Eigen::MatrixXd tau = storage_columns(a.opensim.inverse_dynamics, e.coordinate_names(), "_moment", "arm26 ID");
   const Eigen::MatrixXd ours = multibody::inverse_dynamics(e, a.filtered).transpose();
   ASSERT_EQ(ours.rows(), tau.rows());
   for (Eigen::Index i = 0; i < 2; ++i) {
-    const Difference d = compare(ours.col(i), tau.col(i));
+    const SeriesDifference d = series_difference(ours.col(i), tau.col(i));
     std::cout << "arm26 " << e.coordinate_names()[static_cast<std::size_t>(i)] << ": our ID vs OpenSim's: RMS "
               << d.rms << " N m, max " << d.max << " N m, peak " << d.peak << " N m (" << 100 * d.max / d.peak
               << " % of peak)\n";
@@ -137,7 +111,7 @@ TEST(Arm26, InverseDynamicsFollowsOpenSims) {
 TEST(Arm26, StaticOptimizationFollowsOpenSims) {
   ARM26_OR_SKIP(a);
   const Evaluator& e = a.evaluator;
-  const Eigen::MatrixXd theirs = columns(a.so_force, e.muscle_names(), "");
+  const Eigen::MatrixXd theirs = storage_columns(a.opensim.static_optimization_forces, e.muscle_names(), "", "arm26 SO");
   const double largest = theirs.cwiseAbs().maxCoeff();
   for (const bool passive : {false, true}) {
     StaticOptimizationOptions o;
@@ -147,7 +121,7 @@ TEST(Arm26, StaticOptimizationFollowsOpenSims) {
     ASSERT_TRUE(so.infeasible.empty());
     double worst = 0.0;
     for (Eigen::Index m = 0; m < theirs.cols(); ++m) {
-      const Difference d = compare(so.force.col(m), theirs.col(m));
+      const SeriesDifference d = series_difference(so.force.col(m), theirs.col(m));
       worst = std::max(worst, d.rms);
       std::cout << "arm26 SO " << (passive ? "(passive forces in)  " : "(passive forces out) ")
                 << e.muscle_names()[static_cast<std::size_t>(m)] << ": RMS " << d.rms << " N, max " << d.max
