@@ -1,6 +1,7 @@
 #include "capkit/musculoskeletal/model.hpp"
 
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "capkit/multibody/model_checks.hpp"
@@ -17,7 +18,7 @@ using checks::number;
 // The names of the multibody model that wraps and muscles refer to.
 struct Names {
   std::set<std::string> bodies{multibody::ground_body};
-  std::set<std::string> coordinates;
+  std::map<std::string, const multibody::Coordinate*> coordinates;
   std::set<std::string> surfaces;
 };
 
@@ -28,7 +29,7 @@ void validate_wrap_surfaces(const Model& model, Names& names) {
     const WrapObject& s = model.wrap_surfaces[i];
     const std::string f = indexed("wrap_surfaces", i);
     checks::on_body(names.surfaces, "wrap surface", names.bodies, f, "wrap surface", s.name, s.body);
-    checks::pose(f, s.pose);
+    checks::pose(f, s.pose, "wrap surface '" + s.name + "' pose");
   }
 }
 
@@ -40,6 +41,14 @@ void validate_parameters(const Muscle& m, const std::string& f) {
   checks::positive(f + ".tendon_slack_length", who + " tendon_slack_length", p.tendon_slack_length, false);
   checks::positive(f + ".max_contraction_velocity", who + " max_contraction_velocity",
                    p.max_contraction_velocity, true);
+  checks::at_most(f + ".max_isometric_force", who + " max_isometric_force", p.max_isometric_force, checks::max_force,
+                  "N");
+  checks::at_most(f + ".optimal_fiber_length", who + " optimal_fiber_length", p.optimal_fiber_length,
+                  checks::max_length, "m");
+  checks::at_most(f + ".tendon_slack_length", who + " tendon_slack_length", p.tendon_slack_length,
+                  checks::max_length, "m");
+  checks::at_most(f + ".max_contraction_velocity", who + " max_contraction_velocity", p.max_contraction_velocity,
+                  checks::max_contraction_rate, "optimal fibre lengths/s");
   if (!(p.pennation_angle_at_optimal >= 0.0 && p.pennation_angle_at_optimal < M_PI / 2))
     throw ModelError(f + ".pennation_angle", who + " pennation_angle must be in [0, pi/2), got " +
                                                  number(p.pennation_angle_at_optimal));
@@ -73,6 +82,10 @@ void validate_point(const PathPoint& pt, std::size_t k, std::size_t count, const
         throw ModelError(fa, pwho + ": a moving coordinate without coordinate must be constant");
     } else if (!names.coordinates.count(c)) {
       throw ModelError(fa + ".coordinate", pwho + ": unknown coordinate '" + c + "'");
+    } else {
+      const multibody::Coordinate& q = *names.coordinates.at(c);
+      checks::function_on_range(fa + ".function", pwho + " moving " + "xyz"[a] + " function", pt.moving_functions[a],
+                                q.min, q.max, true);
     }
   }
 }
@@ -103,7 +116,7 @@ void validate(const Model& model) {
   multibody::validate(model);
   Names names;
   for (const multibody::Body& b : model.bodies) names.bodies.insert(b.name);
-  for (const multibody::Coordinate& c : model.coordinates) names.coordinates.insert(c.name);
+  for (const multibody::Coordinate& c : model.coordinates) names.coordinates[c.name] = &c;
   validate_wrap_surfaces(model, names);
   std::set<std::string> muscle_names;
   for (std::size_t i = 0; i < model.muscles.size(); ++i) {

@@ -42,7 +42,7 @@ struct Options {
 
 [[noreturn]] void usage(const std::string& problem) {
   std::cerr << "capkit_fuzz: " << problem
-            << "\nusage: capkit_fuzz [--reader yaml|urdf|case|motion]... [--seeds PATH]... [--iterations N] [--seed S]"
+            << "\nusage: capkit_fuzz [--reader yaml|urdf|case|osim|mot|sto]... [--seeds PATH]... [--iterations N] [--seed S]"
                " [--timeout-ms T] [--max-seed-bytes B] [--out DIR]\n";
   std::exit(2);
 }

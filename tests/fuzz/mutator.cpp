@@ -55,6 +55,42 @@ std::vector<std::pair<std::size_t, std::size_t>> numbers_of(const std::string& t
   return out;
 }
 
+bool name_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == ':';
+}
+
+// The start of every XML start tag ("<name", not "</", "<?" or "<!").
+std::vector<std::size_t> start_tags_of(const std::string& t) {
+  std::vector<std::size_t> out;
+  for (std::size_t i = t.find('<'); i != std::string::npos && i + 1 < t.size(); i = t.find('<', i + 1))
+    if (std::isalpha(static_cast<unsigned char>(t[i + 1])) || t[i + 1] == '_') out.push_back(i);
+  return out;
+}
+
+// [begin, end) of the element whose start tag is at `begin`: up to its "/>" or the end tag that
+// matches it (same-named elements nested inside counted); end = begin when the text ends first.
+std::pair<std::size_t, std::size_t> element_at(const std::string& t, std::size_t begin) {
+  std::size_t e = begin + 1;
+  while (e < t.size() && name_char(t[e])) ++e;
+  const std::string name = t.substr(begin + 1, e - begin - 1);
+  const auto tag_end = [&](std::size_t from) { return t.find('>', from); };
+  std::size_t gt = tag_end(e);
+  if (gt == std::string::npos) return {begin, begin};
+  if (t[gt - 1] == '/') return {begin, gt + 1};
+  int depth = 1;
+  for (std::size_t i = t.find('<', gt); i != std::string::npos; i = t.find('<', i + 1)) {
+    const bool closing = i + 1 < t.size() && t[i + 1] == '/';
+    const std::size_t n = i + (closing ? 2 : 1);
+    if (t.compare(n, name.size(), name) != 0 || (n + name.size() < t.size() && name_char(t[n + name.size()])))
+      continue;
+    gt = tag_end(n);
+    if (gt == std::string::npos) break;
+    if (closing && --depth == 0) return {begin, gt + 1};
+    if (!closing && t[gt - 1] != '/') ++depth;
+  }
+  return {begin, begin};
+}
+
 constexpr std::array<const char*, 24> kNumbers = {
     "nan", "NaN", ".nan", "-nan", "inf", "-inf", ".inf", "-.inf", "Infinity", "1e308", "-1e308", "1e309",
     "-1e309", "1e-320", "0", "-0", "-1", "-1e-9", "1e18", "9223372036854775808", "-2147483649", "4294967296",
@@ -74,6 +110,8 @@ const char* to_string(Mutation m) {
     case Mutation::swap_lines: return "swap_lines";
     case Mutation::number: return "number";
     case Mutation::splice: return "splice";
+    case Mutation::delete_element: return "delete_element";
+    case Mutation::duplicate_element: return "duplicate_element";
   }
   return "?";
 }
@@ -133,6 +171,14 @@ std::string Mutator::apply(Mutation kind, const std::string& text) {
       const std::size_t from = below(t.size());
       const std::size_t length = 1 + below(std::min<std::size_t>(t.size() - from, 256));
       return t.insert(below(t.size() + 1), t.substr(from, length));
+    }
+    case Mutation::delete_element:
+    case Mutation::duplicate_element: {
+      const auto starts = start_tags_of(t);
+      if (starts.empty()) return t;
+      const auto [b, e] = element_at(t, starts[below(starts.size())]);
+      if (kind == Mutation::delete_element) return t.erase(b, e - b);
+      return t.insert(e, t.substr(b, e - b));
     }
   }
   return t;

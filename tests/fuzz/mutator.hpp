@@ -10,6 +10,8 @@
 //   number          replaces a numeric token by NaN or ±inf in several spellings, a huge, tiny,
 //                   negative or zero value, an integer beyond 32/64 bits, or its negation
 //   splice          copies a random chunk of the text to another place
+//   delete_element  removes one XML element, its start tag to its matching end tag (or an empty one)
+//   duplicate_element  repeats one XML element after itself (duplicate bodies, joints, properties)
 // Inputs stay text-sized (a mutation never more than doubles the text).
 
 #include <cstdint>
@@ -18,8 +20,19 @@
 
 namespace capkit::fuzz {
 
-enum class Mutation { bit_flip, byte_replace, truncate, delete_lines, duplicate_line, swap_lines, number, splice };
-constexpr int kMutationKinds = 8;
+enum class Mutation {
+  bit_flip,
+  byte_replace,
+  truncate,
+  delete_lines,
+  duplicate_line,
+  swap_lines,
+  number,
+  splice,
+  delete_element,
+  duplicate_element
+};
+constexpr int kMutationKinds = 10;
 
 [[nodiscard]] const char* to_string(Mutation m);
 
@@ -28,7 +41,8 @@ class Mutator {
   explicit Mutator(std::uint64_t seed) : rng_(seed) {}
   /// 1–3 random mutations of `text`.
   [[nodiscard]] std::string mutate(const std::string& text);
-  /// One mutation of the given kind (the text unchanged when it has nothing to mutate, e.g. no number).
+  /// One mutation of the given kind (the text unchanged when it has nothing to mutate, e.g. no
+  /// number, no XML element).
   [[nodiscard]] std::string apply(Mutation kind, const std::string& text);
 
  private:

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -75,6 +76,34 @@ TEST(FuzzMutator, NumbersAreReplacedButNotDigitsInNames) {
   EXPECT_TRUE(saw_nan);
   EXPECT_TRUE(saw_negation);
   EXPECT_EQ(m.apply(Mutation::number, "no numbers here"), "no numbers here");
+}
+
+// An element is removed or repeated whole: its start tag to its own end tag (a same-named element
+// nested inside does not end it), or an empty element; text without elements is left alone.
+TEST(FuzzMutator, ElementsAreDeletedAndDuplicatedWhole) {
+  const std::string xml = "<?xml version=\"1.0\"?>\n<a n=\"1\">\n <b/>\n <c>\n  <c>x</c>\n </c>\n</a>\n";
+  const std::vector<std::string> elements = {
+      "<a n=\"1\">\n <b/>\n <c>\n  <c>x</c>\n </c>\n</a>", "<b/>", "<c>\n  <c>x</c>\n </c>", "<c>x</c>"};
+  std::set<std::string> deleted, duplicated;
+  for (const std::string& e : elements) {
+    const std::size_t at = xml.find(e);
+    deleted.insert(std::string(xml).erase(at, e.size()));
+    duplicated.insert(std::string(xml).insert(at + e.size(), e));
+  }
+  Mutator m(5);
+  std::set<std::string> seen_deleted, seen_duplicated;
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::string d = m.apply(Mutation::delete_element, xml);
+    EXPECT_EQ(deleted.count(d), 1u) << d;
+    seen_deleted.insert(d);
+    const std::string u = m.apply(Mutation::duplicate_element, xml);
+    EXPECT_EQ(duplicated.count(u), 1u) << u;
+    seen_duplicated.insert(u);
+  }
+  EXPECT_EQ(seen_deleted, deleted);
+  EXPECT_EQ(seen_duplicated, duplicated);
+  EXPECT_EQ(m.apply(Mutation::delete_element, kText), kText);
+  EXPECT_EQ(m.apply(Mutation::duplicate_element, "<unterminated>text"), "<unterminated>text");
 }
 
 }  // namespace

@@ -3,12 +3,15 @@
 #include "capkit/capacity/errors.hpp"
 #include "capkit/multibody/motion.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
+#include "capkit/musculoskeletal/model_file.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/robots/urdf.hpp"
 #include "cli/case_file.hpp"
 #include "cli/case_metrics.hpp"
 
 #include <cxxabi.h>
+
+#include "shared_data.hpp"
 
 #include <cstdlib>
 #include <exception>
@@ -18,6 +21,8 @@
 namespace capkit::fuzz {
 namespace {
 
+using testing::shared_dir;
+
 /// An accepted model that fails its check.
 struct Unusable : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -26,11 +31,6 @@ struct Unusable : std::runtime_error {
 struct Refused : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-std::filesystem::path shared_dir() {
-  if (const char* env = std::getenv("CAPKIT_SHARED_DIR")) return env;
-  return CAPKIT_DEFAULT_SHARED_DIR;
-}
 
 std::string type_name(const std::exception& e) {
   int status = 0;
@@ -131,6 +131,13 @@ Outcome read_yaml(const std::string& text, const std::filesystem::path& file) {
                  [&](const musculoskeletal::Model& m) { check_human(m, source); });
 }
 
+// An OpenSim model is read from the file (read_osim takes a path) and used as a YAML one.
+Outcome read_osim(const std::string&, const std::filesystem::path& file) {
+  const std::string source = file.filename().string();
+  return guarded(source, [&] { return musculoskeletal::read_osim(file); },
+                 [&](const musculoskeletal::Model& m) { check_human(m, source); });
+}
+
 void check_robot(const robots::Robot& robot) {
   const robots::RobotLimits& l = robot.limits();
   const auto ordered = [](const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const std::string& what) {
@@ -164,13 +171,19 @@ Outcome read_case(const std::string&, const std::filesystem::path& file) {
       [](const cli::CaseFile&) {});
 }
 
-// A motion is read for the bundled 7-DOF arm (other files' columns are reported as unknown, its
-// coordinates then missing: both allowed); it is usable when its times are finite and strictly
+// A motion is read for each model a motion file may belong to: the bundled 7-DOF arm and OpenSim's
+// arm26 (when ../shared holds it); columns of the other model are reported as unknown, its
+// coordinates then missing: both allowed. It is usable when its times are finite and strictly
 // increasing and its postures finite, with consistent sizes.
-const musculoskeletal::Model& motion_model() {
-  static const musculoskeletal::Model m =
-      musculoskeletal::load_model(std::filesystem::path(CAPKIT_SOURCE_DIR) / "data/models/upper_limb_7dof.yaml");
-  return m;
+const std::vector<musculoskeletal::Model>& motion_models() {
+  static const std::vector<musculoskeletal::Model> models = [] {
+    std::vector<musculoskeletal::Model> m = {
+        musculoskeletal::load_model(std::filesystem::path(CAPKIT_SOURCE_DIR) / "data/models/upper_limb_7dof.yaml")};
+    const std::filesystem::path arm26 = shared_dir() / "models/arm26/arm26.osim";
+    if (std::filesystem::is_regular_file(arm26)) m.push_back(musculoskeletal::load_model(arm26));
+    return m;
+  }();
+  return models;
 }
 
 void check_motion(const multibody::Motion& m) {
@@ -182,9 +195,21 @@ void check_motion(const multibody::Motion& m) {
     if (!(m.time(k) > m.time(k - 1))) throw Unusable("accepted, but its times do not increase strictly");
 }
 
+// The first finding of the models, else the first rejection, else accepted.
 Outcome read_motion(const std::string&, const std::filesystem::path& file) {
-  return guarded(
-      file.filename().string(), [&] { return multibody::read_motion(file, motion_model()); }, check_motion);
+  Outcome outcome;
+  for (const musculoskeletal::Model& model : motion_models()) {
+    Outcome o = guarded(
+        file.filename().string(), [&] { return multibody::read_motion(file, model); }, check_motion);
+    if (o.verdict == Verdict::finding) return Outcome{o.verdict, "model '" + model.name + "': " + o.detail};
+    if (o.verdict == Verdict::rejected && outcome.verdict == Verdict::accepted) outcome = std::move(o);
+  }
+  return outcome;
+}
+
+std::vector<std::filesystem::path> motion_seed_dirs() {
+  const std::filesystem::path source(CAPKIT_SOURCE_DIR);
+  return {source / "data/datasets", source / "tests/fuzz/seeds", shared_dir() / "datasets"};
 }
 
 }  // namespace
@@ -195,8 +220,10 @@ const std::vector<Reader>& readers() {
                            std::filesystem::path(CAPKIT_SOURCE_DIR) / "tests/musculoskeletal/data"}, read_yaml},
       {"urdf", {".urdf"}, {std::filesystem::path(CAPKIT_SOURCE_DIR) / "data/robots"}, read_urdf},
       {"case", {".json"}, {shared_dir() / "bench-cases"}, read_case},
-      {"motion", {".mot", ".sto"}, {std::filesystem::path(CAPKIT_SOURCE_DIR) / "data/datasets", shared_dir() / "datasets"},
-       read_motion},
+      {"osim", {".osim"}, {shared_dir() / "models/arm26", shared_dir() / "models/opensim",
+                           std::filesystem::path(CAPKIT_SOURCE_DIR) / "tests/musculoskeletal/data"}, read_osim},
+      {"mot", {".mot"}, motion_seed_dirs(), read_motion},
+      {"sto", {".sto"}, motion_seed_dirs(), read_motion},
   };
   return all;
 }

@@ -7,10 +7,11 @@
 //               validates but whose evaluation is refused naming the muscle (a path point
 //               kilometres away: absurd but finite numbers);
 //   accepted  — a model came out, and it is usable: an independent check passes (the musculoskeletal
-//               model builds its evaluator and evaluates to finite numbers at its default and named
-//               postures; the robot evaluates to finite numbers at its default posture with ordered,
-//               non-NaN limits; the case file names a known metric; the motion (.mot/.sto, read for
-//               the bundled 7-DOF arm) has finite, strictly increasing times and finite postures);
+//               model, YAML or .osim, builds its evaluator and evaluates to finite numbers at its
+//               default and named postures; the robot evaluates to finite numbers at its default
+//               posture with ordered, non-NaN limits; the case file names a known metric; the motion
+//               (.mot, .sto: read for the bundled 7-DOF arm and for arm26) has finite, strictly
+//               increasing times and finite postures);
 //   finding   — anything else: another exception type, a message that does not name the source, or
 //               an accepted model that fails its check (a silently wrong model). Crashes and hangs
 //               are caught by the driver.
@@ -29,7 +30,7 @@ struct Outcome {
 };
 
 struct Reader {
-  std::string name;                     ///< "yaml", "urdf", "case", "motion"
+  std::string name;                     ///< "yaml", "urdf", "case", "osim", "mot", "sto"
   std::vector<std::string> extensions;  ///< of its seed files, e.g. ".yaml"
   /// Seed folders searched (recursively) when none are given: the bundled data and ../shared.
   std::vector<std::filesystem::path> seed_dirs;

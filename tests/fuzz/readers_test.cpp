@@ -44,6 +44,21 @@ TEST(FuzzReaders, BundledFilesAreAcceptedAndUsable) {
     const Outcome o = read("urdf", slurp(data / f), ".urdf");
     EXPECT_EQ(o.verdict, Verdict::accepted) << f << ": " << o.detail;
   }
+  Outcome o = read("osim", slurp(testing::source_dir() / "tests/musculoskeletal/data/nested_3x_arm.osim"), ".osim");
+  EXPECT_EQ(o.verdict, Verdict::accepted) << o.detail;
+  o = read("mot", slurp(data / "datasets/upper_limb_7dof_reach.mot"), ".mot");
+  EXPECT_EQ(o.verdict, Verdict::accepted) << o.detail;
+  o = read("sto", slurp(testing::source_dir() / "tests/fuzz/seeds/upper_limb_7dof_states.sto"), ".sto");
+  EXPECT_EQ(o.verdict, Verdict::accepted) << o.detail;
+}
+
+TEST(FuzzReaders, SharedOpenSimFilesAreAcceptedAndUsable) {
+  CAPKIT_SHARED_FILE_OR_SKIP(arm26, "models/arm26/arm26.osim");
+  CAPKIT_SHARED_FILE_OR_SKIP(motion, "datasets/arm26_elbow_flex/arm26_InverseKinematics.mot");
+  Outcome o = read("osim", slurp(arm26), ".osim");
+  EXPECT_EQ(o.verdict, Verdict::accepted) << o.detail;
+  o = read("mot", slurp(motion), ".mot");
+  EXPECT_EQ(o.verdict, Verdict::accepted) << o.detail;
 }
 
 TEST(FuzzReaders, BrokenFilesAreRejectedNamingTheFile) {
@@ -55,6 +70,16 @@ TEST(FuzzReaders, BrokenFilesAreRejectedNamingTheFile) {
 
   o = read("urdf", "<robot name='r'><link name='a'/>", ".urdf");
   EXPECT_EQ(o.verdict, Verdict::rejected) << o.detail;
+
+  std::string osim = slurp(testing::source_dir() / "tests/musculoskeletal/data/nested_3x_arm.osim");
+  osim.resize(osim.size() / 2);
+  o = read("osim", osim, ".osim");
+  EXPECT_EQ(o.verdict, Verdict::rejected) << o.detail;
+  EXPECT_NE(o.detail.find("capkit-fuzz-test-input.osim"), std::string::npos) << o.detail;
+
+  o = read("sto", "version=1\nendheader\ntime\t/jointset/elbow/elbow_flexion/value\n0\tabc\n", ".sto");
+  EXPECT_EQ(o.verdict, Verdict::rejected) << o.detail;
+  EXPECT_NE(o.detail.find("capkit-fuzz-test-input.sto:4"), std::string::npos) << o.detail;
 
   o = read("case", "{\"format\": \"capkit-case/1\", ", ".json");
   EXPECT_EQ(o.verdict, Verdict::rejected) << o.detail;

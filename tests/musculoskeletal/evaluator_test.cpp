@@ -170,14 +170,14 @@ TEST(Evaluator, AnAbsurdMuscleLengthNamesTheMuscle) {
       "evaluate: muscle '" + m.muscles[0].name + "': muscle_force_bounds: argument 'musculotendon_length' is 1e+18 m");
 }
 
-// A valid but absurd centre of mass (1e308 m, found by fuzzing) overflows Simbody's shift of the
-// inertia to the body origin: a ModelError when the evaluator is built, not Simbody's exception at
-// the first evaluation.
-TEST(Evaluator, MassPropertiesSimbodyRefusesAreAModelError) {
+// An absurd centre of mass (1e308 m, found by fuzzing) overflowed Simbody's shift of the inertia to
+// the body origin: the model's validation refuses it, naming the body and the field, before Simbody
+// sees it.
+TEST(Evaluator, MassPropertiesSimbodyCannotTakeAreAModelErrorNamingTheBody) {
   cm::Model m = capkit::testing::test_arm();
   m.bodies[0].com = Eigen::Vector3d(-1e308, -0.12, 0.005);
   capkit::testing::expect_message<capkit::ModelError>(
       [&] { const cm::Evaluator e(m); },
-      "bodies: Simbody refuses the model at its default posture (a mass, centre of mass or inertia too large?): "
-      "Error detected by Simbody method Inertia::Inertia(SymMat33): Inertia matrix contains a NaN.");
+      "bodies[0].com: body 'upper' com is 1e+308 m from the body origin, beyond 1000000 m (what the dynamics can "
+      "take)");
 }

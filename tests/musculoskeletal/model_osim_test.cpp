@@ -219,6 +219,43 @@ TEST(ModelOsim, MalformedFieldsAreErrorsNamingFileElementAndField) {
   EXPECT_EQ(error_of_edits({{"Version=\"30000\"", "Version=\"10\""}}),
             "FILE: /OpenSimDocument: Version: is '10', expected an OpenSim 3.x or 4.x document version (20000 to "
             "49999)");
+  // mass properties the dynamics cannot take, named by body and field (a huge centre of mass or inertia
+  // made Simbody throw)
+  EXPECT_EQ(error_of_edits({{"<mass_center>0 -0.05 0<", "<mass_center>0 -1e300 0<"}}),
+            "FILE: " + hand + ": bodies[2].com: body 'hand' com is 1e+300 m from the body origin, beyond 1000000 m "
+            "(what the dynamics can take)");
+  EXPECT_EQ(error_of_edits({{"<inertia_xx>0.001</inertia_xx>\n\t\t\t\t<inertia_yy>0.0005<",
+                             "<inertia_xx>1e300</inertia_xx>\n\t\t\t\t<inertia_yy>1e300<"}}),
+            "FILE: " + hand + ": bodies[2].inertia: body 'hand' inertia puts its mass at a radius of gyration of "
+            "1.58113883008e+150 m (largest principal moment 1e+300 kg m^2, mass 0.4 kg), beyond 1000000 m (what the "
+            "dynamics can take)");
+  // joint functions and offsets the dynamics cannot take (found by fuzzing: a knot at 1e308 made the
+  // spline's arithmetic overflow, a translation of 1e308 m made M infinite)
+  EXPECT_EQ(error_of_edits({{"<y>0 0.005 0.008 0.01</y>", "<y>0 0.005 -1e308 0.01</y>"}}),
+            "FILE: /OpenSimDocument/Model[@name='nested_3x_arm']/BodySet/objects/Body[@name='upper']/Joint/"
+            "CustomJoint[@name='shoulder']: joints[0].transforms[0].function: joint 'shoulder' transform 0 function is "
+            "not finite (-nan) at -1");
+  EXPECT_EQ(error_of_edits({{"<LinearFunction><coefficients>1 0<", "<LinearFunction><coefficients>1e308 0<"}}),
+            "FILE: /OpenSimDocument/Model[@name='nested_3x_arm']/BodySet/objects/Body[@name='upper']/Joint/"
+            "CustomJoint[@name='shoulder']: joints[0].transforms[1].function: joint 'shoulder' transform 1 function has "
+            "slope 1e+308 at -1, beyond 1000000 (what the dynamics can take)");
+  // texts cut short inside markup: Simbody's XML parser asserted (a declaration, found by fuzzing)
+  // or read past the end (a CDATA section, a quoted value); now refused before it parses them
+  EXPECT_EQ(error_of_text("<?xml "),
+            "FILE: xml: is not a readable XML document: it ends inside a tag opened on line 1 (a truncated file?)");
+  EXPECT_EQ(error_of_text("<?xml version=\"1.0\" encoding=\"UTncoding=\"UF-8\" "),
+            "FILE: xml: is not a readable XML document: it ends inside a quoted attribute value opened on line 1 (a "
+            "truncated file?)");
+  EXPECT_EQ(error_of_text("<OpenSimDocument>\n<Model><![CDATA[x"),
+            "FILE: xml: is not a readable XML document: it ends inside a CDATA section opened on line 2 (a truncated "
+            "file?)");
+  EXPECT_EQ(error_of_text("<OpenSimDocument Version=\"40000"),
+            "FILE: xml: is not a readable XML document: it ends inside a quoted attribute value opened on line 1 (a "
+            "truncated file?)");
+  EXPECT_EQ(error_of_text("<OpenSimDocument>\n<!-- a comment"),
+            "FILE: xml: is not a readable XML document: it ends inside a comment opened on line 2 (a truncated file?)");
+  EXPECT_EQ(error_of_text(std::string("<OpenSimDocument>\n\n<Model>\0</Model></OpenSimDocument>", 53)),
+            "FILE: xml: is not a readable XML document: a NUL byte on line 3");
   const std::string text = text_of(nested_3x());
   EXPECT_EQ(error_of_text(text.substr(0, text.size() / 2)).rfind("FILE: xml: is not a readable XML document", 0), 0u);
   EXPECT_EQ(capkit::testing::message_of<capkit::ModelError>([] { (void)cm::read_osim("/nonexistent/arm.osim"); }),

@@ -110,6 +110,15 @@ TEST(ModelYaml, ReportsFileLineColumnAndField) {
       // invariants
       {edit("    mass: 1.0", "    mass: -1.0"), "mini.yaml:5:11: bodies[0].mass: body 'link' mass must be >= 0, got -1"},
       {edit("[0.01, 0.01, 0.001, 0, 0, 0]", "[0.01, 0.01, 0.001, 0.02, 0, 0]"), "mini.yaml:7:14: bodies[0].inertia: body 'link' inertia is not positive definite (eigenvalues -0.01, 0.001, 0.03)"},
+      // mass properties Simbody cannot take (found by fuzzing: a huge inertia or centre of mass made
+      // Simbody throw when the evaluator was built or inside the mass matrix)
+      {edit("[0.01, 0.01, 0.001, 0, 0, 0]", "[0.01, 0.01, 0.03, 0, 0, 0]"), "mini.yaml:7:14: bodies[0].inertia: body 'link' inertia is not a rigid body's: its principal moments 0.01, 0.01, 0.03 kg m^2 violate the triangle inequality (0.01 + 0.01 < 0.03)"},
+      {edit("    mass: 1.0", "    mass: 1e18"), "mini.yaml:5:11: bodies[0].mass: body 'link' mass 1e+18 kg is beyond 1e+12 kg (what the dynamics can take)"},
+      {edit("    com: [0, -0.1, 0]", "    com: [0, -1e308, 0]"), "mini.yaml:6:10: bodies[0].com: body 'link' com is 1e+308 m from the body origin, beyond 1000000 m (what the dynamics can take)"},
+      {edit("[0.01, 0.01, 0.001, 0, 0, 0]", "[1e308, 1e308, 1e308, 0, 0, 0]"), "mini.yaml:7:14: bodies[0].inertia: body 'link' inertia puts its mass at a radius of gyration of 1e+154 m (largest principal moment 1e+308 kg m^2, mass 1 kg), beyond 1000000 m (what the dynamics can take)"},
+      {edit("location: [0, -0.2, 0]}", "location: [0, -1e7, 0]}"), "mini.yaml:16:39: markers[0].location: marker 'tip' location is 10000000 m from the body origin, beyond 1000000 m (what the dynamics can take)"},
+      {edit("name: mini\n", "name: mini\ngravity: [0, -1e7, 0]\n"), "mini.yaml:3:10: gravity: gravity 10000000 m/s^2 is beyond 1000000 m/s^2 (what the dynamics can take)"},
+      {edit("    mass: 1.0", "    mass: 1e-300"), "mini.yaml:7:14: bodies[0].inertia: body 'link' inertia puts its mass at a radius of gyration of 1e+149 m (largest principal moment 0.01 kg m^2, mass 1e-300 kg), beyond 1000000 m (what the dynamics can take)"},
       {edit("    parent: ground", "    parent: lnk"), "mini.yaml:11:13: joints[0].parent: joint 'hinge': unknown body 'lnk'"},
       {edit("    child: link", "    child: ground"), "mini.yaml:12:12: joints[0].child: joint 'hinge': ground cannot be a child"},
       {edit("{name: q1, range: [-1, 1]}", "{name: q1, range: [1, -1]}"), "mini.yaml:14:27: joints[0].coordinates[0].range: coordinate 'q1': range min 1 > max -1"},
@@ -118,6 +127,8 @@ TEST(ModelYaml, ReportsFileLineColumnAndField) {
       {edit("{name: tip, body: link,", "{name: link, body: link,"), "mini.yaml:16:12: markers[0].name: duplicate frame/marker/body name 'link'"},
       {edit("    max_isometric_force: 100", "    max_isometric_force: -100"), "mini.yaml:21:26: muscles[0].max_isometric_force: muscle 'm1' max_isometric_force must be > 0, got -100"},
       {edit("    optimal_fiber_length: 0.1", "    optimal_fiber_length: 0"), "mini.yaml:22:27: muscles[0].optimal_fiber_length: muscle 'm1' optimal_fiber_length must be > 0, got 0"},
+      {edit("    optimal_fiber_length: 0.1", "    optimal_fiber_length: 1e308"), "mini.yaml:22:27: muscles[0].optimal_fiber_length: muscle 'm1' optimal_fiber_length 1e+308 m is beyond 1000000 m (what the dynamics can take)"},
+      {edit("    max_isometric_force: 100", "    max_isometric_force: 1e300"), "mini.yaml:21:26: muscles[0].max_isometric_force: muscle 'm1' max_isometric_force 1e+300 N is beyond 1e+12 N (what the dynamics can take)"},
       {edit("    tendon_slack_length: 0.1", "    tendon_slack_length: -0.1"), "mini.yaml:23:26: muscles[0].tendon_slack_length: muscle 'm1' tendon_slack_length must be >= 0, got -0.1"},
       {edit("radius: 0.02}", "radius: -0.02}"), "mini.yaml:18:5: wrap_surfaces[0]: WrapSurface::cylinder: argument 'radius' is -0.02, expected a finite number > 0"},
       {edit("      - {body: link, location: [0.02, -0.1, 0]}", "      - {body: forearm, location: [0.02, -0.1, 0]}"), "mini.yaml:28:16: muscles[0].path[1].body: muscle 'm1' point 1: unknown body 'forearm'"},

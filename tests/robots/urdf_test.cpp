@@ -224,6 +224,13 @@ TEST(Urdf, ErrorsNameTheLinkOrJoint) {
       robot(base + link("a", 0) + link("b") + joint("j", "revolute", "base", "a", kLimit) +
             joint("k", "fixed", "a", "b")),
       "link 'a': a massless link must have a zero inertia tensor");
+  // mass properties and offsets the dynamics cannot take (found by fuzzing: M was infinite)
+  expect_parse_error(robot(base + link("a", 1, "0 0 1e300") + joint("j", "revolute", "base", "a", kLimit)),
+                     "bodies[0].com: body 'a' com is 1e+300 m from the body origin, beyond 1000000 m (what the dynamics "
+                     "can take)");
+  expect_parse_error(robot(base + link("a") + joint("j", "revolute", "base", "a", kLimit, "1e200 0 0")),
+                     "joints[0].parent_frame: joint 'j' parent_frame translation is 1e+200 m from the body origin, "
+                     "beyond 1000000 m (what the dynamics can take)");
   expect_parse_error(robot(base + "<link name=\"a\"/>" + joint("j", "revolute", "base", "a", kLimit)),
                      "joint 'j' moves no mass (no link from link 'a' on has an inertial)");
   expect_parse_error(robot(base + link("a") + joint("j", "fixed", "base", "a")),

@@ -1,6 +1,5 @@
 #include "capkit/multibody/model.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -60,34 +59,13 @@ struct Tree {
   std::map<std::string, std::string> owner;      // coordinate -> joint
 };
 
-void validate_body(const Body& b, const std::string& f) {
-  const std::string who = "body '" + b.name + "'";
-  model_checks::positive(f + ".mass", who + " mass", b.mass, false);
-  model_checks::finite(f + ".com", b.com, who + " com");
-  model_checks::finite(f + ".inertia", b.inertia, who + " inertia");
-  if ((b.inertia - b.inertia.transpose()).norm() > 1e-12 * std::max(1.0, b.inertia.norm()))
-    throw ModelError(f + ".inertia", who + " inertia is not symmetric");
-  if (b.inertia.isZero(0.0)) {
-    if (b.mass > 0.0)
-      throw ModelError(f + ".inertia", who + " has mass " + number(b.mass) +
-                                           " but zero inertia (not positive definite)");
-    return;
-  }
-  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(b.inertia).eigenvalues();
-  if (!(ev.minCoeff() > 1e-12 * ev.cwiseAbs().maxCoeff()))
-    throw ModelError(f + ".inertia", who + " inertia is not positive definite (eigenvalues " +
-                                         number(ev(0)) + ", " + number(ev(1)) + ", " + number(ev(2)) +
-                                         ")");
-  if (b.mass == 0.0) throw ModelError(f + ".inertia", who + " is massless but has a non-zero inertia");
-}
-
 void validate_bodies(const Model& model, Names& names) {
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     const Body& b = model.bodies[i];
     const std::string f = indexed("bodies", i);
     model_checks::unique(names.bodies, f + ".name", "body", b.name);
     names.points.insert(b.name);
-    validate_body(b, f);
+    model_checks::mass_properties(f, "body '" + b.name + "'", b.mass, b.com, b.inertia);
   }
 }
 
@@ -100,6 +78,10 @@ void validate_coordinates(const Model& model, Names& names) {
     names.coordinates[c.name] = &c;
     const std::string who = "coordinate '" + c.name + "'";
     model_checks::range(f + ".range", who, c.min, c.max);
+    if (c.type == CoordinateType::translational &&
+        std::max(std::abs(c.min), std::abs(c.max)) > model_checks::max_length)
+      throw ModelError(f + ".range", who + ": range [" + number(c.min) + ", " + number(c.max) + "] m reaches beyond " +
+                                         number(model_checks::max_length) + " m (what the dynamics can take)");
     if (!std::isfinite(c.default_value) || c.default_value < c.min || c.default_value > c.max)
       throw ModelError(f + ".default", who + " default " + number(c.default_value) +
                                            " is outside its range [" + number(c.min) + ", " +
@@ -117,8 +99,8 @@ void validate_joint_bodies(const Joint& j, const std::string& f, const Names& na
   if (tree.parent_of.count(j.child))
     throw ModelError(f + ".child", who + ": body '" + j.child + "' is already the child of another joint");
   tree.parent_of[j.child] = j.parent;
-  model_checks::pose(f + ".parent_frame", j.parent_frame);
-  model_checks::pose(f + ".child_frame", j.child_frame);
+  model_checks::pose(f + ".parent_frame", j.parent_frame, who + " parent_frame");
+  model_checks::pose(f + ".child_frame", j.child_frame, who + " child_frame");
 }
 
 // The joint's coordinates exist, belong to no other joint, and each drives a motion; every motion
@@ -139,15 +121,21 @@ void validate_joint_coordinates(const Joint& j, const std::string& f, const Name
     const JointMotion& m = j.motions[k];
     const std::string fk = indexed(f + ".transforms", k);
     model_checks::axis(fk + ".axis", m.axis);
+    const std::string function = who + " transform " + std::to_string(k) + " function";
     if (m.coordinate.empty()) {
       if (m.function.kind() != Function::Kind::constant)
         throw ModelError(fk + ".function", who + ": a motion without coordinate must be constant");
+      model_checks::function_on_range(fk + ".function", function, m.function, 0.0, 0.0,
+                                      m.type == JointMotion::Type::translation);
       continue;
     }
     if (!own.count(m.coordinate))
       throw ModelError(fk + ".coordinate", who + ": coordinate '" + m.coordinate +
                                                "' is not one of the joint's coordinates");
     used.insert(m.coordinate);
+    const Coordinate& c = *names.coordinates.at(m.coordinate);
+    model_checks::function_on_range(fk + ".function", function, m.function, c.min, c.max,
+                                    m.type == JointMotion::Type::translation);
     const bool rotation = m.type == JointMotion::Type::rotation;
     const CoordinateType expected = rotation ? CoordinateType::rotational : CoordinateType::translational;
     if (j.type != JointType::custom && names.coordinates.at(m.coordinate)->type != expected)
@@ -229,6 +217,10 @@ void validate_couplers(const Model& model, const Names& names) {
       throw ModelError(f + ".dependent", "coupler: coordinate '" + c.dependent + "' is already dependent");
     if (names.coordinates.at(c.dependent)->locked)
       throw ModelError(f + ".dependent", "coupler: coordinate '" + c.dependent + "' is locked");
+    const Coordinate& independent = *names.coordinates.at(c.independent);
+    model_checks::function_on_range(f + ".function", "coupler of '" + c.dependent + "': function", c.function,
+                                    independent.min, independent.max,
+                                    names.coordinates.at(c.dependent)->type == CoordinateType::translational);
   }
   for (std::size_t i = 0; i < model.couplers.size(); ++i)
     if (dependents.count(model.couplers[i].independent))
@@ -243,13 +235,13 @@ void validate_frames_and_markers(const Model& model, Names& names) {
     const Frame& fr = model.frames[i];
     const std::string f = indexed("frames", i);
     model_checks::on_body(names.points, "frame/marker/body", names.bodies, f, "frame", fr.name, fr.body);
-    model_checks::pose(f, fr.pose);
+    model_checks::pose(f, fr.pose, "frame '" + fr.name + "' pose");
   }
   for (std::size_t i = 0; i < model.markers.size(); ++i) {
     const Marker& mk = model.markers[i];
     const std::string f = indexed("markers", i);
     model_checks::on_body(names.points, "frame/marker/body", names.bodies, f, "marker", mk.name, mk.body);
-    model_checks::finite(f + ".location", mk.location, "marker '" + mk.name + "' location");
+    model_checks::location(f + ".location", mk.location, "marker '" + mk.name + "' location");
   }
   if (!model.end_effector.empty() && !names.points.count(model.end_effector))
     throw ModelError("end_effector", "unknown frame, marker or body '" + model.end_effector + "'");
@@ -341,6 +333,7 @@ Eigen::Isometry3d pose_from_xyz(const Eigen::Vector3d& translation, const Eigen:
 
 void validate(const Model& model) {
   model_checks::finite("gravity", model.gravity, "gravity");
+  model_checks::at_most("gravity", "gravity", model.gravity.stableNorm(), model_checks::max_gravity, "m/s^2");
   Names names;
   validate_bodies(model, names);
   validate_coordinates(model, names);

@@ -1,7 +1,9 @@
 // The OpenSim document: version, element paths, typed fields, 3.x defaults (osim_reader.hpp).
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "capkit/capacity/errors.hpp"
@@ -32,12 +34,53 @@ std::string joined(const std::vector<std::string>& parts) {
   return out.empty() ? "/" : out;
 }
 
+// The TinyXML parser inside SimTK::Xml reads past the end of a text that ends inside a tag, a
+// quoted attribute value, a CDATA section or a comment, and asserts on a declaration cut short (a
+// crash, found by fuzzing): such a text, and one with a NUL byte, is refused before it is parsed.
+void check_complete(const std::string& text, const std::string& file) {
+  enum class State { outside, tag, quoted, comment, cdata } state = State::outside;
+  char quote = 0;
+  std::size_t opened = 0;
+  const auto line = [&](std::size_t at) {
+    return std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\0') throw ModelError(file, "xml", "is not a readable XML document: a NUL byte on line " + line(i));
+    switch (state) {
+      case State::outside:
+        if (c != '<') break;
+        opened = i;
+        if (text.compare(i, 4, "<!--") == 0) state = State::comment, i += 3;
+        else if (text.compare(i, 9, "<![CDATA[") == 0) state = State::cdata, i += 8;
+        else state = State::tag;
+        break;
+      case State::tag:
+        if (c == '"' || c == '\'') state = State::quoted, quote = c;
+        else if (c == '>') state = State::outside;
+        break;
+      case State::quoted: if (c == quote) state = State::tag; break;
+      case State::comment: if (text.compare(i, 3, "-->") == 0) state = State::outside, i += 2; break;
+      case State::cdata: if (text.compare(i, 3, "]]>") == 0) state = State::outside, i += 2; break;
+    }
+  }
+  static const char* const inside[] = {"", "a tag", "a quoted attribute value", "a comment", "a CDATA section"};
+  if (state != State::outside)
+    throw ModelError(file, "xml", std::string("is not a readable XML document: it ends inside ") +
+                                      inside[static_cast<int>(state)] + " opened on line " + line(opened) +
+                                      " (a truncated file?)");
+}
+
 }  // namespace
 
 Document::Document(const std::filesystem::path& file) : file_(file.string()) {
-  if (!std::filesystem::is_regular_file(file)) throw ModelError(file_, "file", "cannot be read");
+  std::ifstream in(file, std::ios::binary);
+  if (!std::filesystem::is_regular_file(file) || !in) throw ModelError(file_, "file", "cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  check_complete(text.str(), file_);
   try {
-    document_.readFromFile(file_);
+    document_.readFromString(text.str());
   } catch (const std::exception& e) {
     throw ModelError(file_, "xml", std::string("is not a readable XML document: ") + e.what());
   }

@@ -36,7 +36,7 @@ struct Body {
   std::string name;
   double mass = 0.0;                                   ///< kg, >= 0
   Eigen::Vector3d com = Eigen::Vector3d::Zero();        ///< centre of mass in the body frame, m
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();    ///< about the COM, body axes, kg·m²; SPD or 0
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();    ///< about the COM, body axes, kg·m²; a rigid body's or 0
 };
 
 enum class CoordinateType { rotational, translational };
@@ -149,10 +149,13 @@ struct Model {
 
 /// Checks every invariant: unique non-empty names (per kind; frames, markers and bodies share one
 /// namespace, as end-effector names); references to existing bodies and coordinates; each body the
-/// child of exactly one joint, no cycles; mass >= 0, inertia symmetric positive definite (or zero
-/// with zero mass); ranges min <= max and defaults inside; unit non-zero axes; joint motions
-/// consistent with the joint type; couplers (dependent not independent, at most one coupler per
-/// dependent); posture values inside their ranges.
+/// child of exactly one joint, no cycles; mass properties a rigid body's at scales the dynamics
+/// can take (model_checks::mass_properties: mass >= 0, inertia positive definite with principal
+/// moments satisfying the triangle inequality, or zero with zero mass); joint frames, frames,
+/// markers and translational ranges within model_checks::max_length; ranges min <= max and
+/// defaults inside; unit non-zero axes; joint motions consistent with the joint type; couplers
+/// (dependent not independent, at most one coupler per dependent); posture values inside their
+/// ranges.
 /// @throws ModelError naming the item (field path and name).
 void validate(const Model& model);
 

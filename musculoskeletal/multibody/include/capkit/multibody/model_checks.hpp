@@ -11,6 +11,7 @@
 #include <string>
 
 #include "capkit/capacity/errors.hpp"
+#include "capkit/multibody/function.hpp"
 
 namespace capkit::multibody::model_checks {
 
@@ -23,8 +24,9 @@ namespace capkit::multibody::model_checks {
 /// Every entry of v is finite, else "<what> is not finite".
 void finite(const std::string& field, const Eigen::Ref<const Eigen::MatrixXd>& v, const std::string& what);
 
-/// X is finite and its rotation proper orthonormal (RᵀR = I within 1e-9, det R > 0).
-void pose(const std::string& field, const Eigen::Isometry3d& X);
+/// The pose `what` (e.g. "joint 'elbow' parent_frame") is finite, its translation within max_length
+/// (location()) and its rotation proper orthonormal (RᵀR = I within 1e-9, det R > 0).
+void pose(const std::string& field, const Eigen::Isometry3d& X, const std::string& what);
 
 /// A unit axis (norm 1 within 1e-9), finite.
 void axis(const std::string& field, const Eigen::Vector3d& axis);
@@ -39,10 +41,46 @@ void unique(std::set<std::string>& names, const std::string& field, const std::s
 void on_body(std::set<std::string>& names, const std::string& names_kind, const std::set<std::string>& bodies,
              const std::string& field, const std::string& kind, const std::string& name, const std::string& body);
 
+/// The function `what` of a coordinate whose range is [min, max] (a joint motion, a coupler, a moving
+/// path point) at scales the dynamics can take, at 101 evenly spaced points of the range and at the
+/// knots inside it: f finite, and within max_length when it is a length (`length`: a translation,
+/// a point's coordinate; angles may take any value), f' finite and within max_length (per unit of
+/// the coordinate) ("<what> is 1e+308 at 0.5", "<what> has slope 1e+308 at 0.5").
+void function_on_range(const std::string& field, const std::string& what, const Function& f, double min, double max,
+                       bool length);
+
 /// A finite range, min <= max ("<who>: range ...").
 void range(const std::string& field, const std::string& who, double min, double max);
 
 /// v finite and >= 0, or > 0 when `strict` ("<who> must be > 0, got ...").
 void positive(const std::string& field, const std::string& who, double v, bool strict);
+
+/// The largest mass of a body (kg) and length of a model (m: a centre of mass, joint frame, frame or
+/// marker from its body origin, a radius of gyration): far beyond any arm or robot, and far below
+/// where Simbody's products of masses and squared lengths (the mass matrix m·r², its
+/// factorisation's squares of those) lose their digits or overflow.
+inline constexpr double max_mass = 1e12;
+inline constexpr double max_length = 1e6;
+/// The largest gravity, m/s² (1e5 g).
+inline constexpr double max_gravity = 1e6;
+/// The largest muscle force (N) and maximal contraction velocity (optimal fibre lengths per s).
+inline constexpr double max_force = 1e12;
+inline constexpr double max_contraction_rate = 1e6;
+
+/// v <= max ("<who> 1e+18 kg is beyond 1e+12 kg (what the dynamics can take)", `unit` "kg").
+void at_most(const std::string& field, const std::string& who, double v, double max, const std::string& unit);
+
+/// A point or offset in a body's frame (`what`, e.g. "marker 'tip' location"): finite ("<what> is
+/// not finite") and within max_length of the body origin ("<what> is 2e+07 m from the body origin,
+/// beyond 1000000 m (what the dynamics can take)").
+void location(const std::string& field, const Eigen::Vector3d& p, const std::string& what);
+
+/// The mass properties of a rigid body (multibody::Body, named `who`, at `field`): mass m finite,
+/// 0 <= m <= max_mass ("<field>.mass"); centre of mass a location() ("<field>.com"); inertia about the centre of mass ("<field>.inertia") finite, symmetric (1e-12
+/// relative), zero exactly when m = 0, else that of a rigid body: principal moments
+/// I₁ <= I₂ <= I₃ positive (I₁ > 1e-12 I₃) and satisfying the triangle inequality
+/// I₁ + I₂ >= I₃ (within 1e-9 I₃), with a radius of gyration sqrt(I₃ / m) <= max_length.
+void mass_properties(const std::string& field, const std::string& who, double mass, const Eigen::Vector3d& com,
+                     const Eigen::Matrix3d& inertia);
 
 }  // namespace capkit::multibody::model_checks
