@@ -91,6 +91,9 @@ const Help kHelp[] = {
      "                      inDegrees=yes; missing coordinates at their default (with a warning); required\n"
      "  --lowpass HZ        low-pass filter the coordinates first, Hz > 0 (as inverse-dynamics)\n"
      "  --exponent P        minimise the sum of activations to the power P >= 1 (default 2)\n"
+     "  --passive-forces include|exclude\n"
+     "                      whether the muscles' passive forces act in the torque balance (default\n"
+     "                      include; exclude is OpenSim's StaticOptimization, whose results it matches)\n"
      "  --out DIR           writes DIR/<model>_StaticOptimization_force.sto (N) and _activation.sto, one\n"
      "                      column per muscle; an infeasible frame is reported on stderr and its row is\n"
      "                      nan; required\n"},

@@ -39,7 +39,8 @@ const Command kCommands[] = {
      "stdout or RESULT.json",
      &solve},
     {"static-optimization",
-     "static-optimization --model FILE --motion FILE.mot|.sto [--lowpass HZ] [--exponent 2] --out DIR",
+     "static-optimization --model FILE --motion FILE.mot|.sto [--lowpass HZ] [--exponent 2] "
+     "[--passive-forces include|exclude] --out DIR",
      "muscle activations minimising sum a^p that produce the inverse dynamics -> "
      "DIR/<model>_StaticOptimization_force.sto, _activation.sto",
      &static_optimization},

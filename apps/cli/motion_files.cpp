@@ -8,14 +8,19 @@
 
 namespace capkit::cli {
 
-MotionArguments parse_motion_arguments(const std::vector<std::string>& args, bool lowpass, bool exponent) {
+MotionArguments parse_motion_arguments(const std::vector<std::string>& args, bool lowpass, bool static_optimization) {
   MotionArguments a;
   for_each_option(args, [&](const std::string& key, const std::string& value) {
     if (key == "--model") a.model = value;
     else if (key == "--motion") a.motion = value;
     else if (key == "--out") a.out = value;
     else if (lowpass && key == "--lowpass") a.lowpass = parse_vector("--lowpass", value, 1)(0);
-    else if (exponent && key == "--exponent") a.exponent = parse_vector("--exponent", value, 1)(0);
+    else if (static_optimization && key == "--exponent") a.exponent = parse_vector("--exponent", value, 1)(0);
+    else if (static_optimization && key == "--passive-forces") {
+      if (value != "include" && value != "exclude")
+        throw UsageError("--passive-forces: expected 'include' or 'exclude', got '" + value + "'");
+      a.passive_forces = value == "include";
+    }
     else throw UsageError("unknown option '" + key + "'");
   });
   if (a.model.empty()) throw UsageError("--model is required");

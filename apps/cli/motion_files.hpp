@@ -18,11 +18,14 @@ struct MotionArguments {
   std::filesystem::path model, motion, out;
   std::optional<double> lowpass;  ///< --lowpass HZ
   double exponent = 2.0;          ///< --exponent P (static-optimization)
+  bool passive_forces = true;     ///< --passive-forces include|exclude (static-optimization)
 };
 
-/// "--model FILE --motion FILE --out DIR", with "--lowpass HZ" when `lowpass`, "--exponent P" when
-/// `exponent`. @throws UsageError for unknown or missing options and bad numbers.
-[[nodiscard]] MotionArguments parse_motion_arguments(const std::vector<std::string>& args, bool lowpass, bool exponent);
+/// "--model FILE --motion FILE --out DIR", with "--lowpass HZ" when `lowpass`, "--exponent P" and
+/// "--passive-forces include|exclude" when `static_optimization`. @throws UsageError for unknown or
+/// missing options and bad values.
+[[nodiscard]] MotionArguments parse_motion_arguments(const std::vector<std::string>& args, bool lowpass,
+                                                     bool static_optimization);
 
 /// The model's evaluator and its motion; prints the motion report's warnings to stderr.
 struct LoadedMotion {

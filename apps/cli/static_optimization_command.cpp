@@ -1,6 +1,7 @@
-// `capkit static-optimization --model FILE --motion FILE [--lowpass HZ] [--exponent 2] --out DIR`:
-// muscle activations minimising Σ aᵖ that produce the inverse dynamics of the motion (rigid
-// tendons, force–length–velocity, passive forces included), DIR/<model>_StaticOptimization_force.sto
+// `capkit static-optimization --model FILE --motion FILE [--lowpass HZ] [--exponent 2]
+// [--passive-forces include|exclude] --out DIR`: muscle activations minimising Σ aᵖ that produce the
+// inverse dynamics of the motion (rigid tendons, force–length–velocity, passive forces included
+// unless excluded as OpenSim's StaticOptimization does), DIR/<model>_StaticOptimization_force.sto
 // and _activation.sto (columns by muscle). An infeasible frame is reported on stderr (time,
 // coordinate, shortfall) and in the files' header, its row is nan, and the run goes on.
 #include <iostream>
@@ -19,6 +20,7 @@ int static_optimization(const std::vector<std::string>& args) {
   const Eigen::MatrixXd tau = multibody::inverse_dynamics(loaded.evaluator, k);
   musculoskeletal::StaticOptimizationOptions options;
   options.solver.exponent = a.exponent;
+  options.passive_forces = a.passive_forces;
   const musculoskeletal::MotionStaticOptimization so =
       musculoskeletal::static_optimization(loaded.evaluator, k, tau, options);
   std::vector<std::string> header;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "capkit/multibody/inverse_dynamics.hpp"
@@ -122,6 +123,42 @@ TEST(MotionCommands, StaticOptimizationWritesForcesAndActivations) {
   }
 }
 
+// OpenSim's static optimisation of arm26 (../shared/datasets/arm26_elbow_flex: 6 Hz low-pass, no
+// reserve actuators) ignores the muscles' passive forces; the command with --passive-forces exclude
+// reproduces its forces (per-muscle RMS <= 5 % of the largest peak), with them included it does not
+// give the same forces.
+TEST(MotionCommands, StaticOptimizationWithoutPassiveForcesReproducesOpenSimsOnArm26) {
+  CAPKIT_SHARED_FILE_OR_SKIP(model, "models/arm26/arm26.osim");
+  CAPKIT_SHARED_FILE_OR_SKIP(data, "datasets/arm26_elbow_flex");
+  const fs::path dir = scratch("so_arm26");
+  const multibody::Storage theirs = multibody::read_storage(data / "arm26_StaticOptimization_force.sto");
+  std::map<std::string, multibody::Storage> ours;
+  for (const std::string passive : {"exclude", "include"}) {
+    std::string err;
+    ASSERT_EQ(run({"static-optimization", "--model", model.string(), "--motion",
+                   (data / "arm26_InverseKinematics.mot").string(), "--lowpass", "6", "--passive-forces", passive,
+                   "--out", (dir / passive).string()}, err), 0) << err;
+    ours[passive] = multibody::read_storage(dir / passive / "arm26_StaticOptimization_force.sto");
+    ASSERT_EQ(ours[passive].time.size(), theirs.time.size());
+    EXPECT_LT((ours[passive].time - theirs.time).cwiseAbs().maxCoeff(), 1e-6);
+  }
+  const double largest = theirs.data.cwiseAbs().maxCoeff();
+  double worst = 0.0, passive_effect = 0.0;
+  for (std::size_t j = 1; j < theirs.labels.size(); ++j) {
+    const std::string& muscle = theirs.labels[j];
+    const Eigen::Index c = ours["exclude"].column(muscle);
+    ASSERT_GE(c, 0) << muscle;
+    const Eigen::VectorXd d = ours["exclude"].data.col(c) - theirs.data.col(static_cast<Eigen::Index>(j) - 1);
+    worst = std::max(worst, std::sqrt(d.squaredNorm() / static_cast<double>(d.size())));
+    passive_effect = std::max(passive_effect, (ours["include"].data.col(c) - ours["exclude"].data.col(c)).cwiseAbs().maxCoeff());
+  }
+  std::cout << "capkit static-optimization --passive-forces exclude on arm26: worst per-muscle RMS " << worst
+            << " N = " << 100 * worst / largest << " % of OpenSim's largest peak force " << largest
+            << " N; including the passive forces changes a force by up to " << passive_effect << " N\n";
+  EXPECT_LE(worst, 0.05 * largest);
+  EXPECT_GT(passive_effect, 0.01 * largest);
+}
+
 TEST(MotionCommands, UsageErrors) {
   std::string err;
   EXPECT_EQ(run({"muscle-analysis", "--model", kModel.string(), "--out", "x"}, err), 2);
@@ -131,6 +168,12 @@ TEST(MotionCommands, UsageErrors) {
   EXPECT_EQ(run({"static-optimization", "--model", kModel.string(), "--motion", "m.mot", "--exponent", "0.5", "--out",
                  "x"}, err), 2);
   EXPECT_NE(err.find("--exponent: expected an exponent >= 1"), std::string::npos) << err;
+  EXPECT_EQ(run({"static-optimization", "--model", kModel.string(), "--motion", "m.mot", "--passive-forces", "no",
+                 "--out", "x"}, err), 2);
+  EXPECT_NE(err.find("--passive-forces: expected 'include' or 'exclude', got 'no'"), std::string::npos) << err;
+  EXPECT_EQ(run({"inverse-dynamics", "--model", kModel.string(), "--motion", "m.mot", "--passive-forces", "exclude",
+                 "--out", "x"}, err), 2);
+  EXPECT_NE(err.find("unknown option '--passive-forces'"), std::string::npos) << err;
   EXPECT_EQ(run({"inverse-dynamics", "--model", kModel.string(), "--motion", "absent.mot", "--out", "x"}, err), 1);
   EXPECT_NE(err.find("absent.mot: cannot be read"), std::string::npos) << err;
 }
