@@ -85,12 +85,12 @@ Outcome guarded(const std::string& source, Read&& read, Check&& check) {
 
 // A musculoskeletal model is usable when its evaluator builds and every quantity at the default and
 // the named postures is finite (an ellipsoid wrap that does not converge, SolverError, is allowed).
-// Absurd but finite numbers may instead be refused by the evaluator with a ModelError naming the
-// body, or at evaluation naming the muscle: a clear error too.
+// Absurd but finite numbers may instead be refused at evaluation naming the muscle, or, should
+// Simbody refuse what validate() let through, by the evaluator with a ModelError: a clear error too.
 musculoskeletal::Evaluator build(const musculoskeletal::Model& model, const std::string& source) {
   try {
     return musculoskeletal::Evaluator(model);
-  } catch (const ModelError& e) {  // Simbody refuses the mass properties (a com 1e300 m away)
+  } catch (const ModelError& e) {  // Simbody refuses the model at its default posture
     throw Refused(source + ": " + e.what());
   }
 }

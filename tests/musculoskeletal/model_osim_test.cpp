@@ -239,6 +239,14 @@ TEST(ModelOsim, MalformedFieldsAreErrorsNamingFileElementAndField) {
             "FILE: /OpenSimDocument/Model[@name='nested_3x_arm']/BodySet/objects/Body[@name='upper']/Joint/"
             "CustomJoint[@name='shoulder']: joints[0].transforms[1].function: joint 'shoulder' transform 1 function has "
             "slope 1e+308 at -1, beyond 1000000 (what the dynamics can take)");
+  EXPECT_EQ(error_of_edits({{"<y> 0 0.2 0.3 0.35</y>", "<y> 0 0.2 3e6 0.35</y>"}}),
+            "FILE: /OpenSimDocument/Model[@name='nested_3x_arm']/ConstraintSet/objects/CoordinateCouplerConstraint"
+            "[@name='wrist_follows_elbow']: couplers[0].function: coupler of 'wrist_flex': function has slope "
+            "-7499998.96 at 0, beyond 1000000 (what the dynamics can take)");
+  EXPECT_EQ(error_of_edits({{"<y>0.02 0.025 0.022</y>", "<y>0.02 2e6 0.022</y>"}}),
+            extensor.substr(0, extensor.find("Millard")) + "Thelen2003Muscle[@name='flexor']: "
+            "muscles[0].path[2].moving.x.function: muscle 'flexor' point 2 moving x function has slope 3333333.29947 at "
+            "0, beyond 1000000 (what the dynamics can take)");
   // texts cut short inside markup: Simbody's XML parser asserted (a declaration, found by fuzzing)
   // or read past the end (a CDATA section, a quoted value); now refused before it parses them
   EXPECT_EQ(error_of_text("<?xml "),

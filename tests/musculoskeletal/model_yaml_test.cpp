@@ -118,6 +118,8 @@ TEST(ModelYaml, ReportsFileLineColumnAndField) {
       {edit("[0.01, 0.01, 0.001, 0, 0, 0]", "[1e308, 1e308, 1e308, 0, 0, 0]"), "mini.yaml:7:14: bodies[0].inertia: body 'link' inertia puts its mass at a radius of gyration of 1e+154 m (largest principal moment 1e+308 kg m^2, mass 1 kg), beyond 1000000 m (what the dynamics can take)"},
       {edit("location: [0, -0.2, 0]}", "location: [0, -1e7, 0]}"), "mini.yaml:16:39: markers[0].location: marker 'tip' location is 10000000 m from the body origin, beyond 1000000 m (what the dynamics can take)"},
       {edit("name: mini\n", "name: mini\ngravity: [0, -1e7, 0]\n"), "mini.yaml:3:10: gravity: gravity 10000000 m/s^2 is beyond 1000000 m/s^2 (what the dynamics can take)"},
+      {edit("    type: pin\n    parent: ground\n    child: link\n    coordinates:\n      - {name: q1, range: [-1, 1]}",
+            "    type: slider\n    parent: ground\n    child: link\n    coordinates:\n      - {name: q1, range: [-1e7, 1]}"), "mini.yaml:14:27: joints[0].coordinates[0].range: coordinate 'q1': range reaching 10000000 m is beyond 1000000 m (what the dynamics can take)"},
       {edit("    mass: 1.0", "    mass: 1e-300"), "mini.yaml:7:14: bodies[0].inertia: body 'link' inertia puts its mass at a radius of gyration of 1e+149 m (largest principal moment 0.01 kg m^2, mass 1e-300 kg), beyond 1000000 m (what the dynamics can take)"},
       {edit("    parent: ground", "    parent: lnk"), "mini.yaml:11:13: joints[0].parent: joint 'hinge': unknown body 'lnk'"},
       {edit("    child: link", "    child: ground"), "mini.yaml:12:12: joints[0].child: joint 'hinge': ground cannot be a child"},

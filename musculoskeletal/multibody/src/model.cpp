@@ -78,10 +78,9 @@ void validate_coordinates(const Model& model, Names& names) {
     names.coordinates[c.name] = &c;
     const std::string who = "coordinate '" + c.name + "'";
     model_checks::range(f + ".range", who, c.min, c.max);
-    if (c.type == CoordinateType::translational &&
-        std::max(std::abs(c.min), std::abs(c.max)) > model_checks::max_length)
-      throw ModelError(f + ".range", who + ": range [" + number(c.min) + ", " + number(c.max) + "] m reaches beyond " +
-                                         number(model_checks::max_length) + " m (what the dynamics can take)");
+    if (c.type == CoordinateType::translational)
+      model_checks::at_most(f + ".range", who + ": range reaching", std::max(std::abs(c.min), std::abs(c.max)),
+                            model_checks::max_length, "m");
     if (!std::isfinite(c.default_value) || c.default_value < c.min || c.default_value > c.max)
       throw ModelError(f + ".default", who + " default " + number(c.default_value) +
                                            " is outside its range [" + number(c.min) + ", " +
