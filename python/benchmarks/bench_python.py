@@ -47,6 +47,20 @@ def median_seconds(function, repeat):
     return statistics.median(times)
 
 
+def interleaved_medians(first, second, repeat):
+    """The median wall times of `repeat` calls of each, alternated call by call after a warm-up
+    call of each, so that a drift of the machine's speed affects both alike."""
+    first()
+    second()
+    times = ([], [])
+    for _ in range(repeat):
+        for function, out in ((first, times[0]), (second, times[1])):
+            start = time.perf_counter()
+            function()
+            out.append(time.perf_counter() - start)
+    return statistics.median(times[0]), statistics.median(times[1])
+
+
 def inputs():
     """J, M and limits of the Panda at its default posture; J, N, M, F bounds of the upper limb."""
     panda = robots.load_urdf(str(ROOT / "data" / "robots" / "panda.urdf"))
@@ -131,14 +145,14 @@ def main():
         for name, metric, values, options, _, _ in table:
             write_case(Path(folder), name, metric, values, options)
         cpp = cpp_medians(args.capkit, folder, args.repeat)
-    print("Python call overhead per metric (median of {} calls; C++ median inside `capkit cases`)".format(
-        args.repeat))
+    print("Python call overhead per metric (median of {} calls, the two APIs alternated; ICHM: {}; C++ median "
+          "inside `capkit cases`)".format(args.repeat, max(200, args.repeat // 10)))
     print("| case | C++ | capkit.robot/human (pycapacity API) | overhead | capkit.metrics (C++ names) | overhead |")
     print("| --- | --- | --- | --- | --- | --- |")
     rows = []
     for name, _, _, options, pycapacity_api, cpp_api in table:
-        repeat = args.repeat if not options else max(20, args.repeat // 100)
-        py, raw, native = median_seconds(pycapacity_api, repeat), median_seconds(cpp_api, repeat), cpp[name]
+        repeat = args.repeat if not options else max(200, args.repeat // 10)
+        (py, raw), native = interleaved_medians(pycapacity_api, cpp_api, repeat), cpp[name]
         rows.append({"case": name, "cpp_us": native * 1e6, "python_us": py * 1e6, "metrics_us": raw * 1e6,
                      "overhead_us": (py - native) * 1e6, "metrics_overhead_us": (raw - native) * 1e6})
         print("| {} | {:.1f} µs | {:.1f} µs | {:+.1f} µs | {:.1f} µs | {:+.1f} µs |".format(
