@@ -15,7 +15,6 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <nlohmann/json.hpp>
@@ -26,6 +25,7 @@
 #include "cli/human_posture.hpp"
 #include "cli/picture_output.hpp"
 #include "cli/atomic_file.hpp"
+#include "capkit/capacity/checks.hpp"
 #include "studies/posture_set.hpp"
 #include "capkit/multibody/motion_kinematics.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
@@ -118,12 +118,7 @@ std::optional<OpenSimInputs> opensim_inputs(const Arguments& a, const msk::Evalu
 
 json value(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-std::string cell(double v) {
-  if (!std::isfinite(v)) return "";
-  std::ostringstream s;
-  s << std::setprecision(3) << v;
-  return s.str();
-}
+std::string cell(double v) { return std::isfinite(v) ? checks::formatted(v) : ""; }
 
 // A file name for a posture's picture: letters, digits, '-' and '_' kept, the rest '_'.
 std::string file_name(const std::string& posture) {

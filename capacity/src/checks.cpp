@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <utility>
 
@@ -11,6 +12,12 @@ namespace capkit::checks {
 
 void fail(const std::string& where, const std::string& name, const std::string& what) {
   throw InvalidArgument(where + ": argument '" + name + "' " + what);
+}
+
+std::string formatted(double value, int significant) {
+  std::ostringstream s;
+  s << std::setprecision(significant) << value;
+  return s.str();
 }
 
 void finite(const std::string& where, const std::string& name,

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "command_outcome.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/human_capacity.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
@@ -26,18 +27,8 @@ const char* const kMetrics[] = {"force_polytope",  "velocity_polytope",  "accele
                                 "force_ellipsoid", "velocity_ellipsoid", "acceleration_ellipsoid"};
 
 // Runs `capkit analyse ARGS` and returns (exit code, stdout, stderr).
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-Outcome analyse(std::vector<std::string> args) {
-  args.insert(args.begin(), "analyse");
-  testing::internal::CaptureStdout();
-  testing::internal::CaptureStderr();
-  const int code = capkit::cli::run_main(args);
-  std::string out = testing::internal::GetCapturedStdout();
-  return {code, out, testing::internal::GetCapturedStderr()};
-}
+using capkit::testing::Outcome;
+Outcome analyse(std::vector<std::string> args) { return capkit::testing::run_command("analyse", std::move(args)); }
 
 Eigen::MatrixXd rows(const nlohmann::json& j) {
   Eigen::MatrixXd m(static_cast<Eigen::Index>(j.size()), j.empty() ? 0 : static_cast<Eigen::Index>(j[0].size()));

@@ -10,6 +10,7 @@
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/model_osim.hpp"
 #include "cli/command.hpp"
+#include "command_outcome.hpp"
 #include "shared_data.hpp"
 
 namespace cm = capkit::musculoskeletal;
@@ -17,12 +18,9 @@ namespace cm = capkit::musculoskeletal;
 TEST(AnalyseOsim, Arm26IsAnalysedLikeAYamlModel) {
   CAPKIT_SHARED_FILE_OR_SKIP(model, "models/arm26/arm26.osim");
   const auto out = capkit::testing::analysis_dir("analyse_osim_arm26");
-  testing::internal::CaptureStdout();
-  testing::internal::CaptureStderr();
-  const int code = capkit::cli::run_main({"analyse", "--model", model.string(), "--q", "0.3 1.2", "--frame",
-                                          "r_radius_styloid", "--task-axes", "x,y", "--out", out.string()});
-  const std::string stdout_text = testing::internal::GetCapturedStdout();
-  const std::string stderr_text = testing::internal::GetCapturedStderr();
+  const auto [code, stdout_text, stderr_text] = capkit::testing::run_command(
+      "analyse", {"--model", model.string(), "--q", "0.3 1.2", "--frame", "r_radius_styloid", "--task-axes", "x,y",
+                  "--out", out.string()});
   ASSERT_EQ(code, 0) << stderr_text;
   EXPECT_NE(stdout_text.find("model arm26 (2 coordinates, 6 muscles)"), std::string::npos) << stdout_text;
   EXPECT_NE(stderr_text.find("ignored (no muscle force, no effect on capacity):"), std::string::npos) << stderr_text;

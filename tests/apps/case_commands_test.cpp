@@ -14,6 +14,7 @@
 #include "cli/case_file.hpp"
 #include "cli/case_metrics.hpp"
 #include "cli/command.hpp"
+#include "command_outcome.hpp"
 #include "shared_data.hpp"
 #include "error_message.hpp"
 
@@ -51,12 +52,9 @@ nlohmann::json force_case(int index) {
 
 /// Runs `capkit <args>` capturing stdout.
 int run_capturing(const std::vector<std::string>& args, std::string& out) {
-  std::ostringstream buffer;
-  std::streambuf* old = std::cout.rdbuf(buffer.rdbuf());
-  const int code = run_main(args);
-  std::cout.rdbuf(old);
-  out = buffer.str();
-  return code;
+  const capkit::testing::Outcome o = capkit::testing::run_capkit(args);
+  out = o.out;
+  return o.code;
 }
 
 TEST(CaseFile, ErrorsNameTheFileAndTheField) {

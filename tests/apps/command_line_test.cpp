@@ -13,23 +13,15 @@
 #include "analysis_results.hpp"
 #include "cli/atomic_file.hpp"
 #include "cli/command.hpp"
+#include "command_outcome.hpp"
 #include "shared_data.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-Outcome run(const std::vector<std::string>& args) {
-  testing::internal::CaptureStdout();
-  testing::internal::CaptureStderr();
-  const int code = capkit::cli::run_main(args);
-  std::string out = testing::internal::GetCapturedStdout();
-  return {code, out, testing::internal::GetCapturedStderr()};
-}
+using capkit::testing::Outcome;
+const auto run = capkit::testing::run_capkit;
 
 const std::string kArm = (capkit::testing::source_dir() / "data/models/upper_limb_7dof.yaml").string();
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/command.hpp"
+#include "command_outcome.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/robots/comparison.hpp"
@@ -24,18 +25,8 @@ const std::string kHuman = (capkit::testing::source_dir() / "data/models/upper_l
 const std::string kPanda = (capkit::testing::source_dir() / "data/robots/panda.urdf").string();
 const std::string kReady = "0 -0.785398 0 -2.356194 0 1.570796 0.785398";
 
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-Outcome compare(std::vector<std::string> args) {
-  args.insert(args.begin(), "compare");
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  const int code = run_main(args);
-  std::string out = ::testing::internal::GetCapturedStdout();
-  return {code, out, ::testing::internal::GetCapturedStderr()};
-}
+using capkit::testing::Outcome;
+Outcome compare(std::vector<std::string> args) { return capkit::testing::run_command("compare", std::move(args)); }
 
 TEST(CompareCommand, WritesTheLibrarysComparison) {
   const auto dir = std::filesystem::temp_directory_path() / "capkit_compare_test";

@@ -16,6 +16,7 @@
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/musculoskeletal/muscle_analysis.hpp"
 #include "cli/command.hpp"
+#include "command_outcome.hpp"
 #include "shared_data.hpp"
 
 namespace capkit::cli {
@@ -53,14 +54,9 @@ fs::path write_motion(const fs::path& dir) {
 }
 
 int run(const std::vector<std::string>& args, std::string& err) {
-  std::ostringstream out, errors;
-  std::streambuf* old_out = std::cout.rdbuf(out.rdbuf());
-  std::streambuf* old_err = std::cerr.rdbuf(errors.rdbuf());
-  const int code = run_main(args);
-  std::cout.rdbuf(old_out);
-  std::cerr.rdbuf(old_err);
-  err = errors.str();
-  return code;
+  const capkit::testing::Outcome o = capkit::testing::run_capkit(args);
+  err = o.err;
+  return o.code;
 }
 
 TEST(MotionCommands, MuscleAnalysisWritesOpenSimsFiles) {

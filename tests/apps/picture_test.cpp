@@ -15,6 +15,7 @@
 #include "capkit/capacity/geometry/polytope.hpp"
 #include "cli/arm_picture.hpp"
 #include "cli/command.hpp"
+#include "command_outcome.hpp"
 #include "cli/svg.hpp"
 #include "analysis_results.hpp"
 #include "rendered_picture.hpp"
@@ -29,17 +30,8 @@ const std::string kArm = (capkit::testing::source_dir() / "data/models/upper_lim
 const std::string kPlanar = (capkit::testing::source_dir() / "data/models/planar_arm.yaml").string();
 const std::string kPanda = (capkit::testing::source_dir() / "data/robots/panda.urdf").string();
 
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-Outcome run(const std::vector<std::string>& args) {
-  testing::internal::CaptureStdout();
-  testing::internal::CaptureStderr();
-  const int code = cli::run_main(args);
-  std::string out = testing::internal::GetCapturedStdout();
-  return {code, out, testing::internal::GetCapturedStderr()};
-}
+using capkit::testing::Outcome;
+const auto run = capkit::testing::run_capkit;
 
 std::string read(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);

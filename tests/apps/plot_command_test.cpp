@@ -10,6 +10,7 @@
 
 #include "capkit/capacity/errors.hpp"
 #include "cli/command.hpp"
+#include "command_outcome.hpp"
 #include "cli/csv_table.hpp"
 #include "cli/heat_map.hpp"
 #include "rendered_picture.hpp"
@@ -18,17 +19,8 @@ namespace {
 
 namespace cli = capkit::cli;
 
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-Outcome run(const std::vector<std::string>& args) {
-  testing::internal::CaptureStdout();
-  testing::internal::CaptureStderr();
-  const int code = cli::run_main(args);
-  std::string out = testing::internal::GetCapturedStdout();
-  return {code, out, testing::internal::GetCapturedStderr()};
-}
+using capkit::testing::Outcome;
+const auto run = capkit::testing::run_capkit;
 
 std::filesystem::path scratch(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "capkit_plot_test";

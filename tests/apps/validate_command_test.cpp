@@ -16,6 +16,7 @@
 
 #include "capkit/multibody/storage.hpp"
 #include "cli/command.hpp"
+#include "command_outcome.hpp"
 #include "shared_data.hpp"
 
 namespace {
@@ -24,18 +25,8 @@ const std::string kArm = (capkit::testing::source_dir() / "data/models/upper_lim
 const std::string kPlanar = (capkit::testing::source_dir() / "data/models/planar_arm.yaml").string();
 const std::string kBroken = (capkit::testing::source_dir() / "tests/apps/data/broken_arm.yaml").string();
 
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-Outcome validate(std::vector<std::string> args) {
-  args.insert(args.begin(), "validate");
-  testing::internal::CaptureStdout();
-  testing::internal::CaptureStderr();
-  const int code = capkit::cli::run_main(args);
-  std::string out = testing::internal::GetCapturedStdout();
-  return {code, out, testing::internal::GetCapturedStderr()};
-}
+using capkit::testing::Outcome;
+Outcome validate(std::vector<std::string> args) { return capkit::testing::run_command("validate", std::move(args)); }
 
 std::filesystem::path fresh(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / "capkit_validate_test" / name;

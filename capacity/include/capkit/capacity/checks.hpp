@@ -95,5 +95,9 @@ void limits(const std::string& where, const std::string& name, const Eigen::Ref<
 void non_negative(const std::string& where, const std::string& name, double value,
                   bool strict = false);
 
+/// `value` written for a message or a report, with `significant` significant digits (e.g. 0.0123,
+/// 1.24e+03), the one number format of the library's messages.
+[[nodiscard]] std::string formatted(double value, int significant = 3);
+
 }  // namespace checks
 }  // namespace capkit
