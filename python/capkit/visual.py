@@ -96,6 +96,8 @@ def plot_polytope_faces(faces=None, polytope=None, plot=None, face_color=None, e
 
 def plot_polytope_vertex(vertex=None, polytope=None, plot=None, label=None, color="black", center=None, scale=1.0):
     """Draws points (dim x n: the vertices given, or the polytope's)."""
+    # Reads like plot_polytope_faces' first lines, with pycapacity's other precedence: here a given
+    # polytope wins over given points, there given faces win over the polytope.
     if polytope is not None:
         if polytope.vertices is None:
             polytope.find_vertices()

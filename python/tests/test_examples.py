@@ -1,13 +1,12 @@
 """capkit.examples.FourLinkRobot: its Jacobian is the derivative of its forward kinematics, its
 inertia the point-mass model it states (symmetric positive definite, kinetic energy of the masses),
 and equal to pycapacity's when the peer is present."""
-import sys
 
 import numpy as np
 import pytest
 
 from capkit.examples import FourLinkRobot
-from shared_data import shared_dir
+from shared_data import peer_module_or_skip
 
 ROBOT = FourLinkRobot()
 POSTURES = np.random.default_rng(31).uniform(-1.5, 1.5, (5, 4))
@@ -46,15 +45,7 @@ def test_inertia_is_the_kinetic_energy_of_the_point_masses():
 
 
 def test_inertia_and_kinematics_equal_pycapacity():
-    peer = shared_dir() / "peer" / "pycapacity-2.1.7"
-    if not peer.is_dir():
-        pytest.skip("skipped: the peer {} is absent (it needs ../shared beside the project root)".format(peer))
-    sys.path.insert(0, str(peer))
-    try:
-        from pycapacity.examples import FourLinkRobot as PeerRobot
-    finally:
-        sys.path.remove(str(peer))
-    theirs = PeerRobot()
+    theirs = peer_module_or_skip("pycapacity.examples").FourLinkRobot()
     for q in POSTURES:
         assert np.allclose(ROBOT.inertia(q), theirs.inertia(q))
         assert np.allclose(ROBOT.joints_forward_kinematics(q), theirs.joints_forward_kinematics(q))

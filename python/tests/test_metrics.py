@@ -198,16 +198,8 @@ def test_nonlinear_reachable_space_is_the_hull_of_the_sampled_positions():
 
 
 def test_nonlinear_reachable_space_equals_pycapacitys():
-    import sys
-    from shared_data import shared_dir
-    peer = shared_dir() / "peer" / "pycapacity-2.1.7"
-    if not peer.is_dir():
-        pytest.skip("skipped: the peer {} is absent (it needs ../shared beside the project root)".format(peer))
-    sys.path.insert(0, str(peer))
-    try:
-        import pycapacity.robot as peer_robot
-    finally:
-        sys.path.remove(str(peer))
+    from shared_data import peer_module_or_skip
+    peer_robot = peer_module_or_skip("pycapacity.robot")
     ours = robot.reachable_space_nonlinear(planar_arm, options=dict(REACH_OPTIONS), **REACH)
     theirs = peer_robot.reachable_space_nonlinear(planar_arm, options=dict(REACH_OPTIONS), **REACH)
     # pycapacity keeps every sampled position as a "vertex"; it samples [0, 1) of each range, capkit also 1

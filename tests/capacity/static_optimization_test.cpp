@@ -42,38 +42,11 @@ Frame random_frame(std::mt19937& rng, double load) {
   return f;
 }
 
-// The optimum of min ‖a‖² s.t. A a = b, 0 <= a <= 1, over every face of the box.
-Eigen::VectorXd brute_force_p2(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
-  const Eigen::Index L = A.cols();
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::VectorXd best_a;
-  int faces = 1;
-  for (Eigen::Index j = 0; j < L; ++j) faces *= 3;
-  for (int code = 0; code < faces; ++code) {
-    Eigen::VectorXd a = Eigen::VectorXd::Zero(L);
-    std::vector<Eigen::Index> free;
-    for (int c = code, j = 0; j < L; ++j, c /= 3) {
-      if (c % 3 == 0) free.push_back(j);
-      if (c % 3 == 2) a(j) = 1.0;
-    }
-    Eigen::VectorXd rhs = b - A * a;
-    if (!free.empty()) {
-      Eigen::MatrixXd Af(A.rows(), static_cast<Eigen::Index>(free.size()));
-      for (std::size_t k = 0; k < free.size(); ++k) Af.col(static_cast<Eigen::Index>(k)) = A.col(free[k]);
-      const Eigen::VectorXd af = Af.completeOrthogonalDecomposition().solve(rhs);  // the minimum-norm one
-      for (std::size_t k = 0; k < free.size(); ++k) a(free[k]) = af(static_cast<Eigen::Index>(k));
-    }
-    if ((A * a - b).norm() > 1e-9 * (1.0 + b.norm()) || a.minCoeff() < -1e-12 || a.maxCoeff() > 1.0 + 1e-12) continue;
-    if (a.squaredNorm() < best) {
-      best = a.squaredNorm();
-      best_a = a;
-    }
-  }
-  return best_a;
-}
-
-// argmin ‖A a − b‖² over 0 <= a <= 1, over every face of the box (least squares on the free ones).
-Eigen::VectorXd brute_force_closest(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
+// The a of least cost(a) over every face of the box 0 <= a <= 1 (each a_j at 0, at 1 or free): on a
+// face the free entries are the minimum-norm least-squares solution of A_free a_free = b − A a_fixed;
+// a face counts when that a lies in the box and, with `exact`, solves A a = b.
+template <class Cost>
+Eigen::VectorXd best_on_box_faces(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, bool exact, Cost cost) {
   const Eigen::Index L = A.cols();
   double best = std::numeric_limits<double>::infinity();
   Eigen::VectorXd best_a;
@@ -92,13 +65,24 @@ Eigen::VectorXd brute_force_closest(const Eigen::MatrixXd& A, const Eigen::Vecto
       const Eigen::VectorXd af = Af.completeOrthogonalDecomposition().solve(b - A * a);
       for (std::size_t k = 0; k < free.size(); ++k) a(free[k]) = af(static_cast<Eigen::Index>(k));
     }
+    if (exact && (A * a - b).norm() > 1e-9 * (1.0 + b.norm())) continue;
     if (a.minCoeff() < -1e-12 || a.maxCoeff() > 1.0 + 1e-12) continue;
-    if ((A * a - b).squaredNorm() < best) {
-      best = (A * a - b).squaredNorm();
+    if (cost(a) < best) {
+      best = cost(a);
       best_a = a;
     }
   }
   return best_a;
+}
+
+// The optimum of min ‖a‖² s.t. A a = b, 0 <= a <= 1.
+Eigen::VectorXd brute_force_p2(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
+  return best_on_box_faces(A, b, true, [](const Eigen::VectorXd& a) { return a.squaredNorm(); });
+}
+
+// argmin ‖A a − b‖² over 0 <= a <= 1.
+Eigen::VectorXd brute_force_closest(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
+  return best_on_box_faces(A, b, false, [&](const Eigen::VectorXd& a) { return (A * a - b).squaredNorm(); });
 }
 
 TEST(StaticOptimization, SquaredActivationsReachTheBruteForceOptimum) {

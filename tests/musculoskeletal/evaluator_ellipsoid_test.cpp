@@ -28,19 +28,9 @@ cm::Model ellipsoid_arm(cm::WrapQuadrant quadrant) {
                          Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitX()))
                             .toRotationMatrix();
     }
-  cm::Muscle mu;
-  mu.name = "over_head";
-  mu.parameters.max_isometric_force = 500;
-  mu.parameters.optimal_fiber_length = 0.1;
-  mu.parameters.tendon_slack_length = 0.08;
-  cm::PathPoint origin, insertion;
-  origin.body = "ground";
-  origin.location = Eigen::Vector3d(0.0, 0.07, 0.035);
-  insertion.body = "upper";
-  insertion.location = Eigen::Vector3d(0.03, -0.09, -0.01);
-  mu.path = {origin, insertion};
-  mu.wraps = {cm::PathWrap{"head_ellipsoid", 0, -1}};
-  m.muscles.push_back(mu);
+  m.muscles.push_back(capkit::testing::wrapping_muscle(
+      "over_head", 500, 0.1, 0.08, "ground", Eigen::Vector3d(0.0, 0.07, 0.035), "upper",
+      Eigen::Vector3d(0.03, -0.09, -0.01), "head_ellipsoid"));
   return m;
 }
 

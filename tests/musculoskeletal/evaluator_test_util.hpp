@@ -20,6 +20,28 @@ inline musculoskeletal::Model test_arm() {
   return musculoskeletal::load_model(source_dir() / "tests/musculoskeletal/data/test_arm.yaml");
 }
 
+/// A muscle from `origin` on body `origin_body` to `insertion` on `insertion_body`, wrapping over
+/// the surface `wrap`.
+inline musculoskeletal::Muscle wrapping_muscle(const std::string& name, double max_isometric_force,
+                                               double optimal_fiber_length, double tendon_slack_length,
+                                               const std::string& origin_body, const Eigen::Vector3d& origin,
+                                               const std::string& insertion_body, const Eigen::Vector3d& insertion,
+                                               const std::string& wrap) {
+  musculoskeletal::PathPoint first, last;
+  first.body = origin_body;
+  first.location = origin;
+  last.body = insertion_body;
+  last.location = insertion;
+  musculoskeletal::Muscle mu;
+  mu.name = name;
+  mu.parameters.max_isometric_force = max_isometric_force;
+  mu.parameters.optimal_fiber_length = optimal_fiber_length;
+  mu.parameters.tendon_slack_length = tendon_slack_length;
+  mu.path = {first, last};
+  mu.wraps = {musculoskeletal::PathWrap{wrap, 0, -1}};
+  return mu;
+}
+
 /// Random postures strictly inside the joint ranges (fixed seed).
 inline std::vector<Eigen::VectorXd> random_postures(const musculoskeletal::Evaluator& e, int count,
                                                     unsigned seed) {

@@ -26,19 +26,9 @@ cm::Model torus_arm(cm::WrapQuadrant quadrant) {
                         .toRotationMatrix();
   t.pose.translation() = Eigen::Vector3d(0.004, -0.03, 0.002);
   m.wrap_surfaces.push_back(t);
-  cm::Muscle mu;
-  mu.name = "through_torus";
-  mu.parameters.max_isometric_force = 300;
-  mu.parameters.optimal_fiber_length = 0.1;
-  mu.parameters.tendon_slack_length = 0.1;
-  cm::PathPoint origin, insertion;
-  origin.body = "upper";
-  origin.location = Eigen::Vector3d(0.03, -0.18, 0.01);
-  insertion.body = "fore";
-  insertion.location = Eigen::Vector3d(0.03, -0.12, -0.005);
-  mu.path = {origin, insertion};
-  mu.wraps = {cm::PathWrap{"elbow_torus", 0, -1}};
-  m.muscles.push_back(mu);
+  m.muscles.push_back(capkit::testing::wrapping_muscle(
+      "through_torus", 300, 0.1, 0.1, "upper", Eigen::Vector3d(0.03, -0.18, 0.01), "fore",
+      Eigen::Vector3d(0.03, -0.12, -0.005), "elbow_torus"));
   return m;
 }
 
