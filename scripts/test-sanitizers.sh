@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds everything with AddressSanitizer (+ LeakSanitizer) and UndefinedBehaviorSanitizer in a
 # separate build directory and runs the whole ctest suite there; exits non-zero on any failure or
-# sanitizer report (UBSan halts on the first error instead of printing and going on).
+# sanitizer report (UBSan halts on the first error instead of printing and going on). The Python
+# tests run with the sanitizer runtimes preloaded into python3, without leak checking.
 #
 #   bash scripts/test-sanitizers.sh [extra cmake arguments...]
 #   CAPKIT_SANITIZE_DIR=dir   build directory (default build-sanitize/ beside build/)
@@ -24,4 +25,12 @@ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" "$@"
 cmake --build "$build" -j"$jobs"
 cd "$build"
-ctest --output-on-failure -j"$jobs" --timeout 1800
+ctest --output-on-failure -j"$jobs" --timeout 1800 -LE python
+# The Python suite loads the instrumented module into Debian's (uninstrumented) python3: the
+# sanitizer runtimes must come first, so they are preloaded. Leaks are not checked there (the
+# interpreter keeps its objects until exit, by design); the C++ suites above check ours.
+if [ -n "$(ctest -N -L python | grep 'Test #')" ]; then
+  LD_PRELOAD="$(${CXX:-c++} -print-file-name=libasan.so) $(${CXX:-c++} -print-file-name=libubsan.so)" \
+    ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
+    ctest --output-on-failure -j"$jobs" --timeout 1800 -L python
+fi
