@@ -8,8 +8,9 @@ and every instance in it, this times
     --peer-repeat timed calls;
   - capkit: `capkit cases DIR --json --repeat N` on the same file (one warm-up solve and the median
     of N timed solves, measured inside capkit, so process start-up is not counted).
-The two are interleaved per family (the peer's instances, then capkit's) so that both run close
-in time. Other work on the machine still slows the peer's long calls far more than capkit's short
+The two are interleaved instance by instance (the peer, then capkit, on the same file), and with
+--rounds R the whole family is measured R times over and each instance's time is the median of its
+R rounds, so that a drift of the machine's speed during the run reaches both tools alike. Other work on the machine still slows the peer's long calls far more than capkit's short
 solves (measured: at a load average of ~7 on 2 cores the peer took 2-4x longer, capkit about the
 same), so run it on a quiet machine; the footer and the JSON give the load average.
 
@@ -26,7 +27,7 @@ Needs Debian's python3-numpy, python3-scipy, python3-cvxopt and python3-matplotl
 imports matplotlib in its package __init__); run with /usr/bin/python3.
 
 Usage: bench_vs_peer.py CAPKIT [--cases DIR] [--peer DIR] [--case GLOB]... [--repeat N]
-                               [--peer-repeat N] [--skip-slow] [--json FILE]
+                               [--peer-repeat N] [--rounds R] [--skip-slow] [--json FILE]
 """
 import argparse
 import fnmatch
@@ -197,14 +198,22 @@ def run_family(name, paths, pycapacity, args):
     """Times one family: the peer on all its instances, then capkit on the same instances."""
     slow = name in SLOW_CASES
     cases = [json.loads(p.read_text()) for p in paths]
-    instances = []
-    for path, case in zip(paths, cases):
-        instance = {"file": f"{name}/{path.name}", "metric": case["metric"],
-                    "reference_ms": case["reference"].get("time_ms")}
-        instance.update(time_peer(pycapacity, case, 1 if slow else args.peer_repeat, warm_up=not slow))
-        instances.append(instance)
-    for path, instance in zip(paths, instances):
-        instance.update(time_capkit(args.capkit, path, args.repeat))
+    instances = [{"file": f"{name}/{path.name}", "metric": case["metric"],
+                  "reference_ms": case["reference"].get("time_ms")} for path, case in zip(paths, cases)]
+    rounds = 1 if slow else args.rounds
+    for _ in range(rounds):  # each round: every instance by the peer, then by capkit, back to back
+        for path, case, instance in zip(paths, cases, instances):
+            for measured in (time_peer(pycapacity, case, 1 if slow else args.peer_repeat, warm_up=not slow),
+                             time_capkit(args.capkit, path, args.repeat)):
+                for key, value in measured.items():
+                    if key.endswith("_ms"):
+                        instance.setdefault(key + "_rounds", []).append(value)
+                    else:
+                        instance[key] = value
+    for instance in instances:  # an instance's time: the median over the rounds
+        for key in ("peer_ms", "capkit_ms"):
+            if key + "_rounds" in instance:
+                instance[key] = statistics.median(instance[key + "_rounds"])
     capkit_ms, peer_ms = median_of(instances, "capkit_ms"), median_of(instances, "peer_ms")
     notes = sorted({f"{i['file']}: {i['check']}" for i in instances if i.get("check") not in (None, "ok")} |
                    {f"{i['file']}: peer {i['peer_error']}" for i in instances if "peer_error" in i} |
@@ -268,7 +277,7 @@ def environment(pycapacity, args, load_before):
             "python": platform.python_version(), "numpy": np.__version__, "scipy": scipy.__version__,
             "cvxopt": cvxopt.__version__, "peer": Path(pycapacity.__file__).parent.parent.name,
             "machine": platform.machine(), "cores": os.cpu_count(), "capkit_repeat": args.repeat,
-            "peer_repeat": args.peer_repeat}
+            "peer_repeat": args.peer_repeat, "rounds": args.rounds}
 
 
 def parse_arguments():
@@ -282,12 +291,15 @@ def parse_arguments():
                         help="only the case families matching GLOB (repeatable), e.g. 'robot_*'")
     parser.add_argument("--repeat", type=int, default=5, help="capkit's timed solves an instance (default 5)")
     parser.add_argument("--peer-repeat", type=int, default=3, help="the peer's timed calls an instance (default 3)")
+    parser.add_argument("--rounds", type=int, default=1,
+                        help="measure each family this many times over, alternating the tools (default 1; "
+                             + ", ".join(sorted(SLOW_CASES)) + ": always 1)")
     parser.add_argument("--skip-slow", action="store_true",
                         help="leave out " + ", ".join(sorted(SLOW_CASES)) + " (else: its first instance, once)")
     parser.add_argument("--json", type=Path, metavar="FILE", help="also write the results as JSON to FILE")
     args = parser.parse_args()
-    if args.repeat < 1 or args.peer_repeat < 1:
-        parser.error("--repeat and --peer-repeat need a number >= 1")
+    if args.repeat < 1 or args.peer_repeat < 1 or args.rounds < 1:
+        parser.error("--repeat, --peer-repeat and --rounds need a number >= 1")
     if not os.access(args.capkit, os.X_OK):
         parser.error(f"{args.capkit}: not an executable capkit binary")
     return args
@@ -307,7 +319,8 @@ def main():
     print(markdown_table(rows))
     print(f"\ncapkit: 1 warm-up + median of {args.repeat} solves an instance (timed inside capkit); "
           f"peer: 1 warm-up + median of {args.peer_repeat} calls ({', '.join(sorted(SLOW_CASES))}: its first "
-          "instance, one call, no warm-up); per family the median over its instances; 'peer stored ms': "
+          f"instance, one call, no warm-up); {args.rounds} round(s), an instance's time the median over "
+          "them; per family the median over its instances; 'peer stored ms': "
           "the timings stored in the case files (reference machine). "
           f"Load average (1 min) before / after: {load_before:.2f} / {os.getloadavg()[0]:.2f}.")
     if args.json:
