@@ -109,6 +109,9 @@ TEST(Ichm, ToleranceZeroIsTheExactZonotope) {
     EXPECT_EQ(r.polytope.H().rows(), brute.H().rows());  // coplanar facets merged
     EXPECT_LT(vertex_set_distance(r.polytope.vertices(), brute.vertices()),
               1e-9 * extent_of(brute));
+    // over a box y is recomputed for the vertices only (SupportSolver::y_of): it gives them exactly
+    EXPECT_EQ(r.inputs.y.cols(), r.polytope.num_vertices());
+    EXPECT_LT(max_constraint_violation(p, r), 1e-12);
   }
 }
 

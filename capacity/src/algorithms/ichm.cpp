@@ -390,10 +390,16 @@ using OutputVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 
 struct Optimum {
   OutputVector x;
-  Eigen::VectorXd y, z;  // z only in the z-form (see SupportSolver::z_of)
+  Eigen::VectorXd y, z;  // y empty over a box (see SupportSolver::y_of); z only in the z-form (z_of)
   double value = 0;  // uᵀx
   int basis = -1;    // index into SupportSolver::bases (-1: no basis, the LP has no rows)
 };
+
+// The corner of the box [y_min, y_max] that maximises costᵀy (y_max where the cost is >= 0), as an
+// expression (no temporary).
+inline auto box_corner(const Eigen::VectorXd& cost, const Eigen::VectorXd& y_min, const Eigen::VectorXd& y_max) {
+  return (cost.array() >= 0).select(y_max, y_min);
+}
 
 class SupportSolver {
  public:
@@ -419,11 +425,20 @@ class SupportSolver {
 
   // z at an optimum, into `z` (in the y-form computed here, for the few optima that become
   // vertices).
-  void z_of(const Optimum& o, Eigen::Ref<Eigen::VectorXd> z) const {
+  void z_of(const Optimum& o, const Eigen::VectorXd& y, Eigen::Ref<Eigen::VectorXd> z) const {
     if (r_.z_form)
       z = o.z;
     else
-      z = r_.ZB * o.y + r_.Zb;
+      z = r_.ZB * y + r_.Zb;
+  }
+
+  // y at the optimum `o` of direction u. Over a box (no LP rows) y is the corner that u's cost
+  // picks, a function of u alone: it is recomputed here for the few optima that become vertices
+  // rather than stored for every LP.
+  [[nodiscard]] Eigen::VectorXd y_of(const Optimum& o, const OutputVector& u) const {
+    if (solver_ || r_.z_form) return o.y;
+    const Eigen::VectorXd cost = r_.C.transpose().lazyProduct(u);  // as maximize_y computed it
+    return box_corner(cost, r_.y_min, r_.y_max);
   }
 
   int lp_count = 0;
@@ -450,20 +465,21 @@ class SupportSolver {
   Optimum maximize_y(const OutputVector& u, int warm) {
     Optimum o;
     cost_.noalias() = r_.C.transpose().lazyProduct(u);  // dim ≤ 6 rows: no blocked kernel
-    if (!solver_) {  // a box: the optimum is a corner, no simplex needed
-      o.y = (cost_.array() >= 0).select(r_.y_max, r_.y_min);
-    } else {
-      solver_->maximize(cost_, warm_start(warm), result_);
-      simplex_iterations += result_.iterations;
-      if (result_.status == LpStatus::infeasible)
-        throw EmptySet("ichm: the constraint set is empty (the LP over y is infeasible: " +
-                       result_.message + ")");
-      if (!result_.optimal())
-        throw SolverError("ichm: an LP failed with status " + to_string(result_.status) + ": " +
-                          result_.message);
-      o.y = result_.x;
-      o.basis = keep(result_.basis);
+    if (!solver_) {  // a box: the optimum is a corner, no simplex needed (y: see y_of)
+      o.x.noalias() = r_.C.lazyProduct(box_corner(cost_, r_.y_min, r_.y_max));
+      o.x += r_.c0;
+      return o;
     }
+    solver_->maximize(cost_, warm_start(warm), result_);
+    simplex_iterations += result_.iterations;
+    if (result_.status == LpStatus::infeasible)
+      throw EmptySet("ichm: the constraint set is empty (the LP over y is infeasible: " +
+                     result_.message + ")");
+    if (!result_.optimal())
+      throw SolverError("ichm: an LP failed with status " + to_string(result_.status) + ": " +
+                        result_.message);
+    o.y = result_.x;
+    o.basis = keep(result_.basis);
     o.x.noalias() = r_.C.lazyProduct(o.y);
     o.x += r_.c0;
     return o;
@@ -558,6 +574,12 @@ class IncrementalHull {
     qhull_.facets(facets_);
     out.clear();
     for (const detail::Qhull::Facet& f : facets_) out.push_back(plane_of(f));
+  }
+
+  // The current facets' neighbours (see detail::Qhull::facet_neighbours), facets in the order of
+  // planes().
+  void neighbours(std::vector<int>& first, std::vector<int>& adjacent) const {
+    qhull_.facet_neighbours(first, adjacent);
   }
 
   // The current facets with (3-D) their ordered rings of vertices.
@@ -728,8 +750,11 @@ class Refinement {
   // then describe the hull's facets, in the order of its facets()).
   bool round(IncrementalHull& hull) {
     hull.planes(facets_);
+    hull.neighbours(first_neighbour_, neighbours_);
     gaps_.assign(facets_.size(), 0.0);
     unknown_.assign(facets_.size(), false);
+    doomed_.assign(facets_.size(), false);
+    visited_.assign(facets_.size(), 0);
     fresh_.clear();
     fresh_xi_.clear();
     for (std::size_t f = 0; f < facets_.size(); ++f) measure(f);
@@ -758,7 +783,7 @@ class Refinement {
       unknown_[f] = true;
       return;
     }
-    if (doomed(facet)) return;
+    if (doomed_[f]) return;
     const OutputVector u = frame_.Q * facet.normal;
     const int warm = s_.points[static_cast<std::size_t>(facet.first_vertex)].basis;
     const Optimum& o = s_.solve(u, warm);
@@ -768,15 +793,33 @@ class Refinement {
     if (gap > tol_) {
       fresh_.push_back(static_cast<int>(s_.points.size()) - 1);
       fresh_xi_.push_back(frame_.Q.transpose() * (o.x - frame_.origin));
+      doom_facets_seen_from(f, fresh_xi_.back());
     }
   }
-  // A facet that one of this round's new vertices sees is deleted when that vertex is added: its
-  // LP would be wasted. (If Qhull keeps it after all, the next round measures it; the last round
-  // has no new vertices, so every final facet is measured.)
-  [[nodiscard]] bool doomed(const FacetPlane& facet) const {
-    for (const HullVector& xi : fresh_xi_)
-      if (facet.normal.dot(xi) - facet.offset > frame_.eps) return true;
-    return false;
+  // A facet that one of this round's new vertices sees (by more than eps) is deleted when that
+  // vertex is added: its LP would be wasted, so it is marked doomed. (If Qhull keeps it after all,
+  // the next round measures it; the last round has no new vertices, so every final facet is
+  // measured.) The facets that ξ, found beyond facet f, lies above form a connected region around
+  // f (ξ is outside a convex hull): a walk over the neighbours from f finds them all.
+  void doom_facets_seen_from(std::size_t f, const HullVector& xi) {
+    ++walk_;
+    auto above = [&](int g) {
+      const FacetPlane& facet = facets_[static_cast<std::size_t>(g)];
+      return facet.normal.dot(xi) - facet.offset;
+    };
+    walk_stack_.assign(1, static_cast<int>(f));
+    visited_[f] = walk_;
+    while (!walk_stack_.empty()) {
+      const int g = walk_stack_.back();
+      walk_stack_.pop_back();
+      if (above(g) > frame_.eps) doomed_[static_cast<std::size_t>(g)] = true;
+      for (int k = first_neighbour_[static_cast<std::size_t>(g)]; k < first_neighbour_[static_cast<std::size_t>(g) + 1]; ++k) {
+        const int h = neighbours_[static_cast<std::size_t>(k)];
+        if (visited_[static_cast<std::size_t>(h)] == walk_) continue;
+        visited_[static_cast<std::size_t>(h)] = walk_;
+        if (above(h) > 0) walk_stack_.push_back(h);
+      }
+    }
   }
 
   Supports& s_;
@@ -790,6 +833,10 @@ class Refinement {
   std::vector<bool> unknown_;
   std::vector<int> fresh_;            // this round's new vertices (indices into points)
   std::vector<HullVector> fresh_xi_;  // and their hull coordinates
+  std::vector<bool> doomed_;          // by facet: seen from one of fresh_
+  std::vector<int> first_neighbour_, neighbours_;  // the facets' neighbours (IncrementalHull::neighbours)
+  std::vector<int> visited_, walk_stack_;          // doom_facets_seen_from()' workspace
+  int walk_ = 0;
 };
 
 // An upper bound on the gaps of the facets left unmeasured (`unknown`): the support of the outer
@@ -902,8 +949,9 @@ void set_inner(IchmResult& result, const Supports& s, const Frame& frame, const 
     const auto point = static_cast<std::size_t>(inner.vertices[static_cast<std::size_t>(j)]);
     const Optimum& o = s.points[point];
     V.col(j) = o.x;
-    Y.col(j) = o.y;
-    s.lp.z_of(o, Z.col(j));
+    const Eigen::VectorXd y = s.lp.y_of(o, s.directions[point]);
+    Y.col(j) = y;
+    s.lp.z_of(o, y, Z.col(j));
   }
   if (frame.Q.cols() == dim && dim >= 2) {
     result.polytope = with_hull_facets(V, inner.vertices, s.points.size(), frame, inner.facets);

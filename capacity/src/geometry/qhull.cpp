@@ -72,6 +72,7 @@ struct Qhull::State {
   CapturedStream messages;
   qhT qh{};
   bool started = false;
+  std::vector<int> positions;  // facet_neighbours()' workspace
 
   int number(const coordT* point) const {
     const coordT* first = initial.data();
@@ -144,6 +145,29 @@ void Qhull::facets(std::vector<Facet>& out) const {
     out.push_back(Facet{facet->id, facet->normal, facet->offset,
                         s.number(SETfirstt_(facet->vertices, vertexT)->point)});
   }
+}
+
+void Qhull::facet_neighbours(std::vector<int>& first, std::vector<int>& neighbours) const {
+  State& s = *state_;
+  const qhT* qh = &s.qh;
+  s.positions.assign(qh->facet_id, -1);  // by facet id (ids only grow: qh->facet_id is the next)
+  int count = 0;
+  facetT* facet = nullptr;
+  FORALLfacet_(qh->facet_list) {
+    if (!facet->visible) s.positions[facet->id] = count++;
+  }
+  first.clear();
+  neighbours.clear();
+  facetT* neighbor = nullptr;
+  facetT** neighborp = nullptr;
+  FORALLfacet_(qh->facet_list) {
+    if (facet->visible) continue;
+    first.push_back(static_cast<int>(neighbours.size()));
+    FOREACHneighbor_(facet) {
+      if (!neighbor->visible) neighbours.push_back(s.positions[neighbor->id]);
+    }
+  }
+  first.push_back(static_cast<int>(neighbours.size()));
 }
 
 std::vector<std::vector<int>> Qhull::facet_vertices(bool ordered) const {

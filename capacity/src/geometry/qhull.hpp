@@ -47,6 +47,10 @@ class Qhull {
 
   /// The current facets, into `out` (cleared; its storage reused).
   void facets(std::vector<Facet>& out) const;
+  /// The facets' neighbours, facets in the order of facets(): those of facet i are
+  /// neighbours[first[i]] … neighbours[first[i + 1] − 1], as positions in that order (the vectors'
+  /// storage reused).
+  void facet_neighbours(std::vector<int>& first, std::vector<int>& neighbours) const;
   /// The numbers of each facet's vertices, facets in the order of facets(); with `ordered` (3-D
   /// only), in order around the facet.
   [[nodiscard]] std::vector<std::vector<int>> facet_vertices(bool ordered) const;
