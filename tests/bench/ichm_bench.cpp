@@ -11,6 +11,7 @@
 #include <string>
 
 #include "capkit/capacity/metrics/human_metrics_ichm.hpp"
+#include "capkit/capacity/geometry/polytope.hpp"
 #include "capkit/capacity/metrics/reachable_space.hpp"
 
 namespace {
@@ -28,6 +29,22 @@ Eigen::VectorXd vector(const json& j) {
   Eigen::VectorXd v(static_cast<Eigen::Index>(j.size()));
   for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = j.at(static_cast<std::size_t>(i)).get<double>();
   return v;
+}
+
+capkit::metrics::robot::ReachableSpaceProblem reachable_space_problem(const json& c) {
+  const json& in = c.at("inputs");
+  capkit::metrics::robot::ReachableSpaceProblem p;
+  p.J = matrix(in.at("J"));
+  p.M = matrix(in.at("M"));
+  p.q0 = vector(in.at("q0"));
+  p.t_min = vector(in.at("t_min"));
+  p.t_max = vector(in.at("t_max"));
+  if (in.contains("dq_min")) p.dq_min = vector(in.at("dq_min")), p.dq_max = vector(in.at("dq_max"));
+  if (in.contains("q_min")) p.q_min = vector(in.at("q_min")), p.q_max = vector(in.at("q_max"));
+  if (in.contains("A_x")) p.A_x = matrix(in.at("A_x")), p.b_x = vector(in.at("b_x"));
+  if (in.contains("x0")) p.x0 = vector(in.at("x0"));
+  p.horizon = c.at("options").at("horizon");
+  return p;
 }
 
 std::function<int()> solver_for(const json& c) {
@@ -54,18 +71,24 @@ std::function<int()> solver_for(const json& c) {
       return capkit::metrics::human::acceleration_polytope_ichm(J, N, M, lo, hi, Eigen::VectorXd(), options).report.lp_count;
     };
   }
-  capkit::metrics::robot::ReachableSpaceProblem p;
-  p.J = matrix(in.at("J"));
-  p.M = matrix(in.at("M"));
-  p.q0 = vector(in.at("q0"));
-  p.t_min = vector(in.at("t_min"));
-  p.t_max = vector(in.at("t_max"));
-  if (in.contains("dq_min")) p.dq_min = vector(in.at("dq_min")), p.dq_max = vector(in.at("dq_max"));
-  if (in.contains("q_min")) p.q_min = vector(in.at("q_min")), p.q_max = vector(in.at("q_max"));
-  if (in.contains("A_x")) p.A_x = matrix(in.at("A_x")), p.b_x = vector(in.at("b_x"));
-  if (in.contains("x0")) p.x0 = vector(in.at("x0"));
-  p.horizon = c.at("options").at("horizon");
+  const capkit::metrics::robot::ReachableSpaceProblem p = reachable_space_problem(c);
   return [=] { return capkit::metrics::robot::reachable_space_approximation(p, options).report.lp_count; };
+}
+
+// What Qhull alone costs on a reachable space: the hull of the result's vertices built in one go
+// (Polytope::from_vertices). ICHM adds the same vertices to its hull one by one, so this is about
+// the Qhull part of its time (docs/ichm.md, "What bounds robot_reachable_space").
+void register_hull_of_result(const json& c, const char* family, const char* file) {
+  capkit::IchmOptions options;
+  options.tolerance = c.at("options").at("tolerance");
+  const Eigen::MatrixXd V =
+      capkit::metrics::robot::reachable_space_approximation(reachable_space_problem(c), options).polytope.vertices();
+  benchmark::RegisterBenchmark((std::string(family) + "/" + file + "/hull_of_the_result").c_str(),
+                               [V](benchmark::State& state) {
+                                 for (auto _ : state) benchmark::DoNotOptimize(capkit::Polytope::from_vertices(V));
+                                 state.counters["vertices"] = static_cast<double>(V.cols());
+                               })
+      ->Unit(benchmark::kMicrosecond);
 }
 
 void register_cases() {
@@ -93,6 +116,7 @@ void register_cases() {
                                      state.counters["lps"] = lps;
                                    })
           ->Unit(benchmark::kMillisecond);
+      if (std::string(family) == "robot_reachable_space") register_hull_of_result(c, family, file);
     }
   }
 }
