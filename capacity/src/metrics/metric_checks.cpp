@@ -22,20 +22,19 @@ Eigen::MatrixXd solve_inertia(const std::string& where, const Eigen::Ref<const E
   return checks::inertia(where, "M", M, X.rows()).solve(X);
 }
 
-Eigen::MatrixXd jacobian_inverse_inertia(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& J,
-                                         const Eigen::Ref<const Eigen::MatrixXd>& M) {
+namespace {
+
+using SmallFactor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>;
+
+// B = J (L Lᵀ)⁻¹ for J of `Rows` rows (Eigen::Dynamic: any) and n <= 8 columns, by substitution,
+// the rows advancing together (a fixed row count lets the compiler unroll them).
+template <int Rows>
+Eigen::MatrixXd solve_rows(const Eigen::Ref<const Eigen::MatrixXd>& J, const SmallFactor& L) {
   const Eigen::Index n = J.cols();
-  if (n > 8) return solve_inertia(where, M, J.transpose()).transpose();  // J M⁻¹ = (M⁻¹ Jᵀ)ᵀ
-  // An arm of up to 8 joints: M factorised in storage of fixed capacity (no heap), then each row b
-  // of B = J M⁻¹ solves b L Lᵀ = j by substitution, the rows advancing together. At this size these
-  // loops take a fraction of the time of Eigen's general triangular kernels and their set-up.
-  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 8, 8>;
-  const Eigen::LLT<Small> llt = checks::inertia<Small>(where, "M", M, n);
-  const Small& L = llt.matrixLLT();
-  const Eigen::Index k = J.rows();
+  Eigen::Matrix<double, Rows, Eigen::Dynamic, 0, Rows, 8> B = J;
+  const Eigen::Index k = B.rows();
   double inverse_pivot[8];
   for (Eigen::Index i = 0; i < n; ++i) inverse_pivot[i] = 1.0 / L(i, i);
-  Eigen::MatrixXd B = J;
   for (Eigen::Index i = 0; i < n; ++i) {  // B ← B L⁻ᵀ
     for (Eigen::Index j = 0; j < i; ++j)
       for (Eigen::Index r = 0; r < k; ++r) B(r, i) -= L(i, j) * B(r, j);
@@ -47,6 +46,21 @@ Eigen::MatrixXd jacobian_inverse_inertia(const std::string& where, const Eigen::
     for (Eigen::Index r = 0; r < k; ++r) B(r, i) *= inverse_pivot[i];
   }
   return B;
+}
+
+}  // namespace
+
+Eigen::MatrixXd jacobian_inverse_inertia(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                         const Eigen::Ref<const Eigen::MatrixXd>& M) {
+  const Eigen::Index n = J.cols();
+  if (n > 8) return solve_inertia(where, M, J.transpose()).transpose();  // J M⁻¹ = (M⁻¹ Jᵀ)ᵀ
+  // An arm of up to 8 joints: M factorised in storage of fixed capacity (no heap), then each row b
+  // of B = J M⁻¹ solves b L Lᵀ = j by substitution. At this size these loops take a fraction of the
+  // time of Eigen's general triangular kernels and their set-up.
+  const Eigen::LLT<SmallFactor> llt = checks::inertia<SmallFactor>(where, "M", M, n);
+  if (J.rows() == 3) return solve_rows<3>(J, llt.matrixLLT());  // a point's Jacobian
+  if (J.rows() == 6) return solve_rows<6>(J, llt.matrixLLT());  // a frame's
+  return solve_rows<Eigen::Dynamic>(J, llt.matrixLLT());
 }
 
 Eigen::VectorXd bias_or_zero(const std::string& where, const std::string& name,
