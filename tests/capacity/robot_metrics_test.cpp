@@ -220,10 +220,11 @@ TEST(RobotMetrics, EllipsoidBoundariesSatisfyTheirDefinitions) {
 
 // Arms up to 8 joints take the fixed-capacity substitution, larger ones Eigen's general solve: both
 // give the ellipsoid of J M⁻¹ W (radii = its singular values) and the acceleration polytope's
-// vertices J M⁻¹ τ at the torques of its vertices, for 1 to 12 joints and 2 or 6 task rows.
+// vertices J M⁻¹ τ at the torques of its vertices, for 1 to 12 joints and 2, 3 or 6 task rows (3 and
+// 6 rows take a path of their own).
 TEST(RobotMetrics, InverseInertiaAgreesWithEigensInverseAtEveryArmSize) {
   std::mt19937 rng(11);
-  for (const Eigen::Index rows : {2, 6})
+  for (const Eigen::Index rows : {2, 3, 6})
     for (Eigen::Index n = 1; n <= 12; ++n) {
       const Eigen::MatrixXd J = random_matrix(rng, rows, n), M = random_inertia(rng, n);
       const Eigen::VectorXd limit = Eigen::VectorXd::LinSpaced(n, 0.5, 3);
