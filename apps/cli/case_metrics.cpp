@@ -66,7 +66,7 @@ CaseResult robot_force_polytope_sum_case(const CaseFile& c) {
                                                             c.vector("t_max"), arm2(c, "t_min"), arm2(c, "t_max"),
                                                             c.optional_vector("t_bias"), c.optional_vector("t_bias2"))
                              .polytope,
-                         {{"algorithm", "vepoli2 + Minkowski sum (Qhull)"}});
+                         {{"algorithm", "vepoli2 + Minkowski sum (Gauss-map overlay in 3-D, else Qhull)"}});
 }
 CaseResult robot_force_polytope_intersection_case(const CaseFile& c) {
   return polytope_result(metrics::robot::force_polytope_intersection(
