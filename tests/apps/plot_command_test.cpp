@@ -23,7 +23,9 @@ using capkit::testing::Outcome;
 const auto run = capkit::testing::run_capkit;
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "capkit_plot_test";
+  // one folder per test: ctest runs the tests of this file in parallel processes
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("capkit_plot_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   std::filesystem::create_directories(dir);
   return dir / name;
 }

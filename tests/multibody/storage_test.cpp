@@ -21,7 +21,10 @@ namespace {
 using capkit::testing::expect_message;
 
 std::filesystem::path scratch(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "capkit_storage_test";
+  // one folder per test: ctest runs the tests of this file in parallel processes
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("capkit_storage_test_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   std::filesystem::create_directories(dir);
   return dir / name;
 }

@@ -23,7 +23,10 @@ struct Results {
   Eigen::VectorXd time;
   Eigen::MatrixXd q;  // n × frames
   multibody::Storage forces, moments;
-  std::filesystem::path dir = std::filesystem::temp_directory_path() / "capkit_opensim_results_test";
+  // one folder per test: ctest runs the tests of this file in parallel processes
+  std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                              ("capkit_opensim_results_test_" +
+                               std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
 
   Results() {
     const Eigen::Index frames = 12, n = evaluator.dof();
