@@ -122,13 +122,17 @@ double symmetric_inertia(const std::string& where, const std::string& name,
   return scale;
 }
 
+bool inertia_pivots_pass(double scale, bool factorised, double smallest_pivot) {
+  const double pivot = factorised ? smallest_pivot : 0.0;
+  return scale > 0 && pivot * pivot > 1e-12 * scale;
+}
+
 void positive_definite_inertia(const std::string& where, const std::string& name,
                                const Eigen::Ref<const Eigen::MatrixXd>& M, double scale,
                                bool factorised, double smallest_pivot) {
   // The Cholesky factor proves positive definiteness (L_ii² ≥ the smallest eigenvalue's scale); the
   // eigenvalues are computed only for the message of a matrix that fails.
-  const double pivot = factorised ? smallest_pivot : 0.0;
-  if (scale > 0 && pivot * pivot > 1e-12 * scale) return;
+  if (inertia_pivots_pass(scale, factorised, smallest_pivot)) return;
   const Eigen::VectorXd eigenvalues =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M, Eigen::EigenvaluesOnly).eigenvalues();
   std::ostringstream s;

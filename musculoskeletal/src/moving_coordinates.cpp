@@ -2,22 +2,21 @@
 #include "capkit/musculoskeletal/moving_coordinates.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <algorithm>
 
 #include "capkit/capacity/checks.hpp"
+#include "inertia_null_space.hpp"
 
 namespace capkit::musculoskeletal {
 namespace {
 
-// M passes the Cholesky test of checks::inertia (every pivot L_ii² > 1e-12 max |M|).
+// M passes the Cholesky test of checks::inertia.
 bool positive_definite(const Eigen::MatrixXd& M) {
   const Eigen::LLT<Eigen::MatrixXd> llt(M);
-  const double scale = M.size() ? M.cwiseAbs().maxCoeff() : 0.0;
-  if (llt.info() != Eigen::Success || !(scale > 0)) return false;
-  const double pivot = llt.matrixLLT().diagonal().minCoeff();
-  return pivot * pivot > 1e-12 * scale;
+  const bool factorised = llt.info() == Eigen::Success;
+  return checks::inertia_pivots_pass(M.size() ? M.cwiseAbs().maxCoeff() : 0.0, factorised,
+                                     factorised ? llt.matrixLLT().diagonal().minCoeff() : 0.0);
 }
 
 // ‖X‖ / ‖reference‖ (0 for a zero reference: that quantity sees nothing).
@@ -51,11 +50,9 @@ MovingCoordinates moving_coordinates(const Evaluation& e, const Eigen::Ref<const
   const MovingCoordinates as_is{Eigen::MatrixXd(n, 0), Eigen::MatrixXd::Identity(n, n), J_task, e.N, e.M};
   if (positive_definite(e.M)) return as_is;
   // Eigenvalues increasing: the first `null` columns span M's (numerical) null space.
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (e.M + e.M.transpose()));
-  const Eigen::VectorXd& lambda = eig.eigenvalues();
-  const double largest = n ? std::max(lambda(n - 1), 0.0) : 0.0;
-  Eigen::Index null = 0;
-  while (null < n && lambda(null) <= 1e-10 * largest) ++null;
+  const detail::InertiaNullSpace space(e.M);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig = space.eig;
+  const Eigen::Index null = space.null;
   const Eigen::MatrixXd V0 = eig.eigenvectors().leftCols(null);
   // Within M's null space, the directions that the hand, the muscles and gravity do not see.
   Eigen::MatrixXd seen(J_task.rows() + e.N.cols() + 1, null);

@@ -11,6 +11,7 @@
 #include "capkit/capacity/metrics/human_metrics.hpp"
 #include "capkit/capacity/metrics/human_metrics_ichm.hpp"
 #include "capkit/multibody/kinematics.hpp"
+#include "inertia_null_space.hpp"
 
 namespace capkit::musculoskeletal {
 namespace {
@@ -188,9 +189,10 @@ ValidationCheck check_gravity_torques(const Evaluator& evaluator, const Evaluati
 
 ValidationCheck check_mass_matrix(const Evaluator& evaluator, const Evaluation& ev) {
   ValidationCheck c{"mass matrix", ""};
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (ev.M + ev.M.transpose()));
+  const detail::InertiaNullSpace space(ev.M);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig = space.eig;
   const Eigen::VectorXd& lambda = eig.eigenvalues();
-  const double largest = lambda.size() ? lambda.maxCoeff() : 0.0;
+  const double largest = space.largest;
   c.figure = largest > 0 ? lambda.minCoeff() / largest : 0.0;
   c.threshold = 1e-12;
   try {
@@ -202,9 +204,7 @@ ValidationCheck check_mass_matrix(const Evaluator& evaluator, const Evaluation& 
     c.passed = false;
     c.detail = e.what();
   }
-  const Eigen::Index n = ev.M.rows();
-  Eigen::Index null = 0;
-  while (null < n && lambda(null) <= 1e-10 * largest) ++null;
+  const Eigen::Index n = ev.M.rows(), null = space.null;
   if (null == 0 || null == n || (ev.M - ev.M.transpose()).cwiseAbs().maxCoeff() > 1e-9 * ev.M.cwiseAbs().maxCoeff())
     return c;  // not symmetric, zero, or singular beyond its null space: as checks::inertia says
   // M's null directions: a coordinate singularity if they move no body, else bodies without inertia.

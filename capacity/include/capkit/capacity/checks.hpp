@@ -68,9 +68,12 @@ Eigen::LLT<Factor> inertia(const std::string& where, const std::string& name,
 double symmetric_inertia(const std::string& where, const std::string& name,
                        const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index n);
 
-/// The second half of inertia(): the Cholesky factorisation of M succeeded (`factorised`) with its
-/// smallest pivot L_ii = `smallest_pivot`, and L_ii² > 1e-12 · `scale` (scale = max |M|, as
-/// symmetric_inertia() returns it; same message).
+/// inertia()'s test of a Cholesky factorisation of M, without throwing: it succeeded (`factorised`)
+/// and its smallest pivot L_ii = `smallest_pivot` has L_ii² > 1e-12 · `scale` (scale = max |M| > 0).
+[[nodiscard]] bool inertia_pivots_pass(double scale, bool factorised, double smallest_pivot);
+
+/// The second half of inertia(): inertia_pivots_pass(scale, factorised, smallest_pivot) (scale =
+/// max |M|, as symmetric_inertia() returns it), else the message above.
 void positive_definite_inertia(const std::string& where, const std::string& name,
                                const Eigen::Ref<const Eigen::MatrixXd>& M, double scale,
                                bool factorised, double smallest_pivot);
