@@ -803,21 +803,22 @@ class Refinement {
   // f (ξ is outside a convex hull): a walk over the neighbours from f finds them all.
   void doom_facets_seen_from(std::size_t f, const HullVector& xi) {
     ++walk_;
-    auto above = [&](int g) {
-      const FacetPlane& facet = facets_[static_cast<std::size_t>(g)];
-      return facet.normal.dot(xi) - facet.offset;
+    // Visits facet g once: doomed when ξ is above it by more than eps; walked on when above at all
+    // (f itself always: ξ was found beyond it).
+    const auto visit = [&](std::size_t g, bool start) {
+      visited_[g] = walk_;
+      const double above = facets_[g].normal.dot(xi) - facets_[g].offset;
+      if (above > frame_.eps) doomed_[g] = true;
+      if (start || above > 0) walk_stack_.push_back(static_cast<int>(g));
     };
-    walk_stack_.assign(1, static_cast<int>(f));
-    visited_[f] = walk_;
+    walk_stack_.clear();
+    visit(f, true);
     while (!walk_stack_.empty()) {
-      const int g = walk_stack_.back();
+      const auto g = static_cast<std::size_t>(walk_stack_.back());
       walk_stack_.pop_back();
-      if (above(g) > frame_.eps) doomed_[static_cast<std::size_t>(g)] = true;
-      for (int k = first_neighbour_[static_cast<std::size_t>(g)]; k < first_neighbour_[static_cast<std::size_t>(g) + 1]; ++k) {
-        const int h = neighbours_[static_cast<std::size_t>(k)];
-        if (visited_[static_cast<std::size_t>(h)] == walk_) continue;
-        visited_[static_cast<std::size_t>(h)] = walk_;
-        if (above(h) > 0) walk_stack_.push_back(h);
+      for (int k = first_neighbour_[g]; k < first_neighbour_[g + 1]; ++k) {
+        const auto h = static_cast<std::size_t>(neighbours_[static_cast<std::size_t>(k)]);
+        if (visited_[h] != walk_) visit(h, false);
       }
     }
   }
