@@ -12,6 +12,8 @@
 namespace capkit::musculoskeletal {
 namespace {
 
+using checks::formatted;
+
 std::filesystem::path result_file(const std::filesystem::path& dir, const std::string& model_name,
                                   const std::filesystem::path& given, const std::string& suffix,
                                   const std::string& what) {
@@ -44,9 +46,9 @@ std::vector<Eigen::Index> matching_frames(const multibody::Storage& table, const
     for (const double* c : {next - 1, next})
       if (c >= begin && c < end && (best < 0 || std::abs(*c - t) < std::abs(time(best) - t))) best = c - begin;
     if (best < 0 || std::abs(time(best) - t) > tolerance)
-      throw InvalidArgument(source + ": row " + std::to_string(r + 1) + " at time " + checks::formatted(t) +
+      throw InvalidArgument(source + ": row " + std::to_string(r + 1) + " at time " + formatted(t) +
                             " s matches no frame of the motion (nearest: " +
-                            (best < 0 ? std::string("none") : checks::formatted(time(best)) + " s") +
+                            (best < 0 ? std::string("none") : formatted(time(best)) + " s") +
                             "): the results are not of this motion");
     frames[static_cast<std::size_t>(r)] = best;
   }
@@ -76,9 +78,9 @@ ValidationCheck coordinate_check(const std::string& coordinate, const SeriesDiff
   c.unit = "%";
   c.passed = c.figure <= threshold;
   c.detail = "OpenSim's static-optimisation forces x our moment arms vs OpenSim's inverse dynamics over " +
-             std::to_string(frames) + " frames: max difference " + checks::formatted(d.max) + " " + unit + " = " +
-             checks::formatted(c.figure) + " % of the peak " + checks::formatted(d.peak) + " " + unit + ", RMS " + checks::formatted(d.rms) + " " +
-             unit + notes;
+             std::to_string(frames) + " frames: max difference " + formatted(d.max) + " " + unit + " = " +
+             formatted(c.figure) + " % of the peak " + formatted(d.peak) + " " + unit + ", RMS " +
+             formatted(d.rms) + " " + unit + notes;
   return c;
 }
 
@@ -130,7 +132,7 @@ std::vector<ValidationCheck> check_opensim_moments(const Evaluator& evaluator,
   checks::finite(where, "time", time);
   for (Eigen::Index k = 1; k < frames; ++k)
     if (!(time(k) > time(k - 1))) checks::fail(where, "time", "does not increase at frame " + std::to_string(k + 1));
-  if (!(options.threshold > 0)) checks::fail(where, "options.threshold", "is " + checks::formatted(options.threshold) + ", expected > 0 %");
+  if (!(options.threshold > 0)) checks::fail(where, "options.threshold", "is " + formatted(options.threshold) + ", expected > 0 %");
   const std::string so_file = results.files.static_optimization_forces.string();
   const std::string id_file = results.files.inverse_dynamics.string();
   const std::vector<std::string> muscles = evaluator.muscle_names(), &coordinates = evaluator.coordinate_names();

@@ -16,6 +16,8 @@
 namespace capkit::musculoskeletal {
 namespace {
 
+using checks::formatted;
+
 // Central differences of f at q: column i is (f(q + h eᵢ) − f(q − h eᵢ)) / 2h.
 template <class F>
 Eigen::MatrixXd central_difference(F f, const Eigen::VectorXd& q, double h) {
@@ -49,7 +51,7 @@ ValidationCheck posture_in_range(const Evaluator& evaluator, const std::string& 
   c.passed = c.figure <= 0.0;
   c.detail = c.passed ? "every coordinate inside its range"
                       : "coordinate '" + evaluator.coordinate_names()[static_cast<std::size_t>(worst)] + "' = " +
-                            checks::formatted(q(worst)) + " is outside [" + checks::formatted(lo(worst)) + ", " + checks::formatted(hi(worst)) + "]";
+                            formatted(q(worst)) + " is outside [" + formatted(lo(worst)) + ", " + formatted(hi(worst)) + "]";
   return c;
 }
 
@@ -64,7 +66,7 @@ ValidationCheck agreement(const std::string& name, const std::string& posture, c
   c.threshold = 2 * options.tolerance;
   c.unit = unit;
   c.passed = c.figure <= c.threshold;
-  c.detail = "Hausdorff distance between ICHM (tolerance " + checks::formatted(options.tolerance) + " " + unit + ", " +
+  c.detail = "Hausdorff distance between ICHM (tolerance " + formatted(options.tolerance) + " " + unit + ", " +
              std::to_string(ichm_result.polytope.num_vertices()) + " vertices) and the exact set by HPSM (" +
              std::to_string(exact.num_vertices()) + " vertices), at most twice ICHM's tolerance";
   return c;
@@ -128,11 +130,11 @@ ValidationCheck coordinate_ranges(const Evaluator& evaluator) {
     for (const multibody::Coordinate& k : evaluator.model().coordinates)
       if (k.name == names[static_cast<std::size_t>(i)]) coordinate = &k;
     const bool rotational = coordinate && coordinate->type == multibody::CoordinateType::rotational;
-    if (!(lo(i) < hi(i))) bad.push_back(names[static_cast<std::size_t>(i)] + ": empty range [" + checks::formatted(lo(i)) + ", " + checks::formatted(hi(i)) + "]");
+    if (!(lo(i) < hi(i))) bad.push_back(names[static_cast<std::size_t>(i)] + ": empty range [" + formatted(lo(i)) + ", " + formatted(hi(i)) + "]");
     else if (rotational && (lo(i) < -2 * M_PI || hi(i) > 2 * M_PI))
-      bad.push_back(names[static_cast<std::size_t>(i)] + ": range [" + checks::formatted(lo(i)) + ", " + checks::formatted(hi(i)) + "] rad beyond ±2π");
+      bad.push_back(names[static_cast<std::size_t>(i)] + ": range [" + formatted(lo(i)) + ", " + formatted(hi(i)) + "] rad beyond ±2π");
     else if (q0(i) < lo(i) || q0(i) > hi(i))
-      bad.push_back(names[static_cast<std::size_t>(i)] + ": default " + checks::formatted(q0(i)) + " outside its range");
+      bad.push_back(names[static_cast<std::size_t>(i)] + ": default " + formatted(q0(i)) + " outside its range");
   }
   c.figure = static_cast<double>(bad.size());
   c.threshold = 0;
@@ -163,11 +165,11 @@ ValidationCheck check_moment_arms(const Evaluator& evaluator, const Evaluation& 
   c.unit = "m";
   c.passed = c.figure <= c.threshold;
   c.detail = "N = -dl/dq^T against central differences of the muscle lengths (step " +
-             checks::formatted(options.finite_difference_step) + ")";
+             formatted(options.finite_difference_step) + ")";
   if (N_fd.size())
     c.detail += "; largest difference: muscle '" + evaluator.muscle_names()[static_cast<std::size_t>(muscle)] +
                 "' about coordinate '" + evaluator.coordinate_names()[static_cast<std::size_t>(coordinate)] + "', N = " +
-                checks::formatted(ev.N(coordinate, muscle)) + " m, finite differences " + checks::formatted(N_fd(coordinate, muscle)) + " m";
+                formatted(ev.N(coordinate, muscle)) + " m, finite differences " + formatted(N_fd(coordinate, muscle)) + " m";
   return c;
 }
 
@@ -183,7 +185,7 @@ ValidationCheck check_gravity_torques(const Evaluator& evaluator, const Evaluati
   c.threshold = options.gravity_tolerance;
   c.passed = c.figure <= c.threshold;
   c.detail = "g(q) against central differences of the potential energy V (g = dV/dq, the torque that holds the "
-             "posture): |g - dV/dq| = " + checks::formatted((ev.gravity - D).norm()) + " N m, relative to " + checks::formatted(scale) + " N m";
+             "posture): |g - dV/dq| = " + formatted((ev.gravity - D).norm()) + " N m, relative to " + formatted(scale) + " N m";
   return c;
 }
 
@@ -197,8 +199,8 @@ ValidationCheck check_mass_matrix(const Evaluator& evaluator, const Evaluation& 
   c.threshold = 1e-12;
   try {
     (void)checks::inertia("mass matrix", "M", ev.M, ev.M.rows());
-    c.detail = "M symmetric positive definite (Cholesky); eigenvalues from " + checks::formatted(lambda.minCoeff()) + " to " +
-               checks::formatted(largest) + " kg m^2 (figure: their ratio, above the threshold)";
+    c.detail = "M symmetric positive definite (Cholesky); eigenvalues from " + formatted(lambda.minCoeff()) + " to " +
+               formatted(largest) + " kg m^2 (figure: their ratio, above the threshold)";
     return c;
   } catch (const std::exception& e) {
     c.passed = false;
@@ -224,7 +226,7 @@ ValidationCheck check_mass_matrix(const Evaluator& evaluator, const Evaluation& 
     bool first = true;
     for (Eigen::Index i = 0; i < n; ++i)
       if (std::abs(V0(i, j)) > 1e-6) {
-        directions += (first ? "" : ", ") + evaluator.coordinate_names()[static_cast<std::size_t>(i)] + " " + checks::formatted(V0(i, j));
+        directions += (first ? "" : ", ") + evaluator.coordinate_names()[static_cast<std::size_t>(i)] + " " + formatted(V0(i, j));
         first = false;
       }
     directions += ")";
@@ -241,7 +243,7 @@ ValidationCheck check_mass_matrix(const Evaluator& evaluator, const Evaluation& 
   c.detail = "a coordinate singularity: M is singular along " + std::to_string(null) + " direction(s) of q that move no "
              "body, " + directions + " (e.g. two coordinates rotating about one axis at this posture); the sets are "
              "computed in the other directions (moving_coordinates.hpp), where M is positive definite: eigenvalues "
-             "from " + checks::formatted(lambda(null)) + " to " + checks::formatted(largest) + " kg m^2 (figure: their ratio)";
+             "from " + formatted(lambda(null)) + " to " + formatted(largest) + " kg m^2 (figure: their ratio)";
   return c;
 }
 
@@ -256,9 +258,9 @@ ValidationCheck check_polytope_support(const std::string& set, const IchmProblem
   c.passed = r.ipopt_failures == 0 && r.max_facet_gap <= tolerance + eps && r.max_outer_violation <= eps;
   c.detail = "Ipopt on the original constraints in " + std::to_string(r.directions) + " directions (" +
              std::to_string(options.support.random_directions) + " random, seed " + std::to_string(options.support.seed) +
-             ", and facet normals): largest facet gap " + checks::formatted(r.max_facet_gap) + " " + unit + " (ICHM tolerance " +
-             checks::formatted(tolerance) + "), largest gap in any direction " + checks::formatted(r.max_inner_gap) + ", polytope outside the set by " +
-             checks::formatted(r.max_outer_violation) + " " + unit + " (at most " + checks::formatted(eps) + ")";
+             ", and facet normals): largest facet gap " + formatted(r.max_facet_gap) + " " + unit + " (ICHM tolerance " +
+             formatted(tolerance) + "), largest gap in any direction " + formatted(r.max_inner_gap) + ", polytope outside the set by " +
+             formatted(r.max_outer_violation) + " " + unit + " (at most " + formatted(eps) + ")";
   if (r.ipopt_failures) c.detail += "; Ipopt failed in " + std::to_string(r.ipopt_failures) + " directions";
   return c;
 }

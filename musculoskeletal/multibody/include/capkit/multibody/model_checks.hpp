@@ -76,8 +76,9 @@ void at_most(const std::string& field, const std::string& who, double v, double 
 void location(const std::string& field, const Eigen::Vector3d& p, const std::string& what);
 
 /// The mass properties of a rigid body (multibody::Body, named `who`, at `field`): mass m finite,
-/// 0 <= m <= max_mass ("<field>.mass"); centre of mass a location() ("<field>.com"); inertia about the centre of mass ("<field>.inertia") finite, symmetric (1e-12
-/// relative), zero exactly when m = 0, else that of a rigid body: principal moments
+/// 0 <= m <= max_mass ("<field>.mass"); centre of mass a location() ("<field>.com"); inertia about
+/// the centre of mass ("<field>.inertia") finite, symmetric (1e-12 relative), zero exactly when
+/// m = 0, else that of a rigid body: principal moments
 /// I₁ <= I₂ <= I₃ positive (I₁ > 1e-12 I₃) and satisfying the triangle inequality
 /// I₁ + I₂ >= I₃ (within 1e-9 I₃), with a radius of gyration sqrt(I₃ / m) <= max_length.
 void mass_properties(const std::string& field, const std::string& who, double mass, const Eigen::Vector3d& com,
