@@ -178,7 +178,7 @@ int analyse_musculoskeletal(const Arguments& a) {
   // and a model without muscles has every one failing for that reason.
   const msk::HumanCapacity capacity = human_capacity_or_none(evaluator, ev, task);
   const std::string hand_force =
-      capacity.force_polytope ? non_physical_hand_force(capacity.force_polytope->polytope.vertices(), task.J) : "";
+      capacity.force_polytope ? non_physical_hand_force(capacity.force_polytope->polytope.vertices(), capacity.moving.J) : "";
   if (!hand_force.empty()) std::cerr << "warning: human.force_polytope: " << hand_force << "\n";
   json metrics = json::object();
   std::ostringstream lines;

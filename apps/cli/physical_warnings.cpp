@@ -58,7 +58,8 @@ std::string non_physical_hand_force(const Eigen::Ref<const Eigen::MatrixXd>& ver
       << " kN, beyond any person's hand force (2 kN); the hand barely moves one way at this posture (the task "
          "Jacobian's smallest singular value is "
       << (s.size() ? s.minCoeff() : 0.0)
-      << " m: a coordinate singularity of the model), so a force along it needs almost no joint torque";
+      << " m: the arm is near a singular posture, e.g. straight), so a force along it needs almost no joint "
+         "torque (the bones, not the muscles, would bear it)";
   return out.str();
 }
 

@@ -8,6 +8,7 @@
 #include "capkit/capacity/errors.hpp"
 #include "capkit/multibody/kinematics.hpp"
 #include "muscle_path.hpp"
+#include "singular_limit.hpp"
 
 namespace capkit::musculoskeletal {
 
@@ -317,6 +318,7 @@ Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Eige
   Evaluation out;
   static_cast<multibody::Evaluation&>(out) = multibody::evaluate(evaluator, workspace, k, end_effector, options);
   if (options.muscles) muscle_quantities(*w.owner, k, options, w, out);
+  if (options.singular_limit) out.singular_limit = detail::singular_limit(evaluator, workspace, end_effector, options, out);
   return out;
 }
 

@@ -211,28 +211,33 @@ TaskSpace task_space(const Evaluation& evaluation, const TaskSpace& directions) 
   return t;
 }
 
-IchmProblem force_polytope_problem(const Evaluation& e, const TaskSpace& task,
-                                   const Eigen::Ref<const Eigen::VectorXd>& tau_bias) {
-  checks::size("force_polytope_problem", "tau_bias", tau_bias, e.J.cols(), "(the coordinates of J)");
-  const MovingCoordinates m = moving_coordinates(e, task.J);
-  return metrics::human::force_polytope_problem(m.J, m.N, e.F_min, e.F_max, m.reduce(tau_bias));
+namespace {
+
+// τ_bias in the moving coordinates: gravity's (with its share along a hidden rotation), or 0.
+Eigen::VectorXd bias(const MovingCoordinates& m, bool gravity_bias) {
+  return gravity_bias ? m.gravity : Eigen::VectorXd::Zero(m.J.cols());
+}
+
+}  // namespace
+
+IchmProblem force_polytope_problem(const Evaluation& e, const TaskSpace& task, bool gravity_bias) {
+  const MovingCoordinates m = moving_coordinates(e, task.basis, SetsOf::force_and_velocity);
+  return metrics::human::force_polytope_problem(m.J, m.N, e.F_min, e.F_max, bias(m, gravity_bias));
 }
 
 IchmProblem velocity_polytope_problem(const Evaluation& e, const TaskSpace& task) {
-  const MovingCoordinates m = moving_coordinates(e, task.J);
+  const MovingCoordinates m = moving_coordinates(e, task.basis, SetsOf::force_and_velocity);
   return metrics::human::velocity_polytope_problem(m.J, m.N, e.dl_min, e.dl_max);
 }
 
-IchmProblem acceleration_polytope_problem(const Evaluation& e, const TaskSpace& task,
-                                          const Eigen::Ref<const Eigen::VectorXd>& tau_bias) {
-  checks::size("acceleration_polytope_problem", "tau_bias", tau_bias, e.J.cols(), "(the coordinates of J)");
-  const MovingCoordinates m = moving_coordinates(e, task.J);
+IchmProblem acceleration_polytope_problem(const Evaluation& e, const TaskSpace& task, bool gravity_bias) {
+  const MovingCoordinates m = moving_coordinates(e, task.basis, SetsOf::acceleration);
   IchmProblem p;
   p.A = m.M;
   p.B = m.N;
   p.y_min = e.F_min;
   p.y_max = e.F_max;
-  p.b = -m.reduce(tau_bias);
+  p.b = -bias(m, gravity_bias);
   p.P = m.J;
   return p;
 }
@@ -248,10 +253,10 @@ CapacityPolytope<IchmReport> lifted(CapacityPolytope<IchmReport> set, const Movi
 }
 
 CapacityPolytope<IchmReport> force_polytope(const Evaluation& e, const TaskSpace& task, const MovingCoordinates& m,
-                                            const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
+                                            const Eigen::Ref<const Eigen::VectorXd>& bias_r,
                                             const IchmOptions& options) {
   require_full_rank("force_polytope", e, task);
-  return lifted(metrics::human::force_polytope(m.J, m.N, e.F_min, e.F_max, m.reduce(tau_bias), options), m);
+  return lifted(metrics::human::force_polytope(m.J, m.N, e.F_min, e.F_max, bias_r, options), m);
 }
 
 Ellipsoid force_ellipsoid(const Evaluation& e, const TaskSpace& task, const MovingCoordinates& m) {
@@ -295,25 +300,28 @@ HumanCapacity human_capacity(Evaluation evaluation, TaskSpace task, const HumanC
   const Evaluation& e = out.evaluation;
   const TaskSpace& t = out.task;
   out.tau_bias = options.gravity_bias ? e.gravity : Eigen::VectorXd::Zero(n);
-  out.moving = moving_coordinates(e, t.J);
+  out.moving = moving_coordinates(e, t.basis, SetsOf::force_and_velocity);
+  out.moving_acceleration = moving_coordinates(e, t.basis, SetsOf::acceleration);
   const MovingCoordinates& m = out.moving;
+  const MovingCoordinates& a = out.moving_acceleration;
+  const Eigen::VectorXd bias_r = bias(m, options.gravity_bias);
   const HumanMetricSwitches& c = options.compute;
   metrics::compute_set(c.force_polytope, "force_polytope", out.force_polytope, out.failures,
-          [&] { return force_polytope(e, t, m, out.tau_bias, options.force); }, &out.failure_kinds);
+          [&] { return force_polytope(e, t, m, bias_r, options.force); }, &out.failure_kinds);
   metrics::compute_set(c.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures, [&] {
     return lifted(metrics::human::velocity_polytope(m.J, m.N, e.dl_min, e.dl_max, options.velocity), m);
   }, &out.failure_kinds);
   metrics::compute_set(c.acceleration_polytope, "acceleration_polytope", out.acceleration_polytope, out.failures, [&] {
-    return lifted(metrics::human::acceleration_polytope_ichm(m.J, m.N, m.M, e.F_min, e.F_max, m.reduce(out.tau_bias),
+    return lifted(metrics::human::acceleration_polytope_ichm(a.J, a.N, a.M, e.F_min, e.F_max, bias(a, options.gravity_bias),
                                                              options.acceleration),
-                  m);
+                  a);
   }, &out.failure_kinds);
   metrics::compute_set(c.force_ellipsoid, "force_ellipsoid", out.force_ellipsoid, out.failures,
           [&] { return force_ellipsoid(e, t, m); }, &out.failure_kinds);
   metrics::compute_set(c.velocity_ellipsoid, "velocity_ellipsoid", out.velocity_ellipsoid, out.failures,
           [&] { return metrics::human::velocity_ellipsoid(m.J, m.N, e.dl_max); }, &out.failure_kinds);
   metrics::compute_set(c.acceleration_ellipsoid, "acceleration_ellipsoid", out.acceleration_ellipsoid, out.failures,
-          [&] { return metrics::human::acceleration_ellipsoid(m.J, m.N, m.M, e.F_max); }, &out.failure_kinds);
+          [&] { return metrics::human::acceleration_ellipsoid(a.J, a.N, a.M, e.F_max); }, &out.failure_kinds);
   return out;
 }
 

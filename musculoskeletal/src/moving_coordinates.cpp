@@ -1,75 +1,80 @@
 // The coordinate directions that move something at a posture (moving_coordinates.hpp).
 #include "capkit/musculoskeletal/moving_coordinates.hpp"
 
-#include <Eigen/Cholesky>
-#include <Eigen/SVD>
-#include <algorithm>
+#include <Eigen/QR>
 
 #include "capkit/capacity/checks.hpp"
-#include "inertia_null_space.hpp"
+#include "singular_limit.hpp"
 
 namespace capkit::musculoskeletal {
-namespace {
-
-// M passes the Cholesky test of checks::inertia.
-bool positive_definite(const Eigen::MatrixXd& M) {
-  const Eigen::LLT<Eigen::MatrixXd> llt(M);
-  const bool factorised = llt.info() == Eigen::Success;
-  return checks::inertia_pivots_pass(M.size() ? M.cwiseAbs().maxCoeff() : 0.0, factorised,
-                                     factorised ? llt.matrixLLT().diagonal().minCoeff() : 0.0);
-}
-
-// ‖X‖ / ‖reference‖ (0 for a zero reference: that quantity sees nothing).
-Eigen::MatrixXd relative(const Eigen::MatrixXd& X, double reference) {
-  return reference > 0 ? Eigen::MatrixXd(X / reference) : Eigen::MatrixXd::Zero(X.rows(), X.cols());
-}
-
-}  // namespace
 
 Eigen::VectorXd MovingCoordinates::reduce(const Eigen::Ref<const Eigen::VectorXd>& tau) const {
   checks::size("MovingCoordinates::reduce", "tau", tau, basis.rows(), "(the independent coordinates)");
   if (idle.cols() == 0) return tau;
-  return basis.transpose() * tau;
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(J.cols());
+  out.head(basis.cols()) = basis.transpose() * tau;
+  return out;
 }
 
 Eigen::MatrixXd MovingCoordinates::lift(const Eigen::Ref<const Eigen::MatrixXd>& X) const {
   if (X.size() == 0) return X;
-  checks::shape("MovingCoordinates::lift", "X", X, basis.cols(), X.cols(), "(one row per moving coordinate)");
+  checks::shape("MovingCoordinates::lift", "X", X, J.cols(), X.cols(), "(one row per moving coordinate)");
   if (idle.cols() == 0) return X;
-  return basis * X;
+  return basis * X.topRows(basis.cols());
 }
 
-MovingCoordinates moving_coordinates(const Evaluation& e, const Eigen::Ref<const Eigen::MatrixXd>& J_task) {
+MovingCoordinates moving_coordinates(const Evaluation& e, const Eigen::Ref<const Eigen::MatrixXd>& task_basis,
+                                     SetsOf sets) {
   const std::string where = "moving_coordinates";
   const Eigen::Index n = e.q.size();
   checks::shape(where, "evaluation.M", e.M, n, n, "(an evaluation with its mass matrix)");
   if (e.N.rows() != n || e.N.cols() == 0)
     checks::fail(where, "evaluation", "has no moment arms N, expected an evaluation with its muscles");
   checks::size(where, "evaluation.gravity", e.gravity, n);
-  checks::shape(where, "J_task", J_task, J_task.rows(), n, "(one column per independent coordinate)");
-  const MovingCoordinates as_is{Eigen::MatrixXd(n, 0), Eigen::MatrixXd::Identity(n, n), J_task, e.N, e.M};
-  if (positive_definite(e.M)) return as_is;
-  // Eigenvalues increasing: the first `null` columns span M's (numerical) null space.
-  const detail::InertiaNullSpace space(e.M);
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>& eig = space.eig;
-  const Eigen::Index null = space.null;
-  const Eigen::MatrixXd V0 = eig.eigenvectors().leftCols(null);
-  // Within M's null space, the directions that the hand, the muscles and gravity do not see.
-  Eigen::MatrixXd seen(J_task.rows() + e.N.cols() + 1, null);
-  seen << relative(J_task * V0, J_task.norm()), relative(e.N.transpose() * V0, e.N.norm()),
-      relative(e.gravity.transpose() * V0, e.gravity.norm());
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(seen, Eigen::ComputeFullV);
-  Eigen::Index rank = 0;
-  while (rank < svd.singularValues().size() && svd.singularValues()(rank) > 1e-9) ++rank;
-  const Eigen::MatrixXd W = V0 * svd.matrixV();  // n × null: rank seen directions, then the idle ones
-  if (rank == null) return as_is;  // no idle direction: a body moves without inertia (a broken model)
+  checks::shape(where, "task_basis", task_basis, task_basis.rows(), 3, "(the task directions in ground, k x 3)");
+  const Eigen::MatrixXd J_task = task_basis * e.J;
+  detail::IdleDirections split = detail::idle_directions(e, J_task);
+  const std::optional<SingularLimit>& limit = e.singular_limit;
   MovingCoordinates out;
-  out.idle = W.rightCols(null - rank);
-  out.basis.resize(n, n - out.idle.cols());
-  out.basis << eig.eigenvectors().rightCols(n - null), W.leftCols(rank);
-  out.J = J_task * out.basis;
-  out.N = out.basis.transpose() * e.N;
-  out.M = out.basis.transpose() * e.M * out.basis;
+  if (limit && limit->inertial && split.idle.cols() == 0 && sets == SetsOf::force_and_velocity) {
+    // v has inertia, so it is not idle; the static sets still see the hidden rotation instead of it.
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(limit->direction);
+    const Eigen::MatrixXd Q = qr.householderQ();
+    out.idle = limit->direction;
+    out.basis = Q.rightCols(n - 1);
+    out.hidden_rotation = true;
+  } else if (split.idle.cols() == 0) {
+    return {std::move(split.idle), std::move(split.basis), false, J_task, e.N, e.M, e.gravity};
+  } else {
+    out.idle = std::move(split.idle);
+    out.basis = std::move(split.basis);
+    // The limit belongs to this idle direction (found with J itself).
+    out.hidden_rotation = limit && !limit->inertial && out.idle.cols() == 1 &&
+                          std::abs(limit->direction.dot(out.idle.col(0))) > 1 - 1e-9;
+  }
+  const Eigen::MatrixXd& B = out.basis;
+  const Eigen::Index r = B.cols(), m = r + (out.hidden_rotation ? 1 : 0);
+  const bool with_M = !(limit && limit->inertial && out.hidden_rotation);
+  out.J.resize(J_task.rows(), m);
+  out.N.resize(m, e.N.cols());
+  out.gravity.resize(m);
+  out.J.leftCols(r) = J_task * B;
+  out.N.topRows(r) = B.transpose() * e.N;
+  out.gravity.head(r) = B.transpose() * e.gravity;
+  if (with_M) {
+    out.M.resize(m, m);
+    out.M.topLeftCorner(r, r) = B.transpose() * e.M * B;
+  }
+  if (out.hidden_rotation) {
+    out.J.col(r) = task_basis * limit->J;
+    out.N.row(r) = limit->N.transpose();
+    out.gravity(r) = limit->gravity;
+    if (with_M) {
+      out.M.col(r).head(r) = B.transpose() * limit->M;
+      out.M.row(r).head(r) = out.M.col(r).head(r).transpose();
+      out.M(r, r) = limit->M_ww;
+    }
+  }
   return out;
 }
 

@@ -124,14 +124,14 @@ PhysicalCheck mass_matrix(const Evaluator& evaluator, const Evaluation& ev, cons
   const std::vector<std::string>& names = evaluator.coordinate_names();
   const Eigen::Index n = ev.M.rows();
   // The coordinates that move something (a model without muscles: all of them).
-  const MovingCoordinates m = ev.N.cols() > 0 ? moving_coordinates(ev, ev.J)
+  const MovingCoordinates m = ev.N.cols() > 0 ? moving_coordinates(ev, Eigen::Matrix3d::Identity(), SetsOf::acceleration)
                                                : MovingCoordinates{Eigen::MatrixXd(n, 0), Eigen::MatrixXd::Identity(n, n),
-                                                                   ev.J, ev.N, ev.M};
+                                                                   false, ev.J, ev.N, ev.M, ev.gravity};
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (m.M + m.M.transpose()));
   const Eigen::VectorXd& lambda = eig.eigenvalues();
   const double smallest = lambda(0), largest = lambda(lambda.size() - 1);
   c.figure = smallest > 0 ? largest / smallest : std::numeric_limits<double>::infinity();
-  const std::string& soft = names[static_cast<std::size_t>(dominant(m.basis * eig.eigenvectors().col(0)))];
+  const std::string& soft = names[static_cast<std::size_t>(dominant(m.lift(eig.eigenvectors().col(0))))];
   c.detail = "the condition number of M (in the coordinates that move something), at most the threshold, "
              "and every diagonal entry of M^-1 at most " + formatted(o.max_inverse_inertia) +
              "; the smallest eigenvalue " + formatted(smallest) + " is mostly along coordinate '" + soft + "'";

@@ -77,10 +77,10 @@ std::vector<ValidationCheck> cross_algorithm(const Evaluation& ev, const TaskSpa
   std::vector<ValidationCheck> out;
   const char* acceleration = "acceleration polytope ICHM vs HPSM";
   try {
-    const MovingCoordinates m = moving_coordinates(ev, task.J);
+    const MovingCoordinates m = moving_coordinates(ev, task.basis, SetsOf::acceleration);
     const Polytope exact = metrics::human::acceleration_polytope(m.J, m.N, m.M, ev.F_min, ev.F_max).polytope;
     out.push_back(agreement(acceleration, posture, exact,
-                            acceleration_polytope_problem(ev, task, Eigen::VectorXd::Zero(ev.q.size())),
+                            acceleration_polytope_problem(ev, task, false),
                             options.cross_algorithm_tolerance, "m/s^2"));
   } catch (const std::exception& e) {
     out.push_back(failed_to_compute(acceleration, posture, e.what()));
@@ -331,14 +331,14 @@ std::vector<ValidationCheck> posture_checks(const Evaluator& evaluator, const Ph
     }
   };
   if (o.compute.force_polytope)
-    support("force_polytope", h.force_polytope, [&] { return force_polytope_problem(ev, h.task, h.tau_bias); },
+    support("force_polytope", h.force_polytope, [&] { return force_polytope_problem(ev, h.task, o.gravity_bias); },
             o.force.tolerance, "N");
   if (o.compute.velocity_polytope)
     support("velocity_polytope", h.velocity_polytope, [&] { return velocity_polytope_problem(ev, h.task); },
             o.velocity.tolerance, "m/s");
   if (o.compute.acceleration_polytope)
     support("acceleration_polytope", h.acceleration_polytope,
-            [&] { return acceleration_polytope_problem(ev, h.task, h.tau_bias); }, o.acceleration.tolerance, "m/s^2");
+            [&] { return acceleration_polytope_problem(ev, h.task, o.gravity_bias); }, o.acceleration.tolerance, "m/s^2");
   for (ValidationCheck& c : cross_algorithm(ev, h.task, posture, options)) out.push_back(std::move(c));
   for (ValidationCheck& c : out) c.posture = posture;
   return out;

@@ -110,25 +110,29 @@ TEST(PhysicalWarnings, ASoundModelHasNoWarnings) {
 }
 
 TEST(PhysicalWarnings, AHandForceNoPersonExertsIsSaidNotPrintedAsAStrength) {
-  // The bundled arm at arm_at_side_elbow_90 sits on its shoulder's gimbal singularity: the force
-  // polytope reaches 2.9 kN along x (docs/models.md); at reference it stays within 1 kN.
+  // The bundled arm with its elbow straight, at the reference's shoulder: along the arm a hand
+  // force needs almost no joint torque, and the force polytope reaches 5.3 kN; at reference it
+  // stays within 1 kN. (At the shoulder's gimbal singularity, arm_at_side_elbow_90, the sets are
+  // the limits of the postures around it, a few hundred newtons: moving_coordinates.hpp.)
   const fs::path model = capkit::testing::source_dir() / "data/models/upper_limb_7dof.yaml";
   const fs::path singular = capkit::testing::analysis_dir("physical_warnings_singular");
   const capkit::testing::Outcome o = capkit::testing::run_command(
-      "analyse", {"--model", model.string(), "--posture", "arm_at_side_elbow_90", "--out", singular.string()});
+      "analyse", {"--model", model.string(), "--q", "1.0472 0.6981 0 0 0 0 0", "--out", singular.string()});
   ASSERT_EQ(o.code, 0) << o.err;
-  const std::string said = "human.force_polytope: not physical: it reaches 2.89 kN, beyond any person's hand force (2 kN)";
+  const std::string said = "human.force_polytope: not physical: it reaches 5.34 kN, beyond any person's hand force (2 kN)";
   EXPECT_TRUE(contains(o.out, said)) << o.out;
   EXPECT_TRUE(contains(o.err, "warning: " + said)) << o.err;
-  EXPECT_TRUE(contains(o.out, "smallest singular value is 0.0248 m")) << o.out;
+  EXPECT_TRUE(contains(o.out, "smallest singular value is 0.00644 m: the arm is near a singular posture")) << o.out;
   // The set itself, right for the model, stays in result.json.
   const nlohmann::json r = read_json(singular / "result.json");
   EXPECT_TRUE(r["metrics"]["force_polytope"].contains("vertices"));
-  const fs::path regular = capkit::testing::analysis_dir("physical_warnings_regular");
-  const capkit::testing::Outcome at_reference = capkit::testing::run_command(
-      "analyse", {"--model", model.string(), "--posture", "reference", "--out", regular.string()});
-  ASSERT_EQ(at_reference.code, 0) << at_reference.err;
-  EXPECT_FALSE(contains(at_reference.out, "not physical")) << at_reference.out;
+  for (const char* posture : {"reference", "arm_at_side_elbow_90"}) {
+    const fs::path regular = capkit::testing::analysis_dir(std::string("physical_warnings_") + posture);
+    const capkit::testing::Outcome at = capkit::testing::run_command(
+        "analyse", {"--model", model.string(), "--posture", posture, "--out", regular.string()});
+    ASSERT_EQ(at.code, 0) << at.err;
+    EXPECT_FALSE(contains(at.out, "not physical")) << posture << ": " << at.out;
+  }
 }
 
 TEST(PhysicalWarnings, SweepWarnsOncePerMuscleAndCheckAndPutsThemInTheMessageColumn) {

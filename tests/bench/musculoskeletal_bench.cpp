@@ -37,15 +37,19 @@ void BM_LoadAndBuildUpperLimb(benchmark::State& state) {
 }
 BENCHMARK(BM_LoadAndBuildUpperLimb)->Unit(benchmark::kMillisecond);
 
+// Argument 1: with the test for a coordinate singularity (EvaluationOptions::singular_limit, the
+// default), 0: without (its cost at regular postures, in the same run).
 void BM_EvaluateUpperLimb(benchmark::State& state) {
   const cm::Evaluator e(cm::load_model(upper_limb));
   cm::Workspace w(e);
   const auto qs = postures(e, 64);
+  cm::EvaluationOptions options;
+  options.singular_limit = state.range(0) != 0;
   std::size_t k = 0;
-  for (auto _ : state) benchmark::DoNotOptimize(cm::evaluate(e, w, qs[k++ % qs.size()], {e.model().end_effector}));
+  for (auto _ : state) benchmark::DoNotOptimize(cm::evaluate(e, w, qs[k++ % qs.size()], {e.model().end_effector}, options));
   state.counters["muscles"] = static_cast<double>(e.model().muscles.size());
 }
-BENCHMARK(BM_EvaluateUpperLimb)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EvaluateUpperLimb)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 void BM_EvaluateUpperLimbKinematicsOnly(benchmark::State& state) {
   const cm::Evaluator e(cm::load_model(upper_limb));

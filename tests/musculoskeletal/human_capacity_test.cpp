@@ -321,14 +321,14 @@ TEST(HumanCapacity, PlanarArmPolytopesEqualSolvesOfTheOriginalConstraints) {
       EXPECT_NEAR(capkit::support(h.force_polytope->polytope, C.col(k)), r.objective, 1e-7 * scale) << posture;
     }
     const capkit::SupportCheckReport force = capkit::check_support(
-        cm::force_polytope_problem(ev, h.task, h.tau_bias), h.force_polytope->polytope, capkit::SupportCheckOptions{40, 3, 40});
+        cm::force_polytope_problem(ev, h.task), h.force_polytope->polytope, capkit::SupportCheckOptions{40, 3, 40});
     EXPECT_EQ(force.ipopt_failures, 0);
     EXPECT_GE(force.directions, 40 + 4);
     EXPECT_LT(std::abs(force.max_inner_gap), 1e-6 * scale);
     EXPECT_LT(std::abs(force.max_outer_violation), 1e-6 * scale);
     for (const auto& [problem, polytope] :
          {std::pair{cm::velocity_polytope_problem(ev, h.task), h.velocity_polytope->polytope},
-          std::pair{cm::acceleration_polytope_problem(ev, h.task, h.tau_bias), h.acceleration_polytope->polytope}}) {
+          std::pair{cm::acceleration_polytope_problem(ev, h.task), h.acceleration_polytope->polytope}}) {
       const capkit::SupportCheckReport check = capkit::check_support(problem, polytope, capkit::SupportCheckOptions{40, 5, 40});
       const double size = polytope.vertices().cwiseAbs().maxCoeff();
       EXPECT_LT(std::abs(check.max_inner_gap), 1e-6 * size) << posture;
@@ -393,6 +393,9 @@ TEST(HumanCapacity, RejectsBadTaskAxes) {
   cm::HumanCapacityOptions options;
   options.task_axes = std::vector<int>{0, 0};
   EXPECT_THROW((void)cm::human_capacity(e, e.default_posture(), {"hand"}, options), capkit::InvalidArgument);
-  EXPECT_EQ(message_of([&] { (void)cm::force_polytope_problem(ev, cm::task_space(e, {"hand"}, ev), Eigen::VectorXd::Zero(3)); }),
-            "force_polytope_problem: argument 'tau_bias' has size 3, expected 2 (the coordinates of J)");
+  cm::TaskSpace flat = cm::task_space(e, {"hand"}, ev);
+  flat.basis = Eigen::MatrixXd::Identity(2, 2);  // not k x 3
+  EXPECT_EQ(message_of([&] { (void)cm::force_polytope_problem(ev, flat); }).rfind(
+                "moving_coordinates: argument 'task_basis' is 2x2, expected 2x3", 0),
+            0u);
 }

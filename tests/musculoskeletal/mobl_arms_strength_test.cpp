@@ -64,14 +64,15 @@ enum class Expect { in_range, above };
 struct Case {
   std::string model, posture;
   std::vector<Expect> expect;  // per direction
-  bool singular;  // the shoulder's gimbal singularity (zero elevation): J nearly rank 2, forces of kN
+  bool singular;  // the shoulder's gimbal singularity (zero elevation): J nearly rank 2, a hidden rotation
 };
 
-// h(u) by CLP over (f, F): Jᵀ f − N F = −g, F_min ≤ F ≤ F_max, f free. The rows of a coordinate
-// that moves nothing at the posture (MoBL-ARMS's elv_angle at zero elevation: its J column, N row
-// and g entry are 1e-16) read 0 = 0 and are left out: kept, the LP's scaling makes a random
-// constraint of their rounding noise (CLP then returns 0.55 kN where the set reaches 3.98 kN;
-// GLPK's simplex, and the ICHM vertex with its muscle forces, 3.98 kN).
+// h(u) by CLP over (f, F): Jᵀ f − N F = −g, F_min ≤ F ≤ F_max, f free. At the shoulder's gimbal
+// singularity (zero elevation: elv_angle's J column, N row and g entry are 1e-16) the rows of
+// elv_angle read 0 = 0 and are left out (kept, the LP's scaling makes a random constraint of their
+// rounding noise), and the force balance about the rotation they hide is added, from the
+// evaluation's SingularLimit: wᵀ(Jᵀ f − N F + g) = 0 (evaluator.hpp; without it the set reaches
+// 2–4 kN forward, where the postures around it stay at a few hundred newtons).
 std::vector<double> supports_by_lp(const cm::Evaluation& e) {
   const Eigen::Index m = e.N.cols();
   Eigen::MatrixXd full(e.N.rows(), 3 + m);
@@ -81,11 +82,16 @@ std::vector<double> supports_by_lp(const cm::Evaluation& e) {
     if (full.row(i).cwiseAbs().maxCoeff() > 1e-12 * full.cwiseAbs().maxCoeff() ||
         std::abs(e.gravity(i)) > 1e-12 * e.gravity.cwiseAbs().maxCoeff())
       rows.push_back(i);
-  Eigen::MatrixXd A(static_cast<Eigen::Index>(rows.size()), 3 + m);
+  const Eigen::Index kept = static_cast<Eigen::Index>(rows.size());
+  Eigen::MatrixXd A(kept + (e.singular_limit ? 1 : 0), 3 + m);
   Eigen::VectorXd b(A.rows());
-  for (Eigen::Index k = 0; k < A.rows(); ++k) {
+  for (Eigen::Index k = 0; k < kept; ++k) {
     A.row(k) = full.row(rows[static_cast<std::size_t>(k)]);
     b(k) = -e.gravity(rows[static_cast<std::size_t>(k)]);
+  }
+  if (e.singular_limit) {
+    A.row(kept) << e.singular_limit->J.transpose(), -e.singular_limit->N.transpose();
+    b(kept) = -e.singular_limit->gravity;
   }
   Eigen::VectorXd lower(3 + m), upper(3 + m);
   lower << Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity()), e.F_min;
@@ -119,11 +125,23 @@ std::map<std::string, double> check_model(const cm::Evaluator& evaluator, const 
   const double smallest = Eigen::JacobiSVD<Eigen::MatrixXd>(capacity.evaluation.J).singularValues().minCoeff();
   if (c.singular) {
     EXPECT_LT(smallest, 0.03) << c.model << " " << c.posture;
+    EXPECT_TRUE(capacity.evaluation.singular_limit && capacity.moving.hidden_rotation) << c.model;
   } else {
     EXPECT_GT(smallest, 0.03) << c.model << " " << c.posture;
   }
   EXPECT_TRUE(capacity.failures.empty()) << c.model << " " << c.posture;
   const std::vector<double> h = supports_by_lp(capacity.evaluation);
+  if (c.singular && capacity.evaluation.singular_limit) {
+    // The limit of the neighbouring postures: 1e-3 rad of the unlocking coordinate away, a regular
+    // posture (no row left out, none added), the supports move by O(1e-3).
+    Eigen::VectorXd near = q;
+    near(capacity.evaluation.singular_limit->coordinate) += 1e-3;
+    const cm::Evaluation neighbour = cm::evaluate(evaluator, near, {frame, Eigen::Vector3d::Zero()});
+    EXPECT_FALSE(neighbour.singular_limit);
+    const std::vector<double> h_near = supports_by_lp(neighbour);
+    for (std::size_t i = 0; i < directions.size(); ++i)
+      EXPECT_NEAR(h[i], h_near[i], 0.01 * std::abs(h_near[i]) + 1.0) << c.model << " " << directions[i].name;
+  }
   std::map<std::string, double> out;
   if (!capacity.force_polytope) {
     ADD_FAILURE() << c.model << " " << c.posture << ": no force polytope";
@@ -140,11 +158,7 @@ std::map<std::string, double> check_model(const cm::Evaluator& evaluator, const 
     EXPECT_LE(from_vertices, h[i] + 1e-6 * (1.0 + std::abs(h[i]))) << where;
     EXPECT_GE(from_vertices, h[i] - std::max(3.0 * reached, 1.0)) << where << " (ICHM reached " << reached << " N)";
     const Range r = adult[i];
-    // At the singular posture the forward and backward forces reach kN (docs/models.md): a property
-    // of the model's shoulder coordinates, not a person's strength; the bound holds elsewhere.
-    if (!c.singular) {
-      EXPECT_LT(h[i], kPhysicalBound) << where;
-    }
+    EXPECT_LT(h[i], kPhysicalBound) << where;
     if (c.expect[i] == Expect::in_range) {
       EXPECT_GE(h[i], (1.0 - kTolerance) * r.low) << where;
       EXPECT_LE(h[i], (1.0 + kTolerance) * r.high) << where;
@@ -193,7 +207,7 @@ TEST(MoblArmsStrength, MaximalHandForcesAtReferenceAndArmAtSideAreWithinAdultRan
   CAPKIT_SHARED_FILE_OR_SKIP(file, capkit::testing::mobl_arms);
   const cm::Evaluator mobl(cm::read_osim(file));
   const Case reference{"MoBL-ARMS", "reference", {above, above, in, in, in, in}, false};
-  const Case at_side{"MoBL-ARMS", "arm_at_side_elbow_90", {above, above, above, above, in, in}, true};
+  const Case at_side{"MoBL-ARMS", "arm_at_side_elbow_90", {above, above, above, in, in, in}, true};
   print_table("MoBL-ARMS", "reference",
               check_model(mobl, mobl_posture(mobl, 1.0472, 0.6981, 1.5708), "hand", reference));
   print_table("MoBL-ARMS", "arm_at_side_elbow_90",

@@ -78,7 +78,7 @@ TEST(ValidationAtASingularity, ACoordinateSingularityIsReportedNotFailed) {
 TEST_F(Validation, PolytopeSupportFailsOutsideOrShortOfTheSet) {
   const cm::HumanCapacity h = cm::human_capacity(evaluator, q, {"hand_point"});
   ASSERT_TRUE(h.force_polytope);
-  const capkit::IchmProblem problem = cm::force_polytope_problem(h.evaluation, h.task, h.tau_bias);
+  const capkit::IchmProblem problem = cm::force_polytope_problem(h.evaluation, h.task);
   cm::ValidationOptions options;
   options.support = {12, 3, 12};
   const auto check = [&](double factor) {

@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,37 @@ struct EvaluationOptions : multibody::EvaluationOptions {
   MuscleForceOptions forces;                               ///< activation bounds
   VelocityPennation velocity = VelocityPennation::ignore;  ///< dl bounds, see muscle_model.hpp
   WrapOptions wrapping;
+  /// At a coordinate singularity (with `mass_matrix` and `muscles`): the limit of the matrices along
+  /// its idle direction (SingularLimit, two more evaluations per coordinate).
+  bool singular_limit = true;
+};
+
+/// A coordinate singularity at q — a unit direction v of the independent coordinates that the
+/// hand, the muscles and gravity do not see (J v = 0, Nᵀ v = 0, gᵀ v = 0; the Holzbaur shoulder at
+/// zero elevation, where the plane of elevation turns the humerus about one axis and back) — hides
+/// a rotation the joint still has: at the neighbouring postures q + ε e_s, the coordinate rate along
+/// v turns the arm by ε per radian about the axis q cannot express at q. Rescaled by 1/ε, that
+/// rotation is a coordinate w of its own whose matrices have the finite limits (ε → 0)
+///
+///     J w = ∂(J v)/∂q_s,   Nᵀ w = ∂(Nᵀ v)/∂q_s,   gᵀ w = ∂(gᵀ v)/∂q_s,
+///     uᵀ M w = uᵀ ∂(M v)/∂q_s  (u ⊥ v),   wᵀ M w = ½ ∂²(vᵀ M v)/∂q_s²   (when M v = 0),
+///
+/// and every capacity set at q is the limit of the neighbouring postures' sets: a hand force along
+/// the hidden rotation's motion is resisted by the muscles about its axis (without w the set at q
+/// has no such row and reaches kilonewtons where the neighbouring sets stay at hundreds of newtons).
+/// Where a body does turn with v at q (M v ≠ 0: MoBL-ARMS's massless "phantom" bodies, given unit
+/// inertia), w's inertia grows as vᵀ M v / ε²: it does not accelerate in the limit (`inertial`).
+/// s is the coordinate whose change makes v move the most (hand and muscles, relative to ‖J‖ and
+/// ‖N‖); the derivatives are central differences of step 1e-4 (error ~1e-8 relative).
+struct SingularLimit {
+  Eigen::VectorXd direction;  ///< n, unit: v
+  Eigen::Index coordinate = -1;  ///< s
+  Eigen::Vector3d J;          ///< ∂(J v)/∂q_s, m per unit of w
+  Eigen::VectorXd N;          ///< L: ∂(Nᵀ v)/∂q_s, m
+  double gravity = 0;         ///< ∂(gᵀ v)/∂q_s, N m
+  Eigen::VectorXd M;          ///< n: ∂(M v)/∂q_s (the cross terms uᵀ M w = uᵀ this)
+  double M_ww = 0;            ///< ½ ∂²(vᵀ M v)/∂q_s², kg m² (not used when `inertial`)
+  bool inertial = false;      ///< a body turns with v at q: vᵀ M v > 1e-10 λ_max(M)
 };
 
 /// Everything at one posture: the multibody evaluation (q, pose, position, J, J6, M, gravity) and
@@ -99,6 +131,9 @@ struct Evaluation : multibody::Evaluation {
   Eigen::MatrixXd N;             ///< n × L, −Lᵀ
   Eigen::VectorXd F_min, F_max;  ///< L, N
   Eigen::VectorXd dl_min, dl_max;  ///< L, m/s
+  /// At a coordinate singularity with exactly one unseen direction (EvaluationOptions::singular_limit),
+  /// its limit; empty at every regular posture.
+  std::optional<SingularLimit> singular_limit;
 };
 
 /// @throws InvalidArgument if q has the wrong size or is not finite, the workspace was made for

@@ -30,9 +30,10 @@
 ///
 /// Coordinate singularities: where some direction of q moves nothing (M v = 0, J_t v = 0, Nᵀ v = 0,
 /// gᵀ v = 0: the 7-DOF arm at shoulder elevation 0), every set is computed in the coordinates that
-/// move something (moving_coordinates.hpp) — the same sets, M⁻¹ and N's rank taken there — and the
-/// joint quantities at the vertices are given back in q (HumanCapacity::moving says which
-/// directions were left out). The *_polytope_problem functions pose the same reduced problems.
+/// move something plus the rotation the idle direction hides (moving_coordinates.hpp, SingularLimit
+/// in evaluator.hpp) — the limit of the neighbouring postures' sets, M⁻¹ and N's rank taken there —
+/// and the joint quantities at the vertices are given back in q (HumanCapacity::moving says which
+/// directions were left out). The *_polytope_problem functions pose the same problems.
 
 #include <Eigen/Core>
 #include <optional>
@@ -139,8 +140,11 @@ struct HumanCapacity {
   Evaluation evaluation;    ///< J, N, M, gravity, bounds at the posture
   TaskSpace task;           ///< the task space of every set below
   Eigen::VectorXd tau_bias; ///< n
-  /// The coordinate directions the sets were computed in (moving.idle: those left out, usually none).
+  /// The coordinate directions the force and velocity sets were computed in (moving.idle: those left
+  /// out, usually none), and the acceleration sets (the same but where a body turns with a hidden
+  /// rotation, moving_coordinates.hpp).
   MovingCoordinates moving;
+  MovingCoordinates moving_acceleration;
   /// inputs: the muscle forces F and joint torques N F at each vertex
   std::optional<CapacityPolytope<IchmReport>> force_polytope;
   /// inputs: the joint velocities q̇ and muscle velocities l̇ = −Nᵀ q̇ at each vertex
@@ -158,13 +162,14 @@ struct HumanCapacity {
 };
 
 /// The three polytopes' constraint sets in ICHM's general form (for callers who solve or check
-/// them their own way, e.g. check_support). Sizes as in the file comment.
-/// @throws InvalidArgument naming 'tau_bias' (size n) or the matrices capacity/ checks.
+/// them their own way, e.g. check_support), in the moving coordinates as human_capacity() poses
+/// them; τ_bias = g(q) with `gravity_bias` (its share along a hidden rotation included), else 0.
+/// @throws InvalidArgument naming the evaluation or the matrices capacity/ checks.
 [[nodiscard]] IchmProblem force_polytope_problem(const Evaluation& evaluation, const TaskSpace& task,
-                                                 const Eigen::Ref<const Eigen::VectorXd>& tau_bias);
+                                                 bool gravity_bias = true);
 [[nodiscard]] IchmProblem velocity_polytope_problem(const Evaluation& evaluation, const TaskSpace& task);
 [[nodiscard]] IchmProblem acceleration_polytope_problem(const Evaluation& evaluation, const TaskSpace& task,
-                                                        const Eigen::Ref<const Eigen::VectorXd>& tau_bias);
+                                                        bool gravity_bias = true);
 
 /// Evaluates the model at q and computes the sets switched on in options.compute — the polytopes by
 /// capacity/'s metrics::human (ICHM), the ellipsoids in closed form. A set that fails is recorded
