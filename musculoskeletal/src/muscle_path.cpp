@@ -40,6 +40,17 @@ std::array<std::size_t, 2> line_nodes(const MusclePath& path, std::size_t s) {
   return {from, to};
 }
 
+// A node's identity whatever nodes come before it: its path point (≥ 0), or wrap w's first (−1 − 2w)
+// or second (−2 − 2w) tangent point.
+constexpr std::array<int, 2> kNoSegment{std::numeric_limits<int>::min(), std::numeric_limits<int>::min()};
+
+int node_key(const MusclePath& path, std::size_t i) {
+  const PathNode& n = path.nodes[i];
+  if (n.point >= 0) return n.point;
+  const bool first = i + 1 < path.nodes.size() && path.nodes[i + 1].wrap == n.wrap;
+  return -1 - 2 * n.wrap - (first ? 0 : 1);
+}
+
 // The wrap of the segment a→b (ground) over w's surface, its contact point placed by the line
 // p0→s0 (ground), its points and derivatives in ground.
 WrapResult wrap_segment(const PathWrapInGround& w, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -56,15 +67,23 @@ WrapResult wrap_segment(const PathWrapInGround& w, const Eigen::Vector3d& a, con
   return r;
 }
 
-// Wrap `i` of the round (PathWrap path.order[i]) over the segment of its range that OpenSim picks.
+// Wrap `i` of the round (PathWrap path.order[i]) over the segment of its range that OpenSim picks,
+// or, `fixed`, over the segment it holds (path.segments; none when that is not in the path).
 void place_wrap(const std::vector<PathWrapInGround>& wraps, std::size_t i, const WrapOptions& options,
-                MusclePath& path) {
+                MusclePath& path, bool fixed = false) {
   const int wi = path.order[i];
   const PathWrapInGround& w = wraps[static_cast<std::size_t>(wi)];
+  std::array<int, 2>& segment = path.segments[static_cast<std::size_t>(wi)];
   remove_wrap(path, wi);
   path.actions[i] = WrapAction::no_wrap;
+  if (!fixed) segment = kNoSegment;
   std::size_t start = 0, end = 0;
   if (!range_nodes(path, w.first, w.last, start, end)) return;
+  if (fixed) {  // only the held segment, if it is still there
+    while (start < end && !(node_key(path, start) == segment[0] && node_key(path, start + 1) == segment[1])) ++start;
+    if (start == end) return;
+    end = start + 1;
+  }
   std::size_t best = end;
   double least = std::numeric_limits<double>::infinity();
   WrapResult chosen;
@@ -95,6 +114,7 @@ void place_wrap(const std::vector<PathWrapInGround>& wraps, std::size_t i, const
     }
   }
   if (best == end || !chosen.wrapped) return;  // no segment, or the best one passes straight
+  segment = {node_key(path, best), node_key(path, best + 1)};
   path.line_points[static_cast<std::size_t>(wi)] = {path.nodes[chosen_line[0]].point, path.nodes[chosen_line[1]].point};
   const auto at = path.nodes.begin() + static_cast<std::ptrdiff_t>(best + 1);
   const PathNode t1{w.body, chosen.tangent_in, -1, wi}, t2{w.body, chosen.tangent_out, -1, wi};
@@ -110,6 +130,31 @@ Eigen::Vector3d unit_or_zero(const Eigen::Vector3d& v) {
   const double n = v.norm();
   return n > 0.0 ? Eigen::Vector3d(v / n) : Eigen::Vector3d::Zero();
 }
+
+// How far the tangent points moved since `remember_tangents` (infinite when a wrap was placed or
+// taken off in between).
+double tangent_shift(const MusclePath& path) {
+  double shift = 0.0;
+  for (std::size_t w = 0; w < path.placed.size(); ++w) {
+    if (path.placed[w] != path.previous_placed[w]) return std::numeric_limits<double>::infinity();
+    if (!path.placed[w]) continue;
+    shift = std::max({shift, (path.results[w].tangent_in - path.previous_tangents[2 * w]).norm(),
+                      (path.results[w].tangent_out - path.previous_tangents[2 * w + 1]).norm()});
+  }
+  return shift;
+}
+
+void remember_tangents(MusclePath& path) {
+  path.previous_placed = path.placed;
+  for (std::size_t w = 0; w < path.placed.size(); ++w) {
+    if (!path.placed[w]) continue;
+    path.previous_tangents[2 * w] = path.results[w].tangent_in;
+    path.previous_tangents[2 * w + 1] = path.results[w].tangent_out;
+  }
+}
+
+// Rounds with every wrap on the segment it holds until the path settles; false if it does not.
+bool settle_on_segments(const std::vector<PathWrapInGround>& wraps, const WrapOptions& options, MusclePath& path);
 
 }  // namespace
 
@@ -131,6 +176,9 @@ void place_wraps(const std::vector<PathWrapInGround>& wraps, const WrapOptions& 
   path.placed.assign(nw, 0);
   path.order.resize(nw);
   path.actions.assign(nw, WrapAction::no_wrap);
+  path.segments.assign(nw, kNoSegment);
+  path.previous_tangents.resize(2 * nw);
+  path.previous_placed.assign(nw, 0);
   for (std::size_t i = 0; i < nw; ++i) path.order[i] = static_cast<int>(i);
   if (nw == 1) place_wrap(wraps, 0, options, path);  // one round, no length to compare
   if (nw < 2) return;
@@ -142,10 +190,12 @@ void place_wraps(const std::vector<PathWrapInGround>& wraps, const WrapOptions& 
   double shortest = before_last;
   bool converged = true;
   for (int round = 0; round < rounds; ++round) {
+    remember_tangents(path);
     for (std::size_t i = 0; i < nw; ++i) place_wrap(wraps, i, options, path);
     length = path_length(path);
-    if (settled(length, last)) break;
-    if (round + 1 == rounds || settled(length, before_last)) {  // a cycle: no fixed point
+    const bool still = settled(length, last);
+    if (still && tangent_shift(path) < MusclePath::kPointTolerance) break;
+    if (round + 1 == rounds || (!still && settled(length, before_last))) {  // a cycle: no fixed point
       converged = false;
       break;
     }
@@ -163,13 +213,45 @@ void place_wraps(const std::vector<PathWrapInGround>& wraps, const WrapOptions& 
       remove_wrap(path, 0);
     }
   }
-  if (!converged && shortest < length) {  // OpenSim would stop where its 8th round ends
+  if (converged) return;
+  // A cycle: the segments of this round and of the next, each settled.
+  MusclePath next = path;
+  for (std::size_t i = 0; i < nw; ++i) place_wrap(wraps, i, options, next);
+  const bool here = settle_on_segments(wraps, options, path), there = settle_on_segments(wraps, options, next);
+  if (there && (!here || path_length(next) < path_length(path))) {
+    path.nodes.swap(next.nodes);
+    path.results.swap(next.results);
+    path.line_points.swap(next.line_points);
+    path.placed.swap(next.placed);
+    path.segments.swap(next.segments);
+    path.order.swap(next.order);
+    path.actions.swap(next.actions);
+  }
+  if (!here && !there && shortest < path_length(path)) {  // OpenSim would stop where its 8th round ends
     path.nodes.swap(path.shortest_nodes);
     path.results.swap(path.shortest_results);
     path.line_points.swap(path.shortest_line_points);
     path.placed.swap(path.shortest_placed);
   }
 }
+
+namespace {
+
+bool settle_on_segments(const std::vector<PathWrapInGround>& wraps, const WrapOptions& options, MusclePath& path) {
+  double last = std::numeric_limits<double>::infinity();
+  for (int round = 0; round < MusclePath::kMaxIterations; ++round) {
+    remember_tangents(path);
+    for (std::size_t i = 0; i < wraps.size(); ++i) place_wrap(wraps, i, options, path, true);
+    const double length = path_length(path);
+    if (std::abs(length - last) < MusclePath::kLengthTolerance * std::max(1.0, std::abs(length)) &&
+        tangent_shift(path) < MusclePath::kPointTolerance)
+      return true;
+    last = length;
+  }
+  return false;
+}
+
+}  // namespace
 
 double path_gradient(const std::vector<PathWrapInGround>& wraps, MusclePath& path) {
   const std::size_t n = path.nodes.size();

@@ -8,12 +8,17 @@
 // (it enters the surface), else the candidate (wrapped) that lengthens the path least; its two
 // tangent points T1, T2 are inserted into the path. With two or more PathWraps this is repeated,
 // each wrap taken out and placed again against the others' latest tangent points, until the
-// length moves by less than kLengthTolerance (OpenSim: 0.5 mm; here to convergence, so that the
-// moment arms are those of the length), at most kMaxIterations times; after the first round, when
+// length moves by less than kLengthTolerance and the tangent points by less than kPointTolerance
+// (OpenSim: 0.5 mm of length; here to convergence, so that the moment arms are those of the
+// length), at most kMaxIterations times; after the first round, when
 // the first wrap wrapped no segment and the second had a point inside, the two swap places. Where
 // the rounds cycle without a fixed point (a wrap hopping between two segments, each placement
 // undoing the other: MoBL-ARMS's TRIlong at extreme shoulder elevation, 0.39 m and 0.99 m in
-// turn), OpenSim keeps whatever its 8th round leaves; capkit keeps the shortest round's path.
+// turn), OpenSim keeps whatever its 8th round leaves. capkit takes the segments each wrap holds in
+// the last two rounds, and for each such choice repeats the rounds with every wrap on its segment
+// until the tangent points settle: the shorter of these two settled paths is kept (each is a
+// fixed point, so its moment arms are those of its length; the shortest round's path when neither
+// settles).
 //
 //   l = Σ_straight |n_{i+1} − n_i| + Σ_wraps arc_w          (n_i the nodes: points and tangent points)
 //
@@ -70,6 +75,9 @@ struct MusclePath {
   std::vector<std::array<int, 2>> line_points;  ///< per PathWrap: the path points of its contact line
   std::vector<int> order;
   std::vector<WrapAction> actions;
+  std::vector<std::array<int, 2>> segments;  ///< per PathWrap: the nodes bounding its segment (node_key)
+  std::vector<Eigen::Vector3d> previous_tangents;  ///< per PathWrap: T1, T2 of the round before (scratch)
+  std::vector<char> previous_placed;
   std::vector<Eigen::Vector3d> gradient;  ///< per node: ∂l/∂(node position)
   std::vector<BodyForce> reactions;       ///< the wraps' reactions on their surfaces' bodies
   std::vector<PathNode> shortest_nodes;   ///< the shortest round's path, kept for a cycle
@@ -79,6 +87,9 @@ struct MusclePath {
 
   static constexpr int kMaxIterations = 32;
   static constexpr double kLengthTolerance = 1e-12;  ///< m, relative to max(1, l)
+  /// m: the tangent points too must settle — l is stationary in them, so a length settled to 1e-12
+  /// leaves them ~1e-6 m apart, and the moment arms (first order in them) off by ~1e-6 relative.
+  static constexpr double kPointTolerance = 1e-11;
 };
 
 /// Places the wraps on the path whose `nodes` hold the active path points (in order).

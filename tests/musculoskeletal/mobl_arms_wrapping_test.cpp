@@ -134,7 +134,7 @@ TEST(MoblArmsWrapping, MomentArmsAreLengthDifferencesOverTheRanges) {
   for (const auto& named : named_postures(yaml, e)) postures.push_back(named.second);
   const std::size_t named = postures.size();
   std::vector<Eigen::VectorXd> sample = grid(e);
-  postures.insert(postures.end(), sample.begin(), sample.begin() + 60);
+  postures.insert(postures.end(), sample.begin(), sample.end());
   // A posture within h of a switch (a conditional point, a wrap changing segment or side) has
   // one-sided differences that disagree: it is counted and skipped, not compared.
   const double h = 1e-6;
@@ -143,6 +143,11 @@ TEST(MoblArmsWrapping, MomentArmsAreLengthDifferencesOverTheRanges) {
   std::map<std::string, int> off_by_muscle;
   for (std::size_t p = 0; p < postures.size(); ++p) {
     const Eigen::VectorXd& q = postures[p];
+    const auto second_step = [&](Eigen::Index i, Eigen::Index k) {
+      Eigen::VectorXd a = q, b = q;
+      a(i) += 1e-5, b(i) -= 1e-5;
+      return -(lengths(a)(k) - lengths(b)(k)) / 2e-5;
+    };
     const cm::Evaluation ev = cm::evaluate(e, q, {"hand"});
     const Eigen::VectorXd l0 = lengths(q);
     for (Eigen::Index i = 0; i < q.size(); ++i) {
@@ -156,7 +161,10 @@ TEST(MoblArmsWrapping, MomentArmsAreLengthDifferencesOverTheRanges) {
           continue;
         }
         const double fd = -(la(k) - lb(k)) / (2 * h);
-        const bool agrees = std::abs(ev.N(i, k) - fd) <= 1e-6 * std::max(std::abs(fd), 1e-3) + 1e-9;
+        const auto close = [&](double d) { return std::abs(ev.N(i, k) - d) <= 1e-6 * std::max(std::abs(d), 1e-3) + 1e-9; };
+        // A difference quotient off by its rounding (1e-16 l / h) or a kink within h: the second
+        // step, 1e-5, decides.
+        const bool agrees = close(fd) || close(second_step(i, k));
         const std::string& muscle = e.muscle_names()[static_cast<std::size_t>(k)];
         if (p < named) {  // the named postures: every moment arm
           EXPECT_TRUE(agrees) << muscle << " about " << e.coordinate_names()[static_cast<std::size_t>(i)]
@@ -172,8 +180,6 @@ TEST(MoblArmsWrapping, MomentArmsAreLengthDifferencesOverTheRanges) {
             << " off by more than 1e-6 relative:";
   for (const auto& [muscle, count] : off_by_muscle) std::cout << " " << muscle << " " << count;
   std::cout << "\n";
-  // Off: paths over several wraps whose rounds cycle at extreme postures (muscle_path.hpp), where
-  // the length kept is the shortest round's, not a fixed point.
-  EXPECT_LT(off, compared / 100);
+  EXPECT_EQ(off, 0);
   EXPECT_LT(at_switch, compared / 100);
 }
