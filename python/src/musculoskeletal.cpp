@@ -9,6 +9,7 @@
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/human_capacity.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
+#include "capkit/musculoskeletal/strength_curve.hpp"
 
 namespace capkit::python {
 
@@ -73,7 +74,9 @@ void bind_evaluation(py::module_& m) {
       .def_readwrite("muscles", &msk::EvaluationOptions::muscles)
       .def_readwrite("forces", &msk::EvaluationOptions::forces)
       .def_readwrite("velocity", &msk::EvaluationOptions::velocity)
-      .def_readwrite("wrapping", &msk::EvaluationOptions::wrapping);
+      .def_readwrite("wrapping", &msk::EvaluationOptions::wrapping)
+      .def_readwrite("singular_limit", &msk::EvaluationOptions::singular_limit,
+                     "at a coordinate singularity, the limit of the matrices along the hidden rotation");
   py::class_<msk::Evaluation, mb::Evaluation>(m, "Evaluation",
                                               "the multibody evaluation and the muscle quantities at one posture")
       .def_property_readonly("l", copy_of(&msk::Evaluation::l), "L muscle-tendon lengths (m)")
@@ -177,6 +180,41 @@ void bind_capacity(py::module_& m) {
       "the human's force, velocity and acceleration polytopes and ellipsoids at q (capkit analyse's sets)");
 }
 
+void bind_strength(py::module_& m) {
+  using Options = msk::StrengthCurveOptions;
+  const Options defaults;
+  py::class_<Options>(m, "StrengthCurveOptions",
+                      "angles (samples, over [from, to], NaN = the range's end), activation bounds, wrapping")
+      .def(py::init([](int samples, double from, double to, const msk::MuscleForceOptions& forces) {
+             Options o;
+             o.samples = samples;
+             o.from = from;
+             o.to = to;
+             o.forces = forces;
+             return o;
+           }),
+           py::arg("samples") = defaults.samples, py::arg("from_") = defaults.from, py::arg("to") = defaults.to,
+           py::arg("forces") = msk::MuscleForceOptions{})
+      .def_readwrite("samples", &Options::samples)
+      .def_readwrite("from_", &Options::from)
+      .def_readwrite("to", &Options::to)
+      .def_readwrite("forces", &Options::forces)
+      .def_readwrite("wrapping", &Options::wrapping);
+  using Curve = msk::StrengthCurve;
+  py::class_<Curve>(m, "StrengthCurve", "the maximal isometric moments about one coordinate over its range")
+      .def_readonly("coordinate", &Curve::coordinate)
+      .def_readonly("index", &Curve::index)
+      .def_readonly("muscles", &Curve::muscles)
+      .def_property_readonly("angle", copy_of(&Curve::angle), "rad or m")
+      .def_property_readonly("positive", copy_of(&Curve::positive), "N m, about the coordinate's positive sense")
+      .def_property_readonly("negative", copy_of(&Curve::negative), "N m, about its negative sense (<= 0)")
+      .def_property_readonly("positive_by_muscle", copy_of(&Curve::positive_by_muscle), "samples x L, N m")
+      .def_property_readonly("negative_by_muscle", copy_of(&Curve::negative_by_muscle), "samples x L, N m");
+  m.def("strength_curve", &msk::strength_curve, py::arg("evaluator"), py::arg("coordinate"), py::arg("q"),
+        py::arg("options") = Options{}, Release(),
+        "the maximal isometric moment about `coordinate` in both senses over its range, the others held at q");
+}
+
 }  // namespace
 
 void bind_musculoskeletal(py::module_& m) {
@@ -184,6 +222,7 @@ void bind_musculoskeletal(py::module_& m) {
   bind_evaluation(m);
   bind_options(m);
   bind_capacity(m);
+  bind_strength(m);
 }
 
 }  // namespace capkit::python

@@ -148,3 +148,22 @@ def test_an_opensim_model_loads_and_evaluates():
         step = h * np.eye(2)[i]
         plus, minus = (msk.evaluate(evaluator, q + s, "r_ulna_radius_hand") for s in (step, -step))
         assert np.allclose((plus.l - minus.l) / (2 * h), e.L[:, i], atol=1e-6)
+
+
+def test_strength_curve_is_the_sum_of_the_muscles_best_shares(evaluator):
+    """The elbow's strength curve from Python: each angle's moment is the sum over the muscles of
+    N_Ck F_k at the bound on its moment arm's side, recomputed here from evaluate() at that angle."""
+    q = evaluator.posture("arm_at_side_elbow_90")
+    curve = msk.strength_curve(evaluator, "elbow_flexion", q, msk.StrengthCurveOptions(samples=7))
+    assert curve.angle.shape == (7,) and curve.positive_by_muscle.shape == (7, len(evaluator.muscle_names))
+    c = curve.index
+    for i, angle in enumerate(curve.angle):
+        x = q.copy()
+        x[c] = angle
+        e = msk.evaluate(evaluator, x)
+        shares = np.stack([e.N[c] * e.F_min, e.N[c] * e.F_max])
+        assert np.isclose(curve.positive[i], shares.max(axis=0).sum(), rtol=1e-12, atol=1e-9)
+        assert np.isclose(curve.negative[i], shares.min(axis=0).sum(), rtol=1e-12, atol=1e-9)
+    assert curve.positive.max() > -curve.negative.min() > 0
+    with pytest.raises(ValueError, match="argument 'coordinate' is 'knee'"):
+        msk.strength_curve(evaluator, "knee", q)

@@ -1,11 +1,13 @@
 // Musculoskeletal evaluation: model loading and the whole evaluation (J, J6, M, gravity, l, L, N,
-// force and velocity bounds) at a posture of the bundled 7-DOF, 50-muscle upper limb.
+// force and velocity bounds) at a posture of the bundled 7-DOF, 50-muscle upper limb, and a joint
+// strength curve of 100 angles (issue: ≤ 20 ms).
 #include <benchmark/benchmark.h>
 
 #include <random>
 
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
+#include "capkit/musculoskeletal/strength_curve.hpp"
 
 namespace cm = capkit::musculoskeletal;
 
@@ -61,5 +63,12 @@ void BM_EvaluateUpperLimbKinematicsOnly(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(cm::evaluate(e, w, qs[k++ % qs.size()], {e.model().end_effector}, options));
 }
 BENCHMARK(BM_EvaluateUpperLimbKinematicsOnly)->Unit(benchmark::kMicrosecond);
+
+void BM_ElbowStrengthCurve100(benchmark::State& state) {
+  const cm::Evaluator e(cm::load_model(upper_limb));
+  const Eigen::VectorXd q = e.posture("arm_at_side_elbow_90");
+  for (auto _ : state) benchmark::DoNotOptimize(cm::strength_curve(e, "elbow_flexion", q));
+}
+BENCHMARK(BM_ElbowStrengthCurve100)->Unit(benchmark::kMillisecond);
 }  // namespace
 BENCHMARK_MAIN();

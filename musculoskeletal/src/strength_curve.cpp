@@ -1,0 +1,85 @@
+// A joint's maximal isometric moments over its range (strength_curve.hpp).
+#include "capkit/musculoskeletal/strength_curve.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/errors.hpp"
+
+namespace capkit::musculoskeletal {
+namespace {
+
+Eigen::Index coordinate_index(const Evaluator& evaluator, const std::string& where, const std::string& coordinate) {
+  const std::vector<std::string>& names = evaluator.coordinate_names();
+  const auto it = std::find(names.begin(), names.end(), coordinate);
+  if (it != names.end()) return it - names.begin();
+  std::ostringstream s;
+  s << "is '" << coordinate << "', expected an independent coordinate of model '" << evaluator.model().name << "' (";
+  for (std::size_t i = 0; i < names.size(); ++i) s << (i ? ", " : "") << names[i];
+  s << ")";
+  checks::fail(where, "coordinate", s.str());
+}
+
+// The sweep's end: the option when given, else the range's; within the range.
+double range_end(const std::string& where, const char* name, double given, double low, double high, double fallback) {
+  if (std::isnan(given)) return fallback;
+  if (!std::isfinite(given) || given < low - 1e-12 || given > high + 1e-12) {
+    std::ostringstream s;
+    s << "is " << given << ", expected a number within the coordinate's range [" << low << ", " << high << "]";
+    checks::fail(where, name, s.str());
+  }
+  return std::clamp(given, low, high);
+}
+
+}  // namespace
+
+StrengthCurve strength_curve(const Evaluator& evaluator, const std::string& coordinate,
+                             const Eigen::Ref<const Eigen::VectorXd>& q, const StrengthCurveOptions& options) {
+  const std::string where = "strength_curve";
+  require_muscles(evaluator.model(), "a joint's strength is the moment its muscles produce");
+  const Eigen::Index c = coordinate_index(evaluator, where, coordinate);
+  evaluator.check_posture(where, q);
+  if (options.samples < 2 || options.samples > 100000)
+    checks::fail(where, "options.samples", "is " + std::to_string(options.samples) + ", expected 2 to 100000 angles");
+  const double low = evaluator.q_min()(c), high = evaluator.q_max()(c);
+  const double from = range_end(where, "options.from", options.from, low, high, low);
+  const double to = range_end(where, "options.to", options.to, low, high, high);
+  if (from > to) {
+    std::ostringstream s;
+    s << "is " << from << ", above 'options.to' = " << to << "; expected from <= to";
+    checks::fail(where, "options.from", s.str());
+  }
+  StrengthCurve out;
+  out.coordinate = coordinate;
+  out.index = c;
+  out.muscles = evaluator.muscle_names();
+  const Eigen::Index n = options.samples, L = static_cast<Eigen::Index>(out.muscles.size());
+  out.angle = Eigen::VectorXd::LinSpaced(n, from, to);
+  out.positive.resize(n);
+  out.negative.resize(n);
+  out.positive_by_muscle.resize(n, L);
+  out.negative_by_muscle.resize(n, L);
+  EvaluationOptions eval;
+  eval.mass_matrix = false;
+  eval.singular_limit = false;
+  eval.forces = options.forces;
+  eval.wrapping = options.wrapping;
+  const multibody::EndEffector ground{multibody::ground_body};  // J is not used
+  Workspace workspace(evaluator);
+  Eigen::VectorXd x = q;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    x(c) = out.angle(i);
+    const Evaluation e = evaluate(evaluator, workspace, x, ground, eval);
+    const Eigen::RowVectorXd at_min = e.N.row(c).cwiseProduct(e.F_min.transpose());
+    const Eigen::RowVectorXd at_max = e.N.row(c).cwiseProduct(e.F_max.transpose());
+    out.positive_by_muscle.row(i) = at_min.cwiseMax(at_max);
+    out.negative_by_muscle.row(i) = at_min.cwiseMin(at_max);
+    out.positive(i) = out.positive_by_muscle.row(i).sum();
+    out.negative(i) = out.negative_by_muscle.row(i).sum();
+  }
+  return out;
+}
+
+}  // namespace capkit::musculoskeletal
