@@ -10,6 +10,7 @@
 #include "capkit/musculoskeletal/human_capacity.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/musculoskeletal/strength_curve.hpp"
+#include "capkit/musculoskeletal/strongest_posture.hpp"
 
 namespace capkit::python {
 
@@ -210,6 +211,71 @@ void bind_strength(py::module_& m) {
       .def_property_readonly("negative", copy_of(&Curve::negative), "N m, about its negative sense (<= 0)")
       .def_property_readonly("positive_by_muscle", copy_of(&Curve::positive_by_muscle), "samples x L, N m")
       .def_property_readonly("negative_by_muscle", copy_of(&Curve::negative_by_muscle), "samples x L, N m");
+  py::class_<msk::HandForceAlong>(m, "HandForceAlong", "the maximal hand force along a direction at a posture")
+      .def_readonly("force", &msk::HandForceAlong::force, "N")
+      .def_readonly("feasible", &msk::HandForceAlong::feasible)
+      .def_readonly("bounded", &msk::HandForceAlong::bounded)
+      .def_property_readonly("hand_force", [](const msk::HandForceAlong& h) { return Eigen::Vector3d(h.hand_force); })
+      .def_property_readonly("muscle_forces", copy_of(&msk::HandForceAlong::muscle_forces))
+      .def_readonly("smallest_singular_value", &msk::HandForceAlong::smallest_singular_value, "m");
+  m.def(
+      "hand_force_along",
+      [](const msk::Evaluator& evaluator, const VectorRef& q, const Eigen::Vector3d& direction,
+         const std::optional<mb::EndEffector>& end_effector) {
+        return msk::hand_force_along(evaluator, q, end_effector_or_default(evaluator, end_effector), direction);
+      },
+      py::arg("evaluator"), py::arg("q"), py::arg("direction"), py::arg("end_effector") = py::none(), Release(),
+      "h(q) = max u.f over the muscles' forces, gravity included (one LP)");
+  using Search = msk::StrongestPostureOptions;
+  const Search search;
+  py::class_<Search>(m, "StrongestPostureOptions")
+      .def(py::init([](bool weakest, std::map<std::string, double> fixed,
+                       std::map<std::string, std::pair<double, double>> bounds, int starts, unsigned seed,
+                       double singularity_margin, double tolerance, int max_iterations) {
+             Search o;
+             o.weakest = weakest;
+             o.fixed = std::move(fixed);
+             o.bounds = std::move(bounds);
+             o.starts = starts;
+             o.seed = seed;
+             o.singularity_margin = singularity_margin;
+             o.tolerance = tolerance;
+             o.max_iterations = max_iterations;
+             return o;
+           }),
+           py::arg("weakest") = false, py::arg("fixed") = std::map<std::string, double>{},
+           py::arg("bounds") = std::map<std::string, std::pair<double, double>>{}, py::arg("starts") = search.starts,
+           py::arg("seed") = search.seed, py::arg("singularity_margin") = search.singularity_margin,
+           py::arg("tolerance") = search.tolerance, py::arg("max_iterations") = search.max_iterations)
+      .def_readwrite("weakest", &Search::weakest)
+      .def_readwrite("fixed", &Search::fixed)
+      .def_readwrite("bounds", &Search::bounds)
+      .def_readwrite("starts", &Search::starts)
+      .def_readwrite("seed", &Search::seed)
+      .def_readwrite("singularity_margin", &Search::singularity_margin, "m")
+      .def_readwrite("tolerance", &Search::tolerance)
+      .def_readwrite("max_iterations", &Search::max_iterations);
+  py::class_<msk::PostureOptimum>(m, "PostureOptimum")
+      .def_property_readonly("q", copy_of(&msk::PostureOptimum::q))
+      .def_readonly("force", &msk::PostureOptimum::force)
+      .def_readonly("active_muscles", &msk::PostureOptimum::active_muscles)
+      .def_readonly("start", &msk::PostureOptimum::start)
+      .def_readonly("iterations", &msk::PostureOptimum::iterations)
+      .def_readonly("converged", &msk::PostureOptimum::converged)
+      .def_readonly("status", &msk::PostureOptimum::status);
+  py::class_<msk::StrongestPosture>(m, "StrongestPosture")
+      .def_property_readonly("direction", [](const msk::StrongestPosture& s) { return Eigen::Vector3d(s.direction); })
+      .def_readonly("optima", &msk::StrongestPosture::optima, "best first")
+      .def_property_readonly("best", &msk::StrongestPosture::best)
+      .def_readonly("skipped", &msk::StrongestPosture::skipped);
+  m.def(
+      "strongest_posture",
+      [](const msk::Evaluator& evaluator, const Eigen::Vector3d& direction,
+         const std::optional<mb::EndEffector>& end_effector, const Search& options) {
+        return msk::strongest_posture(evaluator, end_effector_or_default(evaluator, end_effector), direction, options);
+      },
+      py::arg("evaluator"), py::arg("direction"), py::arg("end_effector") = py::none(), py::arg("options") = Search{},
+      Release(), "the posture within the ranges where the hand pushes hardest (or, weakest, least) along direction");
   m.def("strength_curve", &msk::strength_curve, py::arg("evaluator"), py::arg("coordinate"), py::arg("q"),
         py::arg("options") = Options{}, Release(),
         "the maximal isometric moment about `coordinate` in both senses over its range, the others held at q");

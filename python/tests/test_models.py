@@ -167,3 +167,23 @@ def test_strength_curve_is_the_sum_of_the_muscles_best_shares(evaluator):
     assert curve.positive.max() > -curve.negative.min() > 0
     with pytest.raises(ValueError, match="argument 'coordinate' is 'knee'"):
         msk.strength_curve(evaluator, "knee", q)
+
+
+def test_strongest_posture_is_at_least_its_starts_and_keeps_fixed_coordinates(evaluator):
+    """The strongest forward push with the forearm and wrist fixed: the best force is h at its
+    posture, at least h at every start posture it began from, and the fixed coordinates stay."""
+    fixed = {"pro_sup": 0.0, "wrist_flex": 0.0, "wrist_dev": 0.0}
+    options = msk.StrongestPostureOptions(fixed=fixed, starts=3)
+    s = msk.strongest_posture(evaluator, np.array([1.0, 0.0, 0.0]), options=options)
+    best = s.best
+    names = list(evaluator.coordinate_names)
+    for name, value in fixed.items():
+        assert best.q[names.index(name)] == value
+    again = msk.hand_force_along(evaluator, best.q, np.array([1.0, 0.0, 0.0]))
+    assert np.isclose(again.force, best.force.force, rtol=1e-9)
+    assert best.force.smallest_singular_value >= options.singularity_margin - 1e-6
+    start = evaluator.default_posture()
+    for name, value in fixed.items():
+        start[names.index(name)] = value
+    assert best.force.force >= msk.hand_force_along(evaluator, start, np.array([1.0, 0.0, 0.0])).force - 1e-6
+    assert best.active_muscles and all(o.force.force <= best.force.force for o in s.optima)

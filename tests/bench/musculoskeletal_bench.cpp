@@ -1,6 +1,6 @@
 // Musculoskeletal evaluation: model loading and the whole evaluation (J, J6, M, gravity, l, L, N,
-// force and velocity bounds) at a posture of the bundled 7-DOF, 50-muscle upper limb, and a joint
-// strength curve of 100 angles (issue: ≤ 20 ms).
+// force and velocity bounds) at a posture of the bundled 7-DOF, 50-muscle upper limb, a joint
+// strength curve of 100 angles (issue: ≤ 20 ms) and the strongest-posture search.
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -8,6 +8,7 @@
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/musculoskeletal/strength_curve.hpp"
+#include "capkit/musculoskeletal/strongest_posture.hpp"
 
 namespace cm = capkit::musculoskeletal;
 
@@ -70,5 +71,13 @@ void BM_ElbowStrengthCurve100(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(cm::strength_curve(e, "elbow_flexion", q));
 }
 BENCHMARK(BM_ElbowStrengthCurve100)->Unit(benchmark::kMillisecond);
+
+// The strongest forward push of the bundled arm from 8 starts (issue: ≤ 2 s on one core).
+void BM_StrongestPostureForward8Starts(benchmark::State& state) {
+  const cm::Evaluator e(cm::load_model(upper_limb));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(cm::strongest_posture(e, {e.model().end_effector}, Eigen::Vector3d::UnitX()));
+}
+BENCHMARK(BM_StrongestPostureForward8Starts)->Unit(benchmark::kMillisecond)->Iterations(2);
 }  // namespace
 BENCHMARK_MAIN();

@@ -132,6 +132,10 @@ SmoothMaximum smooth_maximum(const SmoothMaximumProblem& p, const Eigen::VectorX
   o->SetIntegerValue("max_iter", options.max_iterations);
   o->SetStringValue("hessian_approximation", "limited-memory");
   o->SetStringValue("mu_strategy", "adaptive");
+  // A kink of f (a piecewise smooth f, e.g. an LP's value) keeps the KKT error from falling below
+  // the tolerance: a few iterates within 10× of it are accepted.
+  o->SetNumericValue("acceptable_tol", 10 * options.tolerance);
+  o->SetIntegerValue("acceptable_iter", 5);
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw SolverError(std::string(kWhere) + ": Ipopt failed to initialise");
   Ipopt::SmartPtr<MaximumNlp> nlp = new MaximumNlp(p, x0);
   app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
