@@ -10,7 +10,10 @@ target_link_libraries(capkit_studies PUBLIC capkit::musculoskeletal capkit::capa
                       PRIVATE capkit_warnings)
 
 # The `capkit` command-line tool (namespace capkit::cli, headers included as "cli/<name>.hpp" from
-# the include root apps/). The object library lets tests link the same code.
+# the include root apps/). The object library lets tests link the same code. CLI11 (header-only)
+# parses the options each command declares once (cli/command_line.hpp); only command_line.cpp
+# includes it.
+find_package(CLI11 CONFIG REQUIRED)
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 if(NOT TARGET capkit::robots)  # the URDF branch of `capkit analyse` and `capkit compare` need capkit::robots
@@ -20,7 +23,7 @@ endif()
 add_library(capkit_cli_core OBJECT ${app_sources})
 target_include_directories(capkit_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(capkit_cli_core PUBLIC capkit::capacity capkit::studies nlohmann_json::nlohmann_json
-                      PRIVATE capkit_warnings)
+                      PRIVATE CLI11::CLI11 capkit_warnings)
 if(TARGET capkit::musculoskeletal)
   target_link_libraries(capkit_cli_core PUBLIC capkit::musculoskeletal)
 endif()

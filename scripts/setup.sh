@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libqhull-dev coinor-libclp-dev coinor-libipopt-dev
   libsimbody-dev libyaml-cpp-dev nlohmann-json3-dev liburdfdom-dev
+  libcli11-dev  # the command line's option parsing (apps/cli/command_line.cpp)
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-jsonschema
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-distributed

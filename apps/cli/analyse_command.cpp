@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/analyse_arguments.hpp"
 #include "cli/analysis_result.hpp"
 #include "cli/arguments.hpp"
 #include "cli/case_file.hpp"
@@ -42,30 +43,36 @@ namespace {
 namespace msk = capkit::musculoskeletal;
 using nlohmann::json;
 
-struct Arguments {
-  std::filesystem::path model, out;
-  std::string posture, frame;
-  std::optional<Eigen::VectorXd> q;
-  std::optional<std::vector<int>> task_axes;
-  PictureOptions pictures;
-};
+// Whether --model names a robot, which takes the robot options instead of the musculoskeletal ones.
+bool is_robot(const std::filesystem::path& model) {
+#ifdef CAPKIT_WITH_ROBOTS
+  return is_urdf_model(model.string());
+#else
+  (void)model;
+  return false;
+#endif
+}
 
-Arguments parse(const std::vector<std::string>& args) {
-  Arguments a;
-  for_each_option(args, [&](const std::string& key, const std::string& value) {
-    if (key == "--model") a.model = value;
-    else if (key == "--out") a.out = value;
-    else if (key == "--posture") a.posture = value;
-    else if (key == "--frame") a.frame = value;
-    else if (key == "--q") a.q = parse_vector("--q", value);
-    else if (key == "--task-axes") a.task_axes = parse_task_axes(value);
-    else if (!picture_option(a.pictures, key, value)) throw UsageError("unknown option '" + key + "'");
-  });
-  check_picture_options(a.pictures);
-  if (a.model.empty()) throw UsageError("--model is required");
-  if (a.out.empty()) throw UsageError("--out is required");
-  if (a.q && !a.posture.empty()) throw UsageError("give --posture or --q, not both");
-  return a;
+// Declares the options of both model kinds, the ones they share once.
+void declare(CommandLine& line, AnalyseArguments& a) {
+  model_option(line, a.model, "FILE.yaml|.osim|.urdf",
+               "a musculoskeletal model (.yaml, capkit-model/1, or OpenSim .osim) or a robot (.urdf)");
+  posture_option(line, a.posture);
+  q_option(line, a.q);
+  frame_option(line, a.frame);
+  task_axes_option(line, a.task_axes, "ground axes of the task space (default: every axis the hand moves along)");
+#ifdef CAPKIT_WITH_ROBOTS
+  robot_chain_options(line, a.base_link, a.tip_link, a.tool_offset);
+  line.option("--horizon", "T", "robots: the reachable space's time horizon, s > 0 (default 0.2)",
+              [&a](const std::string& value) {
+                const std::vector<double> t = parse_numbers("--horizon", value);
+                if (t.size() != 1 || !(t[0] > 0)) throw UsageError("--horizon takes one time > 0 (s)");
+                a.horizon = t[0];
+              });
+#endif
+  picture_options(line, a.pictures,
+                  "the arm and its force polytope and ellipsoid at the hand in front, side and top views");
+  out_option(line, a.out, "DIR", "writes DIR/result.json (capkit-analysis/1)");
 }
 
 std::string numbers(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -95,7 +102,7 @@ std::string summary(const msk::TaskSpace&, const capkit::Ellipsoid& e) {
 
 // The picture (the skeleton, the force polytope and ellipsoid at the hand) and the meshes of the 3-D
 // polytopes; returns the files written.
-std::vector<std::filesystem::path> write_human_pictures(const Arguments& a, const msk::Evaluator& evaluator,
+std::vector<std::filesystem::path> write_human_pictures(const AnalyseArguments& a, const msk::Evaluator& evaluator,
                                                         const HumanPosture& posture,
                                                         const msk::HumanCapacity& capacity) {
   ArmPicture picture = human_picture(evaluator, posture, capacity);
@@ -133,7 +140,7 @@ msk::HumanCapacity human_capacity_or_none(const msk::Evaluator& evaluator, const
 
 // One model kind: a musculoskeletal model (capkit YAML or OpenSim .osim); what an OpenSim model's
 // reading ignored is said on stderr.
-int analyse_musculoskeletal(const Arguments& a) {
+int analyse_musculoskeletal(const AnalyseArguments& a) {
   msk::ModelReport report;
   const msk::Evaluator evaluator(msk::load_model(a.model, report));
   if (!report.summary().empty()) std::cerr << a.model.string() << ": " << report.summary() << "\n";
@@ -237,13 +244,29 @@ int analyse_musculoskeletal(const Arguments& a) {
 
 }  // namespace
 
+AnalyseArguments parse_analyse_arguments(const std::vector<std::string>& args) {
+  AnalyseArguments a;
+  CommandLine line("analyse");
+  declare(line, a);
+  line.parse(args);
+  check_picture_options(a.pictures);
+  check_posture_options(a.posture, a.q);
+  const bool robot = is_robot(a.model);
+  for (const char* option : {"--posture", "--frame", "--task-axes"})
+    if (robot && line.given(option))
+      throw UsageError(std::string(option) + " is for a musculoskeletal model, not a robot (.urdf)");
+  for (const char* option : {"--base", "--tip", "--tool", "--horizon"})
+    if (!robot && line.given(option)) throw UsageError(std::string(option) + " is for a robot (.urdf)");
+  return a;
+}
+
+void analyse_options(CommandLine& line) { declare(line, line.keep(AnalyseArguments{})); }
+
 int analyse(const std::vector<std::string>& args) {
+  const AnalyseArguments a = parse_analyse_arguments(args);
 #ifdef CAPKIT_WITH_ROBOTS
-  // A URDF robot has its own options (--base, --tip, --tool): dispatch before parsing ours.
-  for (std::size_t i = 0; i + 1 < args.size(); ++i)
-    if (args[i] == "--model" && is_urdf_model(args[i + 1])) return analyse_robot(args);
+  if (is_urdf_model(a.model.string())) return robot_analysis(a);
 #endif
-  const Arguments a = parse(args);
   const std::string ext = a.model.extension().string();
   if (ext == ".yaml" || ext == ".yml" || ext == ".osim") return analyse_musculoskeletal(a);
   throw UsageError("--model '" + a.model.string() + "': unknown model kind '" + ext +

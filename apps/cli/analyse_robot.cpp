@@ -24,58 +24,15 @@ namespace {
 
 using nlohmann::json;
 
-struct RobotArguments {
-  std::string model, out;
-  std::optional<std::vector<double>> q;
-  robots::UrdfChainOptions chain;
-  robots::NonlinearReachableOptions nonlinear;
-  PictureOptions pictures;
-};
-
-RobotArguments parse(const std::vector<std::string>& args) {
-  RobotArguments r;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--model") r.model = value();
-    else if (a == "--q") r.q = parse_numbers("--q", value());
-    else if (a == "--base") r.chain.base_link = value();
-    else if (a == "--tip") r.chain.tip_link = value();
-    else if (a == "--out") r.out = value();
-    else if (a == "--tool") {
-      const std::vector<double> t = parse_numbers("--tool", value());
-      if (t.size() != 3) throw UsageError("--tool takes 3 numbers (x y z in the tip link, m)");
-      r.chain.tool_offset = Eigen::Vector3d(t[0], t[1], t[2]);
-    } else if (a == "--horizon") {
-      const std::vector<double> t = parse_numbers("--horizon", value());
-      if (t.size() != 1 || !(t[0] > 0)) throw UsageError("--horizon takes one time > 0 (s)");
-      r.nonlinear.horizon = t[0];
-    } else if (a.rfind("--svg", 0) == 0 || a.rfind("--mesh", 0) == 0) {
-      const std::string& v = value();
-      if (!picture_option(r.pictures, a, v)) throw UsageError("unknown argument '" + a + "'");
-    } else {
-      throw UsageError("unknown argument '" + a + "'");
-    }
-  }
-  check_picture_options(r.pictures);
-  if (r.model.empty()) throw UsageError("--model is required");
-  if (r.out.empty()) throw UsageError("--out is required");
-  return r;
-}
-
 // --q, or the robot's default posture.
-AnalysedPosture robot_posture(const robots::Robot& robot, const std::optional<std::vector<double>>& q) {
+AnalysedPosture robot_posture(const robots::Robot& robot, const std::optional<Eigen::VectorXd>& q) {
   AnalysedPosture posture{"default", robot.coordinate_names(), robot.default_posture()};
   if (q) {
     if (static_cast<Eigen::Index>(q->size()) != robot.dof())
       throw UsageError("--q has " + std::to_string(q->size()) + " values, the robot has " +
                        std::to_string(robot.dof()) + " joints");
     posture.name = "q";
-    posture.q = Eigen::Map<const Eigen::VectorXd>(q->data(), robot.dof());
-    posture.q = checked_posture(robot.evaluator(), posture.q, posture.name, "--q");
+    posture.q = checked_posture(robot.evaluator(), *q, posture.name, "--q");
   }
   return posture;
 }
@@ -108,7 +65,7 @@ json robot_metrics(const robots::RobotCapacity& capacity, const std::string& pos
 
 // The picture (the robot, its force polytope and ellipsoid at the tool) and the meshes of the 3-D
 // polytopes; returns the files written.
-std::vector<std::filesystem::path> write_robot_pictures(const RobotArguments& a, const robots::Robot& robot,
+std::vector<std::filesystem::path> write_robot_pictures(const AnalyseArguments& a, const robots::Robot& robot,
                                                         const AnalysedPosture& posture,
                                                         const robots::RobotCapacity& capacity,
                                                         const robots::NonlinearReachableSpace& reach) {
@@ -147,17 +104,29 @@ bool is_urdf_model(const std::string& path) {
 }
 
 int analyse_robot(const std::vector<std::string>& args) {
-  const RobotArguments a = parse(args);
-  const robots::Robot robot = robots::load_urdf(a.model, a.chain);
+  const AnalyseArguments a = parse_analyse_arguments(args);
+  if (!is_urdf_model(a.model.string())) throw UsageError("--model '" + a.model.string() + "': not a robot (.urdf)");
+  return robot_analysis(a);
+}
+
+int robot_analysis(const AnalyseArguments& a) {
+  robots::UrdfChainOptions chain;
+  chain.base_link = a.base_link;
+  chain.tip_link = a.tip_link;
+  chain.tool_offset = a.tool_offset;
+  robots::NonlinearReachableOptions nonlinear;
+  if (a.horizon) nonlinear.horizon = *a.horizon;
+  const std::string model = a.model.string();
+  const robots::Robot robot = robots::load_urdf(model, chain);
   const AnalysedPosture posture = robot_posture(robot, a.q);
   multibody::Workspace workspace(robot.evaluator());
   robots::RobotCapacityOptions options;
-  options.horizon = a.nonlinear.horizon;
+  options.horizon = nonlinear.horizon;
   const robots::RobotCapacity capacity = robots::robot_capacity(robot, workspace, posture.q, options);
   const multibody::Evaluation& e = capacity.evaluation;
   const robots::RobotLimits& l = robot.limits();
 
-  json result = analysis_result({a.model, robot.name(), "robot"}, posture, robot.tool().frame, e, l.q_min, l.q_max);
+  json result = analysis_result({model, robot.name(), "robot"}, posture, robot.tool().frame, e, l.q_min, l.q_max);
   result["tool_offset"] = vector_to_json(robot.tool().offset);
   result["dq_min"] = vector_to_json(l.dq_min);
   result["dq_max"] = vector_to_json(l.dq_max);
@@ -170,13 +139,13 @@ int analyse_robot(const std::vector<std::string>& args) {
       {"metrics", "in the base frame; polytopes with gravity (t_bias = gravity), ellipsoids centred at 0 "
                   "without gravity (pycapacity's); the reachable spaces over `horizon` s from rest at q"}};
   json metrics = robot_metrics(capacity, posture.name, options.horizon);
-  const robots::NonlinearReachableSpace reach = robots::nonlinear_reachable_space(robot, posture.q, a.nonlinear);
+  const robots::NonlinearReachableSpace reach = robots::nonlinear_reachable_space(robot, posture.q, nonlinear);
   metrics["nonlinear_reachable_space"] = result_to_json(
       {reach.polytope, std::nullopt, {{"algorithm", "convex hull of the sampled tool positions"}}});
   metrics["nonlinear_reachable_space"]["set"] =
       "conv{x(p) | p sampled in max(q_min, q + dq_min h) <= p <= min(q_max, q + dq_max h)} (forward "
       "kinematics, h the horizon) [m]";
-  metrics["nonlinear_reachable_space"]["horizon"] = a.nonlinear.horizon;
+  metrics["nonlinear_reachable_space"]["horizon"] = nonlinear.horizon;
   metrics["nonlinear_reachable_space"]["samples"] = reach.points.cols();
   result["metrics"] = metrics;
   const std::filesystem::path file = write_analysis(a.out, result);
@@ -186,10 +155,10 @@ int analyse_robot(const std::vector<std::string>& args) {
       capacity.reachable_space ? std::to_string(capacity.reachable_space->polytope.num_vertices()) + " vertices, " +
                                      capacity.reachable_space->report.summary()
                                : metrics["reachable_space"]["error"].get<std::string>();
-  std::cout << "robot " << robot.name() << " (" << a.model << "), " << robot.dof() << " joints, tool on "
+  std::cout << "robot " << robot.name() << " (" << model << "), " << robot.dof() << " joints, tool on "
             << robot.tool().frame << "\n  q = " << posture.q.transpose() << "\n  tool position = "
-            << e.position.transpose() << " m\n  reachable space (" << a.nonlinear.horizon
-            << " s, linearised, ICHM): " << linear_summary << "\n  reachable space (" << a.nonlinear.horizon
+            << e.position.transpose() << " m\n  reachable space (" << nonlinear.horizon
+            << " s, linearised, ICHM): " << linear_summary << "\n  reachable space (" << nonlinear.horizon
             << " s, non-linear): " << reach.polytope.num_vertices() << " vertices\n  wrote " << file.string()
             << "\n";
   for (const std::filesystem::path& output : outputs) std::cout << "  wrote " << output.string() << "\n";

@@ -60,4 +60,63 @@ std::vector<int> parse_task_axes(const std::string& text) {
   return axes;
 }
 
+void model_option(CommandLine& line, std::filesystem::path& model, const std::string& value_name,
+                  const std::string& help) {
+  line.path("--model", value_name, help, model).required();
+}
+
+void out_option(CommandLine& line, std::filesystem::path& out, const std::string& value_name, const std::string& help) {
+  line.path("--out", value_name, help, out).required();
+}
+
+void posture_option(CommandLine& line, std::string& posture, const std::string& whose) {
+  line.text("--posture", "NAME",
+            "a named posture of " + (whose.empty() ? "the" : whose) + " model (default: the coordinates' defaults)",
+            posture);
+}
+
+void q_option(CommandLine& line, std::optional<Eigen::VectorXd>& q, const std::string& whose) {
+  line.option("--q", "\"v1 v2 ...\"",
+              (whose.empty() ? "the" : whose) + " independent coordinates, rad (rotational) or m (translational), in "
+              "model order; outside a coordinate's range it is refused (or clamped with a warning where the model marks "
+              "the coordinate clamped)",
+              [&q](const std::string& value) { q = parse_vector("--q", value); });
+}
+
+void check_posture_options(const std::string& posture, const std::optional<Eigen::VectorXd>& q) {
+  if (q && !posture.empty()) throw UsageError("give --posture or --q, not both");
+}
+
+void frame_option(CommandLine& line, std::string& frame, const std::string& whose) {
+  line.text("--frame", "NAME", whose + (whose.empty() ? "end-effector" : " end-effector") +
+                                   " body, frame or marker (default: the model's end_effector)", frame);
+}
+
+void task_axes_option(CommandLine& line, std::optional<std::vector<int>>& task_axes, const std::string& help) {
+  line.option("--task-axes", "x,y,z", help,
+              [&task_axes](const std::string& value) { task_axes = parse_task_axes(value); });
+}
+
+void gravity_option(CommandLine& line, bool& gravity, const std::string& help) {
+  line.option("--gravity", "on|off", help, [&gravity](const std::string& value) {
+    if (value != "on" && value != "off") throw UsageError("--gravity takes on or off, got '" + value + "'");
+    gravity = value == "on";
+  });
+}
+
+void robot_chain_options(CommandLine& line, std::string& base_link, std::string& tip_link,
+                         Eigen::Vector3d& tool_offset) {
+  line.text("--base", "LINK", "the robot's base link (default: the URDF's root)", base_link);
+  line.text("--tip", "LINK", "the robot's tip link (default: the only leaf below the base)", tip_link);
+  line.option("--tool", "\"x y z\"", "the robot's tool point in the tip link frame, m (default 0 0 0)",
+              [&tool_offset](const std::string& value) { tool_offset = parse_vector("--tool", value, 3); });
+}
+
+void lowpass_option(CommandLine& line, std::optional<double>& lowpass, const std::string& help) {
+  line.option("--lowpass", "HZ", help, [&lowpass](const std::string& value) {
+    lowpass = parse_vector("--lowpass", value, 1)(0);
+    if (!(*lowpass > 0.0)) throw UsageError("--lowpass: expected a cut-off frequency > 0 Hz");
+  });
+}
+
 }  // namespace capkit::cli

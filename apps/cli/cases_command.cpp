@@ -33,30 +33,38 @@ struct Family {
   std::string error;  ///< why the family was not computed (a metric capkit does not know, a bad option)
 };
 
+void declare(CommandLine& line, std::vector<std::string>& dirs, bool& json, int& repeat) {
+  line.positionals("DIR...", "directories of capkit-case/1 files (DIR/*.json, DIR/*/*.json)", dirs)
+      .required("needs at least one directory");
+  line.flag("--json", "print the table as JSON", json);
+  line.option("--repeat", "N", "timed solves per instance after one warm-up, N >= 1 (default 5)",
+              [&repeat](const std::string& value) {
+                try {
+                  repeat = std::stoi(value);
+                } catch (const std::exception&) {
+                  throw UsageError("--repeat needs a whole number, got '" + value + "'");
+                }
+                if (repeat < 1) throw UsageError("--repeat needs a number >= 1, got " + value);
+              });
+}
+
 }  // namespace
+
+void cases_options(CommandLine& line) {
+  std::vector<std::string>& dirs = line.keep(std::vector<std::string>{});
+  bool& json = line.keep(false);
+  int& repeat = line.keep(5);
+  declare(line, dirs, json, repeat);
+}
 
 int cases(const std::vector<std::string>& args) {
   bool json = false;
   int repeat = 5;
-  std::vector<std::filesystem::path> dirs;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--json") {
-      json = true;
-    } else if (args[i] == "--repeat") {
-      if (i + 1 >= args.size()) throw UsageError("--repeat needs a number");
-      try {
-        repeat = std::stoi(args[++i]);
-      } catch (const std::exception&) {
-        throw UsageError("--repeat needs a whole number, got '" + args[i] + "'");
-      }
-      if (repeat < 1) throw UsageError("--repeat needs a number >= 1, got " + args[i]);
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw UsageError("unknown option '" + args[i] + "'");
-    } else {
-      dirs.emplace_back(args[i]);
-    }
-  }
-  if (dirs.empty()) throw UsageError("needs at least one directory");
+  std::vector<std::string> names;
+  CommandLine command_line("cases");
+  declare(command_line, names, json, repeat);
+  command_line.parse(args);
+  const std::vector<std::filesystem::path> dirs(names.begin(), names.end());
   std::vector<std::filesystem::path> files;
   for (const auto& dir : dirs) {
     if (!std::filesystem::is_directory(dir)) throw CaseError(dir.string() + ": not a directory");

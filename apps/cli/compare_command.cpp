@@ -48,38 +48,41 @@ struct Arguments {
   PictureOptions pictures;
 };
 
+void declare(CommandLine& line, Arguments& a) {
+  line.path("--human", "MODEL.yaml|.osim", "the human musculoskeletal model", a.human).required();
+  posture_option(line, a.posture, "the human's");
+  q_option(line, a.q, "the human's");
+  frame_option(line, a.frame, "the human's");
+  line.option("--human-rotation", "\"9 numbers\"", "human ground frame -> task frame, row by row (default identity)",
+              [&a](const std::string& value) { a.options.R_human = parse_rotation("--human-rotation", value); });
+  line.path("--robot", "ROBOT.urdf", "the robot", a.robot).required();
+  line.option("--robot-q", "\"v1 ...\"", "the robot's joint positions, rad or m (default: its default posture)",
+              [&a](const std::string& value) { a.robot_q = parse_vector("--robot-q", value); });
+  robot_chain_options(line, a.chain.base_link, a.chain.tip_link, a.chain.tool_offset);
+  line.option("--robot-rotation", "\"9 numbers\"", "robot base frame -> task frame, row by row (default identity)",
+              [&a](const std::string& value) { a.options.R_robot = parse_rotation("--robot-rotation", value); });
+  line.option(
+      "--force", "\"fx fy fz\"", "a required task force, N, in the task frame",
+      [&a](const std::string& value) { a.forces.emplace_back(parse_vector("--force", value, 3)); }, true);
+  line.option("--tolerance", "N", "the human force polytope's ICHM tolerance, N > 0 (default 1)",
+              [&a](const std::string& value) {
+                const Eigen::VectorXd t = parse_vector("--tolerance", value, 1);
+                if (!(t(0) > 0)) throw UsageError("--tolerance takes one force > 0 (N)");
+                a.options.human_polytope.tolerance = t(0);
+              });
+  gravity_option(line, a.options.gravity, "bias both arms by their gravity torques (default on)");
+  picture_options(line, a.pictures,
+                  "both arms and the three force polytopes in the task frame, front, side and top views");
+  out_option(line, a.out, "DIR", "writes DIR/result.json (capkit-comparison/1)");
+}
+
 Arguments parse(const std::vector<std::string>& args) {
   Arguments a;
-  for_each_option(args, [&](const std::string& key, const std::string& value) {
-    if (key == "--human") a.human = value;
-    else if (key == "--robot") a.robot = value;
-    else if (key == "--out") a.out = value;
-    else if (key == "--posture") a.posture = value;
-    else if (key == "--frame") a.frame = value;
-    else if (key == "--q") a.q = parse_vector(key, value);
-    else if (key == "--robot-q") a.robot_q = parse_vector(key, value);
-    else if (key == "--base") a.chain.base_link = value;
-    else if (key == "--tip") a.chain.tip_link = value;
-    else if (key == "--tool") a.chain.tool_offset = parse_vector(key, value, 3);
-    else if (key == "--human-rotation") a.options.R_human = parse_rotation(key, value);
-    else if (key == "--robot-rotation") a.options.R_robot = parse_rotation(key, value);
-    else if (key == "--force") a.forces.emplace_back(parse_vector(key, value, 3));
-    else if (key == "--tolerance") {
-      const Eigen::VectorXd t = parse_vector(key, value, 1);
-      if (!(t(0) > 0)) throw UsageError("--tolerance takes one force > 0 (N)");
-      a.options.human_polytope.tolerance = t(0);
-    } else if (key == "--gravity") {
-      if (value != "on" && value != "off") throw UsageError("--gravity takes on or off, got '" + value + "'");
-      a.options.gravity = value == "on";
-    } else if (!picture_option(a.pictures, key, value)) {
-      throw UsageError("unknown option '" + key + "'");
-    }
-  });
+  CommandLine line("compare");
+  declare(line, a);
+  line.parse(args);
   check_picture_options(a.pictures);
-  if (a.human.empty()) throw UsageError("--human is required");
-  if (a.robot.empty()) throw UsageError("--robot is required");
-  if (a.out.empty()) throw UsageError("--out is required");
-  if (a.q && !a.posture.empty()) throw UsageError("give --posture or --q, not both");
+  check_posture_options(a.posture, a.q);
   a.options.required_forces.resize(3, static_cast<Eigen::Index>(a.forces.size()));
   for (std::size_t k = 0; k < a.forces.size(); ++k) a.options.required_forces.col(static_cast<Eigen::Index>(k)) = a.forces[k];
   return a;
@@ -121,6 +124,8 @@ std::vector<std::filesystem::path> write_comparison_pictures(const Arguments& a,
 }
 
 }  // namespace
+
+void compare_options(CommandLine& line) { declare(line, line.keep(Arguments{})); }
 
 int compare(const std::vector<std::string>& args) {
   const Arguments a = parse(args);

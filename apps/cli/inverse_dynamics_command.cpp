@@ -22,8 +22,12 @@ std::vector<std::string> generalized_force_labels(const multibody::Evaluator& ev
 
 }  // namespace
 
+void inverse_dynamics_options(CommandLine& line) {
+  motion_options(line, line.keep(MotionArguments{}), MotionCommand::inverse_dynamics);
+}
+
 int inverse_dynamics(const std::vector<std::string>& args) {
-  const MotionArguments a = parse_motion_arguments(args, true, false);
+  const MotionArguments a = parse_motion_arguments("inverse-dynamics", args, MotionCommand::inverse_dynamics);
   const LoadedMotion loaded = load_motion(a);
   const multibody::MotionKinematics k = kinematics_of(loaded, a);
   const Eigen::MatrixXd tau = multibody::inverse_dynamics(loaded.evaluator, k);

@@ -5,29 +5,54 @@
 
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "cli/arguments.hpp"
+#include "cli/command.hpp"
 
 namespace capkit::cli {
 
-MotionArguments parse_motion_arguments(const std::vector<std::string>& args, bool lowpass, bool static_optimization) {
+void motion_options(CommandLine& line, MotionArguments& a, MotionCommand command) {
+  model_option(line, a.model, "FILE", "a musculoskeletal model (.yaml, or .osim)");
+  line.path("--motion", "FILE.mot|.sto",
+            "the motion: an OpenSim .mot or .sto table, columns by coordinate name or 4.x state path "
+            "(/jointset/J/C/value); degrees when its header says inDegrees=yes; missing coordinates at their default "
+            "(with a warning)",
+            a.motion)
+      .required();
+  if (command != MotionCommand::muscle_analysis)
+    lowpass_option(line, a.lowpass,
+                   "low-pass filter the coordinates first, cut-off in Hz > 0 (OpenSim's zero-lag 3rd-order Butterworth "
+                   "after its padding; default: no filter)");
+  if (command == MotionCommand::static_optimization) {
+    line.option("--exponent", "P", "minimise the sum of activations to the power P >= 1 (default 2)",
+                [&a](const std::string& value) {
+                  a.exponent = parse_vector("--exponent", value, 1)(0);
+                  if (!(a.exponent >= 1.0)) throw UsageError("--exponent: expected an exponent >= 1");
+                });
+    line.option("--passive-forces", "include|exclude",
+                "whether the muscles' passive forces act in the torque balance (default include; exclude is OpenSim's "
+                "StaticOptimization, whose results it matches)",
+                [&a](const std::string& value) {
+                  if (value != "include" && value != "exclude")
+                    throw UsageError("--passive-forces: expected 'include' or 'exclude', got '" + value + "'");
+                  a.passive_forces = value == "include";
+                });
+  }
+  const char* written = command == MotionCommand::muscle_analysis
+                            ? "writes DIR/<model>_Length.sto and DIR/<model>_MomentArm_<coordinate>.sto for every "
+                              "independent coordinate a muscle crosses (one column per muscle, m)"
+                        : command == MotionCommand::inverse_dynamics
+                            ? "writes DIR/<model>_InverseDynamics.sto: <coordinate>_moment (N m) or _force (N) per "
+                              "independent coordinate, one row per frame"
+                            : "writes DIR/<model>_StaticOptimization_force.sto (N) and _activation.sto, one column per "
+                              "muscle; an infeasible frame is reported on stderr and its row is nan";
+  out_option(line, a.out, "DIR", written);
+}
+
+MotionArguments parse_motion_arguments(const std::string& name, const std::vector<std::string>& args,
+                                       MotionCommand command) {
   MotionArguments a;
-  for_each_option(args, [&](const std::string& key, const std::string& value) {
-    if (key == "--model") a.model = value;
-    else if (key == "--motion") a.motion = value;
-    else if (key == "--out") a.out = value;
-    else if (lowpass && key == "--lowpass") a.lowpass = parse_vector("--lowpass", value, 1)(0);
-    else if (static_optimization && key == "--exponent") a.exponent = parse_vector("--exponent", value, 1)(0);
-    else if (static_optimization && key == "--passive-forces") {
-      if (value != "include" && value != "exclude")
-        throw UsageError("--passive-forces: expected 'include' or 'exclude', got '" + value + "'");
-      a.passive_forces = value == "include";
-    }
-    else throw UsageError("unknown option '" + key + "'");
-  });
-  if (a.model.empty()) throw UsageError("--model is required");
-  if (a.motion.empty()) throw UsageError("--motion is required");
-  if (a.out.empty()) throw UsageError("--out is required");
-  if (a.lowpass && !(*a.lowpass > 0.0)) throw UsageError("--lowpass: expected a cut-off frequency > 0 Hz");
-  if (!(a.exponent >= 1.0)) throw UsageError("--exponent: expected an exponent >= 1");
+  CommandLine line(name);
+  motion_options(line, a, command);
+  line.parse(args);
   return a;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-// What the motion commands (muscle-analysis, inverse-dynamics, static-optimization) share: their
-// options, the model and motion they read (the motion's warnings on stderr), and the OpenSim
-// Storage files they write as DIR/<model>_<what>.sto (OpenSim's names).
+/// What the motion commands (muscle-analysis, inverse-dynamics, static-optimization) share: their
+/// options, the model and motion they read (the motion's warnings on stderr), and the OpenSim
+/// Storage files they write as DIR/<model>_<what>.sto (OpenSim's names).
 
 #include <filesystem>
 #include <optional>
@@ -11,6 +11,7 @@
 #include "capkit/multibody/motion_kinematics.hpp"
 #include "capkit/multibody/storage.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
+#include "cli/command_line.hpp"
 
 namespace capkit::cli {
 
@@ -21,11 +22,20 @@ struct MotionArguments {
   bool passive_forces = true;     ///< --passive-forces include|exclude (static-optimization)
 };
 
-/// "--model FILE --motion FILE --out DIR", with "--lowpass HZ" when `lowpass`, "--exponent P" and
-/// "--passive-forces include|exclude" when `static_optimization`. @throws UsageError for unknown or
+/// The motion commands' options.
+enum class MotionCommand {
+  muscle_analysis,      ///< --model FILE --motion FILE --out DIR
+  inverse_dynamics,     ///< and --lowpass HZ
+  static_optimization,  ///< and --lowpass HZ, --exponent P, --passive-forces include|exclude
+};
+
+/// Declares the options of `command` with `a` their targets.
+void motion_options(CommandLine& line, MotionArguments& a, MotionCommand command);
+
+/// Parses the arguments after the command's name (`name`). @throws UsageError for unknown or
 /// missing options and bad values.
-[[nodiscard]] MotionArguments parse_motion_arguments(const std::vector<std::string>& args, bool lowpass,
-                                                     bool static_optimization);
+[[nodiscard]] MotionArguments parse_motion_arguments(const std::string& name, const std::vector<std::string>& args,
+                                                     MotionCommand command);
 
 /// The model's evaluator and its motion; prints the motion report's warnings to stderr.
 struct LoadedMotion {

@@ -9,8 +9,12 @@
 
 namespace capkit::cli {
 
+void muscle_analysis_options(CommandLine& line) {
+  motion_options(line, line.keep(MotionArguments{}), MotionCommand::muscle_analysis);
+}
+
 int muscle_analysis(const std::vector<std::string>& args) {
-  const MotionArguments a = parse_motion_arguments(args, false, false);
+  const MotionArguments a = parse_motion_arguments("muscle-analysis", args, MotionCommand::muscle_analysis);
   const LoadedMotion loaded = load_motion(a);
   musculoskeletal::require_muscles(loaded.evaluator.model(), "muscle-analysis reports its muscles' lengths and moment arms");
   const musculoskeletal::MuscleAnalysis r = musculoskeletal::muscle_analysis(loaded.evaluator, loaded.motion);

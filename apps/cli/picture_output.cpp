@@ -7,28 +7,29 @@
 
 namespace capkit::cli {
 
-bool picture_option(PictureOptions& options, const std::string& key, const std::string& value) {
-  if (key == "--svg") {
-    if (value == "off") options.svg_off = true;
-    else if (std::filesystem::path(value).extension() != ".svg")
-      throw UsageError("--svg takes a file name ending in .svg, or off; got '" + value + "'");
-    else options.svg = value;
-  } else if (key == "--svg-scale") {
-    const Eigen::VectorXd s = parse_vector(key, value, 1);
-    if (!(s(0) > 0) || !std::isfinite(s(0)))
-      throw UsageError("--svg-scale takes one number > 0 (set units per metre of the picture, e.g. N per m)");
-    options.scale = s(0);
-  } else if (key == "--meshes") {
-    options.meshes = value;
-  } else if (key == "--mesh-format") {
-    if (value == "obj") options.mesh_format = MeshFormat::obj;
-    else if (value == "stl") options.mesh_format = MeshFormat::stl;
-    else if (value == "ply") options.mesh_format = MeshFormat::ply;
-    else throw UsageError("--mesh-format takes obj, stl or ply, got '" + value + "'");
-  } else {
-    return false;
-  }
-  return true;
+void picture_options(CommandLine& line, PictureOptions& options, const std::string& what) {
+  line.option("--svg", "FILE.svg|off", "the picture: " + what + " (default DIR/picture.svg; off: none)",
+              [&options](const std::string& value) {
+                if (value == "off") options.svg_off = true;
+                else if (std::filesystem::path(value).extension() != ".svg")
+                  throw UsageError("--svg takes a file name ending in .svg, or off; got '" + value + "'");
+                else options.svg = value;
+              });
+  line.option("--svg-scale", "S", "the picture's scale, N per m > 0 (default: a round number that fits)",
+              [&options](const std::string& value) {
+                const Eigen::VectorXd s = parse_vector("--svg-scale", value, 1);
+                if (!(s(0) > 0) || !std::isfinite(s(0)))
+                  throw UsageError("--svg-scale takes one number > 0 (set units per metre of the picture, e.g. N per m)");
+                options.scale = s(0);
+              });
+  line.path("--meshes", "DIR2", "also write every 3-D polytope as a triangle mesh DIR2/<set>.<ext>", options.meshes);
+  line.option("--mesh-format", "obj|stl|ply", "the meshes' format (default obj; needs --meshes)",
+              [&options](const std::string& value) {
+                if (value == "obj") options.mesh_format = MeshFormat::obj;
+                else if (value == "stl") options.mesh_format = MeshFormat::stl;
+                else if (value == "ply") options.mesh_format = MeshFormat::ply;
+                else throw UsageError("--mesh-format takes obj, stl or ply, got '" + value + "'");
+              });
 }
 
 void check_picture_options(const PictureOptions& options) {

@@ -1,11 +1,11 @@
 #pragma once
-// The picture and mesh outputs of `capkit analyse` and `capkit compare`, and their options:
-//
-//   --svg FILE.svg | --svg off   the picture (arm_picture.hpp); default DIR/picture.svg
-//   --svg-scale S                set units per metre of the picture (N per m for forces); default
-//                                automatic (a round number, printed in the picture)
-//   --meshes DIR                 also write every 3-D polytope as a triangle mesh DIR/<set>.<ext>
-//   --mesh-format obj|stl|ply    the meshes' format (default obj; capacity's mesh exporter)
+/// The picture and mesh outputs of `capkit analyse` and `capkit compare`, and their options:
+///
+///   --svg FILE.svg | --svg off   the picture (arm_picture.hpp); default DIR/picture.svg
+///   --svg-scale S                set units per metre of the picture (N per m for forces); default
+///                                automatic (a round number, printed in the picture)
+///   --meshes DIR                 also write every 3-D polytope as a triangle mesh DIR/<set>.<ext>
+///   --mesh-format obj|stl|ply    the meshes' format (default obj; capacity's mesh exporter)
 
 #include <filesystem>
 #include <optional>
@@ -15,6 +15,7 @@
 #include "capkit/capacity/geometry/mesh_export.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
 #include "cli/arm_picture.hpp"
+#include "cli/command_line.hpp"
 #include "cli/human_posture.hpp"
 #include "capkit/musculoskeletal/human_capacity.hpp"
 
@@ -28,9 +29,9 @@ struct PictureOptions {
   std::optional<MeshFormat> mesh_format;     ///< --mesh-format
 };
 
-/// Takes "--key value" when it is one of the options above and returns true; false for another key.
-/// @throws UsageError for a bad value (a scale not > 0, an unknown mesh format).
-bool picture_option(PictureOptions& options, const std::string& key, const std::string& value);
+/// Declares the options above; `what` says what the picture shows. Parsing them throws UsageError
+/// for a bad value (a scale not > 0, an unknown mesh format).
+void picture_options(CommandLine& line, PictureOptions& options, const std::string& what);
 
 /// After parsing: @throws UsageError for --mesh-format without --meshes.
 void check_picture_options(const PictureOptions& options);

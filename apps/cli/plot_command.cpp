@@ -21,22 +21,39 @@ std::string axis_label(const std::string& column) {
   return label_of_column(column) + (unit.empty() ? "" : " [" + unit + "]");
 }
 
+struct Arguments {
+  std::vector<std::string> table;  ///< SWEEP.csv, the first argument
+  std::string x, y, value, title;
+  std::filesystem::path out;
+};
+
+void declare(CommandLine& line, Arguments& a) {
+  line.positionals("SWEEP.csv", "a CSV table with a header line (capkit sweep's output); first", a.table).required();
+  const std::string xyz = "--x, --y and --value are required";
+  line.text("--x", "COLUMN", "the column along the horizontal axis (numbers)", a.x).required(xyz);
+  line.text("--y", "COLUMN", "the column along the vertical axis (numbers)", a.y).required(xyz);
+  line.text("--value", "COLUMN", "the column coloured (numbers; empty or nan: a grey cell)", a.value).required(xyz);
+  line.path("--out", "FILE.svg",
+            "the heat map with its colour bar; units from the column names (force_max_+x_N: N; docs/pictures.md)",
+            a.out)
+      .required("--out FILE.svg is required");
+  line.text("--title", "TEXT", "the title (default: the value's name over the two others)", a.title);
+}
+
 }  // namespace
+
+void plot_options(CommandLine& line) { declare(line, line.keep(Arguments{})); }
 
 int plot(const std::vector<std::string>& args) {
   if (args.empty() || args[0].rfind("--", 0) == 0) throw UsageError("the table SWEEP.csv comes first");
-  std::string x, y, value, title;
-  std::filesystem::path out;
-  for_each_option(std::vector<std::string>(args.begin() + 1, args.end()), [&](const std::string& key, const std::string& v) {
-    if (key == "--x") x = v;
-    else if (key == "--y") y = v;
-    else if (key == "--value") value = v;
-    else if (key == "--out") out = v;
-    else if (key == "--title") title = v;
-    else throw UsageError("unknown option '" + key + "'");
-  });
-  if (x.empty() || y.empty() || value.empty()) throw UsageError("--x, --y and --value are required");
-  if (out.empty() || out.extension() != ".svg") throw UsageError("--out FILE.svg is required");
+  Arguments a;
+  CommandLine line("plot");
+  declare(line, a);
+  line.parse(args);
+  if (a.table.size() > 1) throw UsageError("unknown option '" + a.table[1] + "'");
+  if (a.out.extension() != ".svg") throw UsageError("--out FILE.svg is required");
+  const std::string &x = a.x, &y = a.y, &value = a.value, &title = a.title;
+  const std::filesystem::path& out = a.out;
   const CsvTable table = read_csv(args[0]);
   if (table.rows.empty()) throw std::runtime_error(args[0] + ": no rows after the header");
   HeatMap map;

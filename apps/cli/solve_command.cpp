@@ -12,21 +12,30 @@
 
 namespace capkit::cli {
 
+namespace {
+
+struct Arguments {
+  std::vector<std::string> inputs;
+  std::string output;
+};
+
+void declare(CommandLine& line, Arguments& a) {
+  line.positionals("FILE.json", "one capkit-case/1 problem", a.inputs).required("needs a problem file");
+  line.text("--out", "RESULT.json", "write the result there (default: stdout)", a.output);
+}
+
+}  // namespace
+
+void solve_options(CommandLine& line) { declare(line, line.keep(Arguments{})); }
+
 int solve(const std::vector<std::string>& args) {
-  std::string input, output;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--out") {
-      if (i + 1 >= args.size()) throw UsageError("--out needs a file name");
-      output = args[++i];
-    } else if (!args[i].empty() && args[i][0] == '-') {
-      throw UsageError("unknown option '" + args[i] + "'");
-    } else if (input.empty()) {
-      input = args[i];
-    } else {
-      throw UsageError("takes one problem file, got also '" + args[i] + "'");
-    }
-  }
-  if (input.empty()) throw UsageError("needs a problem file");
+  Arguments a;
+  CommandLine line("solve");
+  declare(line, a);
+  line.parse(args);
+  if (a.inputs.size() > 1) throw UsageError("takes one problem file, got also '" + a.inputs[1] + "'");
+  const std::string& input = a.inputs.front();
+  const std::string& output = a.output;
   const CaseFile file = CaseFile::read(input);
   const auto start = std::chrono::steady_clock::now();
   const CaseResult result = solve_case(file);

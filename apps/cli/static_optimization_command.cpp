@@ -13,8 +13,12 @@
 
 namespace capkit::cli {
 
+void static_optimization_options(CommandLine& line) {
+  motion_options(line, line.keep(MotionArguments{}), MotionCommand::static_optimization);
+}
+
 int static_optimization(const std::vector<std::string>& args) {
-  const MotionArguments a = parse_motion_arguments(args, true, true);
+  const MotionArguments a = parse_motion_arguments("static-optimization", args, MotionCommand::static_optimization);
   const LoadedMotion loaded = load_motion(a);
   musculoskeletal::require_muscles(loaded.evaluator.model(),
                                    "static optimization shares the joint torques of the motion among its muscles");

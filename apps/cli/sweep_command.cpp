@@ -90,43 +90,56 @@ std::size_t parse_count(const std::string& option, const std::string& text, std:
   return static_cast<std::size_t>(v);
 }
 
+void declare(CommandLine& line, Arguments& a) {
+  model_option(line, a.model, "FILE.yaml|.osim", "the musculoskeletal model (.yaml, or OpenSim .osim)");
+  line.path("--postures", "FILE",
+            "the postures: .csv (a header 'name' or 'time' (s), then coordinate names; one posture per line; "
+            "docs/studies.md) or an OpenSim motion .mot/.sto (one posture per time; its inDegrees says the unit)",
+            a.postures)
+      .required();
+  out_option(line, a.out, "FILE.csv",
+             "the rows, one per posture in the file's order; its manifest FILE.csv.json beside it");
+  line.option("--metrics", "LIST",
+              "sets, comma-separated: force (N), velocity (m/s), acceleration (m/s^2) (default force: with gravity)",
+              [&a](const std::string& value) { a.sweep.sets = parse_metrics(value); });
+  line.option("--tolerance", "T",
+              "the ICHM tolerance: a number (force, N) or force=N,velocity=M_S,acceleration=M_S2 (defaults 1 N, "
+              "0.01 m/s, 0.1 m/s^2)",
+              [&a](const std::string& value) { parse_tolerance(value, a.sweep.capacity); });
+  line.option("--threads", "N", "workers, N >= 1 (default 1); the output is the same bytes for any N",
+              [&a](const std::string& value) { a.threads = static_cast<int>(parse_count("--threads", value, 1)); });
+  line.flag("--resume",
+            "continue FILE.csv after an interruption (kill -9 included); refused when it was computed with other "
+            "inputs or options",
+            a.resume);
+  line.option("--shard", "K/N",
+              "only every N-th posture from the K-th (K = 0 ... N-1); join the shards with capkit sweep-merge",
+              [&a](const std::string& value) {
+                const std::size_t slash = value.find('/');
+                if (slash == std::string::npos) throw UsageError("--shard takes K/N (0 <= K < N), got '" + value + "'");
+                a.shard = parse_count("--shard K", value.substr(0, slash), 0);
+                a.shards = parse_count("--shard N", value.substr(slash + 1), 1);
+                if (a.shard >= a.shards) throw UsageError("--shard " + value + ": K must be < N (K = 0 ... N-1)");
+              });
+  frame_option(line, a.sweep.frame);
+  task_axes_option(line, a.sweep.capacity.task_axes,
+                   "ground axes of the task space (default: every axis the hand moves along at the model's default "
+                   "posture)");
+  gravity_option(line, a.sweep.capacity.gravity_bias,
+                 "bias the force and acceleration sets by the gravity torques (default on)");
+  line.option("--q-units", "rad|deg",
+              "unit of the rotational coordinates in a .csv posture file (default rad; translational ones are in m)",
+              [&a](const std::string& value) {
+                if (value != "rad" && value != "deg") throw UsageError("--q-units takes rad or deg, got '" + value + "'");
+                a.reading.angles = value == "deg" ? studies::AngleUnit::deg : studies::AngleUnit::rad;
+              });
+}
+
 Arguments parse(const std::vector<std::string>& args) {
   Arguments a;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& key = args[i];
-    if (key == "--resume") {
-      a.resume = true;
-      continue;
-    }
-    if (i + 1 >= args.size()) throw UsageError("option '" + key + "' needs a value");
-    const std::string& value = args[++i];
-    if (key == "--model") a.model = value;
-    else if (key == "--postures") a.postures = value;
-    else if (key == "--out") a.out = value;
-    else if (key == "--metrics") a.sweep.sets = parse_metrics(value);
-    else if (key == "--tolerance") parse_tolerance(value, a.sweep.capacity);
-    else if (key == "--threads") a.threads = static_cast<int>(parse_count("--threads", value, 1));
-    else if (key == "--frame") a.sweep.frame = value;
-    else if (key == "--task-axes") a.sweep.capacity.task_axes = parse_task_axes(value);
-    else if (key == "--gravity") {
-      if (value != "on" && value != "off") throw UsageError("--gravity takes on or off, got '" + value + "'");
-      a.sweep.capacity.gravity_bias = value == "on";
-    } else if (key == "--q-units") {
-      if (value != "rad" && value != "deg") throw UsageError("--q-units takes rad or deg, got '" + value + "'");
-      a.reading.angles = value == "deg" ? studies::AngleUnit::deg : studies::AngleUnit::rad;
-    } else if (key == "--shard") {
-      const std::size_t slash = value.find('/');
-      if (slash == std::string::npos) throw UsageError("--shard takes K/N (0 <= K < N), got '" + value + "'");
-      a.shard = parse_count("--shard K", value.substr(0, slash), 0);
-      a.shards = parse_count("--shard N", value.substr(slash + 1), 1);
-      if (a.shard >= a.shards) throw UsageError("--shard " + value + ": K must be < N (K = 0 ... N-1)");
-    } else {
-      throw UsageError("unknown option '" + key + "'");
-    }
-  }
-  if (a.model.empty()) throw UsageError("--model is required");
-  if (a.postures.empty()) throw UsageError("--postures is required");
-  if (a.out.empty()) throw UsageError("--out is required");
+  CommandLine line("sweep");
+  declare(line, a);
+  line.parse(args);
   const std::string ext = a.model.extension().string();
   if (ext != ".yaml" && ext != ".yml" && ext != ".osim")
     throw UsageError("--model '" + a.model.string() + "': unknown model kind '" + ext + "' (expected .yaml or .osim)");
@@ -246,6 +259,8 @@ void print_summary(const Arguments& a, const studies::Sweep& sweep, std::size_t 
 }
 
 }  // namespace
+
+void sweep_options(CommandLine& line) { declare(line, line.keep(Arguments{})); }
 
 int sweep(const std::vector<std::string>& args) {
   const Arguments a = parse(args);

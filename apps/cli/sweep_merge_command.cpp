@@ -57,17 +57,30 @@ std::vector<Shard> read_shards(const std::vector<std::filesystem::path>& files) 
   return shards;
 }
 
+struct Arguments {
+  std::string out;
+  std::vector<std::string> shards;
+};
+
+void declare(CommandLine& line, Arguments& a) {
+  const std::string missing = "needs the output file and at least one shard";
+  line.positional("OUT.csv", "the joined output (and OUT.csv.json), the same bytes as one machine's run", a.out)
+      .required(missing);
+  line.positionals("SHARD.csv...", "every shard of one sweep (--shard K/N, K = 0 ... N-1), each complete", a.shards)
+      .required(missing);
+}
+
 }  // namespace
 
+void sweep_merge_options(CommandLine& line) { declare(line, line.keep(Arguments{})); }
+
 int sweep_merge(const std::vector<std::string>& args) {
-  std::vector<std::filesystem::path> files;
-  for (const std::string& arg : args) {
-    if (arg.rfind("--", 0) == 0) throw UsageError("unknown option '" + arg + "'");
-    files.emplace_back(arg);
-  }
-  if (files.size() < 2) throw UsageError("needs the output file and at least one shard");
-  const std::filesystem::path out = files.front();
-  files.erase(files.begin());
+  Arguments a;
+  CommandLine line("sweep-merge");
+  declare(line, a);
+  line.parse(args);
+  const std::filesystem::path out = a.out;
+  const std::vector<std::filesystem::path> files(a.shards.begin(), a.shards.end());
   for (const std::filesystem::path& f : files) {
     std::error_code ec;
     if (f == out || std::filesystem::equivalent(out, f, ec))

@@ -52,32 +52,47 @@ struct Arguments {
   }
 };
 
+void declare(CommandLine& line, Arguments& a) {
+  model_option(line, a.model, "FILE.yaml|.osim", "the musculoskeletal model");
+  line.path("--postures", "FILE",
+            "postures to check: the posture CSV of capkit sweep (rad or m), or a motion (.mot, .sto: one posture "
+            "per frame)",
+            a.postures);
+  line.option(
+      "--posture", "NAME",
+      "a named posture to check; without these two: every named posture of the model",
+      [&a](const std::string& value) { a.names.push_back(value); }, true);
+  frame_option(line, a.frame);
+  task_axes_option(line, a.options.capacity.task_axes, "the sets' task axes (default: every axis the hand moves along)");
+  line.option("--support-directions", "N",
+              "Ipopt support checks: N random directions (seed 1) and up to N facet normals per polytope, "
+              "1 <= N <= 10000 (default 24)",
+              [&a](const std::string& value) {
+                const Eigen::VectorXd n = parse_vector("--support-directions", value, 1);
+                if (!(n(0) >= 1) || n(0) != std::floor(n(0)) || n(0) > 10000)
+                  throw UsageError("--support-directions takes a whole number from 1 to 10000");
+                a.options.support.random_directions = a.options.support.max_facet_normals = static_cast<int>(n(0));
+              });
+  line.path("--opensim-results", "DIR",
+            "also check OpenSim's static-optimisation forces x our moment arms against its inverse-dynamics moments "
+            "along the --postures motion, per coordinate: max difference <= 2 % of the peak moment. DIR holds "
+            "<model>_StaticOptimization_force.sto (N) and <model>_InverseDynamics.sto (N m or N)",
+            a.opensim_results);
+  line.path("--opensim-forces", "FILE", "the force file by name (relative: inside DIR)",
+            a.opensim_files.static_optimization_forces);
+  line.path("--opensim-inverse-dynamics", "FILE", "the inverse-dynamics file by name (relative: inside DIR)",
+            a.opensim_files.inverse_dynamics);
+  lowpass_option(line, a.lowpass, "low-pass filter the motion first, as OpenSim's tools did (Hz; arm26: 6)");
+  out_option(line, a.out, "DIR",
+             "writes DIR/report.json, DIR/report.md and DIR/<posture>.svg; the exit code is 1 when a check fails "
+             "(docs/model-validation.md)");
+}
+
 Arguments parse(const std::vector<std::string>& args) {
   Arguments a;
-  for_each_option(args, [&](const std::string& key, const std::string& value) {
-    if (key == "--model") a.model = value;
-    else if (key == "--postures") a.postures = value;
-    else if (key == "--posture") a.names.push_back(value);
-    else if (key == "--frame") a.frame = value;
-    else if (key == "--task-axes") a.options.capacity.task_axes = parse_task_axes(value);
-    else if (key == "--out") a.out = value;
-    else if (key == "--opensim-results") a.opensim_results = value;
-    else if (key == "--opensim-forces") a.opensim_files.static_optimization_forces = value;
-    else if (key == "--opensim-inverse-dynamics") a.opensim_files.inverse_dynamics = value;
-    else if (key == "--lowpass") {
-      a.lowpass = parse_vector(key, value, 1)(0);
-      if (!(*a.lowpass > 0.0)) throw UsageError("--lowpass: expected a cut-off frequency > 0 Hz");
-    } else if (key == "--support-directions") {
-      const Eigen::VectorXd n = parse_vector(key, value, 1);
-      if (!(n(0) >= 1) || n(0) != std::floor(n(0)) || n(0) > 10000)
-        throw UsageError("--support-directions takes a whole number from 1 to 10000");
-      a.options.support.random_directions = a.options.support.max_facet_normals = static_cast<int>(n(0));
-    } else {
-      throw UsageError("unknown option '" + key + "'");
-    }
-  });
-  if (a.model.empty()) throw UsageError("--model is required");
-  if (a.out.empty()) throw UsageError("--out is required");
+  CommandLine line("validate");
+  declare(line, a);
+  line.parse(args);
   const std::string ext = a.model.extension().string();
   if (ext != ".yaml" && ext != ".yml" && ext != ".osim")
     throw UsageError("--model '" + a.model.string() + "': validate takes a musculoskeletal model (.yaml or .osim)");
@@ -147,6 +162,8 @@ std::string markdown(const Arguments& a, const msk::Evaluator& evaluator, const 
 }
 
 }  // namespace
+
+void validate_options(CommandLine& line) { declare(line, line.keep(Arguments{})); }
 
 int validate(const std::vector<std::string>& args) {
   const Arguments a = parse(args);

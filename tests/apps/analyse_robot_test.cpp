@@ -112,7 +112,7 @@ TEST(AnalyseRobot, UsageErrors) {
   };
   expect_usage({"--out", "x"}, "--model is required");
   expect_usage({"--model", kPanda}, "--out is required");
-  expect_usage({"--model", kPanda, "--bogus"}, "unknown argument '--bogus'");
+  expect_usage({"--model", kPanda, "--bogus"}, "unknown option '--bogus'");
   expect_usage({"--model", kPanda, "--out", "x", "--q", "1 2"}, "--q has 2 values, the robot has 7 joints");
   expect_usage({"--model", kPanda, "--out", "x", "--q", "1 a 3"}, "--q: 'a' is not a number");
   expect_usage({"--model", kPanda, "--out", "x", "--tool", "1 2"}, "--tool takes 3 numbers");

@@ -38,7 +38,7 @@ TEST(CommandLine, EveryCommandHasHelpDocumentingEveryOption) {
       EXPECT_EQ(r.out.rfind("usage: capkit " + name, 0), 0u) << r.out;
     }
     const char* help = capkit::cli::command_help(name);
-    ASSERT_NE(help, nullptr) << "command '" << name << "' has no entry in command_help.cpp";
+    ASSERT_NE(help, nullptr) << "command '" << name << "' has no options";
     // Every --option of the usage line starts a line of the options, and each line says something.
     const Outcome r = run({name, "--help"});
     const std::string usage = r.out.substr(0, r.out.find('\n'));
@@ -49,7 +49,7 @@ TEST(CommandLine, EveryCommandHasHelpDocumentingEveryOption) {
   }
   // `--help` after other options, even ones that take values, still prints the help.
   EXPECT_EQ(run({"analyse", "--model", kArm, "--help"}).code, 0);
-  EXPECT_NE(run({"analyse", "--help"}).out.find("  --q \"v1 v2 ...\"     the independent coordinates, rad"),
+  EXPECT_NE(run({"analyse", "--help"}).out.find("  --q \"v1 v2 ...\"            the independent coordinates, rad"),
             std::string::npos);
   EXPECT_NE(run({"--help"}).out.find("'capkit COMMAND --help' lists the options"), std::string::npos);
 }

@@ -1,0 +1,151 @@
+#include "cli/command_line.hpp"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <sstream>
+
+#include "cli/command.hpp"
+
+namespace capkit::cli {
+
+struct CommandLine::Impl {
+  struct Entry {
+    CLI::Option* option;
+    std::string name, value_name, help;
+    std::string missing;  ///< the usage error when a required option is missing
+    bool positional = false, repeatable = false;
+  };
+  std::string command;
+  CLI::App app;
+  std::vector<Entry> entries;
+
+  explicit Impl(std::string name) : command(std::move(name)), app("", command) {
+    app.set_help_flag();  // `capkit COMMAND --help` is answered before parsing (commands.cpp)
+    app.allow_extras();   // unknown arguments are reported by parse(), before a missing required one
+  }
+
+  Declared add(CommandLine& line, CLI::Option* option, const std::string& name, const std::string& value_name,
+               const std::string& help, bool positional, bool repeatable) {
+    option->type_name(value_name);
+    entries.push_back({option, name, value_name, help, {}, positional, repeatable});
+    return Declared(line, entries.size() - 1);
+  }
+
+  // The first argument that is no declared option (nor the value of one).
+  void check_unknown() const {
+    const std::vector<std::string> rest = app.remaining();
+    if (!rest.empty()) throw UsageError("unknown option '" + rest.front() + "'");
+  }
+};
+
+CommandLine::Declared& CommandLine::Declared::required(const std::string& message) {
+  Impl::Entry& entry = line_->impl_->entries[index_];
+  entry.option->required();
+  entry.missing = message;
+  return *this;
+}
+
+CommandLine::CommandLine(std::string command) : impl_(std::make_unique<Impl>(std::move(command))) {}
+CommandLine::~CommandLine() = default;
+
+CommandLine::Declared CommandLine::option(const std::string& name, const std::string& value_name,
+                                          const std::string& help, std::function<void(const std::string&)> parse,
+                                          bool repeatable) {
+  CLI::Option* option = impl_->app.add_option_function<std::string>(name, std::move(parse), help);
+  option->trigger_on_parse();  // each occurrence parsed at its place, so the first bad value is the one reported
+  return impl_->add(*this, option, name, value_name, help, false, repeatable);
+}
+
+CommandLine::Declared CommandLine::text(const std::string& name, const std::string& value_name,
+                                        const std::string& help, std::string& target) {
+  return option(name, value_name, help, [&target](const std::string& value) { target = value; });
+}
+
+CommandLine::Declared CommandLine::path(const std::string& name, const std::string& value_name,
+                                        const std::string& help, std::filesystem::path& target) {
+  return option(name, value_name, help, [&target](const std::string& value) { target = value; });
+}
+
+CommandLine::Declared CommandLine::flag(const std::string& name, const std::string& help, bool& target) {
+  return impl_->add(*this, impl_->app.add_flag(name, target, help), name, "", help, false, false);
+}
+
+CommandLine::Declared CommandLine::positional(const std::string& name, const std::string& help,
+                                              std::string& target) {
+  return impl_->add(*this, impl_->app.add_option(name, target, help), name, "", help, true, false);
+}
+
+CommandLine::Declared CommandLine::positionals(const std::string& name, const std::string& help,
+                                               std::vector<std::string>& target) {
+  return impl_->add(*this, impl_->app.add_option(name, target, help), name, "", help, true, false);
+}
+
+void CommandLine::parse(const std::vector<std::string>& args) {
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+  try {
+    impl_->app.parse(reversed);
+  } catch (const CLI::RequiredError&) {
+    impl_->check_unknown();
+    for (const Impl::Entry& e : impl_->entries)
+      if (e.option->get_required() && e.option->count() == 0)
+        throw UsageError(e.missing.empty() ? e.name + " is required" : e.missing);
+    throw;
+  } catch (const CLI::ArgumentMismatch& e) {
+    // "--model: 1 required FILE missing": the last option has no value.
+    const std::string what = e.what();
+    if (what.find(" required ") != std::string::npos && what.find(" missing") != std::string::npos)
+      throw UsageError(what.substr(0, what.find(':')) + " needs a value");
+    throw UsageError(what);
+  } catch (const CLI::ParseError& e) {
+    impl_->check_unknown();
+    throw UsageError(e.what());
+  }
+  impl_->check_unknown();
+}
+
+bool CommandLine::given(const std::string& name) const {
+  for (const Impl::Entry& e : impl_->entries)
+    if (e.name == name) return e.option->count() > 0;
+  return false;
+}
+
+std::string CommandLine::usage() const {
+  std::string s = impl_->command;
+  for (const Impl::Entry& e : impl_->entries) {
+    const std::string item = e.name + (e.value_name.empty() ? "" : " " + e.value_name);
+    s += " " + (e.option->get_required() ? item : "[" + item + "]") + (e.repeatable ? "..." : "");
+  }
+  return s;
+}
+
+std::string CommandLine::help() const {
+  constexpr std::size_t kWidth = 100, kMaxColumn = 30;
+  const auto left = [](const Impl::Entry& e) { return "  " + e.name + (e.value_name.empty() ? "" : " " + e.value_name); };
+  std::size_t column = 0;
+  for (const Impl::Entry& e : impl_->entries)
+    if (left(e).size() + 2 <= kMaxColumn) column = std::max(column, left(e).size() + 2);
+  std::ostringstream out;
+  for (const Impl::Entry& e : impl_->entries) {
+    std::string line = left(e);
+    if (line.size() + 2 > column) {
+      out << line << "\n";
+      line.clear();
+    }
+    line.resize(column, ' ');
+    std::istringstream words(e.help + (e.option->get_required() ? "; required" : "") +
+                             (e.repeatable ? " (repeatable)" : ""));
+    bool first = true;
+    for (std::string word; words >> word; first = false) {
+      if (!first && line.size() + 1 + word.size() > kWidth) {
+        out << line << "\n";
+        line.assign(column, ' ');
+        first = true;
+      }
+      line += (first ? "" : " ") + word;
+    }
+    out << line << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace capkit::cli
