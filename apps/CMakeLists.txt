@@ -9,16 +9,18 @@ target_include_directories(capkit_studies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(capkit_studies PUBLIC capkit::musculoskeletal capkit::capacity Threads::Threads
                       PRIVATE capkit_warnings)
 
-# The `capkit` command-line tool (namespace capkit::cli, headers included as "cli/<name>.hpp" from
-# the include root apps/). The object library lets tests link the same code. CLI11 (header-only)
-# parses the options each command declares once (cli/command_line.hpp); only command_line.cpp
-# includes it.
+# The `capkit` command-line tool (namespace capkit::cli, headers included as "cli/<name>.hpp" or
+# "cli/<room>/<name>.hpp" from the include root apps/): the dispatch, the option declarations and the
+# shared options in cli/, the commands in cli/commands/, the case files and their metrics in
+# cli/cases/, the pictures in cli/pictures/, the other files written and read in cli/output/. The
+# object library lets tests link the same code. CLI11 (header-only) parses the options each command
+# declares once (cli/command_line.hpp); only command_line.cpp includes it.
 find_package(CLI11 CONFIG REQUIRED)
-file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cpp)
 if(NOT TARGET capkit::robots)  # the URDF branch of `capkit analyse` and `capkit compare` need capkit::robots
-  list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/analyse_robot.cpp
-       ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare_command.cpp)
+  list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/commands/analyse_robot.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/cli/commands/compare_command.cpp)
 endif()
 add_library(capkit_cli_core OBJECT ${app_sources})
 target_include_directories(capkit_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

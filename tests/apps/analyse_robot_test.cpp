@@ -1,6 +1,6 @@
 // `capkit analyse --model ROBOT.urdf`: result.json against the robot's own evaluation, and usage errors.
 #ifdef CAPKIT_WITH_ROBOTS
-#include "cli/analyse_robot.hpp"
+#include "cli/commands/analyse_robot.hpp"
 
 #include <gtest/gtest.h>
 

@@ -11,8 +11,8 @@
 
 #include "capkit/capacity/algorithms/hpsm.hpp"
 #include "capkit/capacity/metrics/robot_metrics.hpp"
-#include "cli/case_file.hpp"
-#include "cli/case_metrics.hpp"
+#include "cli/cases/case_file.hpp"
+#include "cli/cases/case_metrics.hpp"
 #include "cli/command.hpp"
 #include "command_outcome.hpp"
 #include "shared_data.hpp"

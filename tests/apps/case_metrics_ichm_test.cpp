@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "capkit/capacity/geometry/hausdorff_distance.hpp"
-#include "cli/case_file.hpp"
-#include "cli/case_metrics.hpp"
+#include "cli/cases/case_file.hpp"
+#include "cli/cases/case_metrics.hpp"
 
 namespace capkit::cli {
 namespace {

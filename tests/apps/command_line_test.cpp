@@ -11,8 +11,8 @@
 #include <stdexcept>
 
 #include "analysis_results.hpp"
-#include "cli/atomic_file.hpp"
 #include "cli/command.hpp"
+#include "cli/output/atomic_file.hpp"
 #include "command_outcome.hpp"
 #include "shared_data.hpp"
 

@@ -11,8 +11,8 @@
 #include "capkit/capacity/errors.hpp"
 #include "cli/command.hpp"
 #include "command_outcome.hpp"
-#include "cli/csv_table.hpp"
-#include "cli/heat_map.hpp"
+#include "cli/output/csv_table.hpp"
+#include "cli/pictures/heat_map.hpp"
 #include "rendered_picture.hpp"
 
 namespace {

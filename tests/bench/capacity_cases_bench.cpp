@@ -13,7 +13,7 @@
 
 #include "capkit/capacity/metrics/human_metrics.hpp"
 #include "capkit/capacity/metrics/robot_metrics.hpp"
-#include "cli/case_file.hpp"
+#include "cli/cases/case_file.hpp"
 
 namespace {
 using capkit::cli::CaseFile;

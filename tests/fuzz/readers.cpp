@@ -6,8 +6,8 @@
 #include "capkit/musculoskeletal/model_file.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/robots/urdf.hpp"
-#include "cli/case_file.hpp"
-#include "cli/case_metrics.hpp"
+#include "cli/cases/case_file.hpp"
+#include "cli/cases/case_metrics.hpp"
 
 #include <cxxabi.h>
 
