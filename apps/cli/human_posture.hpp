@@ -1,6 +1,6 @@
 #pragma once
-// The posture and end-effector frame of a musculoskeletal model chosen on the command line
-// (--posture NAME | --q "v1 ...", --frame NAME), shared by `capkit analyse` and `capkit compare`.
+/// The posture and end-effector frame of a musculoskeletal model chosen on the command line
+/// (--posture NAME | --q "v1 ...", --frame NAME), shared by `capkit analyse` and `capkit compare`.
 
 #include <Eigen/Core>
 #include <optional>

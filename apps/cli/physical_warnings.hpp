@@ -1,8 +1,8 @@
 #pragma once
-// The physical checks of a posture (capkit/musculoskeletal/physical_checks.hpp) as the warnings of
-// `capkit analyse` and `capkit sweep`: one "warning: ..." line on stderr per violation, naming the
-// muscle (or coordinate) and the check; the violations in result.json ("warnings"); and, for the
-// readable summary, why a number built on a non-physical quantity is not shown as a result.
+/// The physical checks of a posture (capkit/musculoskeletal/physical_checks.hpp) as the warnings of
+/// `capkit analyse` and `capkit sweep`: one "warning: ..." line on stderr per violation, naming the
+/// muscle (or coordinate) and the check; the violations in result.json ("warnings"); and, for the
+/// readable summary, why a number built on a non-physical quantity is not shown as a result.
 
 #include <Eigen/Core>
 #include <map>
@@ -58,8 +58,8 @@ class PhysicalWarningTally {
     std::string posture, message;
     std::size_t count = 0;
   };
-  std::map<std::pair<std::string, std::string>, Seen> seen_;  // (check, subject)
-  std::vector<std::pair<std::string, std::string>> order_;    // first seen first
+  std::map<std::pair<std::string, std::string>, Seen> seen_;  ///< (check, subject)
+  std::vector<std::pair<std::string, std::string>> order_;    ///< first seen first
 };
 
 }  // namespace capkit::cli

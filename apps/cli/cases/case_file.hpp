@@ -1,13 +1,13 @@
 #pragma once
-// A `capkit-case/1` problem file (see ../shared/README.md for the format):
-//
-//   { "format": "capkit-case/1", "case": "robot_force", "index": 0, "metric": "robot.force_polytope",
-//     "set": "...", "options": {...}, "inputs": {"J": [[...], ...], "t_min": [...], ...},
-//     "reference": {"time_ms": 3.9, "vertices": [[x...], [y...], [z...]], "H": [[...]], "d": [...],
-//                   "radii": [...], "rotation": [[...]]} }
-//
-// Matrices are lists of rows, vectors lists of numbers. Every error names the file and the field,
-// e.g. "cases/robot_force/0.json: field 'inputs.J' row 2 has 6 entries, expected 7".
+/// A `capkit-case/1` problem file (see ../shared/README.md for the format):
+///
+///   { "format": "capkit-case/1", "case": "robot_force", "index": 0, "metric": "robot.force_polytope",
+///     "set": "...", "options": {...}, "inputs": {"J": [[...], ...], "t_min": [...], ...},
+///     "reference": {"time_ms": 3.9, "vertices": [[x...], [y...], [z...]], "H": [[...]], "d": [...],
+///                   "radii": [...], "rotation": [[...]]} }
+///
+/// Matrices are lists of rows, vectors lists of numbers. Every error names the file and the field,
+/// e.g. "cases/robot_force/0.json: field 'inputs.J' row 2 has 6 entries, expected 7".
 
 #include <Eigen/Core>
 #include <filesystem>

@@ -1,9 +1,9 @@
 #pragma once
-// The metrics that `capkit solve` and `capkit cases` can compute, by the `metric` name of a
-// capkit-case/1 file. All of them are listed in one table, kCaseMetrics in case_metrics.cpp
-// (metric name → function); the ICHM metrics' functions are in case_metrics_ichm.hpp. A metric with
-// an `algorithm` option chooses there: human.acceleration_polytope is HPSM by default and ICHM with
-// algorithm "ichm".
+/// The metrics that `capkit solve` and `capkit cases` can compute, by the `metric` name of a
+/// capkit-case/1 file. All of them are listed in one table, kCaseMetrics in case_metrics.cpp
+/// (metric name → function); the ICHM metrics' functions are in case_metrics_ichm.hpp. A metric with
+/// an `algorithm` option chooses there: human.acceleration_polytope is HPSM by default and ICHM with
+/// algorithm "ichm".
 
 #include <nlohmann/json.hpp>
 #include <optional>

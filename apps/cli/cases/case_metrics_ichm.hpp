@@ -1,8 +1,8 @@
 #pragma once
-// The ICHM metrics of `capkit solve` / `capkit cases`, listed under their names in the table of
-// case_metrics.cpp: human.force_polytope, human.velocity_polytope, human.acceleration_polytope with
-// algorithm "ichm", robot.reachable_space_approximation and the generic `ichm` case. Each reads the
-// file's options `tolerance` and `max_lps` (IchmOptions' defaults when absent).
+/// The ICHM metrics of `capkit solve` / `capkit cases`, listed under their names in the table of
+/// case_metrics.cpp: human.force_polytope, human.velocity_polytope, human.acceleration_polytope with
+/// algorithm "ichm", robot.reachable_space_approximation and the generic `ichm` case. Each reads the
+/// file's options `tolerance` and `max_lps` (IchmOptions' defaults when absent).
 
 #include "cli/cases/case_file.hpp"
 #include "cli/cases/case_metrics.hpp"

@@ -1,16 +1,16 @@
 #pragma once
-// The capkit-analysis/1 result that `capkit analyse` writes for every model kind, a musculoskeletal
-// model and a URDF robot alike (the JSON Schema: docs/analysis.schema.json):
-//
-//   {"format": "capkit-analysis/1", "model": {"file", "name", "kind"},
-//    "posture": {"name", "coordinates", "q"}, "frame", "position", "J" (3 × n), "J6" (6 × n, angular
-//    rows first), "M", "gravity", "q_min", "q_max", ...what only the kind has..., "conventions",
-//    "metrics": {name: entry}}
-//
-// Each metrics entry is {"set": the set in words, then the polytope ("vertices" dim × k, "H", "d",
-// "faces", "affine_dimension", "report") or the ellipsoid ("center", "radii", "rotation",
-// "report") as `capkit solve` writes it}, or {"set", "error": why it could not be computed at this
-// posture, one line, and for a solver's failure "detail": the solver's own full text}. Matrices are lists of rows; an infinite limit is written as null.
+/// The capkit-analysis/1 result that `capkit analyse` writes for every model kind, a musculoskeletal
+/// model and a URDF robot alike (the JSON Schema: docs/analysis.schema.json):
+///
+///   {"format": "capkit-analysis/1", "model": {"file", "name", "kind"},
+///    "posture": {"name", "coordinates", "q"}, "frame", "position", "J" (3 × n), "J6" (6 × n, angular
+///    rows first), "M", "gravity", "q_min", "q_max", ...what only the kind has..., "conventions",
+///    "metrics": {name: entry}}
+///
+/// Each metrics entry is {"set": the set in words, then the polytope ("vertices" dim × k, "H", "d",
+/// "faces", "affine_dimension", "report") or the ellipsoid ("center", "radii", "rotation",
+/// "report") as `capkit solve` writes it}, or {"set", "error": why it could not be computed at this
+/// posture, one line, and for a solver's failure "detail": the solver's own full text}. Matrices are lists of rows; an infinite limit is written as null.
 
 #include <Eigen/Core>
 #include <filesystem>

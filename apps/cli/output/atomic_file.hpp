@@ -1,9 +1,9 @@
 #pragma once
-// Every file a command writes is written whole or not at all: the text goes to a temporary file
-// beside it ("<name>.tmp-<pid>", same directory, so the rename stays on one file system), which is
-// renamed over the target only when every byte was written. A reader, or a command killed half-way,
-// never sees a half-written output. (The one exception, by design, is the rows `capkit sweep`
-// appends to its CSV as they finish.)
+/// Every file a command writes is written whole or not at all: the text goes to a temporary file
+/// beside it ("<name>.tmp-<pid>", same directory, so the rename stays on one file system), which is
+/// renamed over the target only when every byte was written. A reader, or a command killed half-way,
+/// never sees a half-written output. (The one exception, by design, is the rows `capkit sweep`
+/// appends to its CSV as they finish.)
 
 #include <filesystem>
 #include <functional>

@@ -1,7 +1,7 @@
 #pragma once
-// A CSV table (the studies' CSV, studies/csv.hpp: RFC 4180 fields, one record per line, LF or CRLF)
-// read whole: its header and rows of fields, and its numeric columns by name.
-// What `capkit plot` reads (`capkit sweep`'s output: one row per posture, units in the column names).
+/// A CSV table (the studies' CSV, studies/csv.hpp: RFC 4180 fields, one record per line, LF or CRLF)
+/// read whole: its header and rows of fields, and its numeric columns by name.
+/// What `capkit plot` reads (`capkit sweep`'s output: one row per posture, units in the column names).
 
 #include <Eigen/Core>
 #include <filesystem>

@@ -1,9 +1,9 @@
 #pragma once
-// Progress of a long command on stderr: on a terminal a bar redrawn in place (at most 10 times a
-// second) with the count, the rate and the time left; otherwise (a batch job's log) one plain line
-// every `interval` seconds and one at the end, e.g.
-//   sweep: 4500/10000 postures (45.0%), 152.3 postures/s, 0:00:36 left
-// The rate counts the items done by this run (a resumed run starts at `already`).
+/// Progress of a long command on stderr: on a terminal a bar redrawn in place (at most 10 times a
+/// second) with the count, the rate and the time left; otherwise (a batch job's log) one plain line
+/// every `interval` seconds and one at the end, e.g.
+///   sweep: 4500/10000 postures (45.0%), 152.3 postures/s, 0:00:36 left
+/// The rate counts the items done by this run (a resumed run starts at `already`).
 
 #include <chrono>
 #include <cstddef>

@@ -1,15 +1,15 @@
 #pragma once
-// The files of `capkit sweep` (docs/studies.md): OUT.csv, the header line then one row per
-// posture of the shard, appended in posture order as the rows finish; and OUT.csv.json, its
-// manifest, written (atomically) before the first row: what the rows were computed from —
-//
-//   {"format": "capkit-sweep/1", "model": {"file", "hash"}, "postures": {"file", "hash", "count"},
-//    "options": {"metrics", "tolerance", "frame", "task_axes", "gravity", "q_units"},
-//    "shard": {"index", "count"}, "header"}
-//
-// ("hash": FNV-1a 64 of the file's bytes, hex). --resume continues an output only when its
-// manifest says the same as the new run (file paths aside: a moved file of the same bytes is the
-// same input); `capkit sweep-merge` checks that its shards differ only in shard.index.
+/// The files of `capkit sweep` (docs/studies.md): OUT.csv, the header line then one row per
+/// posture of the shard, appended in posture order as the rows finish; and OUT.csv.json, its
+/// manifest, written (atomically) before the first row: what the rows were computed from —
+///
+///   {"format": "capkit-sweep/1", "model": {"file", "hash"}, "postures": {"file", "hash", "count"},
+///    "options": {"metrics", "tolerance", "frame", "task_axes", "gravity", "q_units"},
+///    "shard": {"index", "count"}, "header"}
+///
+/// ("hash": FNV-1a 64 of the file's bytes, hex). --resume continues an output only when its
+/// manifest says the same as the new run (file paths aside: a moved file of the same bytes is the
+/// same input); `capkit sweep-merge` checks that its shards differ only in shard.index.
 
 #include <cstddef>
 #include <filesystem>

@@ -1,15 +1,15 @@
 #pragma once
-// The picture `capkit analyse` and `capkit compare` write beside their result: three orthogonal
-// views (front, side, top) of one or two arms' skeletons at their postures (skeleton.hpp) with
-// capacity sets — polytopes (edges, and the filled outline of their projection) and ellipsoids
-// (their exact projected ellipses) — drawn at the hand at a stated scale (set units per metre, e.g.
-// N per m), the axes in metres labelled with their directions (anterior, superior, lateral for a
-// human model), and a legend.
-//
-// Views, from the frame's forward axis f and up axis u (l = f × u): the front view is seen from
-// +f (right = u × f, up = u), the side view from +l (right = f, up = u), the top view from +u
-// (right = l, up = f). For capkit's and OpenSim's human models (x anterior, y superior, z lateral
-// for a right arm) that is the anatomical front, the right side and the view from above.
+/// The picture `capkit analyse` and `capkit compare` write beside their result: three orthogonal
+/// views (front, side, top) of one or two arms' skeletons at their postures (skeleton.hpp) with
+/// capacity sets — polytopes (edges, and the filled outline of their projection) and ellipsoids
+/// (their exact projected ellipses) — drawn at the hand at a stated scale (set units per metre, e.g.
+/// N per m), the axes in metres labelled with their directions (anterior, superior, lateral for a
+/// human model), and a legend.
+///
+/// Views, from the frame's forward axis f and up axis u (l = f × u): the front view is seen from
+/// +f (right = u × f, up = u), the side view from +l (right = f, up = u), the top view from +u
+/// (right = l, up = f). For capkit's and OpenSim's human models (x anterior, y superior, z lateral
+/// for a right arm) that is the anatomical front, the right side and the view from above.
 
 #include <Eigen/Core>
 #include <array>

@@ -1,9 +1,9 @@
 #pragma once
-// A heat map of a scalar over two parameters (`capkit plot`, the workspace map of a sweep): each
-// point (x_k, y_k) coloured by value_k on a colour scale (viridis, low = dark blue, high = yellow)
-// shown in a colour bar with its unit; missing values (NaN, e.g. a posture whose set failed) in
-// grey. The points are the cells of the grid of their distinct x and y values (cell edges half way
-// to the neighbours), so a regular or irregular grid is drawn without gaps.
+/// A heat map of a scalar over two parameters (`capkit plot`, the workspace map of a sweep): each
+/// point (x_k, y_k) coloured by value_k on a colour scale (viridis, low = dark blue, high = yellow)
+/// shown in a colour bar with its unit; missing values (NaN, e.g. a posture whose set failed) in
+/// grey. The points are the cells of the grid of their distinct x and y values (cell edges half way
+/// to the neighbours), so a regular or irregular grid is drawn without gaps.
 
 #include <Eigen/Core>
 #include <string>

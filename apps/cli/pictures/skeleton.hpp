@@ -1,12 +1,12 @@
 #pragma once
-// The skeleton of a multibody model at a posture, for pictures: the joint centres in ground and the
-// bones between them, from the multibody kinematics (capkit/multibody/kinematics.hpp).
-//
-// The centre of joint j (parent P, child C) is the origin of its child-side frame M in ground,
-// p_GC + R_GC · child_frame.translation. A bone joins the centre of the joint that moves P to the
-// centre of j; a joint on ground is joined to the ground origin (drawn as the fixed base: the thorax
-// of a human model, the base of a robot) unless it is there; the body carrying the end effector is
-// joined from its joint centre to the end-effector point.
+/// The skeleton of a multibody model at a posture, for pictures: the joint centres in ground and the
+/// bones between them, from the multibody kinematics (capkit/multibody/kinematics.hpp).
+///
+/// The centre of joint j (parent P, child C) is the origin of its child-side frame M in ground,
+/// p_GC + R_GC · child_frame.translation. A bone joins the centre of the joint that moves P to the
+/// centre of j; a joint on ground is joined to the ground origin (drawn as the fixed base: the thorax
+/// of a human model, the base of a robot) unless it is there; the body carrying the end effector is
+/// joined from its joint centre to the end-effector point.
 
 #include <Eigen/Core>
 #include <vector>

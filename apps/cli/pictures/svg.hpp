@@ -1,8 +1,8 @@
 #pragma once
-// A small SVG 1.1 writer: a canvas of width × height user units (pixels when rendered at 96 dpi)
-// with the y axis downwards, as SVG has it, and a few shapes with flat styles. Text is escaped;
-// numbers are written with 2 decimals. Enough for capkit's pictures (arm_picture.hpp, heat_map.hpp)
-// without any dependency; every SVG viewer and browser shows the result.
+/// A small SVG 1.1 writer: a canvas of width × height user units (pixels when rendered at 96 dpi)
+/// with the y axis downwards, as SVG has it, and a few shapes with flat styles. Text is escaped;
+/// numbers are written with 2 decimals. Enough for capkit's pictures (arm_picture.hpp, heat_map.hpp)
+/// without any dependency; every SVG viewer and browser shows the result.
 
 #include <Eigen/Core>
 #include <filesystem>
