@@ -69,22 +69,16 @@ void out_option(CommandLine& line, std::filesystem::path& out, const std::string
   line.path("--out", value_name, help, out).required();
 }
 
-void posture_option(CommandLine& line, std::string& posture, const std::string& whose) {
-  line.text("--posture", "NAME",
-            "a named posture of " + (whose.empty() ? "the" : whose) + " model (default: the coordinates' defaults)",
-            posture);
-}
-
-void q_option(CommandLine& line, std::optional<Eigen::VectorXd>& q, const std::string& whose) {
+void posture_options(CommandLine& line, std::string& posture, std::optional<Eigen::VectorXd>& q,
+                     const std::string& whose) {
+  const std::string the = whose.empty() ? "the" : whose;
+  line.text("--posture", "NAME", "a named posture of " + the + " model (default: the coordinates' defaults)", posture);
   line.option("--q", "\"v1 v2 ...\"",
-              (whose.empty() ? "the" : whose) + " independent coordinates, rad (rotational) or m (translational), in "
-              "model order; outside a coordinate's range it is refused (or clamped with a warning where the model marks "
-              "the coordinate clamped)",
-              [&q](const std::string& value) { q = parse_vector("--q", value); });
-}
-
-void check_posture_options(const std::string& posture, const std::optional<Eigen::VectorXd>& q) {
-  if (q && !posture.empty()) throw UsageError("give --posture or --q, not both");
+              the + " independent coordinates, rad (rotational) or m (translational), in model order; outside a "
+              "coordinate's range it is refused (or clamped with a warning where the model marks the coordinate "
+              "clamped)",
+              [&q](const std::string& value) { q = parse_vector("--q", value); })
+      .excludes("--posture", "give --posture or --q, not both");
 }
 
 void frame_option(CommandLine& line, std::string& frame, const std::string& whose) {

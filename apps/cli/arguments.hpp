@@ -36,16 +36,12 @@ void model_option(CommandLine& line, std::filesystem::path& model, const std::st
 /// --out DIR or FILE (`value_name`), required; `help` says what is written there.
 void out_option(CommandLine& line, std::filesystem::path& out, const std::string& value_name, const std::string& help);
 
-/// --posture NAME: a named posture of a musculoskeletal model (human_posture.hpp). `whose` names
-/// the model where a command has two ("the human's").
-void posture_option(CommandLine& line, std::string& posture, const std::string& whose = "");
-
-/// --q "v1 v2 ...": the independent coordinates (parse_vector), rad or m; give --posture or --q or
-/// neither (check_posture_options).
-void q_option(CommandLine& line, std::optional<Eigen::VectorXd>& q, const std::string& whose = "");
-
-/// After parsing: @throws UsageError "give --posture or --q, not both".
-void check_posture_options(const std::string& posture, const std::optional<Eigen::VectorXd>& q);
+/// --posture NAME and --q "v1 v2 ...": a named posture, or the independent coordinates
+/// (parse_vector, rad or m), of a musculoskeletal model (human_posture.hpp); one or neither. `whose`
+/// names the model where a command has two ("the human's"). The robot branch of `capkit analyse`
+/// takes --q for its joints. @throws UsageError "give --posture or --q, not both".
+void posture_options(CommandLine& line, std::string& posture, std::optional<Eigen::VectorXd>& q,
+                     const std::string& whose = "");
 
 /// --frame NAME: the end effector (default: the model's, multibody::default_end_effector).
 void frame_option(CommandLine& line, std::string& frame, const std::string& whose = "");

@@ -3,17 +3,24 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 #include "cli/command.hpp"
 
 namespace capkit::cli {
 
 struct CommandLine::Impl {
+  // An option another one needs or excludes, and the usage error when that rule is broken.
+  struct Rule {
+    std::size_t other;
+    std::string message;
+  };
   struct Entry {
     CLI::Option* option;
     std::string name, value_name, help;
     std::string missing;  ///< the usage error when a required option is missing
     bool positional = false, repeatable = false;
+    std::vector<Rule> needs, excludes;
   };
   std::string command;
   CLI::App app;
@@ -27,7 +34,7 @@ struct CommandLine::Impl {
   Declared add(CommandLine& line, CLI::Option* option, const std::string& name, const std::string& value_name,
                const std::string& help, bool positional, bool repeatable) {
     option->type_name(value_name);
-    entries.push_back({option, name, value_name, help, {}, positional, repeatable});
+    entries.push_back({option, name, value_name, help, {}, positional, repeatable, {}, {}});
     return Declared(line, entries.size() - 1);
   }
 
@@ -36,12 +43,51 @@ struct CommandLine::Impl {
     const std::vector<std::string> rest = app.remaining();
     if (!rest.empty()) throw UsageError("unknown option '" + rest.front() + "'");
   }
+
+  // The first broken rule, in CLI11's order (option by option: required, needs, excludes).
+  void check_rules() const {
+    for (const Entry& e : entries) {
+      if (e.option->get_required() && e.option->count() == 0)
+        throw UsageError(e.missing.empty() ? e.name + " is required" : e.missing);
+      if (e.option->count() == 0) continue;
+      for (const Rule& r : e.needs)
+        if (entries[r.other].option->count() == 0) throw UsageError(r.message);
+      for (const Rule& r : e.excludes)
+        if (entries[r.other].option->count() > 0) throw UsageError(r.message);
+    }
+  }
+
+  std::size_t index_of(const std::string& name) const {
+    for (std::size_t i = 0; i < entries.size(); ++i)
+      if (entries[i].name == name) return i;
+    throw std::logic_error("CommandLine: no option '" + name + "' declared before");
+  }
+
+  // "--name VALUE", or the name alone (a flag, a positional).
+  std::string item(const Entry& e) const { return e.name + (e.value_name.empty() ? "" : " " + e.value_name); }
 };
 
 CommandLine::Declared& CommandLine::Declared::required(const std::string& message) {
   Impl::Entry& entry = line_->impl_->entries[index_];
   entry.option->required();
   entry.missing = message;
+  return *this;
+}
+
+CommandLine::Declared& CommandLine::Declared::needs(const std::string& other, const std::string& message) {
+  Impl& impl = *line_->impl_;
+  const std::size_t needed = impl.index_of(other);
+  impl.entries[index_].option->needs(impl.entries[needed].option);
+  impl.entries[index_].needs.push_back({needed, message});
+  return *this;
+}
+
+CommandLine::Declared& CommandLine::Declared::excludes(const std::string& other, const std::string& message) {
+  Impl& impl = *line_->impl_;
+  const std::size_t excluded = impl.index_of(other);
+  impl.entries[index_].option->excludes(impl.entries[excluded].option);  // CLI11 makes it mutual
+  impl.entries[index_].excludes.push_back({excluded, message});
+  impl.entries[excluded].excludes.push_back({index_, message});
   return *this;
 }
 
@@ -86,9 +132,15 @@ void CommandLine::parse(const std::vector<std::string>& args) {
     impl_->app.parse(reversed);
   } catch (const CLI::RequiredError&) {
     impl_->check_unknown();
-    for (const Impl::Entry& e : impl_->entries)
-      if (e.option->get_required() && e.option->count() == 0)
-        throw UsageError(e.missing.empty() ? e.name + " is required" : e.missing);
+    impl_->check_rules();
+    throw;
+  } catch (const CLI::RequiresError&) {
+    impl_->check_unknown();
+    impl_->check_rules();
+    throw;
+  } catch (const CLI::ExcludesError&) {
+    impl_->check_unknown();
+    impl_->check_rules();
     throw;
   } catch (const CLI::ArgumentMismatch& e) {
     // "--model: 1 required FILE missing": the last option has no value.
@@ -110,9 +162,28 @@ bool CommandLine::given(const std::string& name) const {
 }
 
 std::string CommandLine::usage() const {
+  const std::vector<Impl::Entry>& entries = impl_->entries;
+  const auto with_previous = [&](const std::vector<Impl::Rule>& rules, std::size_t i) {
+    return std::any_of(rules.begin(), rules.end(), [&](const Impl::Rule& r) { return r.other + 1 == i; });
+  };
   std::string s = impl_->command;
-  for (const Impl::Entry& e : impl_->entries) {
-    const std::string item = e.name + (e.value_name.empty() ? "" : " " + e.value_name);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Impl::Entry& e = entries[i];
+    std::string item = impl_->item(e);
+    // An optional neighbour that excludes this one, or needs it, goes in its brackets.
+    if (!e.option->get_required() && i + 1 < entries.size() && !entries[i + 1].option->get_required()) {
+      const Impl::Entry& next = entries[i + 1];
+      if (with_previous(next.excludes, i + 1)) {
+        s += " [" + item + " | " + impl_->item(next) + "]";
+        ++i;
+        continue;
+      }
+      if (with_previous(next.needs, i + 1)) {
+        s += " [" + item + " [" + impl_->item(next) + "]]";
+        ++i;
+        continue;
+      }
+    }
     s += " " + (e.option->get_required() ? item : "[" + item + "]") + (e.repeatable ? "..." : "");
   }
   return s;
@@ -120,7 +191,7 @@ std::string CommandLine::usage() const {
 
 std::string CommandLine::help() const {
   constexpr std::size_t kWidth = 100, kMaxColumn = 30;
-  const auto left = [](const Impl::Entry& e) { return "  " + e.name + (e.value_name.empty() ? "" : " " + e.value_name); };
+  const auto left = [this](const Impl::Entry& e) { return "  " + impl_->item(e); };
   std::size_t column = 0;
   for (const Impl::Entry& e : impl_->entries)
     if (left(e).size() + 2 <= kMaxColumn) column = std::max(column, left(e).size() + 2);

@@ -7,7 +7,8 @@
 /// Parsing keeps capkit's usage errors (UsageError): a value is checked by the option's own parser,
 /// at its place on the command line, and a bad one names the option and what was expected; an
 /// option without its value is "--model needs a value", an unknown one "unknown option '--bogus'",
-/// a missing required one "--model is required" (or the message given to required()).
+/// a missing required one "--model is required" (or the message given to required()), one given
+/// without what it needs or with what it excludes the message given to needs() or excludes().
 
 #include <filesystem>
 #include <functional>
@@ -24,6 +25,12 @@ class CommandLine {
    public:
     /// The option must be given; `message` is the usage error without it (default "--name is required").
     Declared& required(const std::string& message = {});
+    /// The option needs `other` (declared before it); `message` is the usage error without it. In the
+    /// usage line an option that needs the one just before it is nested: "[--meshes DIR [--mesh-format F]]".
+    Declared& needs(const std::string& other, const std::string& message);
+    /// The option and `other` (declared before it) exclude each other; `message` is the usage error
+    /// when both are given. In the usage line two neighbours that do: "[--posture NAME | --q ...]".
+    Declared& excludes(const std::string& other, const std::string& message);
 
    private:
     friend class CommandLine;

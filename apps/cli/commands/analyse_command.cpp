@@ -57,8 +57,7 @@ bool is_robot(const std::filesystem::path& model) {
 void declare(CommandLine& line, AnalyseArguments& a) {
   model_option(line, a.model, "FILE.yaml|.osim|.urdf",
                "a musculoskeletal model (.yaml, capkit-model/1, or OpenSim .osim) or a robot (.urdf)");
-  posture_option(line, a.posture);
-  q_option(line, a.q);
+  posture_options(line, a.posture, a.q);
   frame_option(line, a.frame);
   task_axes_option(line, a.task_axes, "ground axes of the task space (default: every axis the hand moves along)");
 #ifdef CAPKIT_WITH_ROBOTS
@@ -250,7 +249,6 @@ AnalyseArguments parse_analyse_arguments(const std::vector<std::string>& args) {
   declare(line, a);
   line.parse(args);
   check_picture_options(a.pictures);
-  check_posture_options(a.posture, a.q);
   const bool robot = is_robot(a.model);
   for (const char* option : {"--posture", "--frame", "--task-axes"})
     if (robot && line.given(option))

@@ -50,8 +50,7 @@ struct Arguments {
 
 void declare(CommandLine& line, Arguments& a) {
   line.path("--human", "MODEL.yaml|.osim", "the human musculoskeletal model", a.human).required();
-  posture_option(line, a.posture, "the human's");
-  q_option(line, a.q, "the human's");
+  posture_options(line, a.posture, a.q, "the human's");
   frame_option(line, a.frame, "the human's");
   line.option("--human-rotation", "\"9 numbers\"", "human ground frame -> task frame, row by row (default identity)",
               [&a](const std::string& value) { a.options.R_human = parse_rotation("--human-rotation", value); });
@@ -82,7 +81,6 @@ Arguments parse(const std::vector<std::string>& args) {
   declare(line, a);
   line.parse(args);
   check_picture_options(a.pictures);
-  check_posture_options(a.posture, a.q);
   a.options.required_forces.resize(3, static_cast<Eigen::Index>(a.forces.size()));
   for (std::size_t k = 0; k < a.forces.size(); ++k) a.options.required_forces.col(static_cast<Eigen::Index>(k)) = a.forces[k];
   return a;

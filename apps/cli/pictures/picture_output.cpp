@@ -29,11 +29,11 @@ void picture_options(CommandLine& line, PictureOptions& options, const std::stri
                 else if (value == "stl") options.mesh_format = MeshFormat::stl;
                 else if (value == "ply") options.mesh_format = MeshFormat::ply;
                 else throw UsageError("--mesh-format takes obj, stl or ply, got '" + value + "'");
-              });
+              })
+      .needs("--meshes", "--mesh-format needs --meshes DIR");
 }
 
 void check_picture_options(const PictureOptions& options) {
-  if (options.mesh_format && options.meshes.empty()) throw UsageError("--mesh-format needs --meshes DIR");
   if (options.svg_off && options.scale > 0) throw UsageError("--svg-scale with --svg off: no picture to scale");
 }
 

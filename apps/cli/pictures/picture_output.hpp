@@ -33,7 +33,7 @@ struct PictureOptions {
 /// for a bad value (a scale not > 0, an unknown mesh format).
 void picture_options(CommandLine& line, PictureOptions& options, const std::string& what);
 
-/// After parsing: @throws UsageError for --mesh-format without --meshes.
+/// After parsing: @throws UsageError for --svg-scale with --svg off.
 void check_picture_options(const PictureOptions& options);
 
 /// The picture of a human model at a posture: its skeleton, and the force polytope and ellipsoid
