@@ -1,7 +1,8 @@
 // The command line as a whole: `capkit COMMAND --help` for every command of the table, with every
 // option of its usage line documented; a posture outside a coordinate's range refused with one
 // line naming it (or clamped with a warning where the model clamps the coordinate); outputs
-// written whole through a temporary file.
+// written whole through a temporary file; and CommandLine, the declaration of a command's options:
+// parsing in command-line order, the usage errors, the usage line and the help it generates.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,6 +13,7 @@
 
 #include "analysis_results.hpp"
 #include "cli/command.hpp"
+#include "cli/command_line.hpp"
 #include "cli/output/atomic_file.hpp"
 #include "command_outcome.hpp"
 #include "shared_data.hpp"
@@ -110,4 +112,89 @@ TEST(CommandLine, OutputsAreWrittenWholeOrNotAtAll) {
   } catch (const std::runtime_error& e) {
     EXPECT_EQ(std::string(e.what()).rfind("/proc/capkit/out.txt: cannot write the file (", 0), 0u) << e.what();
   }
+}
+
+// CommandLine, the declaration every command's options come from: parsing in command-line order,
+// capkit's messages for CLI11's errors, the rules, the usage line and the help.
+namespace {
+
+struct Declared {
+  std::string model, posture, frame;
+  std::vector<std::string> forces, files;
+  std::vector<std::string> order;  // the values parsed, in the order their callbacks ran
+  bool flag = false;
+};
+
+void declare(capkit::cli::CommandLine& line, Declared& d) {
+  line.positionals("FILE...", "input files", d.files);
+  line.text("--model", "FILE", "the model", d.model).required();
+  line.text("--posture", "NAME", "a posture", d.posture);
+  line.option("--q", "\"v1 ...\"", "coordinates", [&d](const std::string& v) {
+        if (v == "bad") throw capkit::cli::UsageError("--q: expected numbers, got 'bad'");
+        d.order.push_back("q=" + v);
+      })
+      .excludes("--posture", "give --posture or --q, not both");
+  line.text("--frame", "NAME", "a frame", d.frame);
+  line.option("--scale", "S", "a scale", [&d](const std::string& v) { d.order.push_back("scale=" + v); })
+      .needs("--frame", "--scale needs --frame NAME");
+  line.option("--force", "\"fx fy fz\"", "a force", [&d](const std::string& v) { d.forces.push_back(v); }, true);
+  line.flag("--json", "as JSON", d.flag);
+}
+
+std::string usage_error(const std::vector<std::string>& args) {
+  Declared d;
+  capkit::cli::CommandLine line("demo");
+  declare(line, d);
+  try {
+    line.parse(args);
+  } catch (const capkit::cli::UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(CommandLineDeclaration, ParsesInCommandLineOrder) {
+  Declared d;
+  capkit::cli::CommandLine line("demo");
+  declare(line, d);
+  line.parse({"a.json", "--scale", "2", "--frame", "hand", "--model", "m.yaml", "--q", "-0.5 1", "--force", "1 2 3",
+              "--json", "b.json", "--force", "4 5 6", "--model", "n.yaml"});
+  EXPECT_EQ(d.model, "n.yaml");  // the last occurrence of an option given twice
+  EXPECT_EQ(d.frame, "hand");
+  EXPECT_EQ(d.order, (std::vector<std::string>{"scale=2", "q=-0.5 1"}));  // a value starting with '-' is a value
+  EXPECT_EQ(d.forces, (std::vector<std::string>{"1 2 3", "4 5 6"}));
+  EXPECT_EQ(d.files, (std::vector<std::string>{"a.json", "b.json"}));
+  EXPECT_TRUE(d.flag);
+  EXPECT_TRUE(line.given("--frame"));
+  EXPECT_FALSE(line.given("--posture"));
+}
+
+TEST(CommandLineDeclaration, UsageErrorsNameTheOption) {
+  EXPECT_EQ(usage_error({"--posture", "p"}), "--model is required");
+  EXPECT_EQ(usage_error({"--model"}), "--model needs a value");
+  EXPECT_EQ(usage_error({"--model", "m", "--bogus", "1"}), "unknown option '--bogus'");
+  EXPECT_EQ(usage_error({"--bogus"}), "unknown option '--bogus'");  // before the missing --model
+  EXPECT_EQ(usage_error({"--model", "m", "--q", "bad"}), "--q: expected numbers, got 'bad'");
+  EXPECT_EQ(usage_error({"--model", "m", "--q", "1", "--posture", "p"}), "give --posture or --q, not both");
+  EXPECT_EQ(usage_error({"--model", "m", "--scale", "1"}), "--scale needs --frame NAME");
+  EXPECT_EQ(usage_error({"--model", "m", "--frame", "f", "--scale", "1"}), "");
+}
+
+TEST(CommandLineDeclaration, UsageAndHelpComeFromTheDeclaration) {
+  capkit::cli::CommandLine line("demo");
+  declare(line, line.keep(Declared{}));
+  EXPECT_EQ(line.usage(),
+            "demo [FILE...] --model FILE [--posture NAME | --q \"v1 ...\"] [--frame NAME [--scale S]] "
+            "[--force \"fx fy fz\"]... [--json]");
+  EXPECT_EQ(line.help(),
+            "  FILE...             input files\n"
+            "  --model FILE        the model; required\n"
+            "  --posture NAME      a posture\n"
+            "  --q \"v1 ...\"        coordinates\n"
+            "  --frame NAME        a frame\n"
+            "  --scale S           a scale\n"
+            "  --force \"fx fy fz\"  a force (repeatable)\n"
+            "  --json              as JSON\n");
 }
