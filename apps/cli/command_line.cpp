@@ -15,11 +15,11 @@ struct CommandLine::Impl {
     std::size_t other;
     std::string message;
   };
+  // What CLI11's option does not hold: the messages of its rules, whether it may be repeated.
   struct Entry {
-    CLI::Option* option;
-    std::string name, value_name, help;
+    CLI::Option* option;  ///< its name, value name (type_name), help (description), required
     std::string missing;  ///< the usage error when a required option is missing
-    bool positional = false, repeatable = false;
+    bool repeatable = false;
     std::vector<Rule> needs, excludes;
   };
   std::string command;
@@ -31,12 +31,13 @@ struct CommandLine::Impl {
     app.allow_extras();   // unknown arguments are reported by parse(), before a missing required one
   }
 
-  Declared add(CommandLine& line, CLI::Option* option, const std::string& name, const std::string& value_name,
-               const std::string& help, bool positional, bool repeatable) {
+  Declared add(CommandLine& line, CLI::Option* option, const std::string& value_name, bool repeatable) {
     option->type_name(value_name);
-    entries.push_back({option, name, value_name, help, {}, positional, repeatable, {}, {}});
+    entries.push_back({option, {}, repeatable, {}, {}});
     return Declared(line, entries.size() - 1);
   }
+
+  static std::string name(const Entry& e) { return e.option->get_name(); }
 
   // The first argument that is no declared option (nor the value of one).
   void check_unknown() const {
@@ -48,7 +49,7 @@ struct CommandLine::Impl {
   void check_rules() const {
     for (const Entry& e : entries) {
       if (e.option->get_required() && e.option->count() == 0)
-        throw UsageError(e.missing.empty() ? e.name + " is required" : e.missing);
+        throw UsageError(e.missing.empty() ? name(e) + " is required" : e.missing);
       if (e.option->count() == 0) continue;
       for (const Rule& r : e.needs)
         if (entries[r.other].option->count() == 0) throw UsageError(r.message);
@@ -57,14 +58,17 @@ struct CommandLine::Impl {
     }
   }
 
-  std::size_t index_of(const std::string& name) const {
+  std::size_t index_of(const std::string& option) const {
     for (std::size_t i = 0; i < entries.size(); ++i)
-      if (entries[i].name == name) return i;
-    throw std::logic_error("CommandLine: no option '" + name + "' declared before");
+      if (name(entries[i]) == option) return i;
+    throw std::logic_error("CommandLine: no option '" + option + "' declared before");
   }
 
   // "--name VALUE", or the name alone (a flag, a positional).
-  std::string item(const Entry& e) const { return e.name + (e.value_name.empty() ? "" : " " + e.value_name); }
+  static std::string item(const Entry& e) {
+    const std::string value = e.option->get_type_name();
+    return name(e) + (value.empty() ? "" : " " + value);
+  }
 };
 
 CommandLine::Declared& CommandLine::Declared::required(const std::string& message) {
@@ -99,7 +103,7 @@ CommandLine::Declared CommandLine::option(const std::string& name, const std::st
                                           bool repeatable) {
   CLI::Option* option = impl_->app.add_option_function<std::string>(name, std::move(parse), help);
   option->trigger_on_parse();  // each occurrence parsed at its place, so the first bad value is the one reported
-  return impl_->add(*this, option, name, value_name, help, false, repeatable);
+  return impl_->add(*this, option, value_name, repeatable);
 }
 
 CommandLine::Declared CommandLine::text(const std::string& name, const std::string& value_name,
@@ -113,17 +117,17 @@ CommandLine::Declared CommandLine::path(const std::string& name, const std::stri
 }
 
 CommandLine::Declared CommandLine::flag(const std::string& name, const std::string& help, bool& target) {
-  return impl_->add(*this, impl_->app.add_flag(name, target, help), name, "", help, false, false);
+  return impl_->add(*this, impl_->app.add_flag(name, target, help), "", false);
 }
 
 CommandLine::Declared CommandLine::positional(const std::string& name, const std::string& help,
                                               std::string& target) {
-  return impl_->add(*this, impl_->app.add_option(name, target, help), name, "", help, true, false);
+  return impl_->add(*this, impl_->app.add_option(name, target, help), "", false);
 }
 
 CommandLine::Declared CommandLine::positionals(const std::string& name, const std::string& help,
                                                std::vector<std::string>& target) {
-  return impl_->add(*this, impl_->app.add_option(name, target, help), name, "", help, true, false);
+  return impl_->add(*this, impl_->app.add_option(name, target, help), "", false);
 }
 
 void CommandLine::parse(const std::vector<std::string>& args) {
@@ -157,7 +161,7 @@ void CommandLine::parse(const std::vector<std::string>& args) {
 
 bool CommandLine::given(const std::string& name) const {
   for (const Impl::Entry& e : impl_->entries)
-    if (e.name == name) return e.option->count() > 0;
+    if (Impl::name(e) == name) return e.option->count() > 0;
   return false;
 }
 
@@ -169,17 +173,17 @@ std::string CommandLine::usage() const {
   std::string s = impl_->command;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const Impl::Entry& e = entries[i];
-    std::string item = impl_->item(e);
+    std::string item = Impl::item(e);
     // An optional neighbour that excludes this one, or needs it, goes in its brackets.
     if (!e.option->get_required() && i + 1 < entries.size() && !entries[i + 1].option->get_required()) {
       const Impl::Entry& next = entries[i + 1];
       if (with_previous(next.excludes, i + 1)) {
-        s += " [" + item + " | " + impl_->item(next) + "]";
+        s += " [" + item + " | " + Impl::item(next) + "]";
         ++i;
         continue;
       }
       if (with_previous(next.needs, i + 1)) {
-        s += " [" + item + " [" + impl_->item(next) + "]]";
+        s += " [" + item + " [" + Impl::item(next) + "]]";
         ++i;
         continue;
       }
@@ -191,7 +195,7 @@ std::string CommandLine::usage() const {
 
 std::string CommandLine::help() const {
   constexpr std::size_t kWidth = 100, kMaxColumn = 30;
-  const auto left = [this](const Impl::Entry& e) { return "  " + impl_->item(e); };
+  const auto left = [](const Impl::Entry& e) { return "  " + Impl::item(e); };
   std::size_t column = 0;
   for (const Impl::Entry& e : impl_->entries)
     if (left(e).size() + 2 <= kMaxColumn) column = std::max(column, left(e).size() + 2);
@@ -203,7 +207,7 @@ std::string CommandLine::help() const {
       line.clear();
     }
     line.resize(column, ' ');
-    std::istringstream words(e.help + (e.option->get_required() ? "; required" : "") +
+    std::istringstream words(e.option->get_description() + (e.option->get_required() ? "; required" : "") +
                              (e.repeatable ? " (repeatable)" : ""));
     bool first = true;
     for (std::string word; words >> word; first = false) {
