@@ -65,8 +65,11 @@ void model_option(CommandLine& line, std::filesystem::path& model, const std::st
   line.path("--model", value_name, help, model).required();
 }
 
-void out_option(CommandLine& line, std::filesystem::path& out, const std::string& value_name, const std::string& help) {
-  line.path("--out", value_name, help, out).required();
+CommandLine::Declared out_option(CommandLine& line, std::filesystem::path& out, const std::string& value_name,
+                                 const std::string& help, bool required) {
+  CommandLine::Declared declared = line.path("--out", value_name, help, out);
+  if (required) declared.required();
+  return declared;
 }
 
 void posture_options(CommandLine& line, std::string& posture, std::optional<Eigen::VectorXd>& q,

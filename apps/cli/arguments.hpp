@@ -33,8 +33,10 @@ namespace capkit::cli {
 void model_option(CommandLine& line, std::filesystem::path& model, const std::string& value_name,
                   const std::string& help);
 
-/// --out DIR or FILE (`value_name`), required; `help` says what is written there.
-void out_option(CommandLine& line, std::filesystem::path& out, const std::string& value_name, const std::string& help);
+/// --out DIR or FILE (`value_name`), required unless `required` is false; `help` says what is
+/// written there.
+CommandLine::Declared out_option(CommandLine& line, std::filesystem::path& out, const std::string& value_name,
+                                 const std::string& help, bool required = true);
 
 /// --posture NAME and --q "v1 v2 ...": a named posture, or the independent coordinates
 /// (parse_vector, rad or m), of a musculoskeletal model (human_posture.hpp); one or neither. `whose`

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "cli/arguments.hpp"
 #include "cli/cases/case_file.hpp"
 #include "cli/cases/case_metrics.hpp"
 #include "cli/command.hpp"
@@ -16,12 +17,12 @@ namespace {
 
 struct Arguments {
   std::vector<std::string> inputs;
-  std::string output;
+  std::filesystem::path output;
 };
 
 void declare(CommandLine& line, Arguments& a) {
   line.positionals("FILE.json", "one capkit-case/1 problem", a.inputs).required("needs a problem file");
-  line.text("--out", "RESULT.json", "write the result there (default: stdout)", a.output);
+  out_option(line, a.output, "RESULT.json", "write the result there (default: stdout)", false);
 }
 
 }  // namespace
@@ -35,7 +36,7 @@ int solve(const std::vector<std::string>& args) {
   line.parse(args);
   if (a.inputs.size() > 1) throw UsageError("takes one problem file, got also '" + a.inputs[1] + "'");
   const std::string& input = a.inputs.front();
-  const std::string& output = a.output;
+  const std::filesystem::path& output = a.output;
   const CaseFile file = CaseFile::read(input);
   const auto start = std::chrono::steady_clock::now();
   const CaseResult result = solve_case(file);

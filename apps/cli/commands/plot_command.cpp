@@ -33,9 +33,8 @@ void declare(CommandLine& line, Arguments& a) {
   line.text("--x", "COLUMN", "the column along the horizontal axis (numbers)", a.x).required(xyz);
   line.text("--y", "COLUMN", "the column along the vertical axis (numbers)", a.y).required(xyz);
   line.text("--value", "COLUMN", "the column coloured (numbers; empty or nan: a grey cell)", a.value).required(xyz);
-  line.path("--out", "FILE.svg",
-            "the heat map with its colour bar; units from the column names (force_max_+x_N: N; docs/pictures.md)",
-            a.out)
+  out_option(line, a.out, "FILE.svg",
+             "the heat map with its colour bar; units from the column names (force_max_+x_N: N; docs/pictures.md)")
       .required("--out FILE.svg is required");
   line.text("--title", "TEXT", "the title (default: the value's name over the two others)", a.title);
 }
