@@ -36,6 +36,10 @@ const Command kCommands[] = {
      "muscle activations minimising sum a^p that produce the inverse dynamics -> "
      "DIR/<model>_StaticOptimization_force.sto, _activation.sto",
      &static_optimization, &static_optimization_options},
+    {"strength-curves",
+     "a joint's maximal isometric moment in both senses over its range, and each muscle's share -> "
+     "DIR/<model>_StrengthCurve_<coordinate>.sto, .svg",
+     &strength_curves, &strength_curves_options},
     {"sweep", "capacity metrics at every posture of a posture file -> one CSV row per posture", &sweep, &sweep_options},
     {"sweep-merge", "join the shards of a sweep (--shard K/N) into the output one machine would have written",
      &sweep_merge, &sweep_merge_options},

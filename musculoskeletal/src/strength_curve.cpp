@@ -74,8 +74,8 @@ StrengthCurve strength_curve(const Evaluator& evaluator, const std::string& coor
     const Evaluation e = evaluate(evaluator, workspace, x, ground, eval);
     const Eigen::RowVectorXd at_min = e.N.row(c).cwiseProduct(e.F_min.transpose());
     const Eigen::RowVectorXd at_max = e.N.row(c).cwiseProduct(e.F_max.transpose());
-    out.positive_by_muscle.row(i) = at_min.cwiseMax(at_max);
-    out.negative_by_muscle.row(i) = at_min.cwiseMin(at_max);
+    out.positive_by_muscle.row(i) = at_min.cwiseMax(at_max).array() + 0.0;  // + 0.0: no −0 (a passive 0 N)
+    out.negative_by_muscle.row(i) = at_min.cwiseMin(at_max).array() + 0.0;
     out.positive(i) = out.positive_by_muscle.row(i).sum();
     out.negative(i) = out.negative_by_muscle.row(i).sum();
   }

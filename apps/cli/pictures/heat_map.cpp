@@ -4,30 +4,17 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <iomanip>
-#include <sstream>
 #include <vector>
 
 #include "capkit/capacity/errors.hpp"
+#include "cli/pictures/plot_axes.hpp"
 
 namespace capkit::cli {
 namespace {
 
 // Plot area and colour bar, px.
 constexpr double kLeft = 90, kTop = 60, kWidth = 560, kHeight = 460, kBarLeft = 690, kBarWidth = 22;
-
-std::string format(double v) {
-  std::ostringstream s;
-  s << std::setprecision(4) << v;
-  return s.str();
-}
-
-double nice_step(double range, int count) {
-  const double raw = range / count, p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double m : {1.0, 2.0, 5.0})
-    if (m * p >= raw) return m * p;
-  return 10 * p;
-}
+constexpr PlotArea kArea{kLeft, kTop, kWidth, kHeight};
 
 // The distinct values of v (sorted) and the edges of their cells (one more than the values).
 struct Cells {
@@ -54,22 +41,6 @@ Cells cells(const Eigen::VectorXd& v) {
   return c;
 }
 
-void axis_ticks(Svg& svg, double lo, double hi, bool horizontal) {
-  const double step = nice_step(hi - lo, 6);
-  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * step; t += step) {
-    const double f = (t - lo) / (hi - lo);
-    if (horizontal) {
-      const double x = kLeft + f * kWidth;
-      svg.line({x, kTop + kHeight}, {x, kTop + kHeight + 5}, {"black", 1});
-      svg.text({x, kTop + kHeight + 18}, format(std::abs(t) < 1e-12 * step ? 0.0 : t), {11, "middle"});
-    } else {
-      const double y = kTop + (1 - f) * kHeight;
-      svg.line({kLeft - 5, y}, {kLeft, y}, {"black", 1});
-      svg.text({kLeft - 8, y + 4}, format(std::abs(t) < 1e-12 * step ? 0.0 : t), {11, "end"});
-    }
-  }
-}
-
 void colour_bar(Svg& svg, double lo, double hi, const std::string& label) {
   constexpr int kSteps = 64;
   for (int k = 0; k < kSteps; ++k) {
@@ -82,7 +53,7 @@ void colour_bar(Svg& svg, double lo, double hi, const std::string& label) {
   for (double t = std::ceil(lo / step) * step; t <= lo + range + 1e-9 * step; t += step) {
     const double y = kTop + kHeight * (1 - (t - lo) / range);
     svg.line({kBarLeft + kBarWidth, y}, {kBarLeft + kBarWidth + 5, y}, {"black", 1});
-    svg.text({kBarLeft + kBarWidth + 8, y + 4}, format(std::abs(t) < 1e-12 * step ? 0.0 : t), {11});
+    svg.text({kBarLeft + kBarWidth + 8, y + 4}, tick_label(t, step), {11});
   }
   svg.text({kBarLeft + kBarWidth + 70, kTop + kHeight / 2}, label, {12, "middle", "black", false, -90});
 }
@@ -138,8 +109,8 @@ Svg heat_map(const HeatMap& m) {
     if (missing) svg.line(a, b, {"#888888", 1});
   }
   svg.rect({kLeft, kTop}, kWidth, kHeight, {"black", 1});
-  axis_ticks(svg, x0, x1, true);
-  axis_ticks(svg, y0, y1, false);
+  axis_ticks(svg, kArea, x0, x1, true);
+  axis_ticks(svg, kArea, y0, y1, false);
   svg.text({kLeft + kWidth / 2, kTop + kHeight + 42}, m.x_label, {13, "middle"});
   svg.text({kLeft - 58, kTop + kHeight / 2}, m.y_label, {13, "middle", "black", false, -90});
   colour_bar(svg, lo, hi, m.value_label);
