@@ -55,6 +55,8 @@ int inverse_dynamics(const std::vector<std::string>& args);
 void inverse_dynamics_options(CommandLine& line);
 int static_optimization(const std::vector<std::string>& args);
 void static_optimization_options(CommandLine& line);
+int strongest_posture(const std::vector<std::string>& args);
+void strongest_posture_options(CommandLine& line);
 int strength_curves(const std::vector<std::string>& args);
 void strength_curves_options(CommandLine& line);
 int validate(const std::vector<std::string>& args);

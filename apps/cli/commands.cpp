@@ -40,6 +40,10 @@ const Command kCommands[] = {
      "a joint's maximal isometric moment in both senses over its range, and each muscle's share -> "
      "DIR/<model>_StrengthCurve_<coordinate>.sto, .svg",
      &strength_curves, &strength_curves_options},
+    {"strongest-posture",
+     "the posture within the ranges where the hand pushes hardest (or weakest) along a direction, gravity "
+     "included -> DIR/result.json, DIR/picture.svg",
+     &strongest_posture, &strongest_posture_options},
     {"sweep", "capacity metrics at every posture of a posture file -> one CSV row per posture", &sweep, &sweep_options},
     {"sweep-merge", "join the shards of a sweep (--shard K/N) into the output one machine would have written",
      &sweep_merge, &sweep_merge_options},
