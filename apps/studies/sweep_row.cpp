@@ -1,5 +1,6 @@
 #include "studies/sweep_row.hpp"
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -10,6 +11,7 @@
 #include "capkit/capacity/geometry/chebyshev_ball.hpp"
 #include "capkit/capacity/geometry/volume.hpp"
 #include "capkit/multibody/default_end_effector.hpp"
+#include "capkit/musculoskeletal/strongest_posture.hpp"
 #include "studies/csv.hpp"
 #include "studies/posture_range.hpp"
 
@@ -100,6 +102,10 @@ std::string named(const std::string& set, const std::string& text) {
 }
 
 // Adds one problem to a row: the first sets the status, every one adds to the message.
+double hand_smallest_singular_value(const Eigen::MatrixXd& J) {
+  return J.size() ? Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff() : kNaN;
+}
+
 void report(SweepRow& row, PostureStatus status, const std::string& text) {
   const bool first = row.status == PostureStatus::ok || row.status == PostureStatus::clamped ||
                      row.status == PostureStatus::not_converged;
@@ -138,6 +144,16 @@ Sweep::Sweep(msk::Evaluator evaluator, SweepOptions options)
       checks::fail(where, "options.sets", std::string("holds ") + set_name(options_.sets[i]) + " twice");
     switch_on(options_.capacity.compute, options_.sets[i]);
   }
+  for (std::size_t i = 0; i < options_.directions.size(); ++i) {
+    auto& [name, u] = options_.directions[i];
+    if (name.empty() || name.find_first_of(", \t\n\"") != std::string::npos)
+      checks::fail(where, "options.directions", "holds the name '" + name + "', expected a name without spaces or commas");
+    for (std::size_t j = 0; j < i; ++j)
+      if (options_.directions[j].first == name) checks::fail(where, "options.directions", "holds '" + name + "' twice");
+    if (!u.allFinite() || !(u.norm() > 0))
+      checks::fail(where, "options.directions", "gives '" + name + "' a zero or non-finite direction");
+    u.normalize();
+  }
   for (const auto& [name, tolerance] : {std::pair{"force", options_.capacity.force.tolerance},
                                         std::pair{"velocity", options_.capacity.velocity.tolerance},
                                         std::pair{"acceleration", options_.capacity.acceleration.tolerance}})
@@ -168,6 +184,8 @@ Sweep::Sweep(msk::Evaluator evaluator, SweepOptions options)
     columns_.push_back(s + "_ellipsoid_isotropy");
     columns_.push_back(s + "_tolerance_reached_" + u);
   }
+  for (const auto& direction : options_.directions) columns_.push_back("force_along_" + direction.first + "_N");
+  columns_.push_back("hand_smallest_singular_value_m");
   columns_.push_back("status");
   columns_.push_back("message");
 }
@@ -180,7 +198,7 @@ std::string Sweep::csv_header(const std::string& label_column) const {
 
 SweepRow Sweep::row(msk::Workspace& workspace, const Posture& posture) const {
   SweepRow row{posture.label, posture.q, std::vector<SetScalars>(options_.sets.size(), SetScalars::none()),
-               PostureStatus::ok, "", {}};
+               kNaN, std::vector<double>(options_.directions.size(), kNaN), PostureStatus::ok, "", {}};
   const RangedPosture ranged = check_posture_range(evaluator_, posture.q, "Sweep::row");
   if (ranged.refused()) {
     report(row, PostureStatus::out_of_range, ranged.message());
@@ -214,8 +232,29 @@ SweepRow Sweep::row(msk::Workspace& workspace, const Posture& posture) const {
     if (!r.polytope->report.converged)
       report(row, PostureStatus::not_converged, r.polytope_name + ": " + r.polytope->report.summary());
   }
+  row.smallest_singular_value = hand_smallest_singular_value(capacity->moving.J);
+  for (std::size_t k = 0; k < options_.directions.size(); ++k) {
+    const auto& [name, u] = options_.directions[k];
+    try {
+      const msk::HandForceAlong h = msk::hand_force_along(capacity->evaluation, u);
+      if (h.feasible && h.bounded) row.force_along[k] = h.force;
+      else report(row, h.feasible ? PostureStatus::unbounded : PostureStatus::infeasible,
+                  "force_along_" + name + ": " + (h.feasible ? "unbounded" : "the muscles cannot hold the posture"));
+    } catch (const std::exception& e) {
+      report(row, status_of(metrics::failure_kind(e)), "force_along_" + name + ": " + e.what());
+    }
+  }
   for (const msk::PhysicalViolation& w : row.warnings)
     row.message += (row.message.empty() ? "warning: " : "; warning: ") + w.message;
+  // A hand force no person exerts: borne by the skeleton near a singular posture, said as such.
+  double largest = -std::numeric_limits<double>::infinity();  // NaN entries are skipped by std::max
+  for (std::size_t k = 0; k < options_.sets.size(); ++k)
+    if (options_.sets[k] == SweepSet::force) largest = std::max(largest, row.sets[k].strongest);
+  for (const double f : row.force_along) largest = std::max(largest, f);
+  if (largest > kHumanHandForceBound)
+    row.message += (row.message.empty() ? "warning: " : "; warning: ") + std::string("a hand force of ") +
+                   format_number(largest) + " N, beyond any person's (2 kN): bounded by the skeleton near a singular "
+                   "posture (the hand's smallest singular value is " + format_number(row.smallest_singular_value) + " m)";
   return row;
 }
 
@@ -229,6 +268,8 @@ std::string Sweep::csv_row(const SweepRow& row) const {
     for (const double x : {s.volume, s.chebyshev_radius, s.ellipsoid_isotropy, s.tolerance_reached})
       line += "," + format_number(x);
   }
+  for (const double f : row.force_along) line += "," + format_number(f);
+  line += "," + format_number(row.smallest_singular_value);
   return line + "," + status_name(row.status) + "," + csv_field(row.message) + "\n";
 }
 

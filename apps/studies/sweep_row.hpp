@@ -31,6 +31,8 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -55,7 +57,15 @@ struct SweepOptions {
   /// acceleration m/s²) and the evaluation options; `compute` is set by the sweep.
   musculoskeletal::HumanCapacityOptions capacity;
   std::string frame;  ///< the end effector: a body, frame or marker; empty = multibody::default_end_effector
+  /// Named task directions in ground (normalised by the sweep): a column force_along_<name>_N each,
+  /// the maximal hand force along it with gravity (musculoskeletal::hand_force_along, one LP —
+  /// exact, where the polytope's maxima are within its tolerance).
+  std::vector<std::pair<std::string, Eigen::Vector3d>> directions;
 };
+
+/// A hand force beyond this (N) is no person's: the sweep says it is borne by the skeleton near a
+/// singular posture (the same bound as capkit analyse's warning).
+inline constexpr double kHumanHandForceBound = 2000.0;
 
 /// What happened to a posture. ok and clamped rows have every metric; not_converged ones have the
 /// metrics of the inner polytope ICHM stopped at (its LP budget ran out); the others have none.
@@ -80,6 +90,10 @@ struct SweepRow {
   std::string label;
   Eigen::VectorXd q;             ///< as evaluated (clamped coordinates at their bound), or as given if refused
   std::vector<SetScalars> sets;  ///< one per SweepOptions::sets
+  /// σ_min of the hand's Jacobian in the coordinates that move something (m per rad): how near the
+  /// posture is to a singular one; NaN when not evaluated.
+  double smallest_singular_value = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> force_along;  ///< one per SweepOptions::directions, N (NaN when not computed)
   PostureStatus status = PostureStatus::ok;
   std::string message;           ///< why, for every status but ok, then the warnings; "" for ok without warnings
   /// The physical checks that fail at the posture (empty when it was not evaluated).

@@ -66,10 +66,7 @@ double smallest_singular_value(const Eigen::MatrixXd& J) {
   return J.size() ? Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff() : 0.0;
 }
 
-Solved solve(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& q,
-             const multibody::EndEffector& end_effector, const Eigen::Vector3d& u, const EvaluationOptions& options) {
-  const Evaluation e = evaluate(evaluator, workspace, q, end_effector, with_matrices(options));
-  require_muscles(evaluator.model(), "the hand force is what the muscles can produce");
+Solved solve(const Evaluation& e, const Eigen::Vector3d& u) {
   const MovingCoordinates m = moving_coordinates(e, Eigen::Matrix3d::Identity(), SetsOf::force_and_velocity);
   Solved s;
   s.regular = m.idle.cols() == 0;
@@ -92,6 +89,12 @@ Solved solve(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref<
     s.h.force = s.h.bounded ? -kInf : kInf;
   }
   return s;
+}
+
+Solved solve(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& q,
+             const multibody::EndEffector& end_effector, const Eigen::Vector3d& u, const EvaluationOptions& options) {
+  require_muscles(evaluator.model(), "the hand force is what the muscles can produce");
+  return solve(evaluate(evaluator, workspace, q, end_effector, with_matrices(options)), u);
 }
 
 // The multipliers λ of the rows at the optimal basis: A_jᵀ λ = c_j for every basic column, λ_i = 0
@@ -163,6 +166,10 @@ Sample sample(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref
 }
 
 }  // namespace
+
+HandForceAlong hand_force_along(const Evaluation& evaluation, const Eigen::Vector3d& direction) {
+  return solve(evaluation, unit("hand_force_along", direction)).h;
+}
 
 HandForceAlong hand_force_along(const Evaluator& evaluator, const Eigen::Ref<const Eigen::VectorXd>& q,
                                 const multibody::EndEffector& end_effector, const Eigen::Vector3d& direction,

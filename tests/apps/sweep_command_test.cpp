@@ -249,3 +249,24 @@ TEST(SweepCommand, RefusesBadArgumentsAndMismatchedResumes) {
                        "refusing to mix them\n");
   EXPECT_EQ(read(out), before);
 }
+
+// --directions FILE: a column per named direction, the file's errors by line, the directions in the
+// manifest (a resume with others is refused).
+TEST(SweepCommand, NamedDirectionsAddTheirColumnsAndABadLineIsNamed) {
+  const fs::path dir = fresh_dir("directions");
+  const fs::path postures = grid(dir, 2), out = dir / "out.csv", directions = dir / "directions.csv";
+  std::ofstream(directions) << "name,x,y,z\n# forward and up\npush,1,0,0\nlift,0,2,0\n";
+  Outcome r = run(with(sweep_args(postures, out), {"--directions", directions.string()}));
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string csv = read(out);
+  EXPECT_NE(csv.find(",force_along_push_N,force_along_lift_N,hand_smallest_singular_value_m,status,message\n"),
+            std::string::npos) << csv.substr(0, 600);
+  EXPECT_NE(read(fs::path(out.string() + ".json")).find("\"directions\""), std::string::npos);
+  std::ofstream(directions) << "push,1,0,0\nlift,0,1\n";
+  r = run(with(sweep_args(postures, dir / "other.csv"), {"--directions", directions.string()}));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find(directions.string() + ":2: expected name,x,y,z, got 'lift,0,1'"), std::string::npos) << r.err;
+  std::ofstream(directions) << "push,0,0,1\n";
+  r = run(with(with(sweep_args(postures, out), {"--directions", directions.string()}), {"--resume"}));
+  EXPECT_NE(r.code, 0);
+}

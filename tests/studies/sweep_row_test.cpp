@@ -10,6 +10,7 @@
 #include "capkit/capacity/lp/bounded_simplex.hpp"
 #include "capkit/capacity/metrics/cooperation.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
+#include "capkit/musculoskeletal/strongest_posture.hpp"
 #include "error_message.hpp"
 #include "shared_data.hpp"
 #include "studies/sweep_row.hpp"
@@ -47,9 +48,10 @@ TEST(SweepRow, ColumnsNameTheirUnits) {
   EXPECT_EQ(c[20], "force_tolerance_reached_N");
   EXPECT_EQ(c[21], "velocity_max_+x_m_s");
   EXPECT_EQ(c[31], "velocity_volume_m3_s3");
+  EXPECT_EQ(c[c.size() - 3], "hand_smallest_singular_value_m");
   EXPECT_EQ(c[c.size() - 2], "status");
   EXPECT_EQ(c.back(), "message");
-  EXPECT_EQ(c.size(), 7u + 2 * 14u + 2u);
+  EXPECT_EQ(c.size(), 7u + 2 * 14u + 3u);
   EXPECT_EQ(sweep.csv_header("posture").substr(0, 22), "posture,elv_angle_rad,");
   // The planar arm's task space is its x-y plane: areas in N^2.
   const cs::Sweep planar(bundled("planar_arm.yaml"), force_at(1));
@@ -105,7 +107,7 @@ TEST(SweepRow, BadPosturesSayWhyAndHaveNoMetrics) {
   EXPECT_EQ(out.message, "coordinate 'shoulder_flexion' = 5 rad is outside its range [-0.3491, 2.2689] rad");
   EXPECT_TRUE(std::isnan(out.sets[0].strongest));
   EXPECT_EQ(sweep.csv_row(out),
-            "far,5,1" + std::string(15, ',') + "out_of_range,\"coordinate 'shoulder_flexion' = 5 rad is outside its range "
+            "far,5,1" + std::string(16, ',') + "out_of_range,\"coordinate 'shoulder_flexion' = 5 rad is outside its range "
             "[-0.3491, 2.2689] rad\"\n");  // quoted: the message holds a comma
   const cs::SweepRow singular = sweep.row(workspace, {"stretched", Eigen::Vector2d(0.3, 0)});
   EXPECT_EQ(singular.status, cs::PostureStatus::unbounded);
@@ -189,4 +191,35 @@ TEST(SweepRow, TheChebyshevRadiusAtTheArmsSideIsTheLargestBallInside) {
   EXPECT_NEAR(row.sets[0].chebyshev_radius, exact.objective, 1e-6 * exact.objective);
   const capkit::ChebyshevBall ball = capkit::chebyshev_ball(P);
   EXPECT_GE((P.d() - P.H() * ball.center).minCoeff(), ball.radius * (1 - 1e-9));  // inside
+}
+
+// Named directions: each column is the LP's maximal hand force along it (the same as the library's
+// hand_force_along at the row's posture), at least the inner polytope's maximum along the axis and
+// within ICHM's tolerance of it; the singular value is J_r's smallest; bad names are refused.
+TEST(SweepRow, NamedDirectionsAreTheExactMaximaAlongThem) {
+  const double tolerance = 5;
+  cs::SweepOptions o = force_at(tolerance);
+  o.directions = {{"push", Eigen::Vector3d(2, 0, 0)}, {"lift", Eigen::Vector3d(0, 1, 0)}};
+  const cs::Sweep sweep(bundled("upper_limb_7dof.yaml"), o);
+  const std::vector<std::string>& c = sweep.columns();
+  EXPECT_EQ(c[c.size() - 5], "force_along_push_N");
+  EXPECT_EQ(c[c.size() - 4], "force_along_lift_N");
+  cm::Workspace workspace(sweep.evaluator());
+  const cs::Posture posture{"reference", sweep.evaluator().posture("reference")};
+  const cs::SweepRow row = sweep.row(workspace, posture);
+  ASSERT_EQ(row.status, cs::PostureStatus::ok) << row.message;
+  ASSERT_EQ(row.force_along.size(), 2u);
+  const cm::HandForceAlong push = cm::hand_force_along(sweep.evaluator(), posture.q, {"hand_point"}, Eigen::Vector3d::UnitX());
+  EXPECT_EQ(row.force_along[0], push.force);
+  EXPECT_GE(row.force_along[0], row.sets[0].max_along[0] - 1e-9 * push.force);
+  EXPECT_LE(row.force_along[0], row.sets[0].max_along[0] + 3 * tolerance);
+  EXPECT_GE(row.force_along[1], row.sets[0].max_along[2] - 1e-9 * std::abs(row.force_along[1]));
+  EXPECT_EQ(row.smallest_singular_value, push.smallest_singular_value);
+  EXPECT_GT(row.smallest_singular_value, 0.03);
+  cs::SweepOptions twice = force_at(1);
+  twice.directions = {{"a", Eigen::Vector3d::UnitX()}, {"a", Eigen::Vector3d::UnitY()}};
+  EXPECT_THROW(cs::Sweep(bundled("planar_arm.yaml"), twice), capkit::InvalidArgument);
+  cs::SweepOptions zero = force_at(1);
+  zero.directions = {{"a", Eigen::Vector3d::Zero()}};
+  EXPECT_THROW(cs::Sweep(bundled("planar_arm.yaml"), zero), capkit::InvalidArgument);
 }

@@ -10,9 +10,11 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
+#include <sstream>
 
 #include "cli/arguments.hpp"
 #include "cli/command.hpp"
@@ -21,6 +23,7 @@
 #include "cli/output/progress.hpp"
 #include "cli/output/sweep_file.hpp"
 #include "cli/physical_warnings.hpp"
+#include "capkit/capacity/errors.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "studies/csv.hpp"
 #include "studies/sweep_runner.hpp"
@@ -77,6 +80,35 @@ std::vector<studies::SweepSet> parse_metrics(const std::string& text) {
   return sets;
 }
 
+// --directions FILE: one named direction per line, "name,x,y,z" (ground, any length > 0); an optional
+// header "name,x,y,z", blank lines and lines starting with '#' skipped.
+// @throws InvalidArgument "<file>:<line>: ..." naming what is wrong.
+std::vector<std::pair<std::string, Eigen::Vector3d>> read_directions(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InvalidArgument(file.string() + ": cannot be read (--directions)");
+  std::vector<std::pair<std::string, Eigen::Vector3d>> out;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+    const std::string where = file.string() + ":" + std::to_string(number) + ": ";
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
+    if (out.empty() && cells.size() == 4 && cells[0] == "name" && cells[1] == "x") continue;  // the header
+    if (cells.size() != 4) throw InvalidArgument(where + "expected name,x,y,z, got '" + line + "'");
+    Eigen::Vector3d u;
+    for (int k = 0; k < 3; ++k) {
+      const std::vector<double> v = parse_numbers("--directions", cells[static_cast<std::size_t>(k + 1)]);
+      if (v.size() != 1) throw InvalidArgument(where + "column " + "xyz"[k] + " '" + cells[static_cast<std::size_t>(k + 1)] + "' is not a number");
+      u(k) = v[0];
+    }
+    out.emplace_back(cells[0], u);
+  }
+  if (out.empty()) throw InvalidArgument(file.string() + ": no direction (expected lines name,x,y,z)");
+  return out;
+}
+
 std::size_t parse_count(const std::string& option, const std::string& text, std::size_t min) {
   std::size_t used = 0;
   long long v = -1;
@@ -127,6 +159,10 @@ void declare(CommandLine& line, Arguments& a) {
                    "posture)");
   gravity_option(line, a.sweep.capacity.gravity_bias,
                  "bias the force and acceleration sets by the gravity torques (default on)");
+  line.option("--directions", "FILE",
+              "named task directions, one 'name,x,y,z' per line (ground): a column force_along_<name>_N each, the "
+              "maximal hand force along it with gravity (one LP, exact)",
+              [&a](const std::string& value) { a.sweep.directions = read_directions(value); });
   line.option("--q-units", "rad|deg",
               "unit of the rotational coordinates in a .csv posture file (default rad; translational ones are in m)",
               [&a](const std::string& value) {
@@ -146,11 +182,17 @@ Arguments parse(const std::vector<std::string>& args) {
   return a;
 }
 
+json directions_json(const std::vector<std::pair<std::string, Eigen::Vector3d>>& directions) {
+  json out = json::object();
+  for (const auto& [name, u] : directions) out[name] = {u(0), u(1), u(2)};
+  return out;
+}
+
 json manifest(const Arguments& a, const studies::Sweep& sweep, const studies::PostureSet& set) {
   json metrics = json::array();
   for (const studies::SweepSet s : sweep.options().sets) metrics.push_back(studies::set_name(s));
   const msk::HumanCapacityOptions& c = sweep.options().capacity;
-  return {{"format", "capkit-sweep/1"},
+  json out = {{"format", "capkit-sweep/1"},
           {"model", {{"file", a.model.string()}, {"hash", file_hash(a.model)}}},
           {"postures", {{"file", a.postures.string()}, {"hash", file_hash(a.postures)}, {"count", set.postures.size()}}},
           {"options",
@@ -163,6 +205,9 @@ json manifest(const Arguments& a, const studies::Sweep& sweep, const studies::Po
             {"q_units", a.reading.angles == studies::AngleUnit::deg ? "deg" : "rad"}}},
           {"shard", {{"index", a.shard}, {"count", a.shards}}},
           {"header", sweep.csv_header(set.label_column)}};
+  // Only when given: a sweep without them keeps the manifest of the sweeps before them (--resume).
+  if (!sweep.options().directions.empty()) out["options"]["directions"] = directions_json(sweep.options().directions);
+  return out;
 }
 
 // Appends rows to the output with one write() each: a row reaches the file (the kernel) whole, as

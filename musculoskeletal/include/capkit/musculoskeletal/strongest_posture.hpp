@@ -54,6 +54,11 @@ struct HandForceAlong {
   double smallest_singular_value = 0;  ///< σ_min(J_r), m
 };
 
+/// h at an evaluation already made (with its M and muscles: its J is the end effector's).
+/// @throws InvalidArgument for a zero or non-finite direction or an evaluation without M or
+///         muscles; SolverError when the LP fails otherwise.
+[[nodiscard]] HandForceAlong hand_force_along(const Evaluation& evaluation, const Eigen::Vector3d& direction);
+
 /// h(q) for the end effector along `direction` (normalised). @throws InvalidArgument for a zero or
 /// non-finite direction, and as evaluate(); SolverError when the LP fails otherwise.
 [[nodiscard]] HandForceAlong hand_force_along(const Evaluator& evaluator, const Eigen::Ref<const Eigen::VectorXd>& q,
