@@ -10,6 +10,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "geometry/polytope_internal.hpp"
 #include "algorithms/zonotope.hpp"
+#include "numerics/rank.hpp"
 
 namespace capkit {
 namespace {
@@ -29,7 +30,10 @@ HullBasis hull_basis(const Eigen::MatrixXd& g, double scale, double tol) {
   if (scale > 0) {
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(g / scale, Eigen::ComputeFullU);
     const Eigen::VectorXd& sv = svd.singularValues();
-    while (basis.k < sv.size() && sv(basis.k) > tol * std::max(1.0, sv(0))) ++basis.k;
+    // Relative to options.tolerance, not the library's rank rule: the generators HPSM drops and
+    // merges are decided to that tolerance, and the rank must agree with them. σ₁ >= 1 here (the
+    // longest column of g / scale has norm 1).
+    basis.k = numerical_rank(sv, tol);
     if (basis.k < dim) {
       basis.U = svd.matrixU();
       if (dim == 3 && basis.k == 2)  // faces orient along +U.col(2)

@@ -17,6 +17,7 @@
 #include "capkit/capacity/lp/linear_program.hpp"
 #include "geometry/polytope_internal.hpp"
 #include "geometry/qhull.hpp"
+#include "numerics/rank.hpp"
 
 namespace capkit {
 namespace {
@@ -238,10 +239,8 @@ RangeOfA range_of(const Eigen::MatrixXd& A, const Eigen::MatrixXd& P) {
   }
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
   range.sigma = svd.singularValues();
-  const Eigen::VectorXd& sigma = range.sigma;
-  const double threshold = 1e-10 * (sigma.size() > 0 ? sigma(0) : 0.0);
-  Eigen::Index& rank = range.rank;
-  while (rank < sigma.size() && sigma(rank) > threshold && sigma(rank) > 0) ++rank;
+  range.rank = detail::numerical_rank(range.sigma);
+  const Eigen::Index rank = range.rank;
   range.V1 = svd.matrixV().leftCols(rank);
   range.U1 = svd.matrixU().leftCols(rank);
   range.U2 = svd.matrixU().rightCols(k - rank);
@@ -270,9 +269,7 @@ bool reduce_to_z_form(const IchmProblem& p, const Eigen::MatrixXd& P, const Eige
   const Eigen::Index k = p.A.rows(), m = p.A.cols(), L = p.B.cols();
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_b(p.B, Eigen::ComputeFullU | Eigen::ComputeThinV);
   const Eigen::VectorXd sb = svd_b.singularValues();
-  Eigen::Index rank_b = 0;
-  while (rank_b < sb.size() && sb(rank_b) > 1e-10 * sb(0) && sb(rank_b) > 0) ++rank_b;
-  if (rank_b != L) return false;
+  if (detail::numerical_rank(sb) != L) return false;
   r.z_form = true;
   r.P = P;
   const Eigen::MatrixXd B_pinv = svd_b.matrixV() * sb.cwiseInverse().asDiagonal() *
@@ -651,12 +648,13 @@ struct Supports {
 };
 
 // Orthonormal basis of the columns of `vectors` (dim × n) whose singular values exceed `eps`.
+// An absolute floor, not the relative rank rule: the question is whether the optima found span a
+// direction wider than the tolerance on x (eps = relative tolerance × the bounding box's diagonal),
+// a width in the units of x, whatever the largest spread is.
 Eigen::MatrixXd span_basis(const Eigen::MatrixXd& vectors, double eps) {
   if (vectors.cols() == 0) return Eigen::MatrixXd(vectors.rows(), 0);
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(vectors, Eigen::ComputeThinU);
-  Eigen::Index rank = 0;
-  while (rank < svd.singularValues().size() && svd.singularValues()(rank) > eps) ++rank;
-  return svd.matrixU().leftCols(rank);
+  return svd.matrixU().leftCols(detail::rank_above(svd.singularValues(), eps));
 }
 
 // Orthonormal completion of Q (dim × q, orthonormal columns) and of `flat` to a basis of ℝ^dim:

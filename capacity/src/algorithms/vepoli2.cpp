@@ -12,6 +12,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "geometry/polytope_internal.hpp"
 #include "algorithms/zonotope.hpp"
+#include "numerics/rank.hpp"
 
 namespace capkit {
 namespace {
@@ -105,8 +106,10 @@ void check_bounded(const Eigen::Ref<const Eigen::MatrixXd>& A, double largest_ro
     if (lambda(0) > 1e3 * std::numeric_limits<double>::epsilon() * lambda(m - 1) &&
         std::sqrt(lambda(0)) > tol * std::max(1.0, std::sqrt(lambda(m - 1))))
       return;
-    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(A / largest_row).singularValues();
-    while (rank < sv.size() && sv(rank) > tol * std::max(1.0, sv(0))) ++rank;
+    // Relative to options.tolerance, not the library's rank rule: the rows VEPOLI² keeps and the
+    // vertices it accepts are decided to that tolerance, and the rank must agree with them.
+    // σ₁ >= 1 here (A / largest_row has a row of norm 1).
+    rank = detail::numerical_rank(Eigen::JacobiSVD<Eigen::MatrixXd>(A / largest_row).singularValues(), tol);
   }
   if (rank < m) {
     std::ostringstream s;

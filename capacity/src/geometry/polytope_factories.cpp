@@ -7,6 +7,7 @@
 #include "capkit/capacity/lp/clp_solver.hpp"
 #include "geometry/polytope_internal.hpp"
 #include "geometry/qhull.hpp"
+#include "numerics/rank.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -228,10 +229,12 @@ Polytope polytope_of_halfspaces(const std::string& where, const Eigen::Ref<const
   Eigen::MatrixXd E(static_cast<Eigen::Index>(equalities.size()), dim);
   for (std::size_t k = 0; k < equalities.size(); ++k) E.row(static_cast<Eigen::Index>(k)) = H.row(equalities[k]);
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(E, Eigen::ComputeFullV);
-  Eigen::Index rank = 0;
-  if (E.rows() > 0)
-    for (Eigen::Index i = 0; i < svd.singularValues().size(); ++i)
-      if (svd.singularValues()(i) > 1e-6 * svd.singularValues()(0)) ++rank;
+  // Not the library's rank rule: the rows of E are those the LPs found tight to within
+  // equality_gap, so they are known to LP accuracy only; rows that agree to ~1e-6 are one equality,
+  // and a singular value below implicit_equality_rank_tolerance σ₁ is their noise, not a further
+  // flat direction.
+  constexpr double implicit_equality_rank_tolerance = 1e-6;
+  const Eigen::Index rank = detail::numerical_rank(svd.singularValues(), implicit_equality_rank_tolerance);
   if (rank == 0) {
     std::ostringstream s;
     s << where << ": the polar hull failed on a bounded set with no implicit equality (Chebyshev radius "

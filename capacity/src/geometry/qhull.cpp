@@ -1,6 +1,7 @@
 #include "geometry/qhull.hpp"
 
 #include "capkit/capacity/errors.hpp"
+#include "numerics/rank.hpp"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>
@@ -86,8 +87,7 @@ std::string span(const std::vector<coordT>& coordinates, int k) {
   } else {
     const Eigen::MatrixXd centred = P.colwise() - P.rowwise().mean();
     const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(centred).singularValues();
-    Eigen::Index rank = 0;
-    while (rank < sigma.size() && sigma(rank) > 1e-12 * sigma(0)) ++rank;
+    const Eigen::Index rank = numerical_rank(sigma);
     if (rank < k)
       s << ": they span no full-dimensional volume (" << rank << " of " << k << " dimensions)";
     else

@@ -7,6 +7,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "geometry/ellipsoid_internal.hpp"
 #include "metrics/metric_checks.hpp"
+#include "numerics/rank.hpp"
 
 namespace capkit::metrics::human {
 namespace {
@@ -34,7 +35,7 @@ Eigen::MatrixXd inverse_square_root_factor(const std::string& where, const std::
                                            const Eigen::Ref<const Eigen::MatrixXd>& A) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU);
   const Eigen::VectorXd& s = svd.singularValues();
-  if (s.size() < A.rows() || !(s(s.size() - 1) > 1e-12 * s(0)))
+  if (numerical_rank(s, ellipsoid_rank_tolerance) < A.rows())
     checks::fail(where, "N", "has rank < " + std::to_string(A.rows()) + " (its rows): " + what);
   return svd.matrixU() * s.cwiseInverse().asDiagonal();
 }
@@ -123,7 +124,7 @@ Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
       where, "some joint torque no muscle produces", N * F_max.asDiagonal());
   Eigen::VectorXd sigma;
   Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * factor, sigma);
-  if (!(sigma.minCoeff() > 1e-12 * sigma.maxCoeff()))
+  if (numerical_rank(sigma, ellipsoid_rank_tolerance) < J.rows())
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
                        std::to_string(J.rows()) +
                        " (its rows), so a force in its left null space costs no joint torque");

@@ -5,16 +5,14 @@
 #include <string>
 
 #include "capkit/capacity/checks.hpp"
+#include "numerics/rank.hpp"
 
 namespace capkit::metrics::human {
 namespace {
 
 Eigen::Index numerical_rank(const Eigen::MatrixXd& X) {
   if (X.size() == 0) return 0;
-  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues();
-  Eigen::Index rank = 0;
-  while (rank < s.size() && s(rank) > 1e-10 * s(0) && s(rank) > 0) ++rank;
-  return rank;
+  return detail::numerical_rank(Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues());
 }
 
 void check_task_jacobian(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& J) {

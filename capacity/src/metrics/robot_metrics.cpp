@@ -8,6 +8,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "geometry/ellipsoid_internal.hpp"
 #include "metrics/metric_checks.hpp"
+#include "numerics/rank.hpp"
 #include "geometry/polytope_internal.hpp"
 
 namespace capkit::metrics::robot {
@@ -198,7 +199,7 @@ Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   checks::limits(where, "t_max", t_max, true);
   Eigen::VectorXd sigma;
   Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * t_max.cwiseInverse().asDiagonal(), sigma);
-  if (!(sigma.minCoeff() > 1e-12 * sigma.maxCoeff()))
+  if (numerical_rank(sigma, ellipsoid_rank_tolerance) < J.rows())
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
                        std::to_string(J.rows()) +
                        " (its rows), so a force in its left null space costs no joint torque");
