@@ -1,7 +1,5 @@
 #include "capkit/capacity/algorithms/support_check.hpp"
 
-#include <IpIpoptApplication.hpp>
-#include <IpTNLP.hpp>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,6 +9,7 @@
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
+#include "lp/ipopt_session.hpp"
 
 namespace capkit {
 namespace {
@@ -137,29 +136,26 @@ class SupportNlp : public Ipopt::TNLP {
 class IpoptSupport {
  public:
   IpoptSupport(const IchmProblem& p, const SupportCheckOptions& options)
-      : nlp_(new SupportNlp(p)), app_(IpoptApplicationFactory()) {
-    app_->Options()->SetIntegerValue("print_level", 0);
-    app_->Options()->SetStringValue("sb", "yes");
-    app_->Options()->SetNumericValue("tol", options.ipopt_tolerance);
-    app_->Options()->SetIntegerValue("max_iter", options.ipopt_max_iterations);
-    app_->Options()->SetStringValue("hessian_constant", "yes");
-    app_->Options()->SetStringValue("jac_c_constant", "yes");
-    app_->Options()->SetStringValue("jac_d_constant", "yes");
-    app_->Options()->SetStringValue("mu_strategy", "adaptive");
-    const Ipopt::ApplicationReturnStatus status = app_->Initialize();
-    if (status != Ipopt::Solve_Succeeded)
-      throw SolverError("check_support: Ipopt failed to initialise (status " +
-                        std::to_string(static_cast<int>(status)) + ")");
-  }
+      : nlp_(new SupportNlp(p)), session_("check_support", settings(options)) {}
   double support(const Eigen::VectorXd& c) {
     nlp_->set_direction(c);
-    app_->OptimizeTNLP(nlp_);
+    session_.solve(nlp_);
     return nlp_->value();
   }
 
  private:
+  // An LP: linear constraints and objective.
+  static detail::IpoptSettings settings(const SupportCheckOptions& options) {
+    detail::IpoptSettings s;
+    s.tolerance = options.ipopt_tolerance;
+    s.max_iterations = options.ipopt_max_iterations;
+    s.adaptive_mu = true;
+    s.constant_equality_jacobian = s.constant_inequality_jacobian = s.constant_hessian = true;
+    return s;
+  }
+
   Ipopt::SmartPtr<SupportNlp> nlp_;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  detail::IpoptSession session_;
 };
 
 }  // namespace

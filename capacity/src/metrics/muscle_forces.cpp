@@ -1,8 +1,5 @@
 #include "capkit/capacity/metrics/muscle_forces.hpp"
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
-#include <IpTNLP.hpp>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -10,6 +7,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/lp/clp_solver.hpp"
 #include "capkit/capacity/lp/linear_program.hpp"
+#include "lp/ipopt_session.hpp"
 
 namespace capkit::metrics::human {
 namespace {
@@ -140,15 +138,11 @@ MuscleForceResult torque_to_muscle_force(const Eigen::Ref<const Eigen::MatrixXd>
     out.solver = "CLP";
   } else {
     Ipopt::SmartPtr<MinimumNormNlp> nlp = new MinimumNormNlp(N, F_min, F_max, tau, w);
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetIntegerValue("print_level", 0);
-    app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetNumericValue("tol", 1e-10);
-    app->Options()->SetStringValue("jac_c_constant", "yes");
-    app->Options()->SetStringValue("hessian_constant", "yes");
-    if (app->Initialize() != Ipopt::Solve_Succeeded)
-      throw SolverError(std::string(kWhere) + ": Ipopt failed to initialise");
-    const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+    detail::IpoptSettings settings;  // a QP with linear equalities
+    settings.tolerance = 1e-10;
+    settings.constant_equality_jacobian = settings.constant_hessian = true;
+    detail::IpoptSession session(kWhere, settings);
+    const Ipopt::ApplicationReturnStatus status = session.solve(nlp);
     if (status == Ipopt::Infeasible_Problem_Detected)
       no_forces("Ipopt: the problem is locally infeasible");
     if (status != Ipopt::Solve_Succeeded && status != Ipopt::Solved_To_Acceptable_Level) {
@@ -158,7 +152,7 @@ MuscleForceResult torque_to_muscle_force(const Eigen::Ref<const Eigen::MatrixXd>
     }
     out.forces = nlp->x_.cwiseMax(F_min).cwiseMin(F_max);
     out.cost = w.cwiseProduct(out.forces).squaredNorm();
-    out.iterations = IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
+    out.iterations = session.iterations();
     out.solver = "Ipopt";
   }
   out.residual = (N * out.forces - tau).cwiseAbs().maxCoeff();

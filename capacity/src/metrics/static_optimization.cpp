@@ -1,9 +1,6 @@
 // Static optimisation of muscle activations with Ipopt (static_optimization.hpp).
 #include "capkit/capacity/metrics/static_optimization.hpp"
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
-#include <IpTNLP.hpp>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,6 +8,7 @@
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
+#include "lp/ipopt_session.hpp"
 
 namespace capkit::metrics::human {
 
@@ -236,17 +234,28 @@ StaticOptimizationResult feasible_result(const StaticOptimizationFrame& f, const
 }  // namespace
 
 struct StaticOptimizer::Impl {
-  explicit Impl(const StaticOptimizationOptions& o) : options(o), nlp(new ActivationNlp(options)) {}
+  explicit Impl(const StaticOptimizationOptions& o)
+      : options(o), nlp(new ActivationNlp(options)), session(kWhere, settings(o)) {}
   StaticOptimizationOptions options;
   Ipopt::SmartPtr<ActivationNlp> nlp;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  detail::IpoptSession session;
   Eigen::VectorXd previous;  // the last feasible activations (empty: none)
 
   // Solves `tnlp` with the constraint tolerance `allowed` (absolute, τ's units); Ipopt's iterations.
   int run(Ipopt::TNLP* tnlp, double allowed) {
-    app->Options()->SetNumericValue("constr_viol_tol", 0.1 * allowed);
-    app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(tnlp));
-    return IsValid(app->Statistics()) ? app->Statistics()->IterationCount() : 0;
+    session.set_constraint_tolerance(0.1 * allowed);
+    session.solve(Ipopt::SmartPtr<Ipopt::TNLP>(tnlp));
+    return session.iterations();
+  }
+
+  // Linear equality constraints.
+  static detail::IpoptSettings settings(const StaticOptimizationOptions& o) {
+    detail::IpoptSettings s;
+    s.tolerance = o.tolerance;
+    s.max_iterations = o.max_iterations;
+    s.adaptive_mu = true;
+    s.constant_equality_jacobian = true;
+    return s;
   }
 
   // The infeasible frame's report: the shortfall at the closest activations. @throws SolverError if
@@ -273,15 +282,6 @@ struct StaticOptimizer::Impl {
 StaticOptimizer::StaticOptimizer(const StaticOptimizationOptions& options) {
   check_options(options);
   impl_ = std::make_unique<Impl>(options);
-  const Ipopt::SmartPtr<Ipopt::OptionsList> o = impl_->app->Options();
-  o->SetIntegerValue("print_level", 0);
-  o->SetStringValue("sb", "yes");
-  o->SetNumericValue("tol", options.tolerance);
-  o->SetIntegerValue("max_iter", options.max_iterations);
-  o->SetStringValue("jac_c_constant", "yes");
-  o->SetStringValue("mu_strategy", "adaptive");
-  if (impl_->app->Initialize() != Ipopt::Solve_Succeeded)
-    throw SolverError(std::string(kWhere) + ": Ipopt failed to initialise");
 }
 StaticOptimizer::~StaticOptimizer() = default;
 StaticOptimizer::StaticOptimizer(StaticOptimizer&&) noexcept = default;
