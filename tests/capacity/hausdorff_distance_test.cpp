@@ -146,5 +146,26 @@ TEST(Hausdorff, ErrorsNameTheArgument) {
             "closest_point: argument 'x' has a non-finite entry nan at (1, 0), expected finite numbers");
 }
 
+// The point-set distance against its definition, written out for small sets.
+TEST(PointSetHausdorff, DefinitionOrderRepeatsAndErrors) {
+  Eigen::MatrixXd X(2, 1), Y(2, 2);
+  X << 0, 0;
+  Y << 0, 3,  //
+      0, 4;
+  EXPECT_EQ(point_set_hausdorff_distance(X, Y), 5.0);  // Y's (3, 4) is 5 from X; X's 0 is in Y
+  EXPECT_EQ(point_set_hausdorff_distance(Y, X), 5.0);
+  std::mt19937 rng(11);
+  const Eigen::MatrixXd V = sphere_points(3, 12, 0, rng);
+  Eigen::MatrixXd shuffled(3, 14);
+  shuffled << V.rightCols(6), V.leftCols(6), V.col(0), V.col(7);  // another order, two repeats
+  EXPECT_EQ(point_set_hausdorff_distance(V, shuffled), 0.0);
+  const Eigen::Vector3d t(0.1, -0.2, 0.05);
+  EXPECT_NEAR(point_set_hausdorff_distance(V, V.colwise() + t), t.norm(), 1e-15);
+  EXPECT_EQ(message_of<InvalidArgument>([&] { (void)point_set_hausdorff_distance(X, Eigen::MatrixXd(2, 0)); }),
+            "point_set_hausdorff_distance: argument 'Y' has no column, expected at least one point");
+  EXPECT_EQ(message_of<InvalidArgument>([&] { (void)point_set_hausdorff_distance(X, V); }),
+            "point_set_hausdorff_distance: argument 'Y' has dimension 3, expected 2 (the dimension of X)");
+}
+
 }  // namespace
 }  // namespace capkit

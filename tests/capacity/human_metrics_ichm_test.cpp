@@ -16,7 +16,6 @@ namespace {
 
 using capkit::testing::message_of;
 using capkit::testing::random_matrix;
-using capkit::testing::vertex_set_distance;
 
 // A one-link planar arm (length l, angle 0: horizontal) with two antagonist muscles. Holding it
 // still against gravity, the muscles must also supply τ_g = m g l/2; the hand can push up less
@@ -127,7 +126,7 @@ TEST(HumanAccelerationPolytopeIchm, ToleranceZeroEqualsBruteForceZonotope) {
   }
   const Polytope brute = Polytope::from_vertices(corners);
   EXPECT_EQ(r.polytope.num_vertices(), brute.num_vertices());
-  EXPECT_LT(vertex_set_distance(r.polytope.vertices(), brute.vertices()), 1e-9 * extent(brute));
+  EXPECT_LT(point_set_hausdorff_distance(r.polytope.vertices(), brute.vertices()), 1e-9 * extent(brute));
   Eigen::MatrixXd Msing = M;
   Msing.row(3) = Msing.row(2);  // symmetric positive semi-definite, rank 3
   Msing.col(3) = Msing.col(2);

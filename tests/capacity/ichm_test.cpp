@@ -28,7 +28,6 @@ using testing::max_constraint_violation;
 using testing::message_of;
 using testing::random_matrix;
 using testing::side_by_side;
-using testing::vertex_set_distance;
 
 // {f | Jᵀ f = N F + b, F in box} for a random J (dim × n) and N (n × L).
 IchmProblem random_force_problem(Eigen::Index dim, Eigen::Index n, Eigen::Index L, std::mt19937& rng,
@@ -107,7 +106,7 @@ TEST(Ichm, ToleranceZeroIsTheExactZonotope) {
     EXPECT_TRUE(r.report.converged);
     EXPECT_EQ(r.polytope.num_vertices(), brute.num_vertices());
     EXPECT_EQ(r.polytope.H().rows(), brute.H().rows());  // coplanar facets merged
-    EXPECT_LT(vertex_set_distance(r.polytope.vertices(), brute.vertices()),
+    EXPECT_LT(point_set_hausdorff_distance(r.polytope.vertices(), brute.vertices()),
               1e-9 * extent_of(brute));
     // over a box y is recomputed for the vertices only (SupportSolver::y_of): it gives them exactly
     EXPECT_EQ(r.inputs.y.cols(), r.polytope.num_vertices());
@@ -134,7 +133,7 @@ TEST(Ichm, ToleranceZeroIsTheExactForcePolytope) {
     EXPECT_TRUE(r.report.converged);
     EXPECT_EQ(r.polytope.num_vertices(), brute.num_vertices());
     EXPECT_EQ(r.polytope.H().rows(), brute.H().rows());
-    EXPECT_LT(vertex_set_distance(r.polytope.vertices(), brute.vertices()), 1e-8 * extent_of(brute));
+    EXPECT_LT(point_set_hausdorff_distance(r.polytope.vertices(), brute.vertices()), 1e-8 * extent_of(brute));
   }
 }
 
@@ -171,7 +170,7 @@ TEST(Ichm, SixDimensionalWrench) {
       box_section_vertices(U2.transpose() * p.B, Eigen::VectorXd::Zero(1), p.y_min, p.y_max);
   Eigen::MatrixXd F(6, Y.cols());
   for (Eigen::Index j = 0; j < Y.cols(); ++j) F.col(j) = p.A.colPivHouseholderQr().solve(p.B * Y.col(j));
-  EXPECT_LT(vertex_set_distance(probe.polytope.vertices(), Polytope::from_vertices(F).vertices()),
+  EXPECT_LT(point_set_hausdorff_distance(probe.polytope.vertices(), Polytope::from_vertices(F).vertices()),
             1e-8 * extent_of(probe.polytope));
 }
 
@@ -230,7 +229,7 @@ TEST(Ichm, ScaleInvariance) {
     const IchmResult r = ichm(p, IchmOptions{0.01 * scale, 100000});
     EXPECT_TRUE(r.report.converged) << scale;
     EXPECT_EQ(r.polytope.num_vertices(), unit.polytope.num_vertices()) << scale;
-    EXPECT_LT(vertex_set_distance(r.polytope.vertices() / scale, unit.polytope.vertices()),
+    EXPECT_LT(point_set_hausdorff_distance(r.polytope.vertices() / scale, unit.polytope.vertices()),
               1e-8 * extent_of(unit.polytope))
         << scale;
   }
@@ -388,7 +387,7 @@ TEST(Ichm, DualInZToleranceZeroIsTheExactPolytope) {
     ASSERT_TRUE(r.report.converged) << r.report.summary();
     const Eigen::MatrixXd Zv = ranged_rows_vertices(p.A, p.y_min, p.y_max);
     const Polytope exact = Polytope::from_vertices(p.P * Zv);
-    EXPECT_LT(vertex_set_distance(r.polytope.vertices(), exact.vertices()),
+    EXPECT_LT(point_set_hausdorff_distance(r.polytope.vertices(), exact.vertices()),
               1e-8 * extent_of(exact))
         << trial;
     EXPECT_LT(max_constraint_violation(p, r), 1e-9);
@@ -420,7 +419,7 @@ TEST(Ichm, DualInZOnlyWhereItsBasisIsSmaller) {
   const IchmResult in_y = ichm(as_rows, IchmOptions{0.0, 100000});
   EXPECT_EQ(in_z.report.formulation, IchmFormulation::dual_in_z);
   EXPECT_EQ(in_y.report.formulation, IchmFormulation::dual_in_z);  // y = z: 4 rows beat 14
-  EXPECT_LT(vertex_set_distance(in_z.polytope.vertices(), in_y.polytope.vertices()),
+  EXPECT_LT(point_set_hausdorff_distance(in_z.polytope.vertices(), in_y.polytope.vertices()),
             1e-8 * extent_of(in_z.polytope));
 }
 
@@ -445,11 +444,11 @@ TEST(Ichm, RowsImpliedByTheBoxChangeNothing) {
   const IchmResult a = ichm(with_rows, IchmOptions{0.0, 100000});
   const IchmResult b = ichm(binding_only, IchmOptions{0.0, 100000});
   ASSERT_TRUE(a.report.converged && b.report.converged);
-  EXPECT_LT(vertex_set_distance(a.polytope.vertices(), b.polytope.vertices()), 1e-9 * extent_of(b.polytope));
+  EXPECT_LT(point_set_hausdorff_distance(a.polytope.vertices(), b.polytope.vertices()), 1e-9 * extent_of(b.polytope));
   EXPECT_LT(max_constraint_violation(with_rows, a), 1e-9);
   // And the binding row does cut: without it the polytope is larger.
   const IchmResult free = ichm(base, IchmOptions{0.0, 100000});
-  EXPECT_GT(vertex_set_distance(free.polytope.vertices(), b.polytope.vertices()), 1e-3 * extent_of(b.polytope));
+  EXPECT_GT(point_set_hausdorff_distance(free.polytope.vertices(), b.polytope.vertices()), 1e-3 * extent_of(b.polytope));
 }
 
 TEST(Ichm, DualInZReportsAnEmptySet) {

@@ -5,6 +5,7 @@
 #include "capkit/capacity/lp/clp_solver.hpp"
 #include "capkit/capacity/algorithms/ichm.hpp"
 #include "capkit/capacity/lp/linear_program.hpp"
+#include "capkit/capacity/geometry/hausdorff_distance.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
 
 #include <gtest/gtest.h>
@@ -187,18 +188,6 @@ inline Eigen::MatrixXd box_section_vertices(const Eigen::MatrixXd& E, const Eige
     }
   });
   return side_by_side(found, L);
-}
-
-// Symmetric max distance between the vertex sets of two polytopes (vertices of an exact result
-// must coincide).
-inline double vertex_set_distance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
-  auto one_way = [](const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y) {
-    double worst = 0;
-    for (Eigen::Index j = 0; j < X.cols(); ++j)
-      worst = std::max(worst, (Y.colwise() - X.col(j)).colwise().norm().minCoeff());
-    return worst;
-  };
-  return std::max(one_way(A, B), one_way(B, A));
 }
 
 }  // namespace capkit::testing

@@ -6,6 +6,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace capkit {
@@ -115,6 +116,32 @@ double hausdorff_distance(const Polytope& P, const Polytope& Q) {
   const std::string where = "hausdorff_distance";
   detail::check_operands(where, P, Q);
   return std::max(max_vertex_distance(P, Q, where), max_vertex_distance(Q, P, where));
+}
+
+namespace {
+
+// max_i min_j ‖x_i − y_j‖.
+double directed_point_set_distance(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& Y) {
+  double worst = 0;
+  for (Eigen::Index i = 0; i < X.cols(); ++i)
+    worst = std::max(worst, (Y.colwise() - X.col(i)).colwise().norm().minCoeff());
+  return worst;
+}
+
+}  // namespace
+
+double point_set_hausdorff_distance(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                    const Eigen::Ref<const Eigen::MatrixXd>& Y) {
+  static const char* const where = "point_set_hausdorff_distance";
+  if (X.cols() < 1) checks::fail(where, "X", "has no column, expected at least one point");
+  if (Y.cols() < 1) checks::fail(where, "Y", "has no column, expected at least one point");
+  if (Y.rows() != X.rows())
+    checks::fail(where, "Y", "has dimension " + std::to_string(Y.rows()) + ", expected " +
+                                 std::to_string(X.rows()) + " (the dimension of X)");
+  checks::finite(where, "X", X);
+  checks::finite(where, "Y", Y);
+  return std::max(directed_point_set_distance(X, Y), directed_point_set_distance(Y, X));
 }
 
 }  // namespace capkit

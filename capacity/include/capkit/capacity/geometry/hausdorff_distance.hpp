@@ -10,6 +10,10 @@
 /// exactly (up to roundoff) as the minimum-norm point of conv{v_j − x}, by Wolfe's algorithm
 /// (P. Wolfe, "Finding the nearest point in a polytope", Math. Programming 11, 1976), after a
 /// quick H-form containment test (0 inside). Euclidean norm, units of the space.
+///
+/// Between finite point sets X = {x_i} and Y = {y_j} (no hull):
+///
+///     d_H(X, Y)   = max( max_i min_j ‖x_i − y_j‖, max_j min_i ‖y_j − x_i‖ ).
 
 #include "capkit/capacity/geometry/polytope.hpp"
 
@@ -29,5 +33,12 @@ namespace capkit {
 /// d_H(P, Q), exact for convex polytopes (max over vertices, see the file comment).
 /// @throws InvalidArgument when the dimensions differ or an operand is a placeholder.
 [[nodiscard]] double hausdorff_distance(const Polytope& P, const Polytope& Q);
+
+/// d_H(X, Y) of the point sets whose points are the columns of X (dim × n) and Y (dim × m), by
+/// all n·m distances; 0 when the sets are equal (in any order, with repeats).
+/// @throws InvalidArgument naming 'X' or 'Y' when it has no column or a non-finite entry, or when
+///         Y's dimension differs from X's.
+[[nodiscard]] double point_set_hausdorff_distance(const Eigen::Ref<const Eigen::MatrixXd>& X,
+                                                  const Eigen::Ref<const Eigen::MatrixXd>& Y);
 
 }  // namespace capkit
