@@ -1,6 +1,7 @@
 include(GoogleTest)
 
-# One GoogleTest executable per module: tests/<module>/*_test.cpp, each test a ctest entry.
+# One GoogleTest executable per module: tests/<module>/**/*_test.cpp (a module's tests may sit in
+# folders that mirror its sources' rooms, e.g. tests/capacity/geometry/), each test a ctest entry.
 add_library(capkit_test_common INTERFACE)
 target_include_directories(capkit_test_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_compile_definitions(capkit_test_common INTERFACE
@@ -10,7 +11,7 @@ target_compile_definitions(capkit_test_common INTERFACE
 # every test of the suite.
 function(capkit_add_test_suite module)
   cmake_parse_arguments(PARSE_ARGV 1 suite "" "" "PROPERTIES")
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
   if(NOT sources)
     return()
   endif()
@@ -22,8 +23,10 @@ function(capkit_add_test_suite module)
 endfunction()
 
 capkit_add_test_suite(capacity capkit::capacity Qhull::qhull_r PkgConfig::CLP PkgConfig::IPOPT)
-# qhull_test tests the private Qhull wrapper (capacity/src/geometry/qhull.hpp).
-target_include_directories(capacity_tests PRIVATE ${PROJECT_SOURCE_DIR}/capacity/src)
+# tests/capacity mirrors capacity/src's rooms (geometry/, lp/, algorithms/, metrics/, numerics/); its
+# helpers are included by room ("geometry/polytope_test_util.hpp"). qhull_test and rank_test test
+# private headers (capacity/src/geometry/qhull.hpp, numerics/rank.hpp).
+target_include_directories(capacity_tests PRIVATE ${PROJECT_SOURCE_DIR}/capacity/src ${CMAKE_CURRENT_SOURCE_DIR}/capacity)
 if(TARGET capkit::musculoskeletal)  # multibody's test models are read by the musculoskeletal YAML reader
   capkit_add_test_suite(multibody capkit::multibody capkit::musculoskeletal capkit::capacity)
   capkit_add_test_suite(musculoskeletal capkit::musculoskeletal capkit::capacity)

@@ -15,7 +15,7 @@ struct Frame {
   Eigen::VectorXd F_active, F_passive, tau;
 };
 
-// The moment arms are drawn as tests/capacity/static_optimization_test.cpp draws its frames (arm26's
+// The moment arms are drawn as tests/capacity/metrics/static_optimization_test.cpp draws its frames (arm26's
 // signs and sizes); the forces and the load are fixed here, so that the timing is of one frame.
 Frame frame() {
   std::mt19937 rng(1);

@@ -3,7 +3,7 @@
 #include "capkit/capacity/metrics/muscle_forces.hpp"
 
 #include "capkit/capacity/checks.hpp"
-#include "ichm_test_util.hpp"
+#include "algorithms/ichm_test_util.hpp"
 
 #include <gtest/gtest.h>
 

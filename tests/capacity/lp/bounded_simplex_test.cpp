@@ -8,7 +8,7 @@
 
 #include "capkit/capacity/lp/clp_solver.hpp"
 #include "error_message.hpp"
-#include "lp_test_support.hpp"
+#include "lp/lp_test_support.hpp"
 
 namespace capkit {
 namespace {

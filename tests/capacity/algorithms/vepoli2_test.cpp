@@ -9,10 +9,10 @@
 #include "capkit/capacity/lp/clp_solver.hpp"
 #include "capkit/capacity/algorithms/hpsm.hpp"
 #include "capkit/capacity/lp/linear_program.hpp"
-#include "zonotope_oracles.hpp"
+#include "algorithms/zonotope_oracles.hpp"
 #include "random_matrix.hpp"
 #include "error_message.hpp"
-#include "polytope_test_util.hpp"
+#include "geometry/polytope_test_util.hpp"
 
 namespace capkit {
 namespace {

@@ -6,9 +6,9 @@
 #include <random>
 
 #include "capkit/capacity/checks.hpp"
-#include "zonotope_oracles.hpp"
+#include "algorithms/zonotope_oracles.hpp"
 #include "random_matrix.hpp"
-#include "polytope_test_util.hpp"
+#include "geometry/polytope_test_util.hpp"
 
 namespace capkit {
 namespace {

@@ -3,7 +3,7 @@
 #include "capkit/capacity/geometry/ellipsoid.hpp"
 #include "capkit/capacity/geometry/hausdorff_distance.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
-#include "geometry_test_util.hpp"
+#include "geometry/geometry_test_util.hpp"
 #include "random_matrix.hpp"
 
 #include <gtest/gtest.h>

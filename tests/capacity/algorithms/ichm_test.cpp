@@ -4,8 +4,8 @@
 
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/algorithms/support_check.hpp"
-#include "polytope_test_util.hpp"
-#include "ichm_test_util.hpp"
+#include "geometry/polytope_test_util.hpp"
+#include "algorithms/ichm_test_util.hpp"
 #include "shared_data.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #include "capkit/capacity/geometry/mesh_export.hpp"
 
-#include "geometry_test_util.hpp"
+#include "geometry/geometry_test_util.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Polytope::from_vertices / from_halfspaces (Qhull) against brute-force and LP oracles.
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
-#include "geometry_test_util.hpp"
+#include "geometry/geometry_test_util.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include <random>
 #include <utility>
 
-#include "lp_test_support.hpp"
+#include "lp/lp_test_support.hpp"
 
 namespace capkit {
 namespace {

@@ -15,7 +15,7 @@
 #include "capkit/capacity/lp/bounded_simplex.hpp"
 #include "capkit/capacity/lp/clp_solver.hpp"
 #include "error_message.hpp"
-#include "lp_test_support.hpp"
+#include "lp/lp_test_support.hpp"
 
 namespace capkit {
 namespace {

@@ -1,7 +1,7 @@
 #include "capkit/capacity/geometry/intersection.hpp"
 
 #include "capkit/capacity/geometry/volume.hpp"
-#include "geometry_test_util.hpp"
+#include "geometry/geometry_test_util.hpp"
 
 #include <gtest/gtest.h>
 

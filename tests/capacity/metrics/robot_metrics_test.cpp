@@ -11,7 +11,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/lp/clp_solver.hpp"
 #include "capkit/capacity/lp/linear_program.hpp"
-#include "zonotope_oracles.hpp"
+#include "algorithms/zonotope_oracles.hpp"
 #include "random_matrix.hpp"
 #include "error_message.hpp"
 

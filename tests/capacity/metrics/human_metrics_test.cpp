@@ -6,7 +6,7 @@
 #include <random>
 
 #include "capkit/capacity/checks.hpp"
-#include "zonotope_oracles.hpp"
+#include "algorithms/zonotope_oracles.hpp"
 #include "random_matrix.hpp"
 #include "error_message.hpp"
 

@@ -2,8 +2,8 @@
 
 #include "capkit/capacity/geometry/hausdorff_distance.hpp"
 #include "capkit/capacity/geometry/volume.hpp"
-#include "geometry_test_util.hpp"
-#include "zonotope_oracles.hpp"
+#include "geometry/geometry_test_util.hpp"
+#include "algorithms/zonotope_oracles.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/algorithms/support_check.hpp"
-#include "ichm_test_util.hpp"
+#include "algorithms/ichm_test_util.hpp"
 
 #include <gtest/gtest.h>
 
