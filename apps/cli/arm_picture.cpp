@@ -1,6 +1,5 @@
 #include "cli/arm_picture.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -8,6 +7,7 @@
 #include <sstream>
 
 #include "capkit/capacity/errors.hpp"
+#include "capkit/capacity/geometry/planar.hpp"
 
 namespace capkit::cli {
 namespace {
@@ -65,36 +65,6 @@ std::vector<std::array<int, 2>> edges_3d(const Polytope& P) {
   for (const auto& [side, normals] : sides)
     if (normals.size() != 2 || normals[0].dot(normals[1]) < 1 - 1e-9) edges.push_back({side.first, side.second});
   return edges;
-}
-
-// The convex hull of 2-D points (Andrew's monotone chain), counter-clockwise, collinear points dropped.
-Eigen::Matrix2Xd hull_2d(const Eigen::Matrix2Xd& points) {
-  std::vector<Eigen::Vector2d> p(static_cast<std::size_t>(points.cols()));
-  for (Eigen::Index j = 0; j < points.cols(); ++j) p[static_cast<std::size_t>(j)] = points.col(j);
-  std::sort(p.begin(), p.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  if (p.size() < 3) {
-    Eigen::Matrix2Xd out(2, static_cast<Eigen::Index>(p.size()));
-    for (std::size_t j = 0; j < p.size(); ++j) out.col(static_cast<Eigen::Index>(j)) = p[j];
-    return out;
-  }
-  const auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  std::vector<Eigen::Vector2d> h(2 * p.size());
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
-    while (k >= lower && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h[k++] = p[i];
-  }
-  Eigen::Matrix2Xd out(2, static_cast<Eigen::Index>(k - 1));
-  for (std::size_t j = 0; j + 1 < k; ++j) out.col(static_cast<Eigen::Index>(j)) = h[j];
-  return out;
 }
 
 // One of the three views: its title, and the directions of its right and up screen axes.
@@ -171,19 +141,16 @@ void draw_frame(Svg& svg, const Panel& panel, const PictureAxes& axes) {
 
 void draw_set(Svg& svg, const Panel& panel, const ArmPicture& p, const PictureSet& s, double scale) {
   if (s.is_ellipsoid) {
-    Eigen::Matrix<double, 2, 3> P;
-    P << panel.view.right.transpose(), panel.view.up.transpose();
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(P * s.shape * P.transpose());
-    const Eigen::Vector2d major = eig.eigenvectors().col(1);
-    const double rx = std::sqrt(std::max(0.0, eig.eigenvalues()(1))) / scale * panel.ppm;
-    const double ry = std::sqrt(std::max(0.0, eig.eigenvalues()(0))) / scale * panel.ppm;
-    const double angle = -std::atan2(major.y(), major.x()) * 180.0 / M_PI;
+    const Ellipse2d shadow = projected_ellipse(s.shape, panel.view.right, panel.view.up);
+    const double rx = shadow.major_radius / scale * panel.ppm;
+    const double ry = shadow.minor_radius / scale * panel.ppm;
+    const double angle = -std::atan2(shadow.major_axis.y(), shadow.major_axis.x()) * 180.0 / M_PI;
     svg.ellipse(panel.px(p.anchor + s.centre / scale), rx, ry, angle, {s.colour, 1.6, "none", 1, 1, "6 4"});
     return;
   }
   Eigen::Matrix2Xd projected(2, s.points.cols());
   for (Eigen::Index j = 0; j < s.points.cols(); ++j) projected.col(j) = panel.px(p.anchor + s.points.col(j) / scale);
-  if (projected.cols() >= 3) svg.polygon(hull_2d(projected), {s.colour, 1.2, s.colour, 0.18});
+  if (projected.cols() >= 3) svg.polygon(convex_hull_2d(projected), {s.colour, 1.2, s.colour, 0.18});
   for (const auto& [i, j] : s.edges) svg.line(projected.col(i), projected.col(j), {s.colour, 0.8, "none", 1, 0.7});
 }
 

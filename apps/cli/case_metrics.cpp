@@ -146,14 +146,7 @@ double ellipsoid_distance(const Eigen::VectorXd& r1, const Eigen::MatrixXd& R1, 
     }
     return E;
   };
-  const Eigen::MatrixXd A = ends(r1, R1), B = ends(r2, R2);
-  auto directed = [](const Eigen::MatrixXd& X, const Eigen::MatrixXd& Y) {
-    double worst = 0;
-    for (Eigen::Index i = 0; i < X.cols(); ++i)
-      worst = std::max(worst, (Y.colwise() - X.col(i)).colwise().norm().minCoeff());
-    return worst;
-  };
-  return std::max(directed(A, B), directed(B, A));
+  return point_set_hausdorff_distance(ends(r1, R1), ends(r2, R2));
 }
 }  // namespace
 
