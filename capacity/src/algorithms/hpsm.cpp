@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
-#include "geometry/polytope_internal.hpp"
+#include "geometry/polytope_building.hpp"
 #include "algorithms/zonotope.hpp"
 #include "numerics/rank.hpp"
 

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "algorithms/ichm_steps.hpp"
-#include "geometry/polytope_internal.hpp"
+#include "geometry/polytope_building.hpp"
 
 // ICHM's steps are in ichm_reduction.cpp, ichm_support_lps.cpp, ichm_hull.cpp and
 // ichm_refinement.cpp (ichm_steps.hpp); this file runs them.

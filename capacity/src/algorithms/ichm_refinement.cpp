@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "algorithms/ichm_steps.hpp"
-#include "geometry/polytope_internal.hpp"
+#include "geometry/polytope_building.hpp"
 #include "numerics/rank.hpp"
 
 namespace capkit::detail::ichm_steps {

@@ -2,7 +2,7 @@
 
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/lp/clp_solver.hpp"
-#include "geometry/polytope_internal.hpp"
+#include "geometry/polytope_building.hpp"
 
 #include <Eigen/LU>
 #include <Eigen/QR>

@@ -1,8 +1,8 @@
 #include "capkit/capacity/geometry/ellipsoid.hpp"
 
 #include "capkit/capacity/checks.hpp"
-#include "geometry/ellipsoid_internal.hpp"
-#include "geometry/polytope_internal.hpp"
+#include "geometry/ellipsoid_building.hpp"
+#include "geometry/polytope_building.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>

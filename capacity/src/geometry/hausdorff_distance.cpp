@@ -1,7 +1,7 @@
 #include "capkit/capacity/geometry/hausdorff_distance.hpp"
 
 #include "capkit/capacity/checks.hpp"
-#include "geometry/polytope_internal.hpp"
+#include "geometry/polytope_building.hpp"
 
 #include <Eigen/QR>
 #include <algorithm>

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "capkit/capacity/checks.hpp"
-#include "geometry/polytope_internal.hpp"
+#include "geometry/polytope_building.hpp"
 
 namespace capkit {
 

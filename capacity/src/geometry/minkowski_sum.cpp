@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
-#include "geometry/polytope_internal.hpp"
+#include "geometry/polytope_building.hpp"
 
 namespace capkit {
 namespace {

@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "capkit/capacity/checks.hpp"
-#include "geometry/ellipsoid_internal.hpp"
+#include "geometry/ellipsoid_building.hpp"
 #include "metrics/metric_checks.hpp"
 #include "numerics/rank.hpp"
 

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "capkit/capacity/checks.hpp"
-#include "geometry/ellipsoid_internal.hpp"
+#include "geometry/ellipsoid_building.hpp"
 #include "metrics/metric_checks.hpp"
 #include "numerics/rank.hpp"
-#include "geometry/polytope_internal.hpp"
+#include "geometry/polytope_building.hpp"
 
 namespace capkit::metrics::robot {
 namespace {

@@ -3,7 +3,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "capkit/multibody/evaluator.hpp"
 #include "capkit/multibody/kinematics.hpp"
-#include "evaluator_impl.hpp"
+#include "evaluator_state.hpp"
 
 namespace capkit::multibody {
 

@@ -4,7 +4,7 @@
 #include <queue>
 
 #include "capkit/capacity/checks.hpp"
-#include "evaluator_impl.hpp"
+#include "evaluator_state.hpp"
 
 namespace capkit::multibody {
 

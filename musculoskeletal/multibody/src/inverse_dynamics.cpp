@@ -5,7 +5,7 @@
 #include <string>
 
 #include "capkit/capacity/checks.hpp"
-#include "evaluator_impl.hpp"
+#include "evaluator_state.hpp"
 
 namespace capkit::multibody {
 

@@ -2,7 +2,7 @@
 #include "capkit/multibody/kinematics.hpp"
 
 #include "capkit/capacity/checks.hpp"
-#include "evaluator_impl.hpp"
+#include "evaluator_state.hpp"
 
 namespace capkit::multibody {
 

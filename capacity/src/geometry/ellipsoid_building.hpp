@@ -1,5 +1,6 @@
 #pragma once
-// Private helper of the ellipsoid metrics (metrics::robot and metrics::human), not installed.
+// Private (not installed): what the ellipsoid metrics (metrics::robot and metrics::human) share to
+// build an Ellipsoid: the image of the unit ball and the checked centred ellipsoid.
 
 #include "capkit/capacity/geometry/ellipsoid.hpp"
 

@@ -1,5 +1,6 @@
 #pragma once
-// Private helpers shared by the geometry sources of capkit::capacity (not installed).
+// Private (not installed): what the sources that build polytopes share — building a Polytope from
+// consistent parts, scaling, affine frames, facets and the hull and half-space builders.
 
 #include "capkit/capacity/geometry/chebyshev_ball.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
