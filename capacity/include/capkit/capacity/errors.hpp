@@ -4,6 +4,8 @@
 /// documented contract: the message names the function, the argument, what was expected and what
 /// came) or one of its refinements for files; a set that cannot be computed is EmptySet or
 /// UnboundedSet; a numerical library's failure is SolverError with the library's status and words.
+/// Each public function names the ones it throws under @throws; the types here throw nothing of
+/// their own (but std::bad_alloc from their message strings).
 
 #include <stdexcept>
 #include <string>

@@ -12,6 +12,8 @@
 ///    quantities at each vertex, named.
 ///
 /// Column j of every per-vertex matrix belongs to vertex j, column j of polytope.vertices().
+///
+/// @throws nothing: plain aggregates without checks (their fields are checked where they are made).
 
 #include <Eigen/Core>
 #include <optional>

@@ -32,6 +32,7 @@ struct SetFailureKind {
 /// Set name → the kind of its failure, beside SetFailures (the same keys).
 using SetFailureKinds = std::map<std::string, SetFailureKind>;
 
+/// @throws nothing.
 [[nodiscard]] inline FailureKind failure_kind(const std::exception& error) {
   if (dynamic_cast<const InvalidArgument*>(&error)) return FailureKind::invalid_argument;
   if (dynamic_cast<const EmptySet*>(&error)) return FailureKind::empty_set;
@@ -43,6 +44,8 @@ using SetFailureKinds = std::map<std::string, SetFailureKind>;
 /// When `on`: out = compute(), or, if compute() throws, failures[name] = the exception's text (and
 /// (*kinds)[name] = its kind and a solver's detail when `kinds` is given) and `out` stays empty.
 /// When not `on`: nothing.
+/// @throws what compute() throws that is not a std::exception; a std::exception is recorded, never
+///         rethrown.
 template <typename Result, typename Compute>
 void compute_set(bool on, const char* name, std::optional<Result>& out, SetFailures& failures, Compute&& compute,
                  SetFailureKinds* kinds = nullptr) {
