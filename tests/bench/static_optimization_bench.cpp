@@ -15,8 +15,9 @@ struct Frame {
   Eigen::VectorXd F_active, F_passive, tau;
 };
 
-// The moment arms are drawn as tests/capacity/metrics/static_optimization_test.cpp draws its frames (arm26's
-// signs and sizes); the forces and the load are fixed here, so that the timing is of one frame.
+// The moment arms are drawn as tests/capacity/metrics/static_optimization_test.cpp draws its
+// frames (arm26's signs and sizes); the forces and the load are fixed here, so that the timing is of
+// one frame.
 Frame frame() {
   std::mt19937 rng(1);
   std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -448,7 +448,8 @@ TEST(Ichm, RowsImpliedByTheBoxChangeNothing) {
   EXPECT_LT(max_constraint_violation(with_rows, a), 1e-9);
   // And the binding row does cut: without it the polytope is larger.
   const IchmResult free = ichm(base, IchmOptions{0.0, 100000});
-  EXPECT_GT(point_set_hausdorff_distance(free.polytope.vertices(), b.polytope.vertices()), 1e-3 * extent_of(b.polytope));
+  EXPECT_GT(point_set_hausdorff_distance(free.polytope.vertices(), b.polytope.vertices()),
+            1e-3 * extent_of(b.polytope));
 }
 
 TEST(Ichm, DualInZReportsAnEmptySet) {
