@@ -1,10 +1,7 @@
 // The ellipsoid's wrap: the discrete geodesic and OpenSim's contact rules (wrap_surfaces.hpp).
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <complex>
 #include <sstream>
 #include <vector>
 

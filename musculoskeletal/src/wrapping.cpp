@@ -4,14 +4,10 @@
 #include "wrap_surfaces.hpp"
 
 #include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <complex>
 #include <sstream>
-#include <vector>
 
 namespace capkit::musculoskeletal {
 
