@@ -23,9 +23,9 @@ function(capkit_add_test_suite module)
 endfunction()
 
 capkit_add_test_suite(capacity capkit::capacity Qhull::qhull_r PkgConfig::CLP PkgConfig::IPOPT)
-# tests/capacity mirrors capacity/src's rooms (geometry/, lp/, algorithms/, metrics/, numerics/); its
-# helpers are included by room ("geometry/polytope_test_util.hpp"). qhull_test and rank_test test
-# private headers (capacity/src/geometry/qhull.hpp, numerics/rank.hpp).
+# tests/capacity mirrors capacity/src's rooms (geometry/, lp/, algorithms/, metrics/); its helpers
+# are included by room ("geometry/polytope_test_util.hpp"). qhull_test tests a private header
+# (capacity/src/geometry/qhull.hpp).
 target_include_directories(capacity_tests PRIVATE ${PROJECT_SOURCE_DIR}/capacity/src
                            ${CMAKE_CURRENT_SOURCE_DIR}/capacity)
 if(TARGET capkit::musculoskeletal)  # multibody's test models are read by the musculoskeletal YAML reader

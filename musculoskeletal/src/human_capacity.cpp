@@ -11,6 +11,7 @@
 #include "capkit/capacity/metrics/set_failures.hpp"
 #include "capkit/capacity/metrics/human_metrics.hpp"
 #include "capkit/capacity/metrics/human_metrics_ichm.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 
 namespace capkit::musculoskeletal {
 namespace {
@@ -25,12 +26,9 @@ std::string vector_text(const Eigen::Ref<const Eigen::VectorXd>& v) {
   return s.str();
 }
 
-// The rank of a matrix of singular values σ: the number above hand_motion_rank_threshold σ_1.
-Eigen::Index rank_of(const Eigen::VectorXd& sigma) {
-  Eigen::Index rank = 0;
-  while (rank < sigma.size() && sigma(rank) > hand_motion_rank_threshold * sigma(0) && sigma(rank) > 0) ++rank;
-  return rank;
-}
+// The rank of a matrix of singular values σ: the number above hand_motion_rank_threshold σ_1 (its
+// own threshold: which directions the hand moves along over sampled postures, not J's numerical rank).
+Eigen::Index rank_of(const Eigen::VectorXd& sigma) { return numerical_rank(sigma, hand_motion_rank_threshold); }
 
 // The first n primes: the bases of an n-dimensional Halton sequence.
 std::vector<int> primes(Eigen::Index n) {
@@ -77,8 +75,7 @@ TaskSpace projected(const Eigen::Ref<const Eigen::Matrix3Xd>& J, Eigen::MatrixXd
 void require_full_rank(const std::string& where, const Evaluation& e, const TaskSpace& task) {
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(task.J, Eigen::ComputeFullU);
   const Eigen::VectorXd& s = svd.singularValues();
-  Eigen::Index rank = 0;
-  while (rank < s.size() && s(rank) > 1e-10 * s(0) && s(rank) > 0) ++rank;
+  const Eigen::Index rank = numerical_rank(s);
   const Eigen::Index dim = task.J.rows();
   if (rank == dim) return;
   // A force direction that costs no torque, printed without rounding noise and sign-normalised.

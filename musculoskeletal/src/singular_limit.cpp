@@ -7,6 +7,7 @@
 #include <Eigen/SVD>
 
 #include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 #include "inertia_null_space.hpp"
 
 namespace capkit::musculoskeletal::detail {
@@ -43,8 +44,9 @@ IdleDirections idle_directions(const Evaluation& e, const Eigen::Ref<const Eigen
   seen << relative(J_task * V0, J_task.norm()), relative(e.N.transpose() * V0, e.N.norm()),
       relative(e.gravity.transpose() * V0, e.gravity.norm());
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(seen, Eigen::ComputeFullV);
-  Eigen::Index rank = 0;
-  while (rank < svd.singularValues().size() && svd.singularValues()(rank) > 1e-9) ++rank;
+  // Absolute: relative() already divides each block of `seen` by its norm, so 1e-9 is measured
+  // against 1, not against σ₁.
+  const Eigen::Index rank = rank_above(svd.singularValues(), 1e-9);
   const Eigen::MatrixXd W = V0 * svd.matrixV();  // n × null: rank seen directions, then the idle ones
   if (rank == null) return as_is;  // no idle direction: a body moves without inertia (a broken model)
   IdleDirections out;

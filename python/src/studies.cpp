@@ -61,14 +61,18 @@ void bind_studies(py::module_& m) {
       .value("velocity", studies::SweepSet::velocity)
       .value("acceleration", studies::SweepSet::acceleration);
   py::class_<studies::SweepOptions>(m, "SweepOptions", "the sets, their capacity options and the frame of a sweep")
-      .def(py::init([](std::vector<studies::SweepSet> sets, const msk::HumanCapacityOptions& capacity, std::string frame) {
-             return studies::SweepOptions{std::move(sets), capacity, std::move(frame)};
+      .def(py::init([](std::vector<studies::SweepSet> sets, const msk::HumanCapacityOptions& capacity, std::string frame,
+                       std::vector<std::pair<std::string, Eigen::Vector3d>> directions) {
+             return studies::SweepOptions{std::move(sets), capacity, std::move(frame), std::move(directions)};
            }),
            py::arg("sets") = std::vector<studies::SweepSet>{studies::SweepSet::force},
-           py::arg("capacity") = msk::HumanCapacityOptions{}, py::arg("frame") = "")
+           py::arg("capacity") = msk::HumanCapacityOptions{}, py::arg("frame") = "",
+           py::arg("directions") = std::vector<std::pair<std::string, Eigen::Vector3d>>{})
       .def_readwrite("sets", &studies::SweepOptions::sets)
       .def_readwrite("capacity", &studies::SweepOptions::capacity)
-      .def_readwrite("frame", &studies::SweepOptions::frame);
+      .def_readwrite("frame", &studies::SweepOptions::frame)
+      .def_readwrite("directions", &studies::SweepOptions::directions,
+                     "[(name, (x, y, z))]: a column force_along_<name>_N each");
   py::class_<studies::Sweep>(m, "Sweep", "the rows of a sweep of one model (studies/sweep_row.hpp)")
       .def(py::init<msk::Evaluator, studies::SweepOptions>(), py::arg("evaluator"), py::arg("options"), Release())
       .def_property_readonly("columns", &studies::Sweep::columns, "the columns after the label column")

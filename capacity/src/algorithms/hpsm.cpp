@@ -10,7 +10,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "geometry/polytope_building.hpp"
 #include "algorithms/zonotope.hpp"
-#include "numerics/rank.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 
 namespace capkit {
 namespace {

@@ -9,7 +9,7 @@
 
 #include "algorithms/ichm_steps.hpp"
 #include "capkit/capacity/checks.hpp"
-#include "numerics/rank.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 
 namespace capkit::detail::ichm_steps {
 
@@ -213,7 +213,7 @@ RangeOfA range_of(const Eigen::MatrixXd& A, const Eigen::MatrixXd& P) {
   }
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
   range.sigma = svd.singularValues();
-  range.rank = detail::numerical_rank(range.sigma);
+  range.rank = numerical_rank(range.sigma);
   const Eigen::Index rank = range.rank;
   range.V1 = svd.matrixV().leftCols(rank);
   range.U1 = svd.matrixU().leftCols(rank);
@@ -243,7 +243,7 @@ bool reduce_to_z_form(const IchmProblem& p, const Eigen::MatrixXd& P, const Eige
   const Eigen::Index k = p.A.rows(), m = p.A.cols(), L = p.B.cols();
   Eigen::JacobiSVD<Eigen::MatrixXd> svd_b(p.B, Eigen::ComputeFullU | Eigen::ComputeThinV);
   const Eigen::VectorXd sb = svd_b.singularValues();
-  if (detail::numerical_rank(sb) != L) return false;
+  if (numerical_rank(sb) != L) return false;
   r.z_form = true;
   r.P = P;
   const Eigen::MatrixXd B_pinv = svd_b.matrixV() * sb.cwiseInverse().asDiagonal() *

@@ -8,7 +8,7 @@
 
 #include "algorithms/ichm_steps.hpp"
 #include "geometry/polytope_building.hpp"
-#include "numerics/rank.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 
 namespace capkit::detail::ichm_steps {
 
@@ -21,7 +21,7 @@ namespace {
 Eigen::MatrixXd span_basis(const Eigen::MatrixXd& vectors, double eps) {
   if (vectors.cols() == 0) return Eigen::MatrixXd(vectors.rows(), 0);
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(vectors, Eigen::ComputeThinU);
-  return svd.matrixU().leftCols(detail::rank_above(svd.singularValues(), eps));
+  return svd.matrixU().leftCols(rank_above(svd.singularValues(), eps));
 }
 
 // Orthonormal completion of Q (dim × q, orthonormal columns) and of `flat` to a basis of ℝ^dim:

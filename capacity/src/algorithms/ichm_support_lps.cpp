@@ -85,12 +85,11 @@ Optimum SupportSolver::maximize_y(const OutputVector& u, int warm) {
   }
   solver_->maximize(cost_, warm_start(warm), result_);
   simplex_iterations += result_.iterations;
+  // The LP solver's own words (CLP's among them) go into the error's detail, never its message.
   if (result_.status == LpStatus::infeasible)
-    throw EmptySet("ichm: the constraint set is empty (the LP over y is infeasible: " +
-                   result_.message + ")");
+    throw EmptySet("ichm: the constraint set is empty (the LP over y is infeasible)");
   if (!result_.optimal())
-    throw SolverError("ichm: an LP failed with status " + to_string(result_.status) + ": " +
-                      result_.message);
+    throw SolverError("ichm: an LP failed with status " + to_string(result_.status), result_.message);
   o.y = result_.x;
   o.basis = keep(result_.basis);
   o.x.noalias() = r_.C.lazyProduct(o.y);
@@ -108,8 +107,8 @@ Optimum SupportSolver::maximize_z(const OutputVector& u, int warm) {
     throw EmptySet("ichm: the constraint set is empty (the LP over z is infeasible: its dual is "
                    "unbounded)");
   if (!result_.optimal())
-    throw SolverError("ichm: an LP (the dual of the LP over z) failed with status " +
-                      to_string(result_.status) + ": " + result_.message);
+    throw SolverError("ichm: an LP (the dual of the LP over z) failed with status " + to_string(result_.status),
+                      result_.message);
   const Eigen::Index m = r_.D.rows();
   Eigen::MatrixXd& E = system_;
   E.setZero(m, m);

@@ -1,8 +1,6 @@
 // A local maximum of a smooth function over a box, by Ipopt (smooth_maximum.hpp).
 #include "capkit/capacity/algorithms/smooth_maximum.hpp"
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 
 #include <algorithm>
@@ -11,6 +9,7 @@
 
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/errors.hpp"
+#include "lp/ipopt_session.hpp"
 
 namespace capkit {
 namespace {
@@ -124,26 +123,22 @@ SmoothMaximum smooth_maximum(const SmoothMaximumProblem& p, const Eigen::VectorX
   Eigen::VectorXd g0;
   if (!p.f(x0, f0) || !std::isfinite(f0) || !p.gradient(x0, g0))
     throw SolverError(std::string(kWhere) + ": f or its gradient cannot be evaluated at the start");
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  const Ipopt::SmartPtr<Ipopt::OptionsList> o = app->Options();
-  o->SetIntegerValue("print_level", 0);
-  o->SetStringValue("sb", "yes");
-  o->SetNumericValue("tol", options.tolerance);
-  o->SetIntegerValue("max_iter", options.max_iterations);
-  o->SetStringValue("hessian_approximation", "limited-memory");
-  o->SetStringValue("mu_strategy", "adaptive");
+  detail::IpoptSettings settings;
+  settings.tolerance = options.tolerance;
+  settings.max_iterations = options.max_iterations;
+  settings.limited_memory_hessian = true;
+  settings.adaptive_mu = true;
   // A kink of f (a piecewise smooth f, e.g. an LP's value) keeps the KKT error from falling below
   // the tolerance: a few iterates within 10× of it are accepted.
-  o->SetNumericValue("acceptable_tol", 10 * options.tolerance);
-  o->SetIntegerValue("acceptable_iter", 5);
-  if (app->Initialize() != Ipopt::Solve_Succeeded) throw SolverError(std::string(kWhere) + ": Ipopt failed to initialise");
+  settings.acceptable_tolerance = 10 * options.tolerance;
+  settings.acceptable_iterations = 5;
+  detail::IpoptSession session(kWhere, settings);
   Ipopt::SmartPtr<MaximumNlp> nlp = new MaximumNlp(p, x0);
-  app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
+  session.solve(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   SmoothMaximum out;
   out.converged = nlp->status_ == Ipopt::SUCCESS || nlp->status_ == Ipopt::STOP_AT_ACCEPTABLE_POINT;
   out.status = in_words(nlp->status_);
-  const Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = app->Statistics();
-  out.iterations = IsValid(statistics) ? statistics->IterationCount() : 0;
+  out.iterations = session.iterations();
   double value = 0;
   if (nlp->x_.size() == x0.size() && nlp->x_.allFinite() && p.f(nlp->x_, value) && std::isfinite(value)) {
     out.x = nlp->x_;

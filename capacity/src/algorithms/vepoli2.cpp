@@ -12,7 +12,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "geometry/polytope_building.hpp"
 #include "algorithms/zonotope.hpp"
-#include "numerics/rank.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 
 namespace capkit {
 namespace {
@@ -109,7 +109,7 @@ void check_bounded(const Eigen::Ref<const Eigen::MatrixXd>& A, double largest_ro
     // Relative to options.tolerance, not the library's rank rule: the rows VEPOLI² keeps and the
     // vertices it accepts are decided to that tolerance, and the rank must agree with them.
     // σ₁ >= 1 here (A / largest_row has a row of norm 1).
-    rank = detail::numerical_rank(Eigen::JacobiSVD<Eigen::MatrixXd>(A / largest_row).singularValues(), tol);
+    rank = numerical_rank(Eigen::JacobiSVD<Eigen::MatrixXd>(A / largest_row).singularValues(), tol);
   }
   if (rank < m) {
     std::ostringstream s;

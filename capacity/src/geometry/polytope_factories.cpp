@@ -7,7 +7,7 @@
 #include "capkit/capacity/lp/clp_solver.hpp"
 #include "geometry/polytope_building.hpp"
 #include "geometry/qhull.hpp"
-#include "numerics/rank.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -234,7 +234,7 @@ Polytope polytope_of_halfspaces(const std::string& where, const Eigen::Ref<const
   // and a singular value below implicit_equality_rank_tolerance σ₁ is their noise, not a further
   // flat direction.
   constexpr double implicit_equality_rank_tolerance = 1e-6;
-  const Eigen::Index rank = detail::numerical_rank(svd.singularValues(), implicit_equality_rank_tolerance);
+  const Eigen::Index rank = numerical_rank(svd.singularValues(), implicit_equality_rank_tolerance);
   if (rank == 0) {
     std::ostringstream s;
     s << where << ": the polar hull failed on a bounded set with no implicit equality (Chebyshev radius "

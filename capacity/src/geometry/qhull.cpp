@@ -1,7 +1,7 @@
 #include "geometry/qhull.hpp"
 
 #include "capkit/capacity/errors.hpp"
-#include "numerics/rank.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 
 extern "C" {
 #include <libqhull_r/qhull_ra.h>

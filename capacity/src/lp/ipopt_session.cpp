@@ -17,6 +17,9 @@ IpoptSession::IpoptSession(const char* where, const IpoptSettings& settings) : a
   if (settings.constant_equality_jacobian) o->SetStringValue("jac_c_constant", "yes");
   if (settings.constant_inequality_jacobian) o->SetStringValue("jac_d_constant", "yes");
   if (settings.adaptive_mu) o->SetStringValue("mu_strategy", "adaptive");
+  if (settings.limited_memory_hessian) o->SetStringValue("hessian_approximation", "limited-memory");
+  if (settings.acceptable_tolerance) o->SetNumericValue("acceptable_tol", *settings.acceptable_tolerance);
+  if (settings.acceptable_iterations) o->SetIntegerValue("acceptable_iter", *settings.acceptable_iterations);
   const Ipopt::ApplicationReturnStatus status = app_->Initialize();
   if (status != Ipopt::Solve_Succeeded)
     throw SolverError(std::string(where) + ": Ipopt failed to initialise (status " +

@@ -1,7 +1,7 @@
 #pragma once
 // Private (not installed): the one place capkit::capacity sets up Ipopt, beside the LpSolver
-// interface (lp_solver.hpp). The support check, the QP muscle forces and static optimisation solve
-// their own Ipopt::TNLP through it.
+// interface (lp_solver.hpp). The support check, the QP muscle forces, static optimisation and
+// smooth_maximum solve their own Ipopt::TNLP through it.
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
@@ -17,6 +17,11 @@ struct IpoptSettings {
   bool constant_equality_jacobian = false;    ///< `jac_c_constant`: the equality constraints are linear
   bool constant_inequality_jacobian = false;  ///< `jac_d_constant`: the inequality constraints are linear
   bool constant_hessian = false;     ///< `hessian_constant`: the problem is a QP (or an LP)
+  bool limited_memory_hessian = false;  ///< `hessian_approximation limited-memory`: no Hessian asked for
+  /// `acceptable_tol`, `acceptable_iter`: stop after that many iterates within that tolerance
+  /// (none: Ipopt's defaults), for a piecewise smooth objective whose KKT error stalls at a kink.
+  std::optional<double> acceptable_tolerance;
+  std::optional<int> acceptable_iterations;
 };
 
 /// One Ipopt application, set up once and reused for many solves: silent (print level 0 and no

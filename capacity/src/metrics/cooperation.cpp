@@ -14,8 +14,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 [[noreturn]] void solver_failure(const std::string& where, const LpResult& result) {
-  throw SolverError(where + ": CLP ended with status " + to_string(result.status) + " (" +
-                    result.message + ")");
+  throw SolverError(where + ": the LP ended with status " + to_string(result.status), result.message);
 }
 
 Eigen::VectorXd unit_direction(const std::string& where, const std::string& name,

@@ -5,14 +5,15 @@
 #include <string>
 
 #include "capkit/capacity/checks.hpp"
-#include "numerics/rank.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 
 namespace capkit::metrics::human {
 namespace {
 
-Eigen::Index numerical_rank(const Eigen::MatrixXd& X) {
+// The rank of X by capkit's rule (numerical_rank.hpp).
+Eigen::Index rank_of(const Eigen::MatrixXd& X) {
   if (X.size() == 0) return 0;
-  return detail::numerical_rank(Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues());
+  return capkit::numerical_rank(Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues());
 }
 
 void check_task_jacobian(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& J) {
@@ -59,7 +60,7 @@ IchmProblem force_polytope_problem(const Eigen::Ref<const Eigen::MatrixXd>& J,
     checks::size(where, "tau_bias", tau_bias, J.cols(), "(the columns of J), or empty");
     checks::finite(where, "tau_bias", tau_bias);
   }
-  const Eigen::Index rank = numerical_rank(J);
+  const Eigen::Index rank = rank_of(J);
   if (rank < J.rows()) {
     std::ostringstream s;
     s << where << ": the set is unbounded: J (" << J.rows() << " × " << J.cols() << ") has rank "

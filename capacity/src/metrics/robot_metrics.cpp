@@ -8,7 +8,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "geometry/ellipsoid_building.hpp"
 #include "metrics/metric_checks.hpp"
-#include "numerics/rank.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 #include "geometry/polytope_building.hpp"
 
 namespace capkit::metrics::robot {

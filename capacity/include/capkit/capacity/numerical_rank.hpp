@@ -1,10 +1,14 @@
 #pragma once
-// Private (not installed): the one rule by which capkit::capacity tells the numerical rank of a
-// matrix from its singular values.
+/// @file
+/// The one rule by which capkit tells the numerical rank of a matrix from its singular values
+/// (capacity/'s algorithms and metrics, and the model layer's task spaces and coordinate
+/// singularities):
+///
+///     rank(A) = #{ i | σ_i > tol · σ_1,  σ_i > 0 }     (σ decreasing)
 
 #include <Eigen/Core>
 
-namespace capkit::detail {
+namespace capkit {
 
 /// The relative rank tolerance of capkit::capacity: a singular value counts when it exceeds
 /// 1e-10 times the largest. Relative, so that the rank does not depend on the units of the matrix
@@ -41,4 +45,4 @@ inline constexpr double ellipsoid_rank_tolerance = 1e-12;
   return rank;
 }
 
-}  // namespace capkit::detail
+}  // namespace capkit
