@@ -35,6 +35,20 @@ double range_end(const std::string& where, const char* name, double given, doubl
 
 }  // namespace
 
+JointStrength joint_strength(const Evaluation& e, Eigen::Index c) {
+  if (c < 0 || c >= e.N.rows())
+    checks::fail("joint_strength", "index", "is " + std::to_string(c) + ", expected 0 to " +
+                                                std::to_string(e.N.rows() - 1) + " (a row of the evaluation's N)");
+  const Eigen::RowVectorXd at_min = e.N.row(c).cwiseProduct(e.F_min.transpose());
+  const Eigen::RowVectorXd at_max = e.N.row(c).cwiseProduct(e.F_max.transpose());
+  JointStrength out;
+  out.positive_by_muscle = at_min.cwiseMax(at_max).array() + 0.0;  // + 0.0: no −0 (a passive 0 N)
+  out.negative_by_muscle = at_min.cwiseMin(at_max).array() + 0.0;
+  out.positive = out.positive_by_muscle.sum();
+  out.negative = out.negative_by_muscle.sum();
+  return out;
+}
+
 StrengthCurve strength_curve(const Evaluator& evaluator, const std::string& coordinate,
                              const Eigen::Ref<const Eigen::VectorXd>& q, const StrengthCurveOptions& options) {
   const std::string where = "strength_curve";
@@ -71,13 +85,11 @@ StrengthCurve strength_curve(const Evaluator& evaluator, const std::string& coor
   Eigen::VectorXd x = q;
   for (Eigen::Index i = 0; i < n; ++i) {
     x(c) = out.angle(i);
-    const Evaluation e = evaluate(evaluator, workspace, x, ground, eval);
-    const Eigen::RowVectorXd at_min = e.N.row(c).cwiseProduct(e.F_min.transpose());
-    const Eigen::RowVectorXd at_max = e.N.row(c).cwiseProduct(e.F_max.transpose());
-    out.positive_by_muscle.row(i) = at_min.cwiseMax(at_max).array() + 0.0;  // + 0.0: no −0 (a passive 0 N)
-    out.negative_by_muscle.row(i) = at_min.cwiseMin(at_max).array() + 0.0;
-    out.positive(i) = out.positive_by_muscle.row(i).sum();
-    out.negative(i) = out.negative_by_muscle.row(i).sum();
+    const JointStrength s = joint_strength(evaluate(evaluator, workspace, x, ground, eval), c);
+    out.positive_by_muscle.row(i) = s.positive_by_muscle;
+    out.negative_by_muscle.row(i) = s.negative_by_muscle;
+    out.positive(i) = s.positive;
+    out.negative(i) = s.negative;
   }
   return out;
 }

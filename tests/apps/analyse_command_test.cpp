@@ -186,6 +186,17 @@ TEST(AnalyseCommand, ReportsSingularPosturesPerMetric) {
             std::string::npos)
       << error;
   EXPECT_EQ(r["metrics"]["velocity_polytope"]["vertices"].size(), 2u);
+  // The singularity measure: 0 here (the elbow straight), said with the posture.
+  EXPECT_LT(r["hand_smallest_singular_value_m"].get<double>(), 1e-9);
+  EXPECT_NE(run.out.find("hand's smallest singular value: "), std::string::npos) << run.out;
+  const auto bent = capkit::testing::analysis_dir("analyse_test_bent");
+  ASSERT_EQ(analyse({"--model", model, "--q", "0.3 1.5", "--out", bent.string()}).code, 0);
+  r = nlohmann::json::parse(std::ifstream(bent / "result.json"));
+  const cm::Evaluator e(cm::load_model(model));
+  const cm::Evaluation ev = cm::evaluate(e, Eigen::Vector2d(0.3, 1.5), {e.model().end_effector});
+  const Eigen::MatrixXd J_plane = ev.J.topRows(2);  // the planar arm's task space: x, y
+  EXPECT_NEAR(r["hand_smallest_singular_value_m"].get<double>(),
+              Eigen::JacobiSVD<Eigen::MatrixXd>(J_plane).singularValues().minCoeff(), 1e-12);
 }
 
 TEST(AnalyseCommand, RejectsBadTaskAxesNamingTheOption) {

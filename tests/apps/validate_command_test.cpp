@@ -255,3 +255,23 @@ TEST(ValidateCommand, TamperedOpenSimResultsFailAndBadFilesAreOneErrorLine) {
 }
 
 }  // namespace
+
+// The bundled arm's strength table is the default (its checks in the report, all passing); a
+// table that expects the elbow within the adult range makes validate fail naming that check.
+TEST(ValidateCommand, StrengthTablesAreCheckedTheBundledOneByDefault) {
+  const auto dir = fresh("strength");
+  Outcome o = validate({"--model", kArm, "--posture", "reference", "--support-directions", "2", "--out", dir.string()});
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  nlohmann::json r = report(dir);
+  int strength = 0;
+  for (const nlohmann::json& c : r["checks"]) strength += c["name"].get<std::string>().rfind("strength: ", 0) == 0;
+  EXPECT_GE(strength, 15);
+  const std::filesystem::path table = dir / "table.csv";
+  std::ofstream(table) << "name,measure,posture,target,low,high,expect,source\n"
+                          "elbow flexion,moment_positive,arm_at_side_elbow_90,elbow_flexion,50,90,in_range,test\n";
+  o = validate({"--model", kArm, "--posture", "reference", "--support-directions", "2", "--strength-table",
+                table.string(), "--out", dir.string()});
+  EXPECT_EQ(o.code, 1) << o.out << o.err;
+  r = report(dir);
+  EXPECT_EQ(failing(r), (std::set<std::string>{"strength: elbow flexion [arm_at_side_elbow_90]"}));
+}

@@ -14,6 +14,7 @@
 // The model kinds are dispatched on the file extension: .yaml/.yml (capkit) and .osim (OpenSim)
 // are musculoskeletal models (musculoskeletal::load_model), .urdf robots (analyse_robot.hpp).
 #include <Eigen/Core>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <filesystem>
 #include <iomanip>
@@ -33,6 +34,7 @@
 #ifdef CAPKIT_WITH_ROBOTS
 #include "cli/commands/analyse_robot.hpp"
 #endif
+#include "capkit/capacity/checks.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/human_capacity.hpp"
 #include "capkit/musculoskeletal/model_file.hpp"
@@ -188,6 +190,12 @@ int analyse_musculoskeletal(const AnalyseArguments& a) {
   if (!hand_force.empty()) std::cerr << "warning: human.force_polytope: " << hand_force << "\n";
   json metrics = json::object();
   std::ostringstream lines;
+  // How near the posture is to a singular one: σ_min of J_t in the coordinates that move something.
+  const Eigen::MatrixXd& J_moving = capacity.moving.J.size() ? capacity.moving.J : task.J;
+  const double smallest = J_moving.size() ? Eigen::JacobiSVD<Eigen::MatrixXd>(J_moving).singularValues().minCoeff() : 0.0;
+  result["hand_smallest_singular_value_m"] = smallest;
+  lines << "  hand's smallest singular value: " << checks::formatted(smallest)
+        << " m per rad (near 0: a singular posture, where the skeleton bears the force)\n";
   const std::optional<std::string> no_muscles = missing_muscle_sets(model);
   if (no_muscles) lines << "  human sets not computed: " << *no_muscles << "\n";
   const auto metric = [&](const char* name, const char* set, const auto& value) {

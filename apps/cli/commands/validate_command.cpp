@@ -27,6 +27,7 @@
 #include "cli/pictures/picture_output.hpp"
 #include "capkit/capacity/checks.hpp"
 #include "studies/posture_set.hpp"
+#include "studies/strength_table.hpp"
 #include "capkit/multibody/motion_kinematics.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/musculoskeletal/opensim_results.hpp"
@@ -46,6 +47,7 @@ struct Arguments {
   std::filesystem::path opensim_results;  ///< --opensim-results DIR
   msk::OpenSimResultFiles opensim_files;  ///< --opensim-forces, --opensim-inverse-dynamics
   std::optional<double> lowpass;          ///< --lowpass HZ, the motion's filter for the OpenSim check
+  std::filesystem::path strength_table;   ///< --strength-table FILE (default: beside the model's folder)
   [[nodiscard]] bool opensim() const {
     return !opensim_results.empty() || !opensim_files.static_optimization_forces.empty() ||
            !opensim_files.inverse_dynamics.empty();
@@ -83,6 +85,10 @@ void declare(CommandLine& line, Arguments& a) {
   line.path("--opensim-inverse-dynamics", "FILE", "the inverse-dynamics file by name (relative: inside DIR)",
             a.opensim_files.inverse_dynamics);
   lowpass_option(line, a.lowpass, "low-pass filter the motion first, as OpenSim's tools did (Hz; arm26: 6)");
+  line.path("--strength-table", "FILE",
+            "published strength ranges to compare the model with (a CSV: docs/strength.md); default "
+            "<the model's folder>/../strength/<model name>.csv when it exists (the bundled arm's)",
+            a.strength_table);
   out_option(line, a.out, "DIR",
              "writes DIR/report.json, DIR/report.md and DIR/<posture>.svg; the exit code is 1 when a check fails "
              "(docs/model-validation.md)");
@@ -131,6 +137,14 @@ std::optional<OpenSimInputs> opensim_inputs(const Arguments& a, const msk::Evalu
                        msk::read_opensim_results(files)};
 }
 
+// --strength-table, or the model's own table beside its folder (data/strength/<name>.csv for
+// data/models/<file>), or none.
+std::filesystem::path strength_table(const Arguments& a, const std::string& model_name) {
+  if (!a.strength_table.empty()) return a.strength_table;
+  const std::filesystem::path beside = a.model.parent_path().parent_path() / "strength" / (model_name + ".csv");
+  return std::filesystem::exists(beside) ? beside : std::filesystem::path();
+}
+
 json value(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 std::string cell(double v) { return std::isfinite(v) ? checks::formatted(v) : ""; }
@@ -177,6 +191,9 @@ int validate(const std::vector<std::string>& args) {
   if (opensim)
     for (msk::ValidationCheck& c : msk::check_opensim_moments(evaluator, opensim->motion.time, opensim->motion.q,
                                                               opensim->results))
+      v.checks.push_back(std::move(c));
+  if (const std::filesystem::path table = strength_table(a, evaluator.model().name); !table.empty())
+    for (msk::ValidationCheck& c : studies::check_strength(evaluator, {frame}, studies::read_strength_table(table)))
       v.checks.push_back(std::move(c));
 
   std::filesystem::create_directories(a.out);

@@ -43,6 +43,14 @@ struct StrengthCurve {
   Eigen::MatrixXd negative_by_muscle;  ///< samples × L, likewise for τ⁻
 };
 
+/// τ⁺, τ⁻ about the independent coordinate `index` at one evaluation (with its muscles), and each
+/// muscle's share (rows of 1 × L). @throws InvalidArgument naming 'index' or an evaluation without N.
+struct JointStrength {
+  double positive = 0, negative = 0;
+  Eigen::RowVectorXd positive_by_muscle, negative_by_muscle;
+};
+[[nodiscard]] JointStrength joint_strength(const Evaluation& evaluation, Eigen::Index index);
+
 /// The strength curve of `coordinate` with the others held at q.
 /// @throws InvalidArgument naming 'coordinate' (not an independent coordinate of the model; the
 ///         names are listed), 'q' (size, not finite), 'options.samples' (< 2 or > 100000),
