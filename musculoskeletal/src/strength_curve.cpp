@@ -7,20 +7,10 @@
 
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/errors.hpp"
+#include "independent_coordinate.hpp"
 
 namespace capkit::musculoskeletal {
 namespace {
-
-Eigen::Index coordinate_index(const Evaluator& evaluator, const std::string& where, const std::string& coordinate) {
-  const std::vector<std::string>& names = evaluator.coordinate_names();
-  const auto it = std::find(names.begin(), names.end(), coordinate);
-  if (it != names.end()) return it - names.begin();
-  std::ostringstream s;
-  s << "is '" << coordinate << "', expected an independent coordinate of model '" << evaluator.model().name << "' (";
-  for (std::size_t i = 0; i < names.size(); ++i) s << (i ? ", " : "") << names[i];
-  s << ")";
-  checks::fail(where, "coordinate", s.str());
-}
 
 // The sweep's end: the option when given, else the range's; within the range.
 double range_end(const std::string& where, const char* name, double given, double low, double high, double fallback) {
@@ -53,7 +43,7 @@ StrengthCurve strength_curve(const Evaluator& evaluator, const std::string& coor
                              const Eigen::Ref<const Eigen::VectorXd>& q, const StrengthCurveOptions& options) {
   const std::string where = "strength_curve";
   require_muscles(evaluator.model(), "a joint's strength is the moment its muscles produce");
-  const Eigen::Index c = coordinate_index(evaluator, where, coordinate);
+  const Eigen::Index c = detail::independent_coordinate(evaluator, where, "coordinate", coordinate);
   evaluator.check_posture(where, q);
   if (options.samples < 2 || options.samples > 100000)
     checks::fail(where, "options.samples", "is " + std::to_string(options.samples) + ", expected 2 to 100000 angles");

@@ -14,6 +14,7 @@
 #include "capkit/capacity/errors.hpp"
 #include "capkit/capacity/lp/bounded_simplex.hpp"
 #include "capkit/musculoskeletal/moving_coordinates.hpp"
+#include "independent_coordinate.hpp"
 
 namespace capkit::musculoskeletal {
 namespace {
@@ -191,17 +192,6 @@ Eigen::VectorXd hand_force_gradient(const Evaluator& evaluator, const Eigen::Ref
 
 namespace {
 
-Eigen::Index coordinate_index(const Evaluator& evaluator, const std::string& name, const char* argument) {
-  const std::vector<std::string>& names = evaluator.coordinate_names();
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it != names.end()) return it - names.begin();
-  std::ostringstream s;
-  s << "names '" << name << "', expected an independent coordinate of model '" << evaluator.model().name << "' (";
-  for (std::size_t i = 0; i < names.size(); ++i) s << (i ? ", " : "") << names[i];
-  s << ")";
-  checks::fail(kWhere, argument, s.str());
-}
-
 void within_range(const std::string& coordinate, const char* argument, double value, double low, double high) {
   if (std::isfinite(value) && value >= low - 1e-12 && value <= high + 1e-12) return;
   std::ostringstream s;
@@ -227,7 +217,7 @@ StrongestPosture strongest_posture(const Evaluator& evaluator, const multibody::
   const Eigen::Index n = evaluator.dof();
   Eigen::VectorXd lo = evaluator.q_min(), hi = evaluator.q_max();
   for (const auto& [name, range] : options.bounds) {
-    const Eigen::Index i = coordinate_index(evaluator, name, "options.bounds");
+    const Eigen::Index i = detail::independent_coordinate(evaluator, kWhere, "options.bounds", name);
     within_range(name, "options.bounds", range.first, lo(i), hi(i));
     within_range(name, "options.bounds", range.second, lo(i), hi(i));
     if (range.first > range.second) {
@@ -239,7 +229,7 @@ StrongestPosture strongest_posture(const Evaluator& evaluator, const multibody::
     hi(i) = std::min(hi(i), range.second);
   }
   for (const auto& [name, value] : options.fixed) {
-    const Eigen::Index i = coordinate_index(evaluator, name, "options.fixed");
+    const Eigen::Index i = detail::independent_coordinate(evaluator, kWhere, "options.fixed", name);
     within_range(name, "options.fixed", value, lo(i), hi(i));
     lo(i) = hi(i) = value;
   }

@@ -66,7 +66,7 @@ TEST(StrongestPostureCommand, BadUsageIsNamed) {
             std::string::npos);
   EXPECT_NE(message({"--direction", "1 0 0", "--bounds", "elbow_flexion=1"}).find("--bounds takes COORD=MIN:MAX"),
             std::string::npos);
-  EXPECT_NE(message({"--direction", "1 0 0", "--fix", "knee=1"}).find("argument 'options.fixed' names 'knee'"),
+  EXPECT_NE(message({"--direction", "1 0 0", "--fix", "knee=1"}).find("argument 'options.fixed' is 'knee'"),
             std::string::npos);
   EXPECT_NE(message({"--direction", "1 0 0", "--starts", "0"}).find("--starts takes a whole number"), std::string::npos);
 }

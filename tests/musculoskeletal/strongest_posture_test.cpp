@@ -126,7 +126,7 @@ TEST(StrongestPosture, BadInputIsNamed) {
   StrongestPostureOptions o;
   o.fixed = {{"knee", 0.0}};
   expect_message<InvalidArgument>([&] { (void)strongest_posture(e, {"hand"}, Eigen::Vector3d::UnitX(), o); },
-                                  "strongest_posture: argument 'options.fixed' names 'knee', expected an independent "
+                                  "strongest_posture: argument 'options.fixed' is 'knee', expected an independent "
                                   "coordinate of model 'planar_arm' (shoulder_flexion, elbow_flexion)");
   o = {};
   o.bounds = {{"elbow_flexion", {1.0, 0.5}}};
