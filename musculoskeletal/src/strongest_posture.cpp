@@ -2,7 +2,6 @@
 #include "capkit/musculoskeletal/strongest_posture.hpp"
 
 #include <Eigen/QR>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,6 +12,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/errors.hpp"
 #include "capkit/capacity/lp/bounded_simplex.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 #include "capkit/musculoskeletal/moving_coordinates.hpp"
 #include "independent_coordinate.hpp"
 
@@ -62,10 +62,6 @@ struct Solved {
   LpResult result;
   bool regular = true;  // no idle direction: the neighbours' matrices have the same shape
 };
-
-double smallest_singular_value(const Eigen::MatrixXd& J) {
-  return J.size() ? Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff() : 0.0;
-}
 
 Solved solve(const Evaluation& e, const Eigen::Vector3d& u) {
   const MovingCoordinates m = moving_coordinates(e, Eigen::Matrix3d::Identity(), SetsOf::force_and_velocity);
@@ -120,18 +116,17 @@ std::optional<Eigen::VectorXd> multipliers(const Solved& s) {
   return Eigen::VectorXd(qr.solve(rhs));
 }
 
-// h, σ_min and, with `derivatives`, their gradients at q — one pass over the neighbours q ± step e_i
-// serves both (the search asks for f, ∇f, c and its Jacobian at the same points).
+// h and σ_min at q (`s`), and once asked for, their gradients — one pass over the neighbours
+// q ± step e_i serves both (the search asks for f, ∇f, c and its Jacobian at the same points).
 struct Sample {
   Solved s;
-  Eigen::VectorXd dh, dsigma;
+  Eigen::VectorXd dh, dsigma;  ///< empty until add_derivatives()
 };
 
-Sample sample(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& q,
-              const multibody::EndEffector& end_effector, const Eigen::Vector3d& u, const EvaluationOptions& options,
-              bool derivatives) {
-  Sample out{solve(evaluator, workspace, q, end_effector, u, options), {}, {}};
-  if (!derivatives) return out;
+// The gradients of h and σ_min at q, the point `out.s` was solved at.
+void add_derivatives(Sample& out, const Evaluator& evaluator, Workspace& workspace,
+                     const Eigen::Ref<const Eigen::VectorXd>& q, const multibody::EndEffector& end_effector,
+                     const Eigen::Vector3d& u, const EvaluationOptions& options) {
   const Solved& s = out.s;
   const Eigen::Index n = q.size();
   out.dh.resize(n);
@@ -163,7 +158,6 @@ Sample sample(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref
                    solve(evaluator, workspace, b, end_effector, u, options).h.force) / h2;
     }
   }
-  return out;
 }
 
 }  // namespace
@@ -183,10 +177,12 @@ Eigen::VectorXd hand_force_gradient(const Evaluator& evaluator, const Eigen::Ref
                                     const multibody::EndEffector& end_effector, const Eigen::Vector3d& direction,
                                     const EvaluationOptions& options) {
   const std::string where = "hand_force_gradient";
+  const Eigen::Vector3d u = unit(where, direction);
   Workspace workspace(evaluator);
-  const Sample x = sample(evaluator, workspace, q, end_effector, unit(where, direction), options, true);
+  Sample x{solve(evaluator, workspace, q, end_effector, u, options), {}, {}};
   if (!x.s.result.optimal())
     checks::fail(where, "q", std::string("is a posture where h is not finite (the LP is ") + to_string(x.s.result.status) + ")");
+  add_derivatives(x, evaluator, workspace, q, end_effector, u, options);
   return x.dh;
 }
 
@@ -247,7 +243,7 @@ StrongestPosture strongest_posture(const Evaluator& evaluator, const multibody::
   const double sign = options.weakest ? -1.0 : 1.0;
   const EvaluationOptions& eval = options.evaluation;
   Workspace workspace(evaluator);
-  // The last point asked for, with or without its derivatives.
+  // The last point asked for: solved once, its derivatives added when first asked for.
   struct Cached {
     Eigen::VectorXd q;
     bool derivatives = false;
@@ -255,12 +251,17 @@ StrongestPosture strongest_posture(const Evaluator& evaluator, const multibody::
     Sample value;
   } cache;
   const auto at = [&](const Eigen::VectorXd& x, bool derivatives) -> const Cached& {
-    if (cache.q.size() == x.size() && cache.q == x && (cache.derivatives || !derivatives)) return cache;
-    cache.q = x;
-    cache.derivatives = derivatives;
     try {
-      cache.value = sample(evaluator, workspace, x, end_effector, u, eval, derivatives);
-      cache.failed = false;
+      if (!(cache.q.size() == x.size() && cache.q == x)) {
+        cache.q = x;
+        cache.derivatives = false;
+        cache.failed = false;
+        cache.value = Sample{solve(evaluator, workspace, x, end_effector, u, eval), {}, {}};
+      }
+      if (derivatives && !cache.derivatives && !cache.failed) {
+        add_derivatives(cache.value, evaluator, workspace, x, end_effector, u, eval);
+        cache.derivatives = true;
+      }
     } catch (const SolverError&) {
       cache.failed = true;
     }
