@@ -1,10 +1,10 @@
 #include "cli/physical_warnings.hpp"
 
-#include <Eigen/SVD>
-
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+
+#include "capkit/capacity/numerical_rank.hpp"
 
 namespace capkit::cli {
 namespace {
@@ -51,13 +51,12 @@ std::string non_physical_hand_force(const Eigen::Ref<const Eigen::MatrixXd>& ver
   if (vertices.size() == 0) return "";
   Eigen::Index at = 0;
   const double largest = vertices.colwise().norm().maxCoeff(&at);
-  if (!(largest > kHumanHandForceBound)) return "";
-  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(J_t).singularValues();
+  if (!(largest > musculoskeletal::kHumanHandForceBound)) return "";
   std::ostringstream out;
   out << "not physical: it reaches " << std::setprecision(3) << largest / 1000.0
       << " kN, beyond any person's hand force (2 kN); the hand barely moves one way at this posture (the task "
          "Jacobian's smallest singular value is "
-      << (s.size() ? s.minCoeff() : 0.0)
+      << smallest_singular_value(J_t)
       << " m: the arm is near a singular posture, e.g. straight), so a force along it needs almost no joint "
          "torque (the bones, not the muscles, would bear it)";
   return out.str();

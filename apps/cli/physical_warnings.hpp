@@ -28,12 +28,8 @@ void print_physical_warnings(std::ostream& out, const std::vector<musculoskeleta
 /// M⁻¹ too.
 [[nodiscard]] std::string non_physical_metric(const musculoskeletal::PhysicalChecks& checks, const std::string& metric);
 
-/// No hand force of a person reaches this (N): isometric maxima of adults are a few hundred N
-/// (docs/models.md).
-inline constexpr double kHumanHandForceBound = 2000.0;
-
 /// Why a human force polytope (its vertices, task-space coordinates) is not a strength, or "": a
-/// vertex beyond kHumanHandForceBound, said with the task Jacobian J_t's smallest singular value —
+/// vertex beyond musculoskeletal::kHumanHandForceBound, said with the task Jacobian J_t's smallest singular value —
 /// at a coordinate singularity of the model (the hand barely moves one way per radian) a hand force
 /// along it needs almost no joint torque, and the set, right for the model, is no person's
 /// strength.

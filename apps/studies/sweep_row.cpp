@@ -1,6 +1,5 @@
 #include "studies/sweep_row.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -10,6 +9,7 @@
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/geometry/chebyshev_ball.hpp"
 #include "capkit/capacity/geometry/volume.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 #include "capkit/multibody/default_end_effector.hpp"
 #include "capkit/musculoskeletal/strongest_posture.hpp"
 #include "studies/csv.hpp"
@@ -102,10 +102,6 @@ std::string named(const std::string& set, const std::string& text) {
 }
 
 // Adds one problem to a row: the first sets the status, every one adds to the message.
-double hand_smallest_singular_value(const Eigen::MatrixXd& J) {
-  return J.size() ? Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff() : kNaN;
-}
-
 void report(SweepRow& row, PostureStatus status, const std::string& text) {
   const bool first = row.status == PostureStatus::ok || row.status == PostureStatus::clamped ||
                      row.status == PostureStatus::not_converged;
@@ -232,7 +228,7 @@ SweepRow Sweep::row(msk::Workspace& workspace, const Posture& posture) const {
     if (!r.polytope->report.converged)
       report(row, PostureStatus::not_converged, r.polytope_name + ": " + r.polytope->report.summary());
   }
-  row.smallest_singular_value = hand_smallest_singular_value(capacity->moving.J);
+  row.smallest_singular_value = smallest_singular_value(capacity->moving.J);
   for (std::size_t k = 0; k < options_.directions.size(); ++k) {
     const auto& [name, u] = options_.directions[k];
     try {
@@ -251,7 +247,7 @@ SweepRow Sweep::row(msk::Workspace& workspace, const Posture& posture) const {
   for (std::size_t k = 0; k < options_.sets.size(); ++k)
     if (options_.sets[k] == SweepSet::force) largest = std::max(largest, row.sets[k].strongest);
   for (const double f : row.force_along) largest = std::max(largest, f);
-  if (largest > kHumanHandForceBound)
+  if (largest > msk::kHumanHandForceBound)
     row.message += (row.message.empty() ? "warning: " : "; warning: ") + std::string("a hand force of ") +
                    format_number(largest) + " N, beyond any person's (2 kN): bounded by the skeleton near a singular "
                    "posture (the hand's smallest singular value is " + format_number(row.smallest_singular_value) + " m)";

@@ -63,10 +63,6 @@ struct SweepOptions {
   std::vector<std::pair<std::string, Eigen::Vector3d>> directions;
 };
 
-/// A hand force beyond this (N) is no person's: the sweep says it is borne by the skeleton near a
-/// singular posture (the same bound as capkit analyse's warning).
-inline constexpr double kHumanHandForceBound = 2000.0;
-
 /// What happened to a posture. ok and clamped rows have every metric; not_converged ones have the
 /// metrics of the inner polytope ICHM stopped at (its LP budget ran out); the others have none.
 enum class PostureStatus { ok, clamped, not_converged, out_of_range, infeasible, unbounded, solver_error, error };

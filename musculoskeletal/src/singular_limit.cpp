@@ -95,6 +95,7 @@ std::optional<SingularLimit> singular_limit(const Evaluator& evaluator, Workspac
   EvaluationOptions regular = options;
   regular.singular_limit = false;
   const double J_norm = e.J.norm(), N_norm = e.N.norm();
+  const bool inertial = v.dot(e.M * v) > 1e-10 * InertiaNullSpace(e.M).largest;  // a body turns with v
   std::optional<SingularLimit> best;
   double best_score = kMovesSomething;
   for (Eigen::Index s = 0; s < e.q.size(); ++s) {
@@ -113,8 +114,7 @@ std::optional<SingularLimit> singular_limit(const Evaluator& evaluator, Workspac
     limit.gravity = v.dot(plus.gravity - minus.gravity) / (2 * kStep);
     limit.M = (plus.M - minus.M) * v / (2 * kStep);
     limit.M_ww = v.dot((plus.M + minus.M - 2 * e.M) * v) / (2 * kStep * kStep);
-    const InertiaNullSpace space(e.M);
-    limit.inertial = v.dot(e.M * v) > 1e-10 * space.largest;
+    limit.inertial = inertial;
     best = std::move(limit);
     best_score = score;
   }

@@ -14,7 +14,6 @@
 // The model kinds are dispatched on the file extension: .yaml/.yml (capkit) and .osim (OpenSim)
 // are musculoskeletal models (musculoskeletal::load_model), .urdf robots (analyse_robot.hpp).
 #include <Eigen/Core>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <filesystem>
 #include <iomanip>
@@ -35,6 +34,7 @@
 #include "cli/commands/analyse_robot.hpp"
 #endif
 #include "capkit/capacity/checks.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
 #include "capkit/musculoskeletal/human_capacity.hpp"
 #include "capkit/musculoskeletal/model_file.hpp"
@@ -192,7 +192,7 @@ int analyse_musculoskeletal(const AnalyseArguments& a) {
   std::ostringstream lines;
   // How near the posture is to a singular one: σ_min of J_t in the coordinates that move something.
   const Eigen::MatrixXd& J_moving = capacity.moving.J.size() ? capacity.moving.J : task.J;
-  const double smallest = J_moving.size() ? Eigen::JacobiSVD<Eigen::MatrixXd>(J_moving).singularValues().minCoeff() : 0.0;
+  const double smallest = smallest_singular_value(J_moving);
   result["hand_smallest_singular_value_m"] = smallest;
   lines << "  hand's smallest singular value: " << checks::formatted(smallest)
         << " m per rad (near 0: a singular posture, where the skeleton bears the force)\n";

@@ -7,6 +7,7 @@
 ///     rank(A) = #{ i | σ_i > tol · σ_1,  σ_i > 0 }     (σ decreasing)
 
 #include <Eigen/Core>
+#include <Eigen/SVD>
 
 namespace capkit {
 
@@ -43,6 +44,13 @@ inline constexpr double ellipsoid_rank_tolerance = 1e-12;
   Eigen::Index rank = 0;
   while (rank < sigma.size() && sigma(rank) > floor && sigma(rank) > 0) ++rank;
   return rank;
+}
+
+/// The smallest singular value of A (0 for an empty A): how near A is to losing rank — for a hand
+/// Jacobian, how little the hand moves per radian along its worst direction (m), the measure of a
+/// near-singular posture in sweeps, analyse and the strongest-posture search.
+[[nodiscard]] inline double smallest_singular_value(const Eigen::Ref<const Eigen::MatrixXd>& A) {
+  return A.size() ? Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues().minCoeff() : 0.0;
 }
 
 }  // namespace capkit

@@ -45,6 +45,11 @@ inline constexpr const char* kWrappedLengthBeyondWrapSurfaces = "wrapped_length_
 inline constexpr const char* kPassiveForceAbove10F0 = "passive_force_above_10_F0";
 inline constexpr const char* kIllConditionedMassMatrix = "acceleration_scale_from_ill_conditioned_mass_matrix";
 
+/// No hand force of a person reaches this (N): isometric maxima of adults are a few hundred N
+/// (docs/models.md). Beyond it, a hand force is borne by the skeleton near a singular posture —
+/// said so by `capkit analyse` and `capkit sweep`.
+inline constexpr double kHumanHandForceBound = 2000.0;
+
 struct PhysicalCheckOptions {
   double length_tolerance = 1e-6;          ///< m, both length checks (rounding, discrete geodesics)
   double max_passive_force = 10.0;         ///< × F0, > 0
