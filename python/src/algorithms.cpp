@@ -98,8 +98,16 @@ void bind_ichm(py::module_& m) {
   py::enum_<IchmFormulation>(m, "IchmFormulation")
       .value("eliminate_z", IchmFormulation::eliminate_z)
       .value("dual_in_z", IchmFormulation::dual_in_z);
+  py::enum_<IchmStart>(m, "IchmStart")
+      .value("cold", IchmStart::cold)
+      .value("warm", IchmStart::warm)
+      .value("cold_fallback", IchmStart::cold_fallback);
   py::class_<IchmReport>(m, "IchmReport", "what ichm did and what it guarantees")
       .def_readonly("formulation", &IchmReport::formulation)
+      .def_readonly("start", &IchmReport::start)
+      .def_readonly("start_note", &IchmReport::start_note)
+      .def_readonly("vertices_from_bases", &IchmReport::vertices_from_bases)
+      .def_readonly("facets_certified_by_bounds", &IchmReport::facets_certified_by_bounds)
       .def_readonly("lp_count", &IchmReport::lp_count)
       .def_readonly("simplex_iterations", &IchmReport::simplex_iterations)
       .def_readonly("hull_computations", &IchmReport::hull_computations)
@@ -120,8 +128,20 @@ void bind_ichm(py::module_& m) {
   bind_polytope_result<IchmResult>(m, "IchmResult", "ichm's inner polytope; inputs: y and z at each vertex");
   m.def("validate", &validate, py::arg("problem"), py::arg("where") = "ichm",
         "checks a problem's shapes and values as ichm does");
-  m.def("ichm", &ichm, py::arg("problem"), py::arg("options") = IchmOptions{}, Release(),
+  py::class_<IchmWarmStart>(m, "IchmWarmStart",
+                            "what one ichm solve leaves for the next, nearby one (a motion's next frame); "
+                            "empty: the next solve is cold")
+      .def(py::init<>())
+      .def("empty", &IchmWarmStart::empty)
+      .def("clear", &IchmWarmStart::clear)
+      .def_property_readonly("vertex_count", &IchmWarmStart::vertex_count)
+      .def_property_readonly("facet_count", &IchmWarmStart::facet_count);
+  m.def("ichm", py::overload_cast<const IchmProblem&, const IchmOptions&>(&ichm), py::arg("problem"),
+        py::arg("options") = IchmOptions{}, Release(),
         "the polytope X of an IchmProblem by the iterative convex hull method");
+  m.def("ichm", py::overload_cast<const IchmProblem&, const IchmOptions&, IchmWarmStart&>(&ichm),
+        py::arg("problem"), py::arg("options"), py::arg("warm_start"), Release(),
+        "the same, warm-started from the previous solve of a nearby problem (warm_start is then this solve's)");
 }
 
 }  // namespace

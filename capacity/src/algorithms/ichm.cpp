@@ -24,6 +24,11 @@ std::string IchmReport::summary() const {
     << (formulation == IchmFormulation::dual_in_z ? " LPs (duals of the LPs in z), " : " LPs (in y), ")
     << simplex_iterations << " simplex iterations, "
     << hull_computations << " hulls";
+  if (start == IchmStart::warm)
+    s << "; warm-started: " << vertices_from_bases << " vertices from their bases and "
+      << facets_certified_by_bounds << " facets by dual bounds, without an LP";
+  else if (start == IchmStart::cold_fallback)
+    s << "; cold (the warm start did not fit: " << start_note << ")";
   return s.str();
 }
 
@@ -39,35 +44,64 @@ double limit_scale(const IchmProblem& p) {
 
 }  // namespace
 
-IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
+namespace {
+
+IchmResult solve(const IchmProblem& problem, const IchmOptions& options, IchmWarmStart* warm);
+
+// The set is linear in (limits, b, h_in, h_eq) together: far from 1, solved at unit scale (an
+// exact power of two) and scaled back, tolerances with it. (A warm start is unit-free: bases and
+// directions.)
+IchmResult solve_at_unit_scale(const IchmProblem& problem, const IchmOptions& options, IchmWarmStart* warm) {
   using namespace detail::ichm_steps;
   validate(problem, kWhere);
   check_options(options);
-  // The set is linear in (limits, b, h_in, h_eq) together: far from 1, solved at unit scale (an
-  // exact power of two) and scaled back, tolerances with it.
-  if (const double scale = detail::unit_power_of_two(limit_scale(problem)); scale != 1) {
-    IchmProblem unit = problem;
-    for (Eigen::VectorXd* v : {&unit.y_min, &unit.y_max, &unit.b, &unit.h_in, &unit.h_eq}) *v /= scale;
-    IchmOptions unit_options = options;
-    unit_options.tolerance /= scale;
-    IchmResult r = ichm(unit, unit_options);
-    r.polytope = detail::scaled(r.polytope, scale);
-    if (r.outer) r.outer = detail::scaled(*r.outer, scale);
-    r.inputs.y *= scale;
-    r.inputs.z *= scale;
-    r.report.tolerance_requested = options.tolerance;
-    r.report.tolerance_reached *= scale;
-    return r;
-  }
+  const double scale = detail::unit_power_of_two(limit_scale(problem));
+  if (scale == 1) return solve(problem, options, warm);
+  IchmProblem unit = problem;
+  for (Eigen::VectorXd* v : {&unit.y_min, &unit.y_max, &unit.b, &unit.h_in, &unit.h_eq}) *v /= scale;
+  IchmOptions unit_options = options;
+  unit_options.tolerance /= scale;
+  IchmResult r = solve(unit, unit_options, warm);
+  r.polytope = detail::scaled(r.polytope, scale);
+  if (r.outer) r.outer = detail::scaled(*r.outer, scale);
+  r.inputs.y *= scale;
+  r.inputs.z *= scale;
+  r.report.tolerance_requested = options.tolerance;
+  r.report.tolerance_reached *= scale;
+  return r;
+}
+
+IchmResult solve(const IchmProblem& problem, const IchmOptions& options, IchmWarmStart* warm) {
+  using namespace detail::ichm_steps;
   const Reduction r = reduce(problem);
   SupportSolver lp(r);
   Supports s(lp);
   IchmReport report;
   report.tolerance_requested = options.tolerance;
-  const Frame frame = affine_hull_of_x(s, r.dim, options.relative_tolerance);
+  Frame frame;
+  WarmCertificates certificates;
+  bool warm_started = false;
+  if (warm != nullptr && !warm->empty()) {
+    std::string why;
+    warm_started = WarmStartAccess::start(*warm, s, r, options.relative_tolerance, frame, certificates, report, why);
+    if (warm_started) {
+      report.start = IchmStart::warm;
+    } else {  // cold, from scratch: the warm start's LPs are not counted as saved
+      report.start = IchmStart::cold_fallback;
+      report.start_note = why;
+      report.vertices_from_bases = 0;
+      s.points.clear();
+      s.directions.clear();
+      s.values.clear();
+      s.supporting.clear();
+    }
+  }
+  if (!warm_started) frame = affine_hull_of_x(s, r.dim, options.relative_tolerance);
   const double tol = std::max(options.tolerance, frame.eps);
   report.affine_dimension = static_cast<int>(frame.Q.cols());
-  const Inner inner = refine(s, frame, tol, options.max_lps, report);
+  const bool full = frame.Q.cols() == r.dim && r.dim >= 2;
+  const Inner inner = refine(s, frame, tol, options.max_lps, report, warm_started ? &certificates : nullptr,
+                             warm != nullptr && full);
 
   IchmResult result;
   set_inner(result, s, frame, inner, problem, options.relative_tolerance);
@@ -79,7 +113,28 @@ IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
   report.converged = report.tolerance_reached <= tol;
   report.lp_budget_exhausted = inner.budget_hit;
   result.report = report;
+  if (warm != nullptr) {
+    if (full)
+      WarmStartAccess::keep(*warm, r, s, inner, frame);
+    else
+      warm->clear();  // a flat set: the next solve is cold
+  }
   return result;
+}
+
+}  // namespace
+
+IchmResult ichm(const IchmProblem& problem, const IchmOptions& options) {
+  return solve_at_unit_scale(problem, options, nullptr);
+}
+
+IchmResult ichm(const IchmProblem& problem, const IchmOptions& options, IchmWarmStart& warm_start) {
+  try {
+    return solve_at_unit_scale(problem, options, &warm_start);
+  } catch (...) {
+    warm_start.clear();
+    throw;
+  }
 }
 
 }  // namespace capkit

@@ -85,7 +85,8 @@ namespace {
 struct MeasuredFacet {
   HullVector normal;
   double offset = 0;
-  double gap = 0;  // h_X(normal) − offset
+  double gap = 0;  // h_X(normal) − offset, or an upper bound on it (a warm start's certificate)
+  int basis = -1;  // the basis of its LP optimum or of the certificate
   bool measured = false;
 };
 
@@ -94,8 +95,9 @@ struct MeasuredFacet {
 //    exceeds the tolerance, until no facet has one.
 class Refinement {
  public:
-  Refinement(Supports& s, const Frame& frame, double tol, int max_lps)
-      : s_(s), frame_(frame), tol_(tol), max_lps_(max_lps) {}
+  Refinement(Supports& s, const Frame& frame, double tol, int max_lps, const WarmCertificates* certificates,
+             IchmReport& report)
+      : s_(s), frame_(frame), tol_(tol), max_lps_(max_lps), certificates_(certificates), report_(report) {}
 
   // One round over the facets of `hull`; false when no new vertex was found (gaps() and unknown()
   // then describe the hull's facets, in the order of its facets()).
@@ -108,6 +110,12 @@ class Refinement {
     visited_.assign(facets_.size(), 0);
     fresh_.clear();
     fresh_xi_.clear();
+    certificate_.assign(facets_.size(), -1);
+    if (certificates_ && first_round_) {  // the facets that were facets before: their bases
+      const std::vector<std::vector<int>> points = hull.facet_points();
+      for (std::size_t f = 0; f < facets_.size(); ++f) certificate_[f] = certificates_->basis_for(points[f]);
+    }
+    first_round_ = false;
     for (std::size_t f = 0; f < facets_.size(); ++f) measure(f);
     if (fresh_.empty()) return false;
     // a point found twice, or swallowed, is skipped
@@ -117,6 +125,10 @@ class Refinement {
   [[nodiscard]] const std::vector<double>& gaps() const { return gaps_; }
   [[nodiscard]] const std::vector<bool>& unknown() const { return unknown_; }
   [[nodiscard]] bool budget_hit() const { return budget_hit_; }
+  // The basis that certified facet `plane` (its LP's or its certificate's), or −1.
+  [[nodiscard]] int basis_of(const FacetPlane& plane) const {
+    return plane.id < gap_of_.size() && gap_of_[plane.id].measured ? gap_of_[plane.id].basis : -1;
+  }
 
  private:
   // The gap of facet f: remembered when its plane is unchanged, unknown once the budget ran out,
@@ -136,11 +148,23 @@ class Refinement {
     }
     if (doomed_[f]) return;
     const OutputVector u = frame_.Q * facet.normal;
-    const int warm = s_.points[static_cast<std::size_t>(facet.first_vertex)].basis;
+    int warm = s_.points[static_cast<std::size_t>(facet.first_vertex)].basis;
+    int certificate = certificate_[f] >= 0 ? certificate_[f] : warm;
+    if (certificate >= 0) {
+      // weak duality: h_X(u) ≤ bound, so the facet is within the tolerance without an LP
+      const double bound_gap = s_.lp.bound_from_basis(certificate, u) - u.dot(frame_.origin) - facet.offset;
+      if (bound_gap <= tol_) {
+        gaps_[f] = bound_gap;
+        gap_of_[facet.id] = MeasuredFacet{facet.normal, facet.offset, bound_gap, certificate, true};
+        ++report_.facets_certified_by_bounds;
+        return;
+      }
+      warm = certificate;  // the LP starts from the basis that was optimal along this facet before
+    }
     const Optimum& o = s_.solve(u, warm);
     const double gap = o.value - u.dot(frame_.origin) - facet.offset;
     gaps_[f] = gap;
-    gap_of_[facet.id] = MeasuredFacet{facet.normal, facet.offset, gap, true};
+    gap_of_[facet.id] = MeasuredFacet{facet.normal, facet.offset, gap, o.basis, true};
     if (gap > tol_) {
       fresh_.push_back(static_cast<int>(s_.points.size()) - 1);
       fresh_xi_.push_back(frame_.Q.transpose() * (o.x - frame_.origin));
@@ -178,6 +202,10 @@ class Refinement {
   const Frame& frame_;
   double tol_;
   int max_lps_;
+  const WarmCertificates* certificates_;
+  IchmReport& report_;
+  bool first_round_ = true;
+  std::vector<int> certificate_;  // by facet of this round: a warm start's basis for it, or −1
   bool budget_hit_ = false;
   std::vector<MeasuredFacet> gap_of_;  // measured facet gaps by Qhull facet id (ids are small)
   std::vector<FacetPlane> facets_;
@@ -202,7 +230,7 @@ double bound_unmeasured(const Supports& s, const Frame& frame, const std::vector
     const Eigen::VectorXd nr = frame.Q.transpose() * s.directions[i];
     const double norm = nr.norm();
     const auto row = static_cast<Eigen::Index>(i);
-    if (norm <= 1e-12) {  // a direction across the affine hull: no constraint inside it
+    if (norm <= 1e-12 || !s.supporting[i]) {  // across the affine hull, or a point only: no constraint
       Hr.row(row).setZero();
       dr(row) = 1;
       continue;
@@ -223,7 +251,8 @@ double bound_unmeasured(const Supports& s, const Frame& frame, const std::vector
 }  // namespace
 
 // The refinement from the optima found so far (a segment's two ends are exact; a point is itself).
-Inner refine(Supports& s, const Frame& frame, double tol, int max_lps, IchmReport& report) {
+Inner refine(Supports& s, const Frame& frame, double tol, int max_lps, IchmReport& report,
+             const WarmCertificates* certificates, bool keep_facet_points) {
   const Eigen::Index kdim = frame.Q.cols();
   Inner inner;
   if (kdim == 1) {
@@ -244,13 +273,24 @@ Inner refine(Supports& s, const Frame& frame, double tol, int max_lps, IchmRepor
     Xi.col(static_cast<Eigen::Index>(j)) = frame.Q.transpose() * (s.points[j].x - frame.origin);
     ids[j] = static_cast<int>(j);
   }
-  IncrementalHull hull(Xi, ids, frame.eps, frame.diagonal > 0 ? frame.diagonal : 1.0);
+  const double scale = frame.diagonal > 0 ? frame.diagonal : 1.0;
+  IncrementalHull hull = certificates != nullptr && !certificates->triangles.empty()
+                             ? IncrementalHull(Xi, ids, certificates->triangles, certificates->moved, frame.eps, scale)
+                             : IncrementalHull(Xi, ids, frame.eps, scale);
   ++report.hull_computations;
-  Refinement refinement(s, frame, tol, max_lps);
+  Refinement refinement(s, frame, tol, max_lps, certificates, report);
   do ++report.rounds;
   while (refinement.round(hull));
   inner.vertices = hull.vertices();
   inner.facets = hull.facets();
+  inner.facet_basis.reserve(inner.facets.size());
+  for (const HullFacet& f : inner.facets) inner.facet_basis.push_back(refinement.basis_of(f.plane));
+  if (keep_facet_points && kdim == 3) {  // the rings are the facets' vertices
+    inner.facet_points.reserve(inner.facets.size());
+    for (const HullFacet& f : inner.facets) inner.facet_points.push_back(f.ring);
+  } else if (keep_facet_points) {
+    inner.facet_points = hull.facet_points();
+  }
   inner.budget_hit = refinement.budget_hit();
   for (double g : refinement.gaps()) inner.reached = std::max(inner.reached, g);
   const std::vector<bool>& unknown = refinement.unknown();
@@ -331,11 +371,14 @@ void set_inner(IchmResult& result, const Supports& s, const Frame& frame, const 
 
 // The outer polytope {x | uᵢᵀx ≤ h_X(uᵢ)} of the directions solved.
 Polytope outer_polytope(const Supports& s, Eigen::Index dim, double relative_tolerance) {
-  Eigen::MatrixXd Ho(static_cast<Eigen::Index>(s.directions.size()), dim);
-  Eigen::VectorXd dout(Ho.rows());
+  const auto count = static_cast<Eigen::Index>(std::count(s.supporting.begin(), s.supporting.end(), true));
+  Eigen::MatrixXd Ho(count, dim);
+  Eigen::VectorXd dout(count);
+  Eigen::Index row = 0;
   for (std::size_t i = 0; i < s.directions.size(); ++i) {
-    Ho.row(static_cast<Eigen::Index>(i)) = s.directions[i].transpose();
-    dout(static_cast<Eigen::Index>(i)) = s.values[i];
+    if (!s.supporting[i]) continue;  // a warm start's point, not a support value
+    Ho.row(row) = s.directions[i].transpose();
+    dout(row++) = s.values[i];
   }
   return Polytope::from_halfspaces(Ho, dout, HullOptions{relative_tolerance});
 }

@@ -8,13 +8,17 @@
 
 #include <Eigen/Core>
 #include <Eigen/LU>
+#include <array>
+#include <cstdint>
 #include <memory>
+#include <utility>
 #include <string>
 #include <vector>
 
 #include "capkit/capacity/algorithms/ichm.hpp"
 #include "capkit/capacity/lp/bounded_simplex.hpp"
 #include "capkit/capacity/lp/linear_program.hpp"
+#include "algorithms/triangle_hull.hpp"
 #include "geometry/qhull.hpp"
 
 namespace capkit::detail::ichm_steps {
@@ -75,6 +79,27 @@ class SupportSolver {
   // The LP in direction u (dim), warm-started from the basis of optimum `warm` when warm >= 0.
   Optimum maximize(const OutputVector& u, int warm);
 
+  // The warm start's two uses of a basis kept from an earlier solve (ichm_basis_certificates.cpp),
+  // each one m × m solve and no simplex:
+  //  point_from_basis: the basic solution of this problem's constraints at basis `basis` — in the
+  //    y-form the LP's own (y), in the z-form its dual's (z, the row multipliers) — into `o` when
+  //    it is feasible (a point of X, its value left to the caller); false otherwise.
+  //  bound_from_basis: an upper bound on h_X(u) by weak duality (see ichm.hpp), +∞ when the basis
+  //    gives none.
+  bool point_from_basis(int basis, Optimum& o);
+  double bound_from_basis(int basis, const OutputVector& u);
+
+  // Stores a basis given as (columns + rows) statuses (a warm start's), returns its index.
+  int adopt(const VariableStatus* statuses);
+  // The statuses of kept basis `basis` (basis_size() of them).
+  [[nodiscard]] const VariableStatus* statuses(int basis) const;
+  // columns + rows of the LP (0 over a box, where there is no LP and no basis).
+  [[nodiscard]] Eigen::Index lp_columns() const;
+  [[nodiscard]] Eigen::Index lp_rows() const;
+  [[nodiscard]] std::size_t basis_size() const {
+    return static_cast<std::size_t>(lp_columns() + lp_rows());
+  }
+
   // z at an optimum, into `z` (in the y-form computed here, for the few optima that become
   // vertices).
   void z_of(const Optimum& o, const Eigen::VectorXd& y, Eigen::Ref<Eigen::VectorXd> z) const;
@@ -108,6 +133,10 @@ class SupportSolver {
   LpBasis warm_;
   Eigen::MatrixXd system_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  // point_from_basis() / bound_from_basis() workspace
+  std::vector<Eigen::Index> basic_columns_, fixed_rows_, basic_rows_;
+  Eigen::VectorXd values_, rhs_, multipliers_;
+  Eigen::MatrixXd work_;
 };
 
 
@@ -124,7 +153,24 @@ struct Supports {
     points.push_back(lp.maximize(u, warm));
     directions.push_back(u);
     values.push_back(points.back().value);
+    supporting.push_back(true);
     return points.back();
+  }
+  // The optimum in direction u into entry `index` (a placeholder of add_point), in place.
+  void solve_into(std::size_t index, const OutputVector& u, int warm) {
+    points[index] = lp.maximize(u, warm);
+    directions[index] = u;
+    values[index] = points[index].value;
+    supporting[index] = true;
+  }
+  // A point of X that is not an optimum (a warm start's vertex, re-solved from its basis), with the
+  // direction it was once the optimum of: no supporting half-space.
+  void add_point(Optimum o, const OutputVector& u) {
+    o.value = u.dot(o.x);
+    points.push_back(std::move(o));
+    directions.push_back(u);
+    values.push_back(points.back().value);
+    supporting.push_back(false);
   }
   [[nodiscard]] int last_basis() const { return points.back().basis; }
 
@@ -132,6 +178,7 @@ struct Supports {
   std::vector<Optimum> points;
   std::vector<OutputVector> directions;
   std::vector<double> values;
+  std::vector<bool> supporting;  // values[i] = h_X(directions[i]) (an LP optimum), else a point only
 };
 // ------------------------------------------------------------------------------------------------
 // The inner hull, kept alive across rounds: new vertices are added to it one by one, so it is
@@ -161,6 +208,14 @@ class IncrementalHull {
   // the units; offsets are returned in the units of the points.
   IncrementalHull(const Eigen::MatrixXd& points, const std::vector<int>& ids, double merge_distance,
                   double scale);
+  // 3-D, from a warm start's triangles (outward, as column numbers of `points`): kept as a
+  // TriangleHull while every edge stays convex, else (and whenever that hull cannot settle an
+  // addition) built by Qhull as above. Its facets are triangles (coplanar ones not merged).
+  // The columns `moved` are vertices re-solved by LP (they may have moved onto others).
+  IncrementalHull(const Eigen::MatrixXd& points, const std::vector<int>& ids,
+                  const std::vector<std::array<int, 3>>& triangles, const std::vector<int>& moved,
+                  double merge_distance, double scale);
+  [[nodiscard]] bool triangles() const { return !qhull_; }
 
   // Adds point ξ with index `id`; false if it lies inside the current hull.
   bool add(const HullVector& xi, int id);
@@ -177,13 +232,20 @@ class IncrementalHull {
 
   [[nodiscard]] std::vector<int> vertices() const;
 
+  // The point indices of each current facet's vertices, facets in the order of planes().
+  [[nodiscard]] std::vector<std::vector<int>> facet_points() const;
+
  private:
   static std::string merge_option(double merge_distance);
   FacetPlane plane_of(const detail::Qhull::Facet& facet) const;
+  FacetPlane plane_of(const detail::TriangleHull::Triangle& t) const;
+  void build_qhull(const Eigen::MatrixXd& scaled_points);
 
   int k_;
   double scale_;
-  detail::Qhull qhull_;
+  double merge_distance_;
+  std::unique_ptr<detail::Qhull> qhull_;  // null while the triangle hull holds
+  detail::TriangleHull mesh_;
   std::vector<int> ids_;  // the point index of each of Qhull's point numbers
   std::vector<detail::Qhull::Facet> facets_;
 };
@@ -207,16 +269,38 @@ struct Frame {
 struct Inner {
   std::vector<int> vertices;
   std::vector<HullFacet> facets;
+  std::vector<int> facet_basis;                // per facet: the basis that certified it, or −1
+  std::vector<std::vector<int>> facet_points;  // per facet its vertices (when asked for)
   double reached = 0;
   bool budget_hit = false;
 };
+
+// What a warm start brings to the refinement (ichm_warm_start.cpp): the previous solve's identity
+// of each point (−1: new) and, for a facet of the first hull whose vertices were a facet's before,
+// the basis that certified that facet.
+struct WarmCertificates {
+  std::vector<int> identity;  // by point index
+  const std::vector<std::pair<std::uint64_t, int>>* keys = nullptr;  // the previous facets'
+  std::vector<int> facet_basis;  // previous facet → its basis, adopted by the SupportSolver
+  std::vector<std::array<int, 3>> triangles;  // 3-D: the previous hull's triangles, as point indices
+  std::vector<int> moved;  // the points re-solved by LP (they may have moved onto others)
+  // The basis certifying the facet with these vertices (point indices) before, or −1.
+  [[nodiscard]] int basis_for(const std::vector<int>& vertex_points) const;
+  mutable std::vector<int> scratch;  // basis_for()'s workspace
+};
+
+// The key of a facet from the identities of its vertices (any order).
+std::uint64_t facet_key(std::vector<int>& identities);
 
 // 1. The bounding box, then the affine hull of X (see ichm_refinement.cpp).
 Frame affine_hull_of_x(Supports& s, Eigen::Index dim, double relative_tolerance);
 
 // 2. The refinement from the optima found so far (a segment's two ends are exact; a point is
 //    itself).
-Inner refine(Supports& s, const Frame& frame, double tol, int max_lps, IchmReport& report);
+//    With `certificates` (a warm start), the first hull's facets are certified by their bases where
+//    they can be; with keep_facet_points, Inner::facet_points is filled.
+Inner refine(Supports& s, const Frame& frame, double tol, int max_lps, IchmReport& report,
+             const WarmCertificates* certificates = nullptr, bool keep_facet_points = false);
 
 // 3. The result: the inner polytope with the y and z of its vertices.
 void set_inner(IchmResult& result, const Supports& s, const Frame& frame, const Inner& inner,
@@ -224,5 +308,20 @@ void set_inner(IchmResult& result, const Supports& s, const Frame& frame, const 
 
 // The outer polytope {x | uᵢᵀx ≤ h_X(uᵢ)} of the directions solved.
 Polytope outer_polytope(const Supports& s, Eigen::Index dim, double relative_tolerance);
+
+// ------------------------------------------------------------------------------------------------
+// The warm start (ichm_warm_start.cpp).
+// ------------------------------------------------------------------------------------------------
+
+struct WarmStartAccess {
+  // The points of the previous solve re-solved for this problem (into s), the frame they span and
+  // the certificates of the previous facets; false, with the reason in `why`, when the warm start
+  // does not fit (a cold solve follows).
+  static bool start(const IchmWarmStart& warm, Supports& s, const Reduction& r, double relative_tolerance,
+                    Frame& frame, WarmCertificates& certificates, IchmReport& report, std::string& why);
+  // This solve's vertices and facets (a full-dimensional inner polytope), for the next.
+  static void keep(IchmWarmStart& warm, const Reduction& r, const Supports& s, const Inner& inner,
+                   const Frame& frame);
+};
 
 }  // namespace capkit::detail::ichm_steps

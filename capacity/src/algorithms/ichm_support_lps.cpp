@@ -21,6 +21,9 @@ inline auto box_corner(const Eigen::VectorXd& cost, const Eigen::VectorXd& y_min
 
 SupportSolver::SupportSolver(const Reduction& r) : r_(r) {
   bases_.reserve(4096);
+  basic_columns_.reserve(64);
+  fixed_rows_.reserve(64);
+  basic_rows_.reserve(64);
   if (r.z_form) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(r.D.rows());
     solver_ = std::make_unique<LpEngine>(LinearProgram(r.D, zero, zero, r.dual_lower, r.dual_upper));
@@ -74,6 +77,18 @@ int SupportSolver::keep(const LpBasis& basis) {
   bases_.insert(bases_.end(), basis.rows.begin(), basis.rows.end());
   return stored_++;
 }
+
+int SupportSolver::adopt(const VariableStatus* statuses) {
+  bases_.insert(bases_.end(), statuses, statuses + static_cast<std::ptrdiff_t>(basis_size()));
+  return stored_++;
+}
+
+const VariableStatus* SupportSolver::statuses(int basis) const {
+  return bases_.data() + static_cast<std::ptrdiff_t>(basis) * static_cast<std::ptrdiff_t>(basis_size());
+}
+
+Eigen::Index SupportSolver::lp_columns() const { return solver_ ? solver_->program().num_variables() : 0; }
+Eigen::Index SupportSolver::lp_rows() const { return solver_ ? solver_->program().num_rows() : 0; }
 
 Optimum SupportSolver::maximize_y(const OutputVector& u, int warm) {
   Optimum o;

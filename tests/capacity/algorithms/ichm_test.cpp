@@ -66,11 +66,14 @@ TEST(Ichm, ReportIsTruthfulAndIpoptAgrees) {
   const IchmResult r = ichm(p, options);
   ASSERT_TRUE(r.report.converged) << r.report.summary();
   EXPECT_FALSE(r.report.lp_budget_exhausted);
-  // The reached tolerance recomputed by CLP on the un-reduced LP, facet by facet.
+  // The reached tolerance recomputed by CLP on the un-reduced LP, facet by facet: the report's is an
+  // upper bound on it (a facet's gap is its LP's, or a dual bound above it), and within the
+  // tolerance.
   const double gap = independent_max_facet_gap(p, r.polytope);
   const double eps = 1e-8 * extent_of(r.polytope);
-  EXPECT_NEAR(gap, r.report.tolerance_reached, eps);
-  EXPECT_LE(gap, options.tolerance + eps);
+  EXPECT_LE(gap, r.report.tolerance_reached + eps);
+  EXPECT_LE(r.report.tolerance_reached, options.tolerance + eps);
+  EXPECT_GT(r.report.tolerance_reached, 0.5 * gap);  // and no loose bound: within 2× of the true gap
   // Ipopt: inner ⊆ true (no outer violation), facet gaps within the tolerance, and in 200 random
   // directions the gap stays within a small multiple of the tolerance (the facet criterion bounds
   // it by tolerance × Σλ of the normal-cone weights, at most ≈ √3 at the vertices seen here).
@@ -161,8 +164,8 @@ TEST(Ichm, SixDimensionalWrench) {
   EXPECT_TRUE(r.report.converged);
   EXPECT_LT(max_constraint_violation(p, r), 1e-9);
   const double gap = independent_max_facet_gap(p, r.polytope);
-  EXPECT_LE(gap, tol + 1e-8 * extent_of(r.polytope));
-  EXPECT_NEAR(gap, r.report.tolerance_reached, 1e-8 * extent_of(r.polytope));
+  EXPECT_LE(gap, r.report.tolerance_reached + 1e-8 * extent_of(r.polytope));
+  EXPECT_LE(r.report.tolerance_reached, tol + 1e-8 * extent_of(r.polytope));
   // Exact (tolerance 0) equals the brute-force vertex set.
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(p.A, Eigen::ComputeFullU);
   const Eigen::MatrixXd U2 = svd.matrixU().rightCols(1);

@@ -33,20 +33,48 @@
 /// optimal basis of one of the facet's vertices (in the dual form that basis stays dual feasible:
 /// the dual simplex repairs its primal feasibility for the new right-hand side).
 ///
-/// Guarantees (see IchmReport): every returned vertex is a point of X (an LP optimum, with its y
-/// and z); the inner polytope is ⊆ X; the outer polytope (the supporting half-spaces found) is
+/// Warm start (the overload with an IchmWarmStart; capacity along a motion): the previous solve of
+/// a nearby problem — the same shapes, e.g. the last frame of a motion — leaves its vertices' LP
+/// bases and directions and, for each facet, the basis that certified it. The next solve
+///  1. re-solves each vertex from its basis alone (the basic solution of the new constraints: an
+///     m × m system, no simplex) and keeps it when it is feasible — a point of the new X — or
+///     else solves the LP along the vertex's direction from that basis;
+///  2. builds the hull of those points at once and, for each facet whose vertices are those of a
+///     facet before, bounds the true support along its normal by weak duality from that facet's
+///     certifying basis (y-form: the Lagrangian bound h_X(u) ≤ uᵀc₀ + Σᵢ max(πᵢlᵢ, πᵢuᵢ) +
+///     Σⱼ max(dⱼy_minⱼ, dⱼy_maxⱼ) with the basis's multipliers π and reduced costs d, valid for any
+///     π; z-form: the dual objective at the basis's dual solution when it is feasible). A facet
+///     whose bound is within the tolerance is certified without an LP; any other is measured by
+///     its LP, and the refinement goes on as in a cold solve.
+/// The certificate is the cold solve's: every facet's h_X(n) − d is at most its bound or LP value,
+/// ≤ the tolerance. It falls back to a cold solve (IchmStart::cold_fallback, with the reason) when
+/// the warm start does not fit (another shape or formulation, a set that was not full-dimensional,
+/// points that no longer span one — a change of rank) or when more than half of the vertices
+/// changed their bases (a jump).
+///
+/// Guarantees (see IchmReport): every returned vertex is a point of X (an LP optimum or, warm, a
+/// basic feasible solution of the constraints, with its y and z); the inner polytope is ⊆ X; the outer polytope (the supporting half-spaces found) is
 /// ⊇ X; for every facet of the inner polytope, h_X(n) − d ≤ report.tolerance_reached, which is
 /// ≤ options.tolerance unless the LP budget ran out (report.converged says which).
 ///
 /// Units: those of x (the tolerance is an absolute distance in the units of x).
 
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "capkit/capacity/lp/linear_program.hpp"
 #include "capkit/capacity/polytope_result.hpp"
 
 namespace capkit {
+
+namespace detail::ichm_steps {
+struct WarmStartAccess;
+}
 
 /// The general form of the set (see the file comment). Empty P, b, G_in/h_in, G_eq/h_eq mean
 /// "absent" (P = identity, b = 0, no rows).
@@ -84,9 +112,22 @@ enum class IchmFormulation {
   dual_in_z,    ///< the dual of the LP in z (y determined by z), one equality row per entry of z
 };
 
+/// How a solve started (see the warm start in the file comment).
+enum class IchmStart {
+  cold,           ///< no warm start given (or an empty one)
+  warm,           ///< from the previous solve's bases
+  cold_fallback,  ///< a warm start was given but did not fit: IchmReport::start_note says why
+};
+
 /// What ICHM did, and what it guarantees.
 struct IchmReport {
   IchmFormulation formulation = IchmFormulation::eliminate_z;  ///< how the LPs were posed
+  IchmStart start = IchmStart::cold;                           ///< cold, warm or fallen back
+  std::string start_note;  ///< why a warm start fell back to a cold solve (empty otherwise)
+  /// Warm: vertices re-solved from their previous bases without an LP, and facets certified by a
+  /// dual bound without an LP — the LPs the warm start saved (0 when cold).
+  int vertices_from_bases = 0;
+  int facets_certified_by_bounds = 0;
   int lp_count = 0;                 ///< LPs solved
   long simplex_iterations = 0;      ///< simplex pivots over all LPs
   int hull_computations = 0;        ///< Qhull runs
@@ -112,6 +153,30 @@ struct IchmInputs {
 /// polytope ⊇ X when options.compute_outer.
 using IchmResult = PolytopeResult<IchmInputs, IchmReport>;
 
+/// What a solve leaves for the next solve of a nearby problem (see the file comment): filled by
+/// ichm(problem, options, warm_start), read by the next such call. Default: empty (a cold solve).
+/// Holds no pointer into the problem: a copy may seed another sequence (one per thread).
+class IchmWarmStart {
+ public:
+  /// True before the first solve, after clear(), and after a solve that failed.
+  [[nodiscard]] bool empty() const { return vertex_directions_.cols() == 0; }
+  /// The vertices and facets of the last solve.
+  [[nodiscard]] Eigen::Index vertex_count() const { return vertex_directions_.cols(); }
+  [[nodiscard]] std::size_t facet_count() const { return facet_keys_.size(); }
+  /// Forgets the last solve: the next one is cold.
+  void clear();
+
+ private:
+  friend struct detail::ichm_steps::WarmStartAccess;
+  bool z_form_ = false;
+  Eigen::Index dim_ = 0, lp_columns_ = 0, lp_rows_ = 0;      // the LP's shape
+  Eigen::MatrixXd vertex_directions_;                         // dim × V: each vertex's LP direction
+  std::vector<VariableStatus> vertex_bases_;                  // V × (columns + rows) statuses
+  std::vector<std::pair<std::uint64_t, int>> facet_keys_;     // (vertex-set key, facet), sorted
+  std::vector<VariableStatus> facet_bases_;                   // per facet its certifying basis
+  std::vector<std::array<int, 3>> triangles_;                 // 3-D: the hull's triangles (vertices)
+};
+
 /// Checks a problem's shapes and values (as ichm() does), naming `where` in the message.
 /// @throws InvalidArgument "<where>: argument '<name>' ..." on wrong sizes, NaN/Inf, y_min > y_max,
 ///         or an output dimension outside 1…6.
@@ -123,5 +188,12 @@ void validate(const IchmProblem& problem, const std::string& where);
 ///         EmptySet when the constraints admit no y; UnboundedSet when P has components in the null
 ///         space of A (x is not determined by y); SolverError when an LP or Qhull fails.
 [[nodiscard]] IchmResult ichm(const IchmProblem& problem, const IchmOptions& options = {});
+
+/// The same set, warm-started from `warm_start` (the previous solve of a problem with the same
+/// shapes; empty: cold), which is then replaced by this solve's (emptied when it throws). The
+/// result depends only on (problem, options, warm_start).
+/// @throws what ichm(problem, options) throws.
+[[nodiscard]] IchmResult ichm(const IchmProblem& problem, const IchmOptions& options,
+                              IchmWarmStart& warm_start);
 
 }  // namespace capkit

@@ -1,0 +1,197 @@
+// A basis kept from an earlier, nearby ICHM solve, evaluated on this problem without a simplex
+// (ichm_steps.hpp, the warm start of ichm.hpp): its basic solution — a point of X when feasible —
+// and the weak-duality bound on h_X(u) it gives.
+//
+// y-form, the LP max cᵀy over {y | lᵣ ≤ R y ≤ uᵣ, y_min ≤ y ≤ y_max} (c = Cᵀu, x = C y + c₀): a
+// basis fixes every nonbasic y at its bound and every nonbasic row at its bound; the basic ys solve
+// R[fixed rows, basic columns] y_B = bound − R[fixed rows, nonbasic] y_N. Its multipliers π on the
+// fixed rows solve R[fixed, basic]ᵀ π = c_B (0 on the basic rows); with d = c − Rᵀπ,
+//   h_X(u) ≤ uᵀc₀ + Σᵢ max(πᵢlᵣᵢ, πᵢuᵣᵢ) + Σⱼ max(dⱼ y_minⱼ, dⱼ y_maxⱼ)
+// for every π (the Lagrangian relaxation of the rows), with equality at an optimal basis.
+// z-form, the LP min costᵀλ over {λ | D λ = w, λ_lower ≤ λ} (w = Pᵀu, X = {P z | Dⱼᵀz ≤ costⱼ, =
+// for a free λⱼ}): the basic λ solve D[fixed rows, basic] λ_B = w_fixed (nonbasic λ are 0); when
+// λ is feasible, costᵀλ ≥ h_X(u) (weak duality). Its dual solution z (Dⱼᵀz = costⱼ for basic λⱼ,
+// zᵢ = 0 for a basic row) is a point of X when it satisfies every row.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "algorithms/ichm_steps.hpp"
+
+namespace capkit::detail::ichm_steps {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Feasibility slack of a basic solution, relative to the size of the bound it is checked against
+// (the problem is at unit scale, ichm.cpp): that of the LP solver's own optima.
+constexpr double kFeasibility = 1e-9;
+
+inline double slack(double bound) { return kFeasibility * (1.0 + std::abs(bound)); }
+
+// Solves the k × k system E x = rhs (or Eᵀ x = rhs) by Gaussian elimination with partial pivoting
+// on a copy in `work`: false when a pivot falls below 1e-12 of the largest entry (the basis is
+// singular for this problem). k is the LP's row count (a few): no allocation once sized.
+bool solve_square(const Eigen::MatrixXd& E, Eigen::MatrixXd& work, const Eigen::VectorXd& rhs,
+                  Eigen::VectorXd& out, bool transposed) {
+  const Eigen::Index k = E.rows();
+  out = rhs;
+  if (k == 0) return true;
+  if (transposed)
+    work = E.transpose();
+  else
+    work = E;
+  const double largest = work.cwiseAbs().maxCoeff();
+  for (Eigen::Index c = 0; c < k; ++c) {
+    Eigen::Index p = c;
+    for (Eigen::Index r = c + 1; r < k; ++r)
+      if (std::abs(work(r, c)) > std::abs(work(p, c))) p = r;
+    if (!(std::abs(work(p, c)) > 1e-12 * largest)) return false;
+    if (p != c) {
+      work.row(p).swap(work.row(c));
+      std::swap(out(p), out(c));
+    }
+    for (Eigen::Index r = c + 1; r < k; ++r) {
+      const double f = work(r, c) / work(c, c);
+      if (f == 0) continue;
+      for (Eigen::Index j = c + 1; j < k; ++j) work(r, j) -= f * work(c, j);
+      out(r) -= f * out(c);
+    }
+  }
+  for (Eigen::Index c = k - 1; c >= 0; --c) {
+    double v = out(c);
+    for (Eigen::Index j = c + 1; j < k; ++j) v -= work(c, j) * out(j);
+    out(c) = v / work(c, c);
+  }
+  return out.allFinite();
+}
+
+}  // namespace
+
+bool SupportSolver::point_from_basis(int basis, Optimum& o) {
+  const VariableStatus* st = statuses(basis);
+  const Eigen::Index n = lp_columns(), m = lp_rows();
+  basic_columns_.clear();
+  fixed_rows_.clear();
+  basic_rows_.clear();
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (st[j] == VariableStatus::basic) basic_columns_.push_back(j);
+  for (Eigen::Index i = 0; i < m; ++i)
+    (st[n + i] == VariableStatus::basic ? basic_rows_ : fixed_rows_).push_back(i);
+  if (r_.z_form) {
+    // z: Dⱼᵀz = costⱼ for the basic λⱼ, zᵢ = 0 for the basic rows
+    if (basic_columns_.size() + basic_rows_.size() != static_cast<std::size_t>(m)) return false;
+    system_.setZero(m, m);
+    rhs_.setZero(m);
+    Eigen::Index row = 0;
+    for (Eigen::Index j : basic_columns_) {
+      system_.row(row) = r_.D.col(j).transpose();
+      rhs_(row++) = r_.dual_cost(j);
+    }
+    for (Eigen::Index i : basic_rows_) system_(row++, i) = 1;
+    if (!solve_square(system_, work_, rhs_, values_, false)) return false;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double excess = r_.D.col(j).dot(values_) - r_.dual_cost(j);
+      const double allowed = slack(r_.dual_cost(j));
+      if (excess > allowed || (r_.dual_lower(j) == -kInfinity && excess < -allowed)) return false;
+    }
+    o.z = values_;
+    o.y = r_.Yz * o.z + r_.y0;
+    o.x = r_.P * o.z;
+    o.basis = basis;
+    return true;
+  }
+  // y: the nonbasic at their bounds, the basic from the fixed rows
+  if (basic_columns_.size() != fixed_rows_.size()) return false;
+  Eigen::VectorXd& y = o.y;
+  y.resize(n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    y(j) = st[j] == VariableStatus::at_upper ? r_.y_max(j) : st[j] == VariableStatus::at_lower ? r_.y_min(j) : 0.0;
+  const auto k = static_cast<Eigen::Index>(fixed_rows_.size());
+  system_.resize(k, k);
+  rhs_.resize(k);
+  for (Eigen::Index a = 0; a < k; ++a) {
+    const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
+    double rhs = st[n + i] == VariableStatus::at_upper ? r_.row_upper(i) : r_.row_lower(i);
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (st[j] != VariableStatus::basic) rhs -= r_.rows(i, j) * y(j);
+    rhs_(a) = rhs;
+    for (Eigen::Index b = 0; b < k; ++b) system_(a, b) = r_.rows(i, basic_columns_[static_cast<std::size_t>(b)]);
+  }
+  if (!solve_square(system_, work_, rhs_, values_, false)) return false;
+  for (Eigen::Index b = 0; b < k; ++b) {
+    const Eigen::Index j = basic_columns_[static_cast<std::size_t>(b)];
+    const double v = values_(b);
+    if (v < r_.y_min(j) - slack(r_.y_min(j)) || v > r_.y_max(j) + slack(r_.y_max(j))) return false;
+    y(j) = std::clamp(v, r_.y_min(j), r_.y_max(j));
+  }
+  for (Eigen::Index i : basic_rows_) {
+    const double v = r_.rows.row(i).dot(y);
+    if (v < r_.row_lower(i) - slack(r_.row_lower(i)) || v > r_.row_upper(i) + slack(r_.row_upper(i))) return false;
+  }
+  o.x.noalias() = r_.C.lazyProduct(y);
+  o.x += r_.c0;
+  o.basis = basis;
+  return true;
+}
+
+double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
+  const VariableStatus* st = statuses(basis);
+  const Eigen::Index n = lp_columns(), m = lp_rows();
+  basic_columns_.clear();
+  fixed_rows_.clear();
+  basic_rows_.clear();
+  for (Eigen::Index j = 0; j < n; ++j)
+    if (st[j] == VariableStatus::basic) basic_columns_.push_back(j);
+  for (Eigen::Index i = 0; i < m; ++i)
+    (st[n + i] == VariableStatus::basic ? basic_rows_ : fixed_rows_).push_back(i);
+  if (basic_columns_.size() != fixed_rows_.size()) return kInfinity;
+  const auto k = static_cast<Eigen::Index>(fixed_rows_.size());
+  system_.resize(k, k);
+  for (Eigen::Index a = 0; a < k; ++a)
+    for (Eigen::Index b = 0; b < k; ++b) {
+      const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
+      const Eigen::Index j = basic_columns_[static_cast<std::size_t>(b)];
+      system_(a, b) = r_.z_form ? r_.D(i, j) : r_.rows(i, j);
+    }
+  if (r_.z_form) {
+    // λ_B from the fixed rows of D λ = w; feasible λ gives costᵀλ ≥ h_X(u)
+    const OutputVector w = r_.P.transpose() * u;
+    rhs_.resize(k);
+    for (Eigen::Index a = 0; a < k; ++a) rhs_(a) = w(fixed_rows_[static_cast<std::size_t>(a)]);
+    if (!solve_square(system_, work_, rhs_, values_, false)) return kInfinity;
+    double bound = 0;
+    for (Eigen::Index b = 0; b < k; ++b) {
+      const Eigen::Index j = basic_columns_[static_cast<std::size_t>(b)];
+      if (r_.dual_lower(j) == 0 && values_(b) < 0) {
+        if (values_(b) < -slack(0)) return kInfinity;
+        continue;  // 0 within the slack
+      }
+      bound += r_.dual_cost(j) * values_(b);
+    }
+    for (Eigen::Index i : basic_rows_) {  // a basic row must hold at w too
+      double v = 0;
+      for (Eigen::Index b = 0; b < k; ++b) v += r_.D(i, basic_columns_[static_cast<std::size_t>(b)]) * values_(b);
+      if (std::abs(v - w(i)) > slack(w(i))) return kInfinity;
+    }
+    return bound;
+  }
+  // y-form: π from the basic columns, then the Lagrangian bound (valid for any π)
+  Eigen::VectorXd& c = cost_;
+  c.noalias() = r_.C.transpose().lazyProduct(u);
+  rhs_.resize(k);
+  for (Eigen::Index b = 0; b < k; ++b) rhs_(b) = c(basic_columns_[static_cast<std::size_t>(b)]);
+  if (!solve_square(system_, work_, rhs_, multipliers_, true)) multipliers_.setZero(k);
+  double bound = u.dot(r_.c0);
+  Eigen::VectorXd& d = c;  // the reduced costs c − Rᵀπ, in place
+  for (Eigen::Index a = 0; a < k; ++a) {
+    const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
+    const double pi = multipliers_(a);
+    if (pi == 0) continue;
+    d.noalias() -= pi * r_.rows.row(i).transpose();
+    bound += pi > 0 ? pi * r_.row_upper(i) : pi * r_.row_lower(i);
+  }
+  for (Eigen::Index j = 0; j < n; ++j) bound += d(j) >= 0 ? d(j) * r_.y_max(j) : d(j) * r_.y_min(j);
+  return std::isfinite(bound) ? bound : kInfinity;
+}
+
+}  // namespace capkit::detail::ichm_steps

@@ -1,0 +1,184 @@
+// ICHM's warm start (ichm.hpp): the previous solve's vertices re-solved from their bases, and its
+// facets' certifying bases offered to the refinement (ichm_steps.hpp).
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "algorithms/ichm_steps.hpp"
+#include "capkit/capacity/numerical_rank.hpp"
+
+namespace capkit {
+
+void IchmWarmStart::clear() { *this = IchmWarmStart{}; }
+
+namespace detail::ichm_steps {
+
+// FNV-1a over the sorted identities: equal sets, equal keys. (Two sets with one key would only
+// offer a facet another facet's basis: its bound is still an upper bound, merely a loose one.)
+std::uint64_t facet_key(std::vector<int>& identities) {
+  std::sort(identities.begin(), identities.end());
+  std::uint64_t key = 1469598103934665603ULL;
+  for (int id : identities) {
+    key ^= static_cast<std::uint64_t>(static_cast<std::uint32_t>(id));
+    key *= 1099511628211ULL;
+  }
+  return key;
+}
+
+int WarmCertificates::basis_for(const std::vector<int>& vertex_points) const {
+  if (keys == nullptr) return -1;
+  std::vector<int>& ids = scratch;
+  ids.clear();
+  for (int p : vertex_points) {
+    const int id = identity[static_cast<std::size_t>(p)];
+    if (id < 0) return -1;  // a new vertex: the facet is new
+    ids.push_back(id);
+  }
+  const std::uint64_t key = facet_key(ids);
+  const auto it = std::lower_bound(keys->begin(), keys->end(), std::make_pair(key, -1));
+  if (it == keys->end() || it->first != key) return -1;
+  return facet_basis[static_cast<std::size_t>(it->second)];
+}
+
+bool WarmStartAccess::start(const IchmWarmStart& warm, Supports& s, const Reduction& r,
+                            double relative_tolerance, Frame& frame, WarmCertificates& certificates,
+                            IchmReport& report, std::string& why) {
+  SupportSolver& lp = s.lp;
+  if (warm.z_form_ != r.z_form || warm.dim_ != r.dim || warm.lp_columns_ != lp.lp_columns() ||
+      warm.lp_rows_ != lp.lp_rows()) {
+    why = "the warm start is of another problem shape (" + std::to_string(warm.dim_) + "-D, " +
+          std::to_string(warm.lp_columns_) + " × " + std::to_string(warm.lp_rows_) + " LP; now " +
+          std::to_string(r.dim) + "-D, " + std::to_string(lp.lp_columns()) + " × " +
+          std::to_string(lp.lp_rows()) + ")";
+    return false;
+  }
+  const Eigen::Index V = warm.vertex_directions_.cols();
+  const std::size_t size = lp.basis_size();
+  const bool bases = size > 0;
+  // 1. each vertex from its basis, or (when it left it) by LP from that basis: point k is vertex k
+  std::vector<int> moved_basis;  // the bases of certificates.moved
+  certificates.identity.reserve(static_cast<std::size_t>(V));
+  Optimum o;
+  for (Eigen::Index k = 0; k < V; ++k) {
+    const OutputVector u = warm.vertex_directions_.col(k);
+    certificates.identity.push_back(static_cast<int>(k));
+    if (!bases) {  // over a box the LP is a corner: no basis to keep
+      s.solve(u, -1);
+      continue;
+    }
+    const int basis = lp.adopt(warm.vertex_bases_.data() + static_cast<std::size_t>(k) * size);
+    if (lp.point_from_basis(basis, o)) {
+      s.add_point(o, u);
+      ++report.vertices_from_bases;
+      continue;
+    }
+    o.x = OutputVector::Zero(r.dim);
+    s.add_point(o, u);  // a placeholder, solved below unless this is a jump
+    certificates.moved.push_back(static_cast<int>(k));
+    moved_basis.push_back(basis);
+  }
+  if (2 * certificates.moved.size() > static_cast<std::size_t>(V)) {
+    why = std::to_string(certificates.moved.size()) + " of the " + std::to_string(V) +
+          " vertices changed their LP bases (a jump from the previous solve)";
+    return false;
+  }
+  for (std::size_t i = 0; i < certificates.moved.size(); ++i)
+    s.solve_into(static_cast<std::size_t>(certificates.moved[i]),
+                 warm.vertex_directions_.col(certificates.moved[i]), moved_basis[i]);
+  // 2. the frame: the points must span the output space
+  const auto n = static_cast<Eigen::Index>(s.points.size());
+  Eigen::MatrixXd X(r.dim, n);
+  for (Eigen::Index j = 0; j < n; ++j) X.col(j) = s.points[static_cast<std::size_t>(j)].x;
+  const Eigen::VectorXd extent = X.rowwise().maxCoeff() - X.rowwise().minCoeff();
+  frame.diagonal = extent.norm();
+  frame.eps = relative_tolerance * frame.diagonal;
+  frame.origin = X.rowwise().mean();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(X.colwise() - frame.origin);
+  const Eigen::Index rank = rank_above(svd.singularValues(), frame.eps);
+  if (rank < r.dim) {
+    why = "the previous vertices now span " + std::to_string(rank) + " of " + std::to_string(r.dim) +
+          " dimensions (a change of rank)";
+    return false;
+  }
+  frame.Q = Eigen::MatrixXd::Identity(r.dim, r.dim);
+  certificates.triangles = warm.triangles_;  // the points are the previous vertices, in order
+  // 3. the certificates of the previous facets
+  certificates.keys = &warm.facet_keys_;
+  certificates.facet_basis.clear();
+  if (bases) {
+    const std::size_t facets = warm.facet_keys_.size();
+    certificates.facet_basis.reserve(facets);
+    for (std::size_t f = 0; f < facets; ++f)
+      certificates.facet_basis.push_back(lp.adopt(warm.facet_bases_.data() + f * size));
+  } else {
+    certificates.keys = nullptr;  // over a box an LP costs what a bound does
+  }
+  return true;
+}
+
+void WarmStartAccess::keep(IchmWarmStart& warm, const Reduction& r, const Supports& s, const Inner& inner,
+                           const Frame& frame) {
+  warm.clear();
+  const SupportSolver& lp = s.lp;
+  const auto V = static_cast<Eigen::Index>(inner.vertices.size());
+  const std::size_t size = lp.basis_size();
+  warm.z_form_ = r.z_form;
+  warm.dim_ = r.dim;
+  warm.lp_columns_ = lp.lp_columns();
+  warm.lp_rows_ = lp.lp_rows();
+  warm.vertex_directions_.resize(r.dim, V);
+  warm.vertex_bases_.reserve(static_cast<std::size_t>(V) * size);
+  std::vector<int> position(s.points.size(), -1);
+  for (Eigen::Index j = 0; j < V; ++j) {
+    const auto point = static_cast<std::size_t>(inner.vertices[static_cast<std::size_t>(j)]);
+    position[point] = static_cast<int>(j);
+    warm.vertex_directions_.col(j) = s.directions[point];
+    if (size == 0) continue;
+    const VariableStatus* st = lp.statuses(s.points[point].basis);
+    warm.vertex_bases_.insert(warm.vertex_bases_.end(), st, st + static_cast<std::ptrdiff_t>(size));
+  }
+  // 3-D: the facets as triangles (a fan over each ring), for the next solve's hull; each triangle is
+  // keyed with its facet's certifying basis (the next hull's facets are these triangles)
+  const bool three = r.dim == 3;
+  std::vector<int> ids;
+  for (std::size_t f = 0; f < inner.facet_points.size(); ++f) {
+    const std::vector<int>& ring = three ? inner.facets[f].ring : inner.facet_points[f];
+    ids.clear();
+    for (int p : ring) ids.push_back(position[static_cast<std::size_t>(p)]);
+    if (std::find(ids.begin(), ids.end(), -1) != ids.end()) {
+      warm.triangles_.clear();
+      return;  // not a facet of the vertices (cannot happen): no certificates rather than wrong ones
+    }
+    const int basis = size == 0 ? -1 : inner.facet_basis[f];
+    const auto key_with_basis = [&](std::vector<int> set) {
+      if (basis < 0) return;  // left unmeasured (the LP budget ran out), or no LP over a box
+      warm.facet_keys_.emplace_back(facet_key(set), static_cast<int>(warm.facet_keys_.size()));
+      const VariableStatus* st = lp.statuses(basis);
+      warm.facet_bases_.insert(warm.facet_bases_.end(), st, st + static_cast<std::ptrdiff_t>(size));
+    };
+    if (!three) {
+      key_with_basis(ids);
+      continue;
+    }
+    // outward: the ring's area vector (Newell's: Σ pᵢ × pᵢ₊₁, robust to collinear vertices) along
+    // the facet's normal (rings are in order, either way round)
+    Eigen::Vector3d area = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Eigen::Vector3d p = s.points[static_cast<std::size_t>(ring[i])].x;
+      const Eigen::Vector3d q = s.points[static_cast<std::size_t>(ring[(i + 1) % ring.size()])].x;
+      area += p.cross(q);
+    }
+    const Eigen::Vector3d normal = frame.Q * inner.facets[f].plane.normal;
+    if (area.dot(normal) < 0) std::reverse(ids.begin(), ids.end());
+    for (std::size_t i = 1; i + 1 < ids.size(); ++i) {
+      warm.triangles_.push_back({ids[0], ids[i], ids[i + 1]});
+      key_with_basis({ids[0], ids[i], ids[i + 1]});
+    }
+  }
+  std::sort(warm.facet_keys_.begin(), warm.facet_keys_.end());
+}
+
+}  // namespace detail::ichm_steps
+}  // namespace capkit

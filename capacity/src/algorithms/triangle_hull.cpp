@@ -1,0 +1,277 @@
+// A 3-D convex hull kept as a closed triangle mesh (triangle_hull.hpp).
+#include "algorithms/triangle_hull.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+
+namespace capkit::detail {
+
+bool TriangleHull::set_plane(Triangle& t) const {
+  const Eigen::Vector3d a = points_.col(t.corner[0]), b = points_.col(t.corner[1]), c = points_.col(t.corner[2]);
+  const Eigen::Vector3d n = (b - a).cross(c - a);
+  const double norm = n.norm();
+  const double scale = std::max({(b - a).norm(), (c - a).norm(), (c - b).norm()});
+  if (!(norm > 1e-12 * scale * scale) || !(scale > eps_)) return false;  // degenerate
+  t.normal = n / norm;
+  t.offset = t.normal.dot(a);
+  return true;
+}
+
+bool TriangleHull::convex_edge(int a, int i) const {
+  const Triangle& t = triangles_[static_cast<std::size_t>(a)];
+  const Triangle& u = triangles_[static_cast<std::size_t>(t.neighbour[static_cast<std::size_t>(i)])];
+  // u's corner opposite the shared edge
+  for (int k = 0; k < 3; ++k) {
+    const int v = u.corner[static_cast<std::size_t>(k)];
+    if (v == t.corner[static_cast<std::size_t>(i)] || v == t.corner[static_cast<std::size_t>((i + 1) % 3)]) continue;
+    return t.normal.dot(points_.col(v)) - t.offset <= eps_;
+  }
+  return false;
+}
+
+bool TriangleHull::link(const std::vector<std::array<int, 3>>& mesh) {
+  triangles_.clear();
+  triangles_.reserve(4 * mesh.size());
+  // every directed edge (from, to, triangle), sorted: each must appear once, and its reverse too
+  std::vector<std::array<int, 3>>& edges = edges_;
+  edges.clear();
+  for (const std::array<int, 3>& c : mesh) {
+    Triangle t;
+    t.corner = c;
+    t.id = next_id_++;
+    if (!set_plane(t)) return false;
+    const int slot = static_cast<int>(triangles_.size());
+    for (std::size_t i = 0; i < 3; ++i) edges.push_back({c[i], c[(i + 1) % 3], slot});
+    triangles_.push_back(t);
+  }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t e = 1; e < edges.size(); ++e)
+    if (edges[e][0] == edges[e - 1][0] && edges[e][1] == edges[e - 1][1]) return false;  // an edge used twice
+  for (Triangle& t : triangles_)
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::array<int, 3> twin{t.corner[(i + 1) % 3], t.corner[i], -1};
+      const auto it = std::lower_bound(edges.begin(), edges.end(), twin);
+      if (it == edges.end() || (*it)[0] != twin[0] || (*it)[1] != twin[1]) return false;  // an open edge
+      t.neighbour[i] = (*it)[2];
+    }
+  return true;
+}
+
+namespace {
+
+// Moves vertex v onto vertex w (an edge collapse): the triangles with both disappear, w replaces v
+// in the others. False when v and w are not the ends of one edge.
+bool collapse(std::vector<std::array<int, 3>>& mesh, int v, int w) {
+  std::vector<std::array<int, 3>> kept;
+  kept.reserve(mesh.size());
+  int shared = 0;
+  for (std::array<int, 3> t : mesh) {
+    const bool has_v = std::find(t.begin(), t.end(), v) != t.end();
+    const bool has_w = std::find(t.begin(), t.end(), w) != t.end();
+    if (has_v && has_w) {
+      ++shared;
+      continue;
+    }
+    if (has_v) std::replace(t.begin(), t.end(), v, w);
+    kept.push_back(t);
+  }
+  if (shared != 2) return false;
+  mesh = std::move(kept);
+  return true;
+}
+
+// Does the mesh have the edge a–b (either direction)?
+bool has_edge(const std::vector<std::array<int, 3>>& mesh, int a, int b) {
+  for (const std::array<int, 3>& t : mesh)
+    for (std::size_t i = 0; i < 3; ++i)
+      if ((t[i] == a && t[(i + 1) % 3] == b) || (t[i] == b && t[(i + 1) % 3] == a)) return true;
+  return false;
+}
+
+}  // namespace
+
+bool TriangleHull::assign(const Eigen::Matrix3Xd& points, const std::vector<std::array<int, 3>>& triangles,
+                          const std::vector<int>& moved, double eps) {
+  points_ = points;
+  eps_ = eps;
+  std::vector<std::array<int, 3>> mesh = triangles;
+  // a moved vertex that landed on another is collapsed onto it
+  for (int v : moved)
+    for (Eigen::Index w = 0; w < points_.cols(); ++w)
+      if (w != v && (points_.col(w) - points_.col(v)).norm() <= eps_) {
+        if (!collapse(mesh, v, static_cast<int>(w))) return false;
+        break;
+      }
+  // flip reflex edges: (a, b, c) and (b, a, d) become (a, d, c) and (d, b, c), unless c–d is
+  // already an edge
+  const int limit = 8 + static_cast<int>(mesh.size()) / 8;
+  for (int flips = 0;; ++flips) {
+    if (!link(mesh)) return false;
+    bool flipped = false, reflex = false;
+    for (std::size_t s = 0; s < triangles_.size() && !flipped; ++s)
+      for (std::size_t i = 0; i < 3 && !flipped; ++i) {
+        if (convex_edge(static_cast<int>(s), static_cast<int>(i))) continue;
+        reflex = true;
+        const Triangle& t = triangles_[s];
+        const auto other = static_cast<std::size_t>(t.neighbour[i]);
+        const int a = t.corner[i], b = t.corner[(i + 1) % 3], c = t.corner[(i + 2) % 3];
+        int d = -1;
+        for (int x : triangles_[other].corner)
+          if (x != a && x != b) d = x;
+        if (has_edge(mesh, c, d)) continue;
+        mesh[s] = {a, d, c};
+        mesh[other] = {d, b, c};
+        flipped = true;
+      }
+    if (!reflex) return true;
+    if (!flipped || flips == limit) return false;
+  }
+}
+
+bool TriangleHull::build(const Eigen::Matrix3Xd& points, double eps) {
+  points_ = points;
+  eps_ = eps;
+  const Eigen::Index n = points.cols();
+  if (n < 4) return false;
+  // a: lowest x; b: farthest from a; c: farthest from the line ab; d: farthest from the plane abc
+  Eigen::Index a = 0, b = 0, c = 0, d = 0;
+  points.row(0).minCoeff(&a);
+  (points.colwise() - points.col(a)).colwise().squaredNorm().maxCoeff(&b);
+  const Eigen::Vector3d ab = (points.col(b) - points.col(a)).normalized();
+  double best = -1;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double dist = (points.col(j) - points.col(a)).cross(ab).norm();
+    if (dist > best) {
+      best = dist;
+      c = j;
+    }
+  }
+  const Eigen::Vector3d normal = (points.col(b) - points.col(a)).cross(points.col(c) - points.col(a)).normalized();
+  best = -1;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const double dist = std::abs(normal.dot(points.col(j) - points.col(a)));
+    if (dist > best) {
+      best = dist;
+      d = j;
+    }
+  }
+  if (!(best > 10 * eps_)) return false;  // flat
+  const int A = static_cast<int>(a), B = static_cast<int>(b), C = static_cast<int>(c), D = static_cast<int>(d);
+  // outward: d below the face (a, b, c) when it is counter-clockwise seen from outside
+  std::vector<std::array<int, 3>> tetrahedron = normal.dot(points.col(d) - points.col(a)) < 0
+      ? std::vector<std::array<int, 3>>{{A, B, C}, {A, D, B}, {B, D, C}, {C, D, A}}
+      : std::vector<std::array<int, 3>>{{A, C, B}, {A, B, D}, {B, C, D}, {C, A, D}};
+  if (!link(tetrahedron)) return false;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    if (j == a || j == b || j == c || j == d) continue;
+    if (insert(static_cast<int>(j)) < 0) return false;
+  }
+  return true;
+}
+
+int TriangleHull::insert(int number) {
+  const Eigen::Vector3d p = points_.col(number);
+  // the triangle p sees most
+  int start = -1;
+  double most = eps_;
+  for (std::size_t s = 0; s < triangles_.size(); ++s) {
+    const Triangle& t = triangles_[s];
+    if (!t.alive) continue;
+    const double above = t.normal.dot(p) - t.offset;
+    if (above > most) {
+      most = above;
+      start = static_cast<int>(s);
+    }
+  }
+  if (start < 0) return 0;
+  // the connected region of triangles p sees (by more than eps), and its horizon
+  mark_.resize(triangles_.size(), 0);
+  std::fill(mark_.begin(), mark_.end(), 0);
+  visible_.clear();
+  stack_.assign(1, start);
+  mark_[static_cast<std::size_t>(start)] = 1;
+  horizon_from_.clear();
+  horizon_slot_.clear();
+  horizon_edge_.clear();
+  while (!stack_.empty()) {
+    const int s = stack_.back();
+    stack_.pop_back();
+    visible_.push_back(s);
+    const Triangle& t = triangles_[static_cast<std::size_t>(s)];
+    for (int i = 0; i < 3; ++i) {
+      const int n = t.neighbour[static_cast<std::size_t>(i)];
+      const Triangle& u = triangles_[static_cast<std::size_t>(n)];
+      if (mark_[static_cast<std::size_t>(n)] == 1) continue;
+      if (u.normal.dot(p) - u.offset > eps_) {
+        mark_[static_cast<std::size_t>(n)] = 1;
+        stack_.push_back(n);
+      }
+    }
+  }
+  for (int s : visible_) {
+    const Triangle& t = triangles_[static_cast<std::size_t>(s)];
+    for (int i = 0; i < 3; ++i)
+      if (mark_[static_cast<std::size_t>(t.neighbour[static_cast<std::size_t>(i)])] != 1) {
+        horizon_from_.push_back(t.corner[static_cast<std::size_t>(i)]);
+        horizon_slot_.push_back(s);
+        horizon_edge_.push_back(i);
+      }
+  }
+  // the horizon must be one simple cycle: each vertex starts exactly one edge, and following the
+  // edges from the first visits them all
+  const std::size_t h = horizon_from_.size();
+  if (h < 3) return -1;
+  next_of_.assign(h, -1);
+  for (std::size_t e = 0; e < h; ++e) {  // (the horizon is short: a linear search)
+    const Triangle& t = triangles_[static_cast<std::size_t>(horizon_slot_[e])];
+    const int to = t.corner[static_cast<std::size_t>((horizon_edge_[e] + 1) % 3)];
+    int found = -1;
+    for (std::size_t g = 0; g < h; ++g)
+      if (horizon_from_[g] == to) {
+        if (found >= 0) return -1;  // a vertex starts two horizon edges: not a simple cycle
+        found = static_cast<int>(g);
+      }
+    if (found < 0) return -1;
+    next_of_[e] = found;
+  }
+  std::size_t seen = 0;
+  for (int e = 0; seen < h; e = next_of_[static_cast<std::size_t>(e)]) {
+    ++seen;
+    if (next_of_[static_cast<std::size_t>(e)] == 0) break;
+  }
+  if (seen != h) return -1;
+  // the cone: one triangle (from, to, p) per horizon edge
+  const auto first = static_cast<int>(triangles_.size());
+  std::vector<Triangle>& cone = cone_;
+  cone.assign(h, Triangle{});
+  for (std::size_t e = 0; e < h; ++e) {
+    const Triangle& t = triangles_[static_cast<std::size_t>(horizon_slot_[e])];
+    const int i = horizon_edge_[e];
+    Triangle& c = cone[e];
+    c.corner = {t.corner[static_cast<std::size_t>(i)], t.corner[static_cast<std::size_t>((i + 1) % 3)], number};
+    if (!set_plane(c)) return -1;
+    c.neighbour[0] = t.neighbour[static_cast<std::size_t>(i)];
+    c.neighbour[1] = first + next_of_[e];  // across (to, p): the cone triangle of the next edge
+  }
+  for (std::size_t e = 0; e < h; ++e) cone[static_cast<std::size_t>(next_of_[e])].neighbour[2] = first + static_cast<int>(e);
+  // commit
+  for (int s : visible_) triangles_[static_cast<std::size_t>(s)].alive = false;
+  for (std::size_t e = 0; e < h; ++e) {
+    Triangle& outside = triangles_[static_cast<std::size_t>(cone[e].neighbour[0])];
+    for (std::size_t k = 0; k < 3; ++k)  // its edge (to, from)
+      if (outside.corner[k] == cone[e].corner[1] && outside.corner[(k + 1) % 3] == cone[e].corner[0])
+        outside.neighbour[k] = first + static_cast<int>(e);
+    cone[e].id = next_id_++;
+    triangles_.push_back(cone[e]);
+  }
+  return 1;
+}
+
+int TriangleHull::add(const Eigen::Vector3d& p) {
+  const int number = num_points();
+  points_.conservativeResize(3, number + 1);
+  points_.col(number) = p;
+  return insert(number);
+}
+
+}  // namespace capkit::detail
