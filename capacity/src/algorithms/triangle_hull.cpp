@@ -90,6 +90,30 @@ bool has_edge(const std::vector<std::array<int, 3>>& mesh, int a, int b) {
 
 }  // namespace
 
+// Every vertex's star convex: the corners of the triangles around each corner of a triangle lie
+// on or below its plane. With convex edges this makes the closed mesh locally convex everywhere,
+// hence (its Gauss map a covering of the sphere, so one-to-one) the boundary of a convex polytope:
+// an edge-convex mesh that folds over itself fails here.
+bool TriangleHull::convex_stars() const {
+  for (const Triangle& t : triangles_) {
+    if (!t.alive) continue;
+    for (int v : t.corner) {
+      const Triangle* s = &t;
+      for (int steps = 0;; ++steps) {
+        if (steps > 256) return false;  // not a closed star
+        std::size_t j = 0;
+        while (j < 3 && s->corner[j] != v) ++j;
+        if (j == 3) return false;
+        for (int c : s->corner)
+          if (t.normal.dot(points_.col(c)) - t.offset > eps_) return false;
+        s = &triangles_[static_cast<std::size_t>(s->neighbour[(j + 2) % 3])];  // across (previous, v)
+        if (s == &t) break;
+      }
+    }
+  }
+  return true;
+}
+
 bool TriangleHull::assign(const Eigen::Matrix3Xd& points, const std::vector<std::array<int, 3>>& triangles,
                           const std::vector<int>& moved, double eps) {
   points_ = points;
@@ -119,11 +143,15 @@ bool TriangleHull::assign(const Eigen::Matrix3Xd& points, const std::vector<std:
         for (int x : triangles_[other].corner)
           if (x != a && x != b) d = x;
         if (has_edge(mesh, c, d)) continue;
+        // no fold: both new triangles face the way the two old ones do together
+        const Eigen::Vector3d facing = t.normal + triangles_[other].normal;
+        const Eigen::Vector3d pa = points_.col(a), pb = points_.col(b), pc = points_.col(c), pd = points_.col(d);
+        if ((pd - pa).cross(pc - pa).dot(facing) <= 0 || (pb - pd).cross(pc - pd).dot(facing) <= 0) continue;
         mesh[s] = {a, d, c};
         mesh[other] = {d, b, c};
         flipped = true;
       }
-    if (!reflex) return true;
+    if (!reflex) return convex_stars();
     if (!flipped || flips == limit) return false;
   }
 }

@@ -58,6 +58,7 @@ class TriangleHull {
   // triangles_ from `mesh`: planes and neighbours; false on a degenerate triangle or an edge not
   // shared by exactly two triangles in opposite directions.
   bool link(const std::vector<std::array<int, 3>>& mesh);
+  [[nodiscard]] bool convex_stars() const;
   // Is the edge between triangle a's edge i and its neighbour convex (within eps)?
   [[nodiscard]] bool convex_edge(int a, int i) const;
 
