@@ -251,9 +251,9 @@ CapacityPolytope<IchmReport> lifted(CapacityPolytope<IchmReport> set, const Movi
 
 CapacityPolytope<IchmReport> force_polytope(const Evaluation& e, const TaskSpace& task, const MovingCoordinates& m,
                                             const Eigen::Ref<const Eigen::VectorXd>& bias_r,
-                                            const IchmOptions& options) {
+                                            const IchmOptions& options, IchmWarmStart* warm) {
   require_full_rank("force_polytope", e, task);
-  return lifted(metrics::human::force_polytope(m.J, m.N, e.F_min, e.F_max, bias_r, options), m);
+  return lifted(metrics::human::force_polytope(m.J, m.N, e.F_min, e.F_max, bias_r, options, warm), m);
 }
 
 Ellipsoid force_ellipsoid(const Evaluation& e, const TaskSpace& task, const MovingCoordinates& m) {
@@ -279,7 +279,24 @@ HumanCapacity human_capacity(const Evaluator& evaluator, const Eigen::Ref<const 
   return human_capacity(std::move(evaluation), std::move(task), options);
 }
 
+namespace {
+HumanCapacity human_capacity_warm(Evaluation evaluation, TaskSpace task, const HumanCapacityOptions& options,
+                                  HumanWarmStarts* warm);
+}  // namespace
+
 HumanCapacity human_capacity(Evaluation evaluation, TaskSpace task, const HumanCapacityOptions& options) {
+  return human_capacity_warm(std::move(evaluation), std::move(task), options, nullptr);
+}
+
+HumanCapacity human_capacity(Evaluation evaluation, TaskSpace task, const HumanCapacityOptions& options,
+                             HumanWarmStarts& warm_starts) {
+  return human_capacity_warm(std::move(evaluation), std::move(task), options, &warm_starts);
+}
+
+namespace {
+
+HumanCapacity human_capacity_warm(Evaluation evaluation, TaskSpace task, const HumanCapacityOptions& options,
+                                  HumanWarmStarts* warm) {
   const std::string where = "human_capacity";
   const Eigen::Index n = evaluation.J.cols();
   if (evaluation.N.rows() != n)
@@ -304,13 +321,16 @@ HumanCapacity human_capacity(Evaluation evaluation, TaskSpace task, const HumanC
   const Eigen::VectorXd bias_r = bias(m, options.gravity_bias);
   const HumanMetricSwitches& c = options.compute;
   metrics::compute_set(c.force_polytope, "force_polytope", out.force_polytope, out.failures,
-          [&] { return force_polytope(e, t, m, bias_r, options.force); }, &out.failure_kinds);
+          [&] { return force_polytope(e, t, m, bias_r, options.force, warm ? &warm->force : nullptr); },
+          &out.failure_kinds);
   metrics::compute_set(c.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures, [&] {
-    return lifted(metrics::human::velocity_polytope(m.J, m.N, e.dl_min, e.dl_max, options.velocity), m);
+    return lifted(metrics::human::velocity_polytope(m.J, m.N, e.dl_min, e.dl_max, options.velocity,
+                                                    warm ? &warm->velocity : nullptr),
+                  m);
   }, &out.failure_kinds);
   metrics::compute_set(c.acceleration_polytope, "acceleration_polytope", out.acceleration_polytope, out.failures, [&] {
     return lifted(metrics::human::acceleration_polytope_ichm(a.J, a.N, a.M, e.F_min, e.F_max, bias(a, options.gravity_bias),
-                                                             options.acceleration),
+                                                             options.acceleration, warm ? &warm->acceleration : nullptr),
                   a);
   }, &out.failure_kinds);
   metrics::compute_set(c.force_ellipsoid, "force_ellipsoid", out.force_ellipsoid, out.failures,
@@ -321,5 +341,7 @@ HumanCapacity human_capacity(Evaluation evaluation, TaskSpace task, const HumanC
           [&] { return metrics::human::acceleration_ellipsoid(a.J, a.N, a.M, e.F_max); }, &out.failure_kinds);
   return out;
 }
+
+}  // namespace
 
 }  // namespace capkit::musculoskeletal

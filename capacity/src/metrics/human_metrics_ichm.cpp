@@ -78,6 +78,11 @@ IchmProblem force_polytope_problem(const Eigen::Ref<const Eigen::MatrixXd>& J,
 }
 
 namespace {
+// ICHM, warm-started when a warm start is given.
+IchmResult solve(const IchmProblem& p, const IchmOptions& options, IchmWarmStart* warm_start) {
+  return warm_start != nullptr ? ichm(p, options, *warm_start) : ichm(p, options);
+}
+
 // The ICHM result in the muscle vocabulary: y is the muscle forces F, N F the joint torques.
 CapacityPolytope<IchmReport> muscle_polytope_result(IchmResult&& r, const Eigen::Ref<const Eigen::MatrixXd>& N) {
   CapacityPolytope<IchmReport> out;
@@ -95,12 +100,12 @@ CapacityPolytope<IchmReport> force_polytope(const Eigen::Ref<const Eigen::Matrix
                                     const Eigen::Ref<const Eigen::VectorXd>& F_min,
                                     const Eigen::Ref<const Eigen::VectorXd>& F_max,
                                     const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
-                                    const IchmOptions& options) {
+                                    const IchmOptions& options, IchmWarmStart* warm_start) {
   const IchmProblem p = force_polytope_problem(J, N, F_min, F_max, tau_bias);
   IchmResult r = with_context(
       "force_polytope",
       "no muscle forces within [F_min, F_max] balance tau_bias together with any hand force", "",
-      [&] { return ichm(p, options); });
+      [&] { return solve(p, options, warm_start); });
   return muscle_polytope_result(std::move(r), N);
 }
 
@@ -110,7 +115,7 @@ CapacityPolytope<IchmReport> acceleration_polytope_ichm(const Eigen::Ref<const E
                                                 const Eigen::Ref<const Eigen::VectorXd>& F_min,
                                                 const Eigen::Ref<const Eigen::VectorXd>& F_max,
                                                 const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
-                                                const IchmOptions& options) {
+                                                const IchmOptions& options, IchmWarmStart* warm_start) {
   const std::string where = "acceleration_polytope_ichm";
   check_task_jacobian(where, J);
   check_moment_arms(where, J, N);
@@ -127,7 +132,7 @@ CapacityPolytope<IchmReport> acceleration_polytope_ichm(const Eigen::Ref<const E
   p.y_min = F_min;
   p.y_max = F_max;
   if (tau_bias.size() > 0) p.b = -tau_bias;
-  IchmResult r = ichm(p, options);
+  IchmResult r = solve(p, options, warm_start);
   Eigen::MatrixXd accelerations = std::move(r.inputs.z);
   CapacityPolytope<IchmReport> out = muscle_polytope_result(std::move(r), N);
   out.inputs.joint_accelerations = std::move(accelerations);
@@ -183,13 +188,13 @@ CapacityPolytope<IchmReport> velocity_polytope(const Eigen::Ref<const Eigen::Mat
                                          const Eigen::Ref<const Eigen::MatrixXd>& N,
                                          const Eigen::Ref<const Eigen::VectorXd>& dl_min,
                                          const Eigen::Ref<const Eigen::VectorXd>& dl_max,
-                                         const IchmOptions& options) {
+                                         const IchmOptions& options, IchmWarmStart* warm_start) {
   const IchmProblem p = velocity_polytope_problem(J, N, dl_min, dl_max);
   IchmResult r = with_context(
       "velocity_polytope", "the contraction velocity limits admit no joint velocity",
       "some joint velocities change no muscle length (Nᵀ has a null space seen by J); give joint "
       "velocity limits too",
-      [&] { return ichm(p, options); });
+      [&] { return solve(p, options, warm_start); });
   return velocity_result(std::move(r), N, true);
 }
 

@@ -180,11 +180,26 @@ struct HumanCapacity {
                                            const multibody::EndEffector& end_effector,
                                            const HumanCapacityOptions& options = {});
 
+/// The three polytopes' warm starts (ichm.hpp): what the sets at one posture leave for the next,
+/// nearby one (a CapacityTracker's or a sweep's next frame). Empty: the next sets are cold.
+struct HumanWarmStarts {
+  IchmWarmStart force, velocity, acceleration;
+  void clear() {
+    force.clear();
+    velocity.clear();
+    acceleration.clear();
+  }
+};
+
 /// The same sets from an evaluation already made (with its muscles and M, e.g. altered by the
 /// caller) in the task space `task`; options.evaluation and options.task_axes are not used.
 /// @throws InvalidArgument when the evaluation has no muscles ("human_capacity: argument
 ///         'evaluation' has no muscles ...") or no mass matrix, or `task` does not match it.
 [[nodiscard]] HumanCapacity human_capacity(Evaluation evaluation, TaskSpace task,
                                            const HumanCapacityOptions& options = {});
+/// The same, each polytope warm-started from `warm_starts` (then this posture's); a set that fails
+/// leaves its warm start empty.
+[[nodiscard]] HumanCapacity human_capacity(Evaluation evaluation, TaskSpace task, const HumanCapacityOptions& options,
+                                           HumanWarmStarts& warm_starts);
 
 }  // namespace capkit::musculoskeletal

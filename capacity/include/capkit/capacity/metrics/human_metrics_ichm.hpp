@@ -23,7 +23,8 @@ namespace capkit::metrics::human {
 /// The force and acceleration polytopes below are inner approximations (see IchmReport) with the
 /// muscle forces F and joint torques N F at each vertex; the velocity polytopes carry the joint
 /// velocities q̇ and muscle velocities l̇ = −Nᵀ q̇ (none without N). `outer` ⊇ the true set with
-/// IchmOptions::compute_outer.
+/// IchmOptions::compute_outer. With a `warm_start` (the previous posture's, e.g. the last frame of
+/// a motion; see ichm.hpp) the set is warm-started from it and it is replaced by this solve's.
 
 /// The force polytope { f | Jᵀ f = N F − τ_bias, F_min ≤ F ≤ F_max } (pycapacity
 /// human.force_polytope; Skuric et al. 2022).
@@ -36,7 +37,8 @@ namespace capkit::metrics::human {
                                                   const Eigen::Ref<const Eigen::VectorXd>& F_min,
                                                   const Eigen::Ref<const Eigen::VectorXd>& F_max,
                                                   const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
-                                                  const IchmOptions& options = {});
+                                                  const IchmOptions& options = {},
+                                                  IchmWarmStart* warm_start = nullptr);
 
 /// The acceleration polytope { J q̈ | M q̈ = N F − τ_bias, F_min ≤ F ≤ F_max } by ICHM (at rest; the
 /// HPSM path, without bias, is acceleration_polytope of human_metrics.hpp: the same set for an
@@ -48,7 +50,7 @@ namespace capkit::metrics::human {
     const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::MatrixXd>& N,
     const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::VectorXd>& F_min,
     const Eigen::Ref<const Eigen::VectorXd>& F_max, const Eigen::Ref<const Eigen::VectorXd>& tau_bias,
-    const IchmOptions& options = {});
+    const IchmOptions& options = {}, IchmWarmStart* warm_start = nullptr);
 
 /// The velocity polytope with muscle contraction limits
 /// { J q̇ | l̇ = −Nᵀ q̇, l̇_min ≤ l̇ ≤ l̇_max } (pycapacity human.velocity_polytope).
@@ -58,7 +60,7 @@ namespace capkit::metrics::human {
 [[nodiscard]] CapacityPolytope<IchmReport> velocity_polytope(
     const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::MatrixXd>& N,
     const Eigen::Ref<const Eigen::VectorXd>& dl_min, const Eigen::Ref<const Eigen::VectorXd>& dl_max,
-    const IchmOptions& options = {});
+    const IchmOptions& options = {}, IchmWarmStart* warm_start = nullptr);
 
 /// The velocity polytope with both muscle contraction and joint velocity limits
 /// { J q̇ | l̇ = −Nᵀ q̇, l̇_min ≤ l̇ ≤ l̇_max, q̇_min ≤ q̇ ≤ q̇_max }.

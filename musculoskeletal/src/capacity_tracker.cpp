@@ -1,0 +1,31 @@
+#include "capkit/musculoskeletal/capacity_tracker.hpp"
+
+#include <utility>
+
+namespace capkit::musculoskeletal {
+
+CapacityTracker::CapacityTracker(const Evaluator& evaluator, multibody::EndEffector end_effector,
+                                 HumanCapacityOptions options)
+    : evaluator_(&evaluator), end_effector_(std::move(end_effector)), options_(std::move(options)) {
+  options_.evaluation.mass_matrix = true;
+  options_.evaluation.muscles = true;
+  const Evaluation at_default = evaluate(evaluator, evaluator.default_posture(), end_effector_, options_.evaluation);
+  directions_ = task_space(evaluator, end_effector_, at_default, options_.task_axes);
+}
+
+const HumanCapacity& CapacityTracker::update(const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const auto start = std::chrono::steady_clock::now();
+  Evaluation evaluation = evaluate(*evaluator_, q, end_effector_, options_.evaluation);
+  TaskSpace task = task_space(evaluation, directions_);
+  current_ = human_capacity(std::move(evaluation), std::move(task), options_, warm_);
+  last_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ++updates_;
+  return current_;
+}
+
+void CapacityTracker::reset() {
+  warm_.clear();
+  updates_ = 0;
+}
+
+}  // namespace capkit::musculoskeletal
