@@ -192,12 +192,13 @@ std::string Sweep::csv_header(const std::string& label_column) const {
   return line + "\n";
 }
 
-SweepRow Sweep::row(msk::Workspace& workspace, const Posture& posture) const {
+SweepRow Sweep::row(msk::Workspace& workspace, const Posture& posture, msk::HumanWarmStarts* warm) const {
   SweepRow row{posture.label, posture.q, std::vector<SetScalars>(options_.sets.size(), SetScalars::none()),
                kNaN, std::vector<double>(options_.directions.size(), kNaN), PostureStatus::ok, "", {}};
   const RangedPosture ranged = check_posture_range(evaluator_, posture.q, "Sweep::row");
   if (ranged.refused()) {
     report(row, PostureStatus::out_of_range, ranged.message());
+    if (warm != nullptr) warm->clear();
     return row;
   }
   row.q = ranged.q;
@@ -208,8 +209,10 @@ SweepRow Sweep::row(msk::Workspace& workspace, const Posture& posture) const {
     eval.mass_matrix = eval.muscles = true;
     msk::Evaluation evaluation = msk::evaluate(evaluator_, workspace, row.q, {options_.frame}, eval);
     msk::TaskSpace task = msk::task_space(evaluation, task_);
-    capacity = msk::human_capacity(std::move(evaluation), std::move(task), options_.capacity);
+    capacity = warm != nullptr ? msk::human_capacity(std::move(evaluation), std::move(task), options_.capacity, *warm)
+                               : msk::human_capacity(std::move(evaluation), std::move(task), options_.capacity);
   } catch (const std::exception& e) {
+    if (warm != nullptr) warm->clear();
     report(row, status_of(metrics::failure_kind(e)), e.what());
     return row;
   }

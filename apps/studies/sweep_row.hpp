@@ -115,7 +115,10 @@ class Sweep {
 
   /// The row of one posture (never throws for a bad posture: its status says why).
   /// @throws InvalidArgument when the workspace was made for another evaluator or q has the wrong size.
-  [[nodiscard]] SweepRow row(musculoskeletal::Workspace& workspace, const Posture& posture) const;
+  /// With `warm` (the previous posture's warm starts, then this one's), the polytopes are
+  /// warm-started (a posture that fails leaves them empty: the next is cold).
+  [[nodiscard]] SweepRow row(musculoskeletal::Workspace& workspace, const Posture& posture,
+                             musculoskeletal::HumanWarmStarts* warm = nullptr) const;
   /// The row as one CSV line, "\n"-terminated, in the order of the header.
   [[nodiscard]] std::string csv_row(const SweepRow& row) const;
 

@@ -1,5 +1,6 @@
 #include "studies/sweep_runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <exception>
@@ -15,8 +16,15 @@ void run_sweep(const Sweep& sweep, const std::vector<const Posture*>& postures, 
                const std::function<void(std::size_t, const SweepRow&, const std::string&)>& emit) {
   if (options.threads < 1)
     checks::fail("run_sweep", "options.threads", "is " + std::to_string(options.threads) + ", expected >= 1");
+  if (options.chain < 1) checks::fail("run_sweep", "options.chain", "is 0, expected >= 1");
+  if (options.first > postures.size())
+    checks::fail("run_sweep", "options.first", "is " + std::to_string(options.first) + ", beyond the " +
+                                                  std::to_string(postures.size()) + " postures");
   const std::size_t count = postures.size();
-  const std::size_t window = options.window > 0 ? options.window : 64 * static_cast<std::size_t>(options.threads);
+  const std::size_t chain = options.chain;
+  const auto threads = static_cast<std::size_t>(options.threads);
+  const std::size_t window = std::max(options.window > 0 ? options.window : 64 * threads, 2 * threads * chain);
+  const std::size_t chains = (count + chain - 1) / chain;
   struct Done {
     SweepRow row;
     std::string line;
@@ -24,7 +32,7 @@ void run_sweep(const Sweep& sweep, const std::vector<const Posture*>& postures, 
   std::vector<std::optional<Done>> slots(window);  // row k waits in slots[k % window]
   std::mutex mutex;
   std::condition_variable changed;
-  std::size_t next = 0, emitted = 0;
+  std::size_t next = options.first / chain, emitted = options.first;  // next: the next chain
   bool stop = false;
   std::exception_ptr failure;
 
@@ -38,21 +46,26 @@ void run_sweep(const Sweep& sweep, const std::vector<const Posture*>& postures, 
   const auto work = [&] {
     try {
       musculoskeletal::Workspace workspace(sweep.evaluator());
+      musculoskeletal::HumanWarmStarts warm;
       while (true) {
-        std::size_t k = 0;
+        std::size_t c = 0;
         {
           std::unique_lock<std::mutex> lock(mutex);
-          changed.wait(lock, [&] { return stop || next >= count || next < emitted + window; });
-          if (stop || next >= count) return;
-          k = next++;
+          if (stop || next >= chains) return;
+          c = next++;
         }
-        SweepRow row = sweep.row(workspace, *postures[k]);
-        std::string line = sweep.csv_row(row);
-        {
-          std::lock_guard<std::mutex> lock(mutex);
+        warm.clear();  // each chain starts cold
+        for (std::size_t k = c * chain; k < std::min(count, (c + 1) * chain); ++k) {
+          SweepRow row = sweep.row(workspace, *postures[k], chain > 1 ? &warm : nullptr);
+          if (k < options.first) continue;  // written before: only its warm start was needed
+          std::string line = sweep.csv_row(row);
+          std::unique_lock<std::mutex> lock(mutex);
+          changed.wait(lock, [&] { return stop || k < emitted + window; });
+          if (stop) return;
           slots[k % window] = Done{std::move(row), std::move(line)};
+          lock.unlock();
+          changed.notify_all();
         }
-        changed.notify_all();
       }
     } catch (...) {
       record_failure();

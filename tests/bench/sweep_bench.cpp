@@ -53,7 +53,7 @@ void BM_Sweep10000Postures(benchmark::State& state) {
   for (auto _ : state) {
     std::ofstream out(file);
     out << sweep().csv_header("posture");
-    cs::run_sweep(sweep(), todo, {static_cast<int>(state.range(0)), 0},
+    cs::run_sweep(sweep(), todo, cs::SweepRunOptions{static_cast<int>(state.range(0)), 0, 1, 0},
                   [&](std::size_t, const cs::SweepRow& row, const std::string& line) {
                     out << line << std::flush;
                     bad += row.status != cs::PostureStatus::ok;

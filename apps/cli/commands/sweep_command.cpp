@@ -39,6 +39,7 @@ struct Arguments {
   studies::SweepOptions sweep;
   studies::PostureSetOptions reading;
   int threads = 1;
+  std::optional<bool> warm_start;  // unset: on for a motion (.mot/.sto), off for a posture table
   bool resume = false;
   std::size_t shard = 0, shards = 1;
 };
@@ -140,6 +141,13 @@ void declare(CommandLine& line, Arguments& a) {
               [&a](const std::string& value) { parse_tolerance(value, a.sweep.capacity); });
   line.option("--threads", "N", "workers, N >= 1 (default 1); the output is the same bytes for any N",
               [&a](const std::string& value) { a.threads = static_cast<int>(parse_count("--threads", value, 1)); });
+  line.option("--warm-start", "on|off",
+              "warm-start each posture's polytopes from the one before, in chains of 32 postures (default on for a "
+              "motion .mot/.sto, off for a posture table); the output is the same bytes for any --threads",
+              [&a](const std::string& value) {
+                if (value != "on" && value != "off") throw UsageError("--warm-start takes on or off, got '" + value + "'");
+                a.warm_start = value == "on";
+              });
   line.flag("--resume",
             "continue FILE.csv after an interruption (kill -9 included); refused when it was computed with other "
             "inputs or options",
@@ -188,6 +196,14 @@ json directions_json(const std::vector<std::pair<std::string, Eigen::Vector3d>>&
   return out;
 }
 
+// Postures per warm-started chain (run_sweep): 32 when warm-starting, 1 (none) otherwise.
+constexpr std::size_t kWarmChain = 32;
+std::size_t warm_chain(const Arguments& a) {
+  const std::string ext = a.postures.extension().string();
+  const bool motion = ext == ".mot" || ext == ".sto";
+  return a.warm_start.value_or(motion) ? kWarmChain : 1;
+}
+
 json manifest(const Arguments& a, const studies::Sweep& sweep, const studies::PostureSet& set) {
   json metrics = json::array();
   for (const studies::SweepSet s : sweep.options().sets) metrics.push_back(studies::set_name(s));
@@ -202,7 +218,8 @@ json manifest(const Arguments& a, const studies::Sweep& sweep, const studies::Po
             {"frame", sweep.options().frame},
             {"task_axes", msk::task_space_name(sweep.task_space())},
             {"gravity", c.gravity_bias},
-            {"q_units", a.reading.angles == studies::AngleUnit::deg ? "deg" : "rad"}}},
+            {"q_units", a.reading.angles == studies::AngleUnit::deg ? "deg" : "rad"},
+            {"warm_start_chain", warm_chain(a)}}},
           {"shard", {{"index", a.shard}, {"count", a.shards}}},
           {"header", sweep.csv_header(set.label_column)}};
   // Only when given: a sweep without them keeps the manifest of the sweeps before them (--resume).
@@ -332,14 +349,17 @@ int sweep(const std::vector<std::string>& args) {
   if (!earlier.empty())
     std::cerr << "capkit sweep: resuming " << a.out.string() << " after " << earlier.size() << " of " << todo.size()
               << " postures\n";
-  const std::vector<const studies::Posture*> rest(todo.begin() + static_cast<std::ptrdiff_t>(earlier.size()), todo.end());
   RowAppender appender(a.out);
   Progress progress(std::cerr, "capkit sweep", "postures", todo.size(), earlier.size(), stderr_is_terminal());
-  studies::run_sweep(sweep, rest, {a.threads, 0}, [&](std::size_t k, const studies::SweepRow& row, const std::string& line) {
+  studies::SweepRunOptions run;
+  run.threads = a.threads;
+  run.chain = warm_chain(a);
+  run.first = earlier.size();
+  studies::run_sweep(sweep, todo, run, [&](std::size_t k, const studies::SweepRow& row, const std::string& line) {
     appender.append(line);
     tally(row.label, studies::status_name(row.status), row.message);
     warnings.add(row.label, row.warnings);
-    progress.update(earlier.size() + k + 1);
+    progress.update(k + 1);
   });
   progress.finish(todo.size());
   warnings.print(std::cerr, "capkit sweep: ");
