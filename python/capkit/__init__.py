@@ -9,7 +9,8 @@ capkit's own layers, under their C++ names (docs/conventions.md):
 ``capkit.geometry`` (Polytope, Ellipsoid, set operations), ``capkit.metrics.robot`` /
 ``capkit.metrics.human`` (the metrics on matrices, min before max), ``capkit.musculoskeletal``
 (models, evaluation, human_capacity), ``capkit.robots`` (URDF robots, robot_capacity), and
-``capkit.sweep`` (a model over many postures, on Dask workers; capkit.studies).
+``capkit.sweep`` (a model over many postures, on Dask workers; capkit.studies), and
+``capkit.CapacityTracker`` (a person's capacity along a motion, warm-started frame to frame).
 
 Errors are exceptions: ``InvalidArgument`` (a ValueError naming the argument), ``EmptySet``,
 ``UnboundedSet``, ``ModelError``, ``UrdfError`` (ValueErrors) and ``SolverError`` (a RuntimeError).
@@ -22,7 +23,7 @@ from capkit import algorithms, examples, geometry, human, objects, robot
 from capkit.studies import SweepTable, sweep
 
 __all__ = ["algorithms", "examples", "geometry", "human", "metrics", "musculoskeletal", "objects", "robot", "robots",
-           "studies", "sweep", "SweepTable", "visual", "EmptySet", "InvalidArgument", "ModelError", "SolverError",
+           "studies", "sweep", "SweepTable", "CapacityTracker", "visual", "EmptySet", "InvalidArgument", "ModelError", "SolverError",
            "UnboundedSet", "UrdfError"]
 
 
@@ -31,4 +32,7 @@ def __getattr__(name):
     if name in ("visual", "musculoskeletal", "robots"):
         import importlib
         return importlib.import_module("capkit." + name)
+    if name == "CapacityTracker":  # capkit.musculoskeletal.CapacityTracker, for control loops
+        import importlib
+        return importlib.import_module("capkit.musculoskeletal").CapacityTracker
     raise AttributeError("module 'capkit' has no attribute '{}'".format(name))

@@ -7,6 +7,7 @@
 #include "capkit/capacity/errors.hpp"
 #include "capkit/multibody/default_end_effector.hpp"
 #include "capkit/musculoskeletal/evaluator.hpp"
+#include "capkit/musculoskeletal/capacity_tracker.hpp"
 #include "capkit/musculoskeletal/human_capacity.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/musculoskeletal/strength_curve.hpp"
@@ -179,6 +180,21 @@ void bind_capacity(py::module_& m) {
       py::arg("evaluator"), py::arg("q"), py::arg("end_effector") = py::none(),
       py::arg("options") = msk::HumanCapacityOptions{}, Release(),
       "the human's force, velocity and acceleration polytopes and ellipsoids at q (capkit analyse's sets)");
+  py::class_<msk::CapacityTracker>(m, "CapacityTracker",
+                                   "human_capacity followed along a motion: update(q) per frame, each polytope "
+                                   "warm-started from the previous frame's (one tracker per thread)")
+      .def(py::init([](const msk::Evaluator& evaluator, const std::optional<mb::EndEffector>& end_effector,
+                       const msk::HumanCapacityOptions& options) {
+             return msk::CapacityTracker(evaluator, end_effector_or_default(evaluator, end_effector), options);
+           }),
+           py::arg("evaluator"), py::arg("end_effector") = py::none(), py::arg("options") = msk::HumanCapacityOptions{},
+           py::keep_alive<1, 2>())
+      .def("update", &msk::CapacityTracker::update, py::arg("q"), py::return_value_policy::copy, Release(),
+           "the sets at posture q, warm-started from the previous update (a copy: it stays valid)")
+      .def("reset", &msk::CapacityTracker::reset, "forget the previous frame: the next update is cold")
+      .def_property_readonly("last_update_seconds", &msk::CapacityTracker::last_update_seconds,
+                             "wall time of the last update in C++ (evaluation and sets), s")
+      .def_property_readonly("updates", &msk::CapacityTracker::updates);
 }
 
 void bind_strength(py::module_& m) {
