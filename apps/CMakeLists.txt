@@ -23,6 +23,12 @@ if(NOT TARGET capkit::robots)  # the URDF branch of `capkit analyse` and `capkit
        ${CMAKE_CURRENT_SOURCE_DIR}/cli/commands/compare_command.cpp)
 endif()
 add_library(capkit_cli_core OBJECT ${app_sources})
+# The viewer page's script (cli/view/viewer.js, kept readable in its own file) is embedded as the
+# string kViewerScript (cli/view/viewer_page.cpp); editing it re-runs this configuration.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/cli/view/viewer.js viewer_js)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/view/viewer.js)
+configure_file(cli/view/viewer_script.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/viewer_script.cpp @ONLY)
+target_sources(capkit_cli_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/viewer_script.cpp)
 target_include_directories(capkit_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(capkit_cli_core PUBLIC capkit::capacity capkit::studies nlohmann_json::nlohmann_json
                       PRIVATE CLI11::CLI11 capkit_warnings)

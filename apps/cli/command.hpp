@@ -63,6 +63,8 @@ int validate(const std::vector<std::string>& args);
 void validate_options(CommandLine& line);
 int plot(const std::vector<std::string>& args);
 void plot_options(CommandLine& line);
+int view(const std::vector<std::string>& args);
+void view_options(CommandLine& line);
 #ifdef CAPKIT_WITH_ROBOTS
 int compare(const std::vector<std::string>& args);
 void compare_options(CommandLine& line);

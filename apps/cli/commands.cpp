@@ -51,6 +51,10 @@ const Command kCommands[] = {
      "check a model at its postures (Ipopt support of the polytopes, moment arms and gravity by finite "
      "differences, ICHM vs HPSM, model sanity) -> DIR/report.json, DIR/report.md; exit 1 when a check fails",
      &validate, &validate_options},
+    {"view",
+     "the 3-D viewer page of a result of analyse or compare (arm, sets at the hand, toggles, orbit) -> "
+     "view.html beside it, or --out FILE.html",
+     &view, &view_options},
 };
 
 // The usage line and the options of a command, from its declaration.

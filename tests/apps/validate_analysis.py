@@ -136,6 +136,8 @@ MUTATIONS = [
     ("a negative radius", None, negative_radius, "-1.0 is less than the minimum of 0"),
     ("a metric of an unknown name", None, set_value({"set": "s", "error": "e"}, "metrics", "human.force_polytope"),
      "Additional properties are not allowed"),
+    ("a skeleton bone without its end", None, drop("skeleton", "bones", 0, "to"), "'to' is a required property"),
+    ("a skeleton with two hand axes", None, lambda d: d["skeleton"]["end_effector_axes"].pop(), "is too short"),
     ("a human model without muscles", "musculoskeletal", drop("muscles"), "'muscles' is a required property"),
     ("a human model without its task space", "musculoskeletal", drop("task_space"), "'task_space' is a required property"),
     ("a human model without its warnings", "musculoskeletal", drop("warnings"), "'warnings' is a required property"),

@@ -8,8 +8,9 @@
 // or the model's default end effector (multibody::default_end_effector, said in the summary). A
 // model without muscles gets its kinematics (J, M, gravity, the task space) and every muscle set
 // as a failure saying the model has no muscles.
-// Beside it the picture DIR/picture.svg (the arm and its force polytope and ellipsoid in three views)
-// and, with --meshes, the meshes of the 3-D polytopes (picture_output.hpp).
+// Beside it the picture DIR/picture.svg (the arm and its force polytope and ellipsoid in three views),
+// the 3-D viewer page DIR/view.html and, with --meshes, the meshes of the 3-D polytopes
+// (picture_output.hpp).
 //
 // The model kinds are dispatched on the file extension: .yaml/.yml (capkit) and .osim (OpenSim)
 // are musculoskeletal models (musculoskeletal::load_model), .urdf robots (analyse_robot.hpp).
@@ -30,6 +31,7 @@
 #include "cli/output/analysis_result.hpp"
 #include "cli/physical_warnings.hpp"
 #include "cli/pictures/picture_output.hpp"
+#include "cli/view/viewer_scene.hpp"
 #ifdef CAPKIT_WITH_ROBOTS
 #include "cli/commands/analyse_robot.hpp"
 #endif
@@ -101,15 +103,17 @@ std::string summary(const msk::TaskSpace&, const capkit::Ellipsoid& e) {
   return s.str();
 }
 
-// The picture (the skeleton, the force polytope and ellipsoid at the hand) and the meshes of the 3-D
-// polytopes; returns the files written.
+// The picture (the skeleton, the force polytope and ellipsoid at the hand), the viewer page of the
+// result and the meshes of the 3-D polytopes; returns the files written.
 std::vector<std::filesystem::path> write_human_pictures(const AnalyseArguments& a, const msk::Evaluator& evaluator,
                                                         const HumanPosture& posture,
-                                                        const msk::HumanCapacity& capacity) {
+                                                        const msk::HumanCapacity& capacity, const json& result) {
   ArmPicture picture = human_picture(evaluator, posture, capacity);
   std::vector<std::filesystem::path> written;
   if (const std::filesystem::path svg = write_picture(a.pictures, a.out, std::move(picture)); !svg.empty())
     written.push_back(svg);
+  if (const std::filesystem::path html = write_view(a.pictures, a.out, result, std::cerr); !html.empty())
+    written.push_back(html);
   const auto polytope = [](const auto& set) { return set ? &set->polytope : nullptr; };
   for (const std::filesystem::path& mesh : write_meshes(a.pictures, {{"force_polytope", polytope(capacity.force_polytope)},
                                                                      {"velocity_polytope", polytope(capacity.velocity_polytope)},
@@ -163,6 +167,7 @@ int analyse_musculoskeletal(const AnalyseArguments& a) {
   result["F_max"] = vector_to_json(ev.F_max);
   result["dl_min"] = vector_to_json(ev.dl_min);
   result["dl_max"] = vector_to_json(ev.dl_max);
+  result["skeleton"] = skeleton_json(skeleton(evaluator, q, {frame}));
   json axis_names = json::array(), coordinates = json::array();
   for (const int axis : task.axes) axis_names.push_back(msk::task_axes_name({axis}));
   for (Eigen::Index i = 0; i < task.basis.rows(); ++i) coordinates.push_back(msk::task_coordinate_name(task, i));
@@ -216,7 +221,7 @@ int analyse_musculoskeletal(const AnalyseArguments& a) {
   metric("acceleration_ellipsoid", "{J_t M^-1 N F | |F / F_max| <= 1} [m/s^2]", capacity.acceleration_ellipsoid);
   result["metrics"] = metrics;
   const std::filesystem::path file = write_analysis(a.out, result);
-  const std::vector<std::filesystem::path> outputs = write_human_pictures(a, evaluator, chosen, capacity);
+  const std::vector<std::filesystem::path> outputs = write_human_pictures(a, evaluator, chosen, capacity, result);
 
   // Maximal isometric joint torques: tau_j in [sum min(N F_min, N F_max), sum max(...)].
   const Eigen::MatrixXd lo = ev.N.array().rowwise() * ev.F_min.transpose().array();

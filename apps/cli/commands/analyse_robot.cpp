@@ -15,6 +15,7 @@
 #include "cli/output/analysis_result.hpp"
 #include "cli/pictures/picture_output.hpp"
 #include "cli/pictures/skeleton.hpp"
+#include "cli/view/viewer_scene.hpp"
 #include "capkit/robots/nonlinear_reachable_space.hpp"
 #include "capkit/robots/robot_capacity.hpp"
 #include "capkit/robots/urdf.hpp"
@@ -63,12 +64,13 @@ json robot_metrics(const robots::RobotCapacity& capacity, const std::string& pos
   return metrics;
 }
 
-// The picture (the robot, its force polytope and ellipsoid at the tool) and the meshes of the 3-D
-// polytopes; returns the files written.
+// The picture (the robot, its force polytope and ellipsoid at the tool), the viewer page of the
+// result and the meshes of the 3-D polytopes; returns the files written.
 std::vector<std::filesystem::path> write_robot_pictures(const AnalyseArguments& a, const robots::Robot& robot,
                                                         const AnalysedPosture& posture,
                                                         const robots::RobotCapacity& capacity,
-                                                        const robots::NonlinearReachableSpace& reach) {
+                                                        const robots::NonlinearReachableSpace& reach,
+                                                        const json& result) {
   ArmPicture picture;
   picture.title = "robot " + robot.name() + ", posture " + posture.name + ": force capacity at " + robot.tool().frame;
   picture.axes = PictureAxes::robot_base();
@@ -84,6 +86,8 @@ std::vector<std::filesystem::path> write_robot_pictures(const AnalyseArguments& 
   std::vector<std::filesystem::path> written;
   if (const std::filesystem::path svg = write_picture(a.pictures, a.out, std::move(picture)); !svg.empty())
     written.push_back(svg);
+  if (const std::filesystem::path html = write_view(a.pictures, a.out, result, std::cerr); !html.empty())
+    written.push_back(html);
   const auto polytope = [](const auto& set) { return set ? &set->polytope : nullptr; };
   for (const std::filesystem::path& mesh :
        write_meshes(a.pictures, {{"force_polytope", polytope(capacity.force_polytope)},
@@ -128,6 +132,7 @@ int robot_analysis(const AnalyseArguments& a) {
 
   json result = analysis_result({model, robot.name(), "robot"}, posture, robot.tool().frame, e, l.q_min, l.q_max);
   result["tool_offset"] = vector_to_json(robot.tool().offset);
+  result["skeleton"] = skeleton_json(skeleton(robot.evaluator(), posture.q, robot.tool()));
   result["dq_min"] = vector_to_json(l.dq_min);
   result["dq_max"] = vector_to_json(l.dq_max);
   result["t_min"] = vector_to_json(l.t_min);
@@ -149,7 +154,7 @@ int robot_analysis(const AnalyseArguments& a) {
   metrics["nonlinear_reachable_space"]["samples"] = reach.points.cols();
   result["metrics"] = metrics;
   const std::filesystem::path file = write_analysis(a.out, result);
-  const std::vector<std::filesystem::path> outputs = write_robot_pictures(a, robot, posture, capacity, reach);
+  const std::vector<std::filesystem::path> outputs = write_robot_pictures(a, robot, posture, capacity, reach, result);
 
   const std::string linear_summary =
       capacity.reachable_space ? std::to_string(capacity.reachable_space->polytope.num_vertices()) + " vertices, " +

@@ -9,9 +9,12 @@
 //
 // The rotations take each model's frame (human ground, robot base) into the task frame, 9 numbers row
 // by row (default identity; an OpenSim model, y up, into a z-up frame: "1 0 0 0 0 -1 0 1 0").
-// Writes DIR/result.json: both force polytopes and their Minkowski sum (vertices, H, d, faces,
-// report), their volumes and ratio, the maximal force of each and of both along ±x, ±y, ±z, and for
-// each --force whether the human alone, or the pair, can produce it and the smallest robot share.
+// Writes DIR/result.json: both arms' skeletons in the task frame (the robot's moved so that its tool
+// is at the human's hand; viewer_scene.hpp's skeleton_json), both force polytopes and their
+// Minkowski sum (vertices, H, d, faces, report), their volumes and ratio, the maximal force of each
+// and of both along ±x, ±y, ±z, and for each --force whether the human alone, or the pair, can
+// produce it and the smallest robot share;
+// beside it DIR/picture.svg and the 3-D viewer page DIR/view.html (picture_output.hpp).
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -28,6 +31,7 @@
 #include "cli/output/atomic_file.hpp"
 #include "cli/pictures/picture_output.hpp"
 #include "cli/pictures/skeleton.hpp"
+#include "cli/view/viewer_scene.hpp"
 #include "capkit/musculoskeletal/model_yaml.hpp"
 #include "capkit/robots/comparison.hpp"
 #include "capkit/robots/urdf.hpp"
@@ -88,23 +92,31 @@ Arguments parse(const std::vector<std::string>& args) {
 
 json polytope(const Polytope& p, json report) { return result_to_json({p, std::nullopt, std::move(report)}); }
 
+// Both arms in the task frame: the human's, and the robot moved so that its tool is at the human's hand.
+std::pair<Skeleton, Skeleton> comparison_arms(const Arguments& a, const msk::Evaluator& human,
+                                              const HumanPosture& posture, const robots::Robot& robot,
+                                              const Eigen::VectorXd& q_robot) {
+  const Eigen::Matrix3d& R_r = a.options.R_robot;
+  const Skeleton arm = transformed(skeleton(human, posture.q, {posture.frame}), a.options.R_human, Eigen::Vector3d::Zero());
+  const Skeleton robot_arm = skeleton(robot.evaluator(), q_robot, robot.tool());
+  return {arm, transformed(robot_arm, R_r, arm.end_effector - R_r * robot_arm.end_effector)};
+}
+
 // The picture in the task frame: the human arm, the robot with its tool at the human's hand, and
-// the three force polytopes there; and the meshes of the polytopes. Returns the files written.
+// the three force polytopes there; the viewer page of the result; and the meshes of the polytopes.
+// Returns the files written.
 std::vector<std::filesystem::path> write_comparison_pictures(const Arguments& a, const msk::Evaluator& human,
                                                              const HumanPosture& posture, const robots::Robot& robot,
                                                              const Eigen::VectorXd& q_robot,
-                                                             const robots::HumanRobotComparison& c) {
+                                                             const robots::HumanRobotComparison& c, const json& result) {
   const Eigen::Matrix3d& R_h = a.options.R_human;
-  const Eigen::Matrix3d& R_r = a.options.R_robot;
-  const Skeleton arm = transformed(skeleton(human, posture.q, {posture.frame}), R_h, Eigen::Vector3d::Zero());
-  const Skeleton robot_arm = skeleton(robot.evaluator(), q_robot, robot.tool());
+  const auto [arm, robot_arm] = comparison_arms(a, human, posture, robot, q_robot);
   ArmPicture picture;
   picture.title = "human " + human.model().name + " (posture " + posture.name + ") and robot " + robot.name() +
                   ": force polytopes in the task frame, gravity " + (a.options.gravity ? "on" : "off");
   picture.axes = PictureAxes::anatomical().rotated(R_h);
   picture.arms.push_back({"human " + human.model().name, "#1f4e79", arm});
-  picture.arms.push_back({"robot " + robot.name() + " (tool moved to the hand)", "#8c1c13",
-                          transformed(robot_arm, R_r, arm.end_effector - R_r * robot_arm.end_effector)});
+  picture.arms.push_back({"robot " + robot.name() + " (tool moved to the hand)", "#8c1c13", robot_arm});
   picture.anchor = arm.end_effector;
   const Eigen::Matrix3d xyz = Eigen::Matrix3d::Identity();
   picture.sets.push_back(polytope_set("human force polytope (ICHM)", "#1f77b4", c.polytopes.human, xyz));
@@ -113,6 +125,8 @@ std::vector<std::filesystem::path> write_comparison_pictures(const Arguments& a,
   std::vector<std::filesystem::path> written;
   if (const std::filesystem::path svg = write_picture(a.pictures, a.out, std::move(picture)); !svg.empty())
     written.push_back(svg);
+  if (const std::filesystem::path html = write_view(a.pictures, a.out, result, std::cerr); !html.empty())
+    written.push_back(html);
   for (const std::filesystem::path& mesh :
        write_meshes(a.pictures, {{"human_force_polytope", &c.polytopes.human},
                                  {"robot_force_polytope", &c.polytopes.robot},
@@ -154,6 +168,9 @@ int compare(const std::vector<std::string>& args) {
   result["robot"] = {{"file", a.robot.string()}, {"name", robot.name()}, {"tip", robot.tool().frame},
                      {"coordinates", robot.coordinate_names()}, {"q", vector_to_json(q_robot)},
                      {"R_task", matrix_to_json(a.options.R_robot)}};
+  const auto [human_arm, robot_arm] = comparison_arms(a, human, chosen, robot, q_robot);
+  result["human"]["skeleton"] = skeleton_json(human_arm);
+  result["robot"]["skeleton"] = skeleton_json(robot_arm);
   result["gravity"] = a.options.gravity;
   result["polytopes"] = {
       {"human", polytope(c.polytopes.human, ichm_report(c.human_polytope_report, c.polytopes.human))},
@@ -177,7 +194,7 @@ int compare(const std::vector<std::string>& args) {
 
   const std::filesystem::path file = a.out / "result.json";
   write_file_atomically(file, result.dump(1) + "\n");
-  const std::vector<std::filesystem::path> outputs = write_comparison_pictures(a, human, chosen, robot, q_robot, c);
+  const std::vector<std::filesystem::path> outputs = write_comparison_pictures(a, human, chosen, robot, q_robot, c, result);
 
   std::cout << "human " << human.model().name << " (" << frame << ") and robot " << robot.name() << " ("
             << robot.tool().frame << "), gravity " << (a.options.gravity ? "on" : "off") << "\n"

@@ -4,6 +4,7 @@
 
 #include "cli/arguments.hpp"
 #include "cli/command.hpp"
+#include "cli/view/viewer_page.hpp"
 
 namespace capkit::cli {
 
@@ -31,6 +32,13 @@ void picture_options(CommandLine& line, PictureOptions& options, const std::stri
                 else throw UsageError("--mesh-format takes obj, stl or ply, got '" + value + "'");
               })
       .needs("--meshes", "--mesh-format needs --meshes DIR");
+  line.option("--html", "FILE.html|off", "the 3-D viewer page of the result (default DIR/view.html; off: none)",
+              [&options](const std::string& value) {
+                if (value == "off") options.html_off = true;
+                else if (std::filesystem::path(value).extension() != ".html")
+                  throw UsageError("--html takes a file name ending in .html, or off; got '" + value + "'");
+                else options.html = value;
+              });
 }
 
 void check_picture_options(const PictureOptions& options) {
@@ -62,6 +70,22 @@ std::filesystem::path write_picture(const PictureOptions& options, const std::fi
   const std::filesystem::path path = options.svg ? *options.svg : out_dir / "picture.svg";
   picture.scale = options.scale;
   arm_picture(picture).write(path);
+  return path;
+}
+
+std::filesystem::path write_view(const PictureOptions& options, const std::filesystem::path& out_dir,
+                                 const nlohmann::json& result, std::ostream& warnings) {
+  if (options.html_off) return {};
+  const std::filesystem::path path = options.html ? *options.html : out_dir / "view.html";
+  ViewerLibrary library;
+  try {
+    library = find_viewer_library();
+  } catch (const std::runtime_error& e) {
+    if (options.html) throw;
+    warnings << "note: " << path.string() << " not written: " << e.what() << "\n";
+    return {};
+  }
+  write_viewer_page(path, result, (out_dir / "result.json").string(), library);
   return path;
 }
 
