@@ -87,9 +87,10 @@ std::string unit_of_set(const std::string& set) {
   return open != std::string::npos && close != std::string::npos && close > open ? set.substr(open + 1, close - open - 1) : "";
 }
 
+// v to 4 significant digits; 0 for |v| < 1e-12 (a rounding residue, not "-9.5e-17").
 std::string number(double v) {
   std::ostringstream s;
-  s << std::setprecision(4) << v;
+  s << std::setprecision(4) << (std::abs(v) < 1e-12 ? 0.0 : v);
   return s.str();
 }
 
@@ -275,7 +276,7 @@ Scene analysis_scene(const Reader& r, const json& result, json& page) {
                            : polytope_entry(r, m, field, key, label, set_colours().at(key), reach ? Eigen::MatrixXd(Eigen::Matrix3d::Identity()) : basis,
                                             reach ? std::vector<std::string>{"x", "y", "z"} : coordinates);
     s.entry["at_hand"] = !reach;
-    s.entry["visible"] = std::string(key).rfind("force", 0) == 0 || reach;
+    s.entry["visible"] = std::string(key).rfind("force", 0) == 0;
     scene.sets.push_back(std::move(s));
   }
   return scene;

@@ -7,7 +7,8 @@
 ///    scales), "up", "forward": unit vectors, "axis_names": {"positive", "negative"} (3 each),
 ///    "anchor": the hand [m], "arms": [{"label", "colour", then skeleton_json's fields}],
 ///    "sets": [{"name", "label", "colour", "unit", "scale": set units per m, "at_hand": bool,
-///      "visible": bool, "kind": "polytope" | "ellipsoid", "set": the set in words,
+///      "visible": bool (shown at first: the force sets), "kind": "polytope" | "ellipsoid", "set": the
+///      set in words, "algorithm": how it was computed, in words,
 ///      polytope: "points": [p...] (ground, set units), "values": the result's vertex columns,
 ///      "coordinates": their names, "faces": [[i, j, k]...], "edges": [[i, j]...];
 ///      ellipsoid: "centre" (ground, set units), "matrix": A (3 × 3 rows; the set is
