@@ -12,6 +12,7 @@ packages=(
   python3-cvxopt  # the reference peer pycapacity's own dependency (its side-by-side Python tests)
   librsvg2-bin libpng-dev
   libjs-three  # three.js, inlined into the 3-D viewer pages (apps/cli/view/)
+  chromium python3-websockets  # the viewer pages' tests in headless Chromium (tests/apps/viewer_browser_test.py)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -60,6 +60,11 @@ if(TARGET capkit_cli)
   add_test(NAME apps.analysis_schema_rejects COMMAND ${validate} --rejects ${schema} ${analysis_results})
   set_tests_properties(apps.analysis_schema apps.analysis_schema_rejects
                        PROPERTIES FIXTURES_REQUIRED apps_results LABELS apps TIMEOUT 120)
+  # The viewer pages in headless Chromium (viewer_browser_test.py, browser.py: Debian's chromium and
+  # python3-websockets, installed by scripts/setup.sh); skipped, saying why, where either is missing.
+  add_test(NAME apps.viewer_browser COMMAND ${CAPKIT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/apps/viewer_browser_test.py
+           $<TARGET_FILE:capkit_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/viewer-pages)
+  set_tests_properties(apps.viewer_browser PROPERTIES SKIP_RETURN_CODE 77 LABELS apps TIMEOUT 600)
 endif()
 
 if(TARGET capkit_cli_core AND TARGET capkit::robots)  # the fuzzer drives every file reader
