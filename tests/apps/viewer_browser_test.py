@@ -3,12 +3,14 @@
 
   viewer_browser_test.py CAPKIT SOURCE_DIR WORK_DIR [--screenshots DIR]
 
-Writes with CAPKIT the pages of a human analysis (upper_limb_7dof), a robot analysis (panda) and a
-comparison into WORK_DIR, then checks each page from its screenshots and its DOM: the canvas is not
+Writes with CAPKIT the pages of a human analysis (upper_limb_7dof), a robot analysis (panda), a
+comparison and a sweep over the bundled reach motion into WORK_DIR, then checks each page from its screenshots and its DOM: the canvas is not
 blank; the force polytope's colour appears around the hand's projected position and turning its
 toggle off removes it; orbiting changes the image; a real mouse over a vertex shows that vertex's
 coordinates; the numbers the page shows (every vertex's coordinates, the legend's scales and radii)
-equal result.json's; no console error; the page is at most 2 MB. It prints the load time (the
+equal result.json's; no console error; the page is at most 2 MB. The motion page: the slider at
+two times shows the hand at two places with the polytope around it, the clock shows the sweep's
+column, the plot is drawn, play runs the time on and pause stops it, at most 5 MB. It prints the load time (the
 page's own readyAt, ms after navigation) as a measurement, not as a check. --screenshots DIR also
 keeps one small PNG of each page (docs/pictures.md).
 
@@ -149,6 +151,60 @@ def check_page(page_path, result_path, name, screenshots):
         check("posture" in words or "human" in words, f"{name}: the page says what it shows")
 
 
+def check_motion_page(page_path, sweep_path, column, screenshots):
+    """The motion page: the slider at two times shows the hand at two places, the polytope follows it,
+    play runs the time on, the plot and the clock show the sweep's column."""
+    size = page_path.stat().st_size
+    check(size <= 5 * 1024 * 1024, f"motion: the page is {size / 1e6:.2f} MB <= 5 MB")
+    lines = sweep_path.read_text().splitlines()
+    header = lines[0].split(",")
+    values = [row.split(",")[header.index(column)] for row in lines[1:]]
+    with browser.Browser() as b:
+        page = b.open(page_path.resolve().as_uri(), "window.capkitView && capkitView.ready")
+        print(f"measured: motion: ready {page.evaluate('capkitView.readyAt'):.0f} ms after navigation, {size / 1e6:.2f} MB")
+        scene = page.evaluate("capkitView.scene")
+        frames = len(scene["frames"])
+        check(frames == len(values), f"motion: {frames} frames, one per row of the sweep")
+        force = scene["sets"][0]
+        view = page.evaluate("(() => { const r = document.querySelector('#capkit-view canvas').getBoundingClientRect();"
+                             " return [r.left, r.top, r.right, r.bottom]; })()")
+        places, images = [], []
+        for k in (0, frames - 1):  # the slider, moved as a person does (its input event)
+            page.evaluate(f"(() => {{ const s = document.getElementById('capkit-time'); s.value = {k};"
+                          f" s.dispatchEvent(new Event('input')); }})()")
+            check(page.evaluate("capkitView.frame()") == k, f"motion: the slider at {k} shows frame {k}")
+            hand = page.evaluate("capkitView.project(capkitView.hand())")
+            if screenshots and k == 0:  # the small copy for the documentation
+                page.screenshot(screenshots / "viewer_motion.png", scale=0.6)
+            image = page.screenshot()
+            box = (hand["x"] - 60, hand["y"] - 60, hand["x"] + 60, hand["y"] + 60)
+            near_hand = image.count(browser.near(force["colour"], 40), box)
+            check(near_hand >= 10, f"motion: at frame {k} the force polytope's colour is around the hand ({near_hand} px)")
+            clock = page.evaluate("document.getElementById('capkit-clock').textContent")
+            shown = numbers(clock.split(",", 1)[1]) if "," in clock else []
+            expected = float(values[k]) if values[k] not in ("", "nan") else None
+            check(expected is None or (shown and same(shown[0], expected)),
+                  f"motion: the clock shows the sweep's {column} at frame {k}: {clock!r} (CSV: {values[k]})")
+            places.append(hand)
+            images.append(image)
+        moved = math.hypot(places[1]["x"] - places[0]["x"], places[1]["y"] - places[0]["y"])
+        check(moved > 20, f"motion: the hand is at two places at two times ({moved:.0f} px apart)")
+        check(images[0].difference(images[1], tuple(int(v) for v in view)) > 0.005, "motion: the image changes with the time")
+        plot = page.evaluate("(() => { const c = document.getElementById('capkit-plot'); const d = c.getContext('2d')"
+                             ".getImageData(0, 0, c.width, c.height).data; let ink = 0;"
+                             " for (let i = 0; i < d.length; i += 4) ink += d[i + 3] > 0; return ink; })()")
+        check(plot > 200, f"motion: the plot of {column} is drawn ({plot} px)")
+        page.evaluate("capkitView.setFrame(0)")
+        page.evaluate("document.getElementById('capkit-play').click()")
+        page.wait_for("capkitView.frame() > 0", 10)
+        page.evaluate("document.getElementById('capkit-play').click()")
+        stopped = page.evaluate("capkitView.frame()")
+        page.evaluate("new Promise(r => setTimeout(r, 300))")
+        check(page.evaluate("capkitView.frame()") == stopped, f"motion: play runs the time on, pause stops it at {stopped}")
+        page.evaluate("1")
+        check(not page.console_errors, f"motion: no console error {page.console_errors}")
+
+
 def main(argv):
     if len(argv) not in (4, 6) or (len(argv) == 6 and argv[4] != "--screenshots"):
         print(__doc__)
@@ -174,6 +230,14 @@ def main(argv):
         screenshots.mkdir(parents=True, exist_ok=True)
     for name, directory in (("human", human), ("robot", robot), ("compare", pair)):
         check_page(directory / "view.html", directory / "result.json", name, screenshots)
+    # The motion page of a sweep over the bundled reach motion.
+    sweep = work / "reach.csv"
+    if sweep.exists():
+        sweep.unlink()
+    run(capkit, "sweep", "--model", data / "models/upper_limb_7dof.yaml", "--postures",
+        data / "datasets/upper_limb_7dof_reach.mot", "--threads", "2", "--out", sweep)
+    run(capkit, "view", sweep, "--column", "force_max_+z_N", "--out", work / "reach.html")
+    check_motion_page(work / "reach.html", sweep, "force_max_+z_N", screenshots)
     print(f"{passes} passed, {len(failures)} failed")
     return 1 if failures else 0
 

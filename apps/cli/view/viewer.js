@@ -43,10 +43,13 @@
   const arms = () => current().arms || [];
   // A set's geometry in the current frame (a motion frame holds only the geometry: points, values,
   // faces, edges), or null when the set failed there.
+  // A motion frame's points are placed from its values: ground = basis^T v.
   function geometry(set) {
     if (!frames) return set;
     const g = current().sets[set.name];
-    return g || null;
+    if (!g) return null;
+    if (!g.points) g.points = g.values.map((v) => [0, 1, 2].map((a) => v.reduce((sum, x, i) => sum + set.basis[i][a] * x, 0)));
+    return g;
   }
   // Where a set's point p (set units) is drawn [m].
   const placed = (set, p) => (set.at_hand ? anchor().add(v3(p).multiplyScalar(1 / set.scale)) : v3(p));
