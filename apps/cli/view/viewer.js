@@ -54,6 +54,11 @@
   // Where a set's point p (set units) is drawn [m].
   const placed = (set, p) => (set.at_hand ? anchor().add(v3(p).multiplyScalar(1 / set.scale)) : v3(p));
 
+  // Every surface uses one kind of material (Lambert, both sides), lines one and points one: three
+  // shader programs in all, since a software renderer (headless Chromium's SwiftShader) takes about
+  // 0.1 s to compile each.
+  const surface = (options) => new THREE.MeshLambertMaterial(Object.assign({ side: THREE.DoubleSide }, options));
+
   function cylinder(a, b, radius, material) {
     const length = a.distanceTo(b);
     const mesh = new THREE.Mesh(new THREE.CylinderBufferGeometry(radius, radius, Math.max(length, 1e-6), 12), material);
@@ -62,11 +67,24 @@
     return mesh;
   }
 
+  // An arrow from `from` along the unit vector `direction`, `length` long: a shaft and a cone.
+  function arrow(from, direction, length, colour, radius) {
+    const group = new THREE.Group(), material = surface({ color: colour });
+    const head = Math.min(length * 0.3, radius * 8), tip = from.clone().addScaledVector(direction, length);
+    const base = from.clone().addScaledVector(direction, length - head);
+    group.add(cylinder(from, base, radius, material));
+    const cone = new THREE.Mesh(new THREE.ConeBufferGeometry(radius * 3, head, 12), material);
+    cone.position.copy(base).add(tip).multiplyScalar(0.5);
+    cone.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), direction);
+    group.add(cone);
+    return group;
+  }
+
   function armGroup(arm) {
     const group = new THREE.Group();
-    const bone = new THREE.MeshLambertMaterial({ color: arm.colour });
-    const base = new THREE.MeshLambertMaterial({ color: 0x999999, transparent: true, opacity: 0.6 });
-    const joint = new THREE.MeshLambertMaterial({ color: 0xffffff, emissive: 0x222222 });
+    const bone = surface({ color: arm.colour });
+    const base = surface({ color: 0x999999, transparent: true, opacity: 0.6 });
+    const joint = surface({ color: 0xffffff, emissive: 0x222222 });
     for (const b of arm.bones) group.add(cylinder(v3(b.from), v3(b.to), b.on_ground ? 0.005 : 0.009, b.on_ground ? base : bone));
     for (const j of arm.joints) {
       const ball = new THREE.Mesh(new THREE.SphereBufferGeometry(0.014, 16, 10), joint);
@@ -75,7 +93,7 @@
     }
     const hand = v3(arm.end_effector);
     const colours = [0xff0000, 0x00a000, 0x0000ff];  // the hand frame's x, y, z
-    arm.end_effector_axes.forEach((axis, k) => group.add(new THREE.ArrowHelper(v3(axis), hand, 0.05, colours[k], 0.012, 0.008)));
+    arm.end_effector_axes.forEach((axis, k) => group.add(arrow(hand, v3(axis), 0.05, colours[k], 0.003)));
     return group;
   }
 
@@ -90,8 +108,7 @@
       const mesh = new THREE.BufferGeometry().setFromPoints(points);
       mesh.setIndex([].concat(...faces));
       mesh.computeVertexNormals();
-      group.add(new THREE.Mesh(mesh, new THREE.MeshLambertMaterial({
-        color: set.colour, transparent: true, opacity: 0.3, side: THREE.DoubleSide, depthWrite: false })));
+      group.add(new THREE.Mesh(mesh, surface({ color: set.colour, transparent: true, opacity: 0.3, depthWrite: false })));
     }
     const edges = new THREE.BufferGeometry().setFromPoints([].concat(...g.edges.map((e) => [points[e[0]], points[e[1]]])));
     group.add(new THREE.LineSegments(edges, new THREE.LineBasicMaterial({ color: set.colour })));
@@ -101,8 +118,8 @@
 
   function ellipsoidGroup(set) {
     const group = new THREE.Group();
-    const mesh = new THREE.Mesh(new THREE.SphereBufferGeometry(1, 40, 24), new THREE.MeshLambertMaterial({
-      color: set.colour, transparent: true, opacity: 0.22, side: THREE.DoubleSide, depthWrite: false }));
+    const mesh = new THREE.Mesh(new THREE.SphereBufferGeometry(1, 40, 24),
+                                surface({ color: set.colour, transparent: true, opacity: 0.22, depthWrite: false }));
     const A = set.matrix, s = 1 / set.scale, c = placed(set, set.centre);
     mesh.matrixAutoUpdate = false;
     mesh.matrix.set(A[0][0] * s, A[0][1] * s, A[0][2] * s, c.x,
@@ -113,10 +130,10 @@
     return group;
   }
 
-  function arrowGroup(arrow) {
+  function arrowGroup(force) {
     const group = new THREE.Group();
-    const f = v3(arrow.vector), length = f.length() / arrow.scale;
-    if (length > 0) group.add(new THREE.ArrowHelper(f.normalize(), anchor(), length, arrow.colour, 0.03, 0.015));
+    const f = v3(force.vector), length = f.length() / force.scale;
+    if (length > 0) group.add(arrow(anchor(), f.normalize(), length, force.colour, 0.006));
     return group;
   }
 
@@ -128,7 +145,7 @@
       if (set.kind === 'ellipsoid') make[set.name] = () => ellipsoidGroup(set);
       else if (geometry(set)) make[set.name] = () => polytopeGroup(set, geometry(set));
     }
-    (scene.arrows || []).forEach((arrow, k) => (make['arrow' + k] = () => arrowGroup(arrow)));
+    (scene.arrows || []).forEach((force, k) => (make['arrow' + k] = () => arrowGroup(force)));
     return make;
   }
   // Rebuilds what the current frame shows, keeping the toggles; a hidden object is made when it is
@@ -209,7 +226,7 @@
     const armList = frames ? frames[0].arms : scene.arms;
     armList.forEach((arm, k) => toggle('arm' + k, arm.colour, arm.label + ' (hand frame x red, y green, z blue, 5 cm)', legend));
     for (const set of scene.sets) toggle(set.name, set.colour, legendText(set), legend).dataset.set = set.name;
-    (scene.arrows || []).forEach((arrow, k) => toggle('arrow' + k, arrow.colour, arrow.label, legend));
+    (scene.arrows || []).forEach((force, k) => toggle('arrow' + k, force.colour, force.label, legend));
     element('p', 'Drag: orbit; right drag or shift-drag: pan; wheel: zoom. Hover a vertex for its coordinates.', side);
   }
 
