@@ -13,7 +13,7 @@ foreach(source ${bench_sources})
   if(name STREQUAL "sweep_bench")  # the rows of `capkit sweep`
     target_link_libraries(${name} PRIVATE capkit::studies)
   endif()
-  if(name STREQUAL "capacity_cases_bench")  # reads ../shared/bench-cases with the app's case reader
+  if(name STREQUAL "capacity_cases_bench" OR name STREQUAL "viewer_page_bench")  # the app's case reader; the viewer pages
     target_link_libraries(${name} PRIVATE capkit_cli_core)
   endif()
   target_compile_definitions(${name} PRIVATE CAPKIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
