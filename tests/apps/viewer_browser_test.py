@@ -14,7 +14,8 @@ column, the plot is drawn, play runs the time on and pause stops it, at most 5 M
 page's own readyAt, ms after navigation) as a measurement, not as a check. --screenshots DIR also
 keeps one small PNG of each page (docs/pictures.md).
 
-Exits 77 (ctest's SKIP_RETURN_CODE) with the reason when chromium or python3-websockets is missing.
+Exits 77 (ctest's SKIP_RETURN_CODE) with the reason when chromium, python3-websockets or three.js
+(libjs-three) is missing.
 """
 import json
 import math
@@ -215,6 +216,10 @@ def main(argv):
         browser.Browser()
     except browser.Unavailable as e:
         print(f"SKIPPED: the viewer's browser tests need {e}")
+        return 77
+    three = pathlib.Path(os.environ.get("CAPKIT_THREE_JS") or "/usr/share/javascript/three") / "three.min.js"
+    if not three.exists():
+        print(f"SKIPPED: the viewer pages need three.js: {three} is missing (Debian's libjs-three)")
         return 77
     data = source / "data"
     human, robot, pair = work / "human", work / "robot", work / "compare"
