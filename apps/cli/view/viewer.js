@@ -24,7 +24,7 @@
   let frameIndex = 0;
 
   // --- the world -------------------------------------------------------------------------------
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+  const renderer = new THREE.WebGLRenderer({ antialias: true });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.setClearColor(0xffffff, 1);
   view.appendChild(renderer.domElement);
