@@ -24,7 +24,17 @@
   let frameIndex = 0;
 
   // --- the world -------------------------------------------------------------------------------
-  const renderer = new THREE.WebGLRenderer({ antialias: true });
+  // Whether WebGL renders in software (SwiftShader in headless Chromium, llvmpipe in a VM): there
+  // multisampling would take most of the first frame's time, so edges are left unsmoothed.
+  function softwareRenderer() {
+    const gl = document.createElement('canvas').getContext('webgl');
+    const info = gl && gl.getExtension('WEBGL_debug_renderer_info');
+    const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
+    const lose = gl && gl.getExtension('WEBGL_lose_context');
+    if (lose) lose.loseContext();
+    return /swiftshader|llvmpipe|software/i.test(name);
+  }
+  const renderer = new THREE.WebGLRenderer({ antialias: !softwareRenderer() });
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.setClearColor(0xffffff, 1);
   view.appendChild(renderer.domElement);
