@@ -11,14 +11,15 @@ namespace {
 const Command kCommands[] = {
     {"analyse",
      "evaluate a model at a posture: J, M, gravity, moment arms, muscle bounds, capacity polytopes and "
-     "ellipsoids -> DIR/result.json; the arm and its force polytope in three views -> DIR/picture.svg",
+     "ellipsoids -> DIR/result.json; the arm and its force polytope in three views -> DIR/picture.svg; in 3-D -> "
+     "DIR/view.html",
      &analyse, &analyse_options},
     {"cases", "solve every capkit-case/1 file under DIR and compare with the reference: time, ratio, distance", &cases,
      &cases_options},
 #ifdef CAPKIT_WITH_ROBOTS
     {"compare",
      "a human arm and a robot side by side: force polytopes, their sum, maximal forces, required forces "
-     "-> DIR/result.json, DIR/picture.svg",
+     "-> DIR/result.json, DIR/picture.svg, DIR/view.html",
      &compare, &compare_options},
 #endif
     {"inverse-dynamics", "generalised forces along a motion, gravity included -> DIR/<model>_InverseDynamics.sto",
@@ -53,7 +54,7 @@ const Command kCommands[] = {
      &validate, &validate_options},
     {"view",
      "the 3-D viewer page of a result of analyse or compare (arm, sets at the hand, toggles, orbit) -> "
-     "view.html beside it, or --out FILE.html",
+     "view.html beside it; of a sweep over a motion (SWEEP.csv: time slider, play, a column plotted) -> SWEEP.html",
      &view, &view_options},
 };
 
