@@ -100,6 +100,10 @@ json motion_scene(const std::filesystem::path& sweep_file, const std::string& as
   msk::HumanCapacityOptions capacity_options = options.capacity;
   capacity_options.compute = {true, false, false, false, false, false};
   msk::Workspace workspace(evaluator);
+  // the sweep's warm-started chains (run_sweep), so that each frame's set is the sweep's own
+  const json& chain_field = manifest["options"].value("warm_start_chain", json(1));
+  const std::size_t chain = std::max<std::size_t>(1, chain_field.get<std::size_t>());
+  msk::HumanWarmStarts warm;
   json frames = json::array(), plot_values = json::array();
   std::vector<double> scales;  // each frame's picture_scale: the page's is their median
   std::vector<std::string> coordinates;
@@ -118,15 +122,19 @@ json motion_scene(const std::filesystem::path& sweep_file, const std::string& as
     frame["arms"][0]["label"] = evaluator.model().name;
     frame["arms"][0]["colour"] = "#555555";
     std::string note;
+    if (k % chain == 0) warm.clear();
     if (ranged.refused()) {
       note = ranged.message();
+      warm.clear();
     } else {
       try {
         msk::EvaluationOptions eval = capacity_options.evaluation;
         eval.mass_matrix = eval.muscles = true;
         msk::Evaluation ev = msk::evaluate(evaluator, workspace, ranged.q, hand, eval);
         msk::TaskSpace at = msk::task_space(ev, task);
-        const msk::HumanCapacity c = msk::human_capacity(std::move(ev), std::move(at), capacity_options);
+        const msk::HumanCapacity c =
+            chain > 1 ? msk::human_capacity(std::move(ev), std::move(at), capacity_options, warm)
+                      : msk::human_capacity(std::move(ev), std::move(at), capacity_options);
         if (c.force_polytope) {
           const Polytope& P = c.force_polytope->polytope;
           const PictureSet picture = polytope_set("", "", P, task.basis);
@@ -147,6 +155,7 @@ json motion_scene(const std::filesystem::path& sweep_file, const std::string& as
           note = "force polytope: " + failure->second;
         }
       } catch (const std::exception& e) {
+        warm.clear();  // as the sweep: a failed posture leaves the next cold
         note = e.what();
       }
     }
