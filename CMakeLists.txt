@@ -33,6 +33,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(CGAL 5.5 REQUIRED CONFIG)  # header-only, inside capacity/src/geometry/alpha_wrap.cpp only
 
 add_subdirectory(capacity)
 if(CAPKIT_BUILD_MUSCULOSKELETAL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/musculoskeletal/CMakeLists.txt)

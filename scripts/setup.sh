@@ -11,6 +11,7 @@ packages=(
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-distributed
   python3-cvxopt  # the reference peer pycapacity's own dependency (its side-by-side Python tests)
   librsvg2-bin libpng-dev
+  libcgal-dev libgmp-dev libmpfr-dev  # CGAL's alpha wrapping (capacity/src/geometry/alpha_wrap.cpp); GMP/MPFR its exact numbers
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -124,28 +124,48 @@ void bind_capacity(py::module_& m) {
 
 void bind_nonlinear_reachable_space(py::module_& m) {
   using Options = robots::NonlinearReachableOptions;
+  py::enum_<robots::ReachableShape>(m, "ReachableShape")
+      .value("convex_hull", robots::ReachableShape::convex_hull)
+      .value("alpha_wrap", robots::ReachableShape::alpha_wrap);
   py::class_<Options>(m, "NonlinearReachableOptions")
       .def(py::init([](double horizon, int face_dim, int samples_per_dim, int random_samples, std::uint64_t seed,
-                       std::int64_t max_samples) {
-             return Options{horizon, face_dim, samples_per_dim, random_samples, seed, max_samples, {}};
+                       std::int64_t max_samples, robots::ReachableShape shape, std::optional<double> alpha,
+                       double offset) {
+             Options o;
+             o.horizon = horizon;
+             o.face_dim = face_dim;
+             o.samples_per_dim = samples_per_dim;
+             o.random_samples = random_samples;
+             o.seed = seed;
+             o.max_samples = max_samples;
+             o.shape = shape;
+             o.wrap.alpha = alpha;
+             o.wrap.offset = offset;
+             return o;
            }),
            py::arg("horizon") = Options{}.horizon, py::arg("face_dim") = Options{}.face_dim,
            py::arg("samples_per_dim") = Options{}.samples_per_dim, py::arg("random_samples") = 0,
-           py::arg("seed") = Options{}.seed, py::arg("max_samples") = Options{}.max_samples)
+           py::arg("seed") = Options{}.seed, py::arg("max_samples") = Options{}.max_samples,
+           py::arg("shape") = Options{}.shape, py::arg("alpha") = py::none(),
+           py::arg("offset") = AlphaWrapOptions{}.offset)
       .def_readwrite("horizon", &Options::horizon)
       .def_readwrite("face_dim", &Options::face_dim)
       .def_readwrite("samples_per_dim", &Options::samples_per_dim)
       .def_readwrite("random_samples", &Options::random_samples)
       .def_readwrite("seed", &Options::seed)
-      .def_readwrite("max_samples", &Options::max_samples);
+      .def_readwrite("max_samples", &Options::max_samples)
+      .def_readwrite("shape", &Options::shape);
   using Space = robots::NonlinearReachableSpace;
   py::class_<Space>(m, "NonlinearReachableSpace")
       .def_readonly("polytope", &Space::polytope)
+      .def_readonly("wrap", &Space::wrap, "the AlphaWrap with shape = alpha_wrap, else None")
       .def_property_readonly("points", copy_of(&Space::points))
       .def_property_readonly("q_lower", copy_of(&Space::q_lower))
       .def_property_readonly("q_upper", copy_of(&Space::q_upper));
   m.def("nonlinear_reachable_space", &robots::nonlinear_reachable_space, py::arg("robot"), py::arg("q0"),
         py::arg("options") = Options{}, Release(), "conv of the tool positions over the joint box reachable in the horizon");
+  m.def("joint_box_samples", &robots::joint_box_samples, py::arg("q_lower"), py::arg("q_upper"),
+        py::arg("options") = Options{}, Release(), "the samples (n x N) of the joint box that nonlinear_reachable_space maps");
 }
 
 }  // namespace

@@ -22,16 +22,8 @@ int popcount(unsigned long long x) {
   return c;
 }
 
-}  // namespace
-
-NonlinearReachableSpace nonlinear_reachable_space(const Robot& robot,
-                                                  const Eigen::Ref<const Eigen::VectorXd>& q0,
-                                                  const NonlinearReachableOptions& options) {
-  const std::string where = "nonlinear_reachable_space";
-  const int n = static_cast<int>(robot.dof());
-  checks::size(where, "q0", q0, n, "(the robot's degrees of freedom)");
-  checks::finite(where, "q0", q0);
-  checks::non_negative(where, "options.horizon", options.horizon, true);
+// The checks of the sampling fields of options for a box of n joints.
+void check_sampling(const std::string& where, const NonlinearReachableOptions& options, int n) {
   if (options.face_dim < 0 || options.face_dim > n)
     checks::fail(where, "options.face_dim",
                  "is " + std::to_string(options.face_dim) + ", expected 0 to " + std::to_string(n));
@@ -41,25 +33,12 @@ NonlinearReachableSpace nonlinear_reachable_space(const Robot& robot,
   if (options.random_samples < 0)
     checks::fail(where, "options.random_samples",
                  "is " + std::to_string(options.random_samples) + ", expected >= 0");
+}
 
-  const RobotLimits& limits = robot.limits();
-  NonlinearReachableSpace out;
-  out.q_lower.resize(n);
-  out.q_upper.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const std::string& name = robot.coordinate_names()[static_cast<std::size_t>(i)];
-    if (!std::isfinite(limits.dq_min(i)) || !std::isfinite(limits.dq_max(i)))
-      checks::fail(where, "robot", "has no finite velocity limit for joint '" + name + "'");
-    if (q0(i) < limits.q_min(i) || q0(i) > limits.q_max(i)) {
-      std::ostringstream s;
-      s << where << ": q0 = " << q0(i) << " at joint '" << name << "' is outside its position limits ["
-        << limits.q_min(i) << ", " << limits.q_max(i) << "]";
-      throw EmptySet(s.str());
-    }
-    out.q_lower(i) = std::max(limits.q_min(i), q0(i) + limits.dq_min(i) * options.horizon);
-    out.q_upper(i) = std::min(limits.q_max(i), q0(i) + limits.dq_max(i) * options.horizon);
-  }
-
+// The samples of the box, its bounds and the sampling options already checked.
+Eigen::MatrixXd box_samples(const std::string& where, const Eigen::VectorXd& lower, const Eigen::VectorXd& upper,
+                            const NonlinearReachableOptions& options) {
+  const int n = static_cast<int>(lower.size());
   // Each grid point on a face of dimension k ≤ face_dim, once: k free joints at interior grid values,
   // the others at a bound. Count: Σ_k C(n, k) 2^(n−k) (s − 2)^k.
   const int s = options.samples_per_dim;
@@ -75,7 +54,7 @@ NonlinearReachableSpace nonlinear_reachable_space(const Robot& robot,
   Eigen::MatrixXd Q(n, static_cast<Eigen::Index>(count));
   Eigen::Index column = 0;
   const auto value = [&](int joint, int grid) {  // grid ∈ 0 … s−1
-    return out.q_lower(joint) + (out.q_upper(joint) - out.q_lower(joint)) * grid / (s - 1.0);
+    return lower(joint) + (upper(joint) - lower(joint)) * grid / (s - 1.0);
   };
   for (unsigned long long free = 0; free < (1ULL << n); ++free) {
     const int k = popcount(free);
@@ -99,13 +78,57 @@ NonlinearReachableSpace nonlinear_reachable_space(const Robot& robot,
   std::mt19937_64 rng(options.seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   for (int r = 0; r < options.random_samples; ++r, ++column)
-    for (int i = 0; i < n; ++i)
-      Q(i, column) = out.q_lower(i) + (out.q_upper(i) - out.q_lower(i)) * uniform(rng);
+    for (int i = 0; i < n; ++i) Q(i, column) = lower(i) + (upper(i) - lower(i)) * uniform(rng);
+  return Q;
+}
+
+}  // namespace
+
+Eigen::MatrixXd joint_box_samples(const Eigen::Ref<const Eigen::VectorXd>& q_lower,
+                                  const Eigen::Ref<const Eigen::VectorXd>& q_upper,
+                                  const NonlinearReachableOptions& options) {
+  const std::string where = "joint_box_samples";
+  checks::bounds(where, "q_lower", q_lower, "q_upper", q_upper);
+  if (q_lower.size() < 1 || q_lower.size() > 62)
+    checks::fail(where, "q_lower", "has " + std::to_string(q_lower.size()) + " joints, expected 1 to 62");
+  check_sampling(where, options, static_cast<int>(q_lower.size()));
+  return box_samples(where, q_lower, q_upper, options);
+}
+
+NonlinearReachableSpace nonlinear_reachable_space(const Robot& robot,
+                                                  const Eigen::Ref<const Eigen::VectorXd>& q0,
+                                                  const NonlinearReachableOptions& options) {
+  const std::string where = "nonlinear_reachable_space";
+  const int n = static_cast<int>(robot.dof());
+  checks::size(where, "q0", q0, n, "(the robot's degrees of freedom)");
+  checks::finite(where, "q0", q0);
+  checks::non_negative(where, "options.horizon", options.horizon, true);
+  check_sampling(where, options, n);
+
+  const RobotLimits& limits = robot.limits();
+  NonlinearReachableSpace out;
+  out.q_lower.resize(n);
+  out.q_upper.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const std::string& name = robot.coordinate_names()[static_cast<std::size_t>(i)];
+    if (!std::isfinite(limits.dq_min(i)) || !std::isfinite(limits.dq_max(i)))
+      checks::fail(where, "robot", "has no finite velocity limit for joint '" + name + "'");
+    if (q0(i) < limits.q_min(i) || q0(i) > limits.q_max(i)) {
+      std::ostringstream s;
+      s << where << ": q0 = " << q0(i) << " at joint '" << name << "' is outside its position limits ["
+        << limits.q_min(i) << ", " << limits.q_max(i) << "]";
+      throw EmptySet(s.str());
+    }
+    out.q_lower(i) = std::max(limits.q_min(i), q0(i) + limits.dq_min(i) * options.horizon);
+    out.q_upper(i) = std::min(limits.q_max(i), q0(i) + limits.dq_max(i) * options.horizon);
+  }
+  const Eigen::MatrixXd Q = box_samples(where, out.q_lower, out.q_upper, options);
 
   multibody::Workspace workspace(robot.evaluator());
   out.points.resize(3, Q.cols());
   for (Eigen::Index j = 0; j < Q.cols(); ++j) out.points.col(j) = robot.tool_position(workspace, Q.col(j));
   out.polytope = Polytope::from_vertices(out.points, options.hull);
+  if (options.shape == ReachableShape::alpha_wrap) out.wrap = alpha_wrap(out.points, options.wrap);
   return out;
 }
 

@@ -1,6 +1,7 @@
 // Robots benchmarks: Panda evaluation (J, J6, M, gravity), robot metrics from a posture, the
-// non-linear reachable space. Targets (issue): evaluation ≤ 10 µs; force polytope from posture to
-// vertices ≤ 50 µs; reachable space (ICHM, horizon 0.2 s, tolerance 1 mm) ≤ 1 ms.
+// non-linear reachable space and its alpha wrap. Targets (issue): evaluation ≤ 10 µs; force polytope
+// from posture to vertices ≤ 50 µs; reachable space (ICHM, horizon 0.2 s, tolerance 1 mm) ≤ 1 ms;
+// the alpha wrap of the 0.2 s reachable space from 3⁷ samples ≤ 50 ms.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
@@ -64,6 +65,19 @@ void BM_PandaNonlinearReachableSpace(benchmark::State& state) {  // 1 024 sample
     benchmark::DoNotOptimize(capkit::robots::nonlinear_reachable_space(panda(), q, options));
 }
 BENCHMARK(BM_PandaNonlinearReachableSpace)->Unit(benchmark::kMillisecond);
+
+// The alpha wrap (pycapacity's defaults) of the Panda's 0.2 s reachable space from 3⁷ samples (the
+// whole grid, 3 per joint): target (issue 22) ≤ 50 ms for the wrap.
+void BM_PandaReachableSpaceAlphaWrap(benchmark::State& state) {
+  capkit::robots::NonlinearReachableOptions options;
+  options.samples_per_dim = 3;
+  options.face_dim = 7;
+  const Eigen::MatrixXd points = capkit::robots::nonlinear_reachable_space(panda(), ready(), options).points;
+  for (auto _ : state) benchmark::DoNotOptimize(capkit::alpha_wrap(points));
+  state.counters["samples"] = static_cast<double>(points.cols());
+  state.counters["triangles"] = static_cast<double>(capkit::alpha_wrap(points).mesh.faces.rows());
+}
+BENCHMARK(BM_PandaReachableSpaceAlphaWrap)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
