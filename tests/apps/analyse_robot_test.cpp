@@ -6,9 +6,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "capkit/capacity/geometry/volume.hpp"
 #include "cli/command.hpp"
+#include "cli/commands/analyse_arguments.hpp"
 #include "capkit/robots/robot_capacity.hpp"
 #include "capkit/robots/urdf.hpp"
 #include "analysis_results.hpp"
@@ -99,6 +102,44 @@ TEST(AnalyseRobot, TheAnalyseCommandDispatchesUrdfModelsToTheRobotBranch) {
   EXPECT_EQ(ra["t_max"], rb["t_max"]);
 }
 
+TEST(AnalyseRobot, ReachableWrapWritesTheAlphaWrapAsJsonMeshAndPicture) {
+  const auto dir = capkit::testing::analysis_dir("analyse_robot_wrap");
+  const auto meshes = dir / "meshes";
+  ASSERT_EQ(analyse_robot({"--model", kPanda, "--reachable", "wrap", "--meshes", meshes.string(), "--mesh-format",
+                           "stl", "--out", dir.string()}),
+            0);
+  std::ifstream in(dir / "result.json");
+  const nlohmann::json r = nlohmann::json::parse(in);
+  const auto& reach = r["metrics"]["nonlinear_reachable_space"];
+  ASSERT_TRUE(reach.contains("alpha_wrap"));
+  const auto& w = reach["alpha_wrap"];
+  EXPECT_EQ(w["offset"], 0.01);
+  // The wrap is smaller than the convex hull (the set is not convex) but not absurdly so, its faces
+  // index its vertices, and the STL holds exactly its triangles.
+  Eigen::MatrixXd hull_vertices(3, reach["vertices"][0].size());
+  for (int i = 0; i < 3; ++i)
+    for (Eigen::Index k = 0; k < hull_vertices.cols(); ++k) hull_vertices(i, k) = reach["vertices"][i][k].get<double>();
+  const double hull = volume(Polytope::from_vertices(hull_vertices));
+  EXPECT_LT(w["volume"].get<double>(), hull);
+  EXPECT_GT(w["volume"].get<double>(), 0.2 * hull);
+  const std::size_t n = w["vertices"][0].size();
+  for (const auto& face : w["faces"])
+    for (const auto& index : face) EXPECT_LT(index.get<std::size_t>(), n);
+  const auto stl = meshes / "nonlinear_reachable_space_wrap.stl";
+  ASSERT_TRUE(std::filesystem::exists(stl));
+  EXPECT_EQ(std::filesystem::file_size(stl), 84 + 50 * w["faces"].size());
+  std::ifstream svg(dir / "reachable_space.svg");
+  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("reachable space, alpha wrap (alpha "), std::string::npos);
+  EXPECT_NE(text.find("reachable space, convex hull"), std::string::npos);
+  // Without --reachable: no wrap, the convex picture all the same.
+  const auto plain = capkit::testing::analysis_dir("analyse_robot_convex");
+  ASSERT_EQ(analyse_robot({"--model", kPanda, "--reachable", "convex", "--out", plain.string()}), 0);
+  std::ifstream in2(plain / "result.json");
+  EXPECT_FALSE(nlohmann::json::parse(in2)["metrics"]["nonlinear_reachable_space"].contains("alpha_wrap"));
+  EXPECT_TRUE(std::filesystem::exists(plain / "reachable_space.svg"));
+}
+
 TEST(AnalyseRobot, UsageErrors) {
   EXPECT_TRUE(is_urdf_model("a/b/Panda.URDF"));
   EXPECT_FALSE(is_urdf_model("arm.yaml"));
@@ -118,6 +159,13 @@ TEST(AnalyseRobot, UsageErrors) {
   expect_usage({"--model", kPanda, "--out", "x", "--tool", "1 2"}, "--tool takes 3 numbers");
   expect_usage({"--model", kPanda, "--out", "x", "--horizon", "-1"}, "--horizon takes one time > 0");
   expect_usage({"--model"}, "--model needs a value");
+  expect_usage({"--model", kPanda, "--out", "x", "--reachable", "alpha"}, "--reachable takes convex or wrap, not 'alpha'");
+  try {
+    (void)parse_analyse_arguments({"--model", "arm.yaml", "--out", "x", "--reachable", "wrap"});
+    ADD_FAILURE() << "--reachable for a musculoskeletal model";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--reachable is for a robot (.urdf)"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

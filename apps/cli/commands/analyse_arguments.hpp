@@ -21,12 +21,13 @@ struct AnalyseArguments {
   std::string base_link, tip_link;            ///< robots: the chain (robots::UrdfChainOptions)
   Eigen::Vector3d tool_offset = Eigen::Vector3d::Zero();
   std::optional<double> horizon;              ///< robots: the reachable spaces' time horizon, s
+  bool wrap_reachable = false;                ///< robots: --reachable wrap (also the alpha wrap)
   PictureOptions pictures;
 };
 
 /// Parses the arguments after `analyse`. @throws UsageError for a bad command line, or an option of
 /// the other model kind (--posture, --frame, --task-axes for a robot; --base, --tip, --tool,
-/// --horizon for a musculoskeletal model).
+/// --horizon, --reachable for a musculoskeletal model).
 [[nodiscard]] AnalyseArguments parse_analyse_arguments(const std::vector<std::string>& args);
 
 }  // namespace capkit::cli

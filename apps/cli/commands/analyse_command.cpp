@@ -70,6 +70,14 @@ void declare(CommandLine& line, AnalyseArguments& a) {
                 if (t.size() != 1 || !(t[0] > 0)) throw UsageError("--horizon takes one time > 0 (s)");
                 a.horizon = t[0];
               });
+  line.option("--reachable", "convex|wrap",
+              "robots: the non-linear reachable space as its convex hull (default) or also as its alpha wrap, "
+              "a closed non-convex mesh (CGAL; pycapacity's convex_hull False)",
+              [&a](const std::string& value) {
+                if (value != "convex" && value != "wrap")
+                  throw UsageError("--reachable takes convex or wrap, not '" + value + "'");
+                a.wrap_reachable = value == "wrap";
+              });
 #endif
   picture_options(line, a.pictures,
                   "the arm and its force polytope and ellipsoid at the hand in front, side and top views");
@@ -261,7 +269,7 @@ AnalyseArguments parse_analyse_arguments(const std::vector<std::string>& args) {
   for (const char* option : {"--posture", "--frame", "--task-axes"})
     if (robot && line.given(option))
       throw UsageError(std::string(option) + " is for a musculoskeletal model, not a robot (.urdf)");
-  for (const char* option : {"--base", "--tip", "--tool", "--horizon"})
+  for (const char* option : {"--base", "--tip", "--tool", "--horizon", "--reachable"})
     if (!robot && line.given(option)) throw UsageError(std::string(option) + " is for a robot (.urdf)");
   return a;
 }

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 
 #include "cli/arguments.hpp"
 #include "cli/cases/case_file.hpp"
@@ -15,6 +17,7 @@
 #include "cli/output/analysis_result.hpp"
 #include "cli/pictures/picture_output.hpp"
 #include "cli/pictures/skeleton.hpp"
+#include "capkit/capacity/geometry/volume.hpp"
 #include "capkit/robots/nonlinear_reachable_space.hpp"
 #include "capkit/robots/robot_capacity.hpp"
 #include "capkit/robots/urdf.hpp"
@@ -63,12 +66,46 @@ json robot_metrics(const robots::RobotCapacity& capacity, const std::string& pos
   return metrics;
 }
 
-// The picture (the robot, its force polytope and ellipsoid at the tool) and the meshes of the 3-D
-// polytopes; returns the files written.
+// The picture of the non-linear reachable space at true size (1 m per m) about the tool: its convex
+// hull and, when computed, its alpha wrap (its triangles filled: the non-convex shadow).
+Svg reachable_picture(const robots::Robot& robot, const AnalysedPosture& posture,
+                      const robots::RobotCapacity& capacity, const robots::NonlinearReachableSpace& reach,
+                      double horizon) {
+  ArmPicture picture;
+  std::ostringstream title;
+  title << "robot " << robot.name() << ", posture " << posture.name << ": tool positions reachable in " << horizon
+        << " s (sampled)";
+  picture.title = title.str();
+  picture.axes = PictureAxes::robot_base();
+  picture.arms.push_back({robot.name() + " (posture " + posture.name + ")", "#555555",
+                          skeleton(robot.evaluator(), posture.q, robot.tool())});
+  picture.anchor = capacity.evaluation.position;
+  picture.unit = "m";
+  picture.scale = 1;
+  const Eigen::Matrix3d xyz = Eigen::Matrix3d::Identity();
+  if (reach.polytope.dim() == 3) {
+    const Eigen::MatrixXd shifted = reach.polytope.vertices().colwise() - picture.anchor;
+    PictureSet hull = polytope_set("reachable space, convex hull", "#1f77b4", reach.polytope, xyz);
+    hull.points = shifted;
+    picture.sets.push_back(std::move(hull));
+  }
+  if (reach.wrap) {
+    std::ostringstream label;
+    label << std::setprecision(2) << "reachable space, alpha wrap (alpha " << reach.wrap->alpha << " m)";
+    TriangleMesh mesh = reach.wrap->mesh;
+    mesh.vertices = mesh.vertices.colwise() - picture.anchor;
+    picture.sets.push_back(mesh_set(label.str(), "#2ca02c", mesh, xyz));
+  }
+  return arm_picture(picture);
+}
+
+// The pictures (the robot, its force polytope and ellipsoid at the tool; its reachable space) and the
+// meshes of the 3-D polytopes and of the alpha wrap; returns the files written.
 std::vector<std::filesystem::path> write_robot_pictures(const AnalyseArguments& a, const robots::Robot& robot,
                                                         const AnalysedPosture& posture,
                                                         const robots::RobotCapacity& capacity,
-                                                        const robots::NonlinearReachableSpace& reach) {
+                                                        const robots::NonlinearReachableSpace& reach,
+                                                        double horizon) {
   ArmPicture picture;
   picture.title = "robot " + robot.name() + ", posture " + posture.name + ": force capacity at " + robot.tool().frame;
   picture.axes = PictureAxes::robot_base();
@@ -82,8 +119,11 @@ std::vector<std::filesystem::path> write_robot_pictures(const AnalyseArguments& 
   if (capacity.force_ellipsoid)
     picture.sets.push_back(ellipsoid_set("force ellipsoid (without gravity)", "#ff7f0e", *capacity.force_ellipsoid, xyz));
   std::vector<std::filesystem::path> written;
-  if (const std::filesystem::path svg = write_picture(a.pictures, a.out, std::move(picture)); !svg.empty())
+  if (const std::filesystem::path svg = write_picture(a.pictures, a.out, std::move(picture)); !svg.empty()) {
     written.push_back(svg);
+    written.push_back(svg.parent_path() / "reachable_space.svg");
+    reachable_picture(robot, posture, capacity, reach, horizon).write(written.back());
+  }
   const auto polytope = [](const auto& set) { return set ? &set->polytope : nullptr; };
   for (const std::filesystem::path& mesh :
        write_meshes(a.pictures, {{"force_polytope", polytope(capacity.force_polytope)},
@@ -92,6 +132,12 @@ std::vector<std::filesystem::path> write_robot_pictures(const AnalyseArguments& 
                                  {"reachable_space", polytope(capacity.reachable_space)},
                                  {"nonlinear_reachable_space", &reach.polytope}}))
     written.push_back(mesh);
+  if (reach.wrap && !a.pictures.meshes.empty()) {
+    const MeshFormat format = a.pictures.mesh_format.value_or(MeshFormat::obj);
+    const char* extension = format == MeshFormat::obj ? ".obj" : format == MeshFormat::stl ? ".stl" : ".ply";
+    written.push_back(a.pictures.meshes / (std::string("nonlinear_reachable_space_wrap") + extension));
+    write_mesh(written.back().string(), reach.wrap->mesh, format);
+  }
   return written;
 }
 
@@ -116,6 +162,7 @@ int robot_analysis(const AnalyseArguments& a) {
   chain.tool_offset = a.tool_offset;
   robots::NonlinearReachableOptions nonlinear;
   if (a.horizon) nonlinear.horizon = *a.horizon;
+  if (a.wrap_reachable) nonlinear.shape = robots::ReachableShape::alpha_wrap;
   const std::string model = a.model.string();
   const robots::Robot robot = robots::load_urdf(model, chain);
   const AnalysedPosture posture = robot_posture(robot, a.q);
@@ -147,9 +194,23 @@ int robot_analysis(const AnalyseArguments& a) {
       "kinematics, h the horizon) [m]";
   metrics["nonlinear_reachable_space"]["horizon"] = nonlinear.horizon;
   metrics["nonlinear_reachable_space"]["samples"] = reach.points.cols();
+  if (reach.wrap) {
+    json faces = json::array();
+    for (Eigen::Index f = 0; f < reach.wrap->mesh.faces.rows(); ++f)
+      faces.push_back({reach.wrap->mesh.faces(f, 0), reach.wrap->mesh.faces(f, 1), reach.wrap->mesh.faces(f, 2)});
+    metrics["nonlinear_reachable_space"]["alpha_wrap"] = {
+        {"set", "the alpha wrap of the sampled tool positions (CGAL): a closed non-convex mesh containing them, "
+                "its vertices at `offset` from them [m]"},
+        {"vertices", matrix_to_json(reach.wrap->mesh.vertices)},
+        {"faces", faces},
+        {"volume", reach.wrap->volume},
+        {"alpha", reach.wrap->alpha},
+        {"offset", reach.wrap->offset}};
+  }
   result["metrics"] = metrics;
   const std::filesystem::path file = write_analysis(a.out, result);
-  const std::vector<std::filesystem::path> outputs = write_robot_pictures(a, robot, posture, capacity, reach);
+  const std::vector<std::filesystem::path> outputs =
+      write_robot_pictures(a, robot, posture, capacity, reach, nonlinear.horizon);
 
   const std::string linear_summary =
       capacity.reachable_space ? std::to_string(capacity.reachable_space->polytope.num_vertices()) + " vertices, " +
@@ -159,8 +220,11 @@ int robot_analysis(const AnalyseArguments& a) {
             << robot.tool().frame << "\n  q = " << posture.q.transpose() << "\n  tool position = "
             << e.position.transpose() << " m\n  reachable space (" << nonlinear.horizon
             << " s, linearised, ICHM): " << linear_summary << "\n  reachable space (" << nonlinear.horizon
-            << " s, non-linear): " << reach.polytope.num_vertices() << " vertices\n  wrote " << file.string()
-            << "\n";
+            << " s, non-linear): " << reach.polytope.num_vertices() << " vertices";
+  if (reach.wrap)
+    std::cout << "; alpha wrap " << reach.wrap->volume << " m^3 (alpha " << reach.wrap->alpha << " m, offset "
+              << reach.wrap->offset << " m), convex hull " << volume(reach.polytope) << " m^3";
+  std::cout << "\n  wrote " << file.string() << "\n";
   for (const std::filesystem::path& output : outputs) std::cout << "  wrote " << output.string() << "\n";
   return 0;
 }

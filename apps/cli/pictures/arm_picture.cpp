@@ -150,7 +150,13 @@ void draw_set(Svg& svg, const Panel& panel, const ArmPicture& p, const PictureSe
   }
   Eigen::Matrix2Xd projected(2, s.points.cols());
   for (Eigen::Index j = 0; j < s.points.cols(); ++j) projected.col(j) = panel.px(p.anchor + s.points.col(j) / scale);
-  if (projected.cols() >= 3) svg.polygon(convex_hull_2d(projected), {s.colour, 1.2, s.colour, 0.18});
+  for (const auto& t : s.triangles) {
+    Eigen::Matrix2Xd corners(2, 3);
+    for (int k = 0; k < 3; ++k) corners.col(k) = projected.col(t[static_cast<std::size_t>(k)]);
+    svg.polygon(corners, {"none", 0, s.colour, 0.12});
+  }
+  if (s.triangles.empty() && projected.cols() >= 3)
+    svg.polygon(convex_hull_2d(projected), {s.colour, 1.2, s.colour, 0.18});
   for (const auto& [i, j] : s.edges) svg.line(projected.col(i), projected.col(j), {s.colour, 0.8, "none", 1, 0.7});
 }
 
@@ -177,10 +183,13 @@ void draw_legend(Svg& svg, const ArmPicture& p, double scale, double ppm, double
   for (const PictureArm& arm : p.arms) entry(arm.colour, arm.label, "", 5.0);
   for (const PictureSet& s : p.sets) entry(s.colour, s.label, s.is_ellipsoid ? "6 4" : "", s.is_ellipsoid ? 1.6 : 6.0);
   x = 60, y += 24;
-  const double bar = nice_ceil(scale * 80 / ppm);  // a round force about 80 px long
+  const double bar = nice_ceil(scale * 80 / ppm);  // a round force (or length) about 80 px long
+  // decimals enough for a round number below 1 (a reachable space's 0.2 m)
+  const auto digits = [](double v) { return v >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(v) - 1e-9)); };
   svg.line({x, y - 4}, {x + bar / scale * ppm, y - 4}, {"black", 3.0});
   svg.text({x + bar / scale * ppm + 8, y},
-           "= " + format(bar, 0) + " " + p.unit + "   (sets drawn at the hand at " + format(scale, 0) + " " + p.unit +
+           "= " + format(bar, digits(bar)) + " " + p.unit + "   (sets drawn at the hand at " +
+               format(scale, digits(scale)) + " " + p.unit +
                " per m; hand frame x red, y green, z blue, 5 cm)",
            {12});
 }
@@ -239,6 +248,26 @@ PictureSet polytope_set(std::string label, std::string colour, const Polytope& P
       s.edges.push_back({b(k), b((k + 1) % b.size())});
     }
   }
+  return s;
+}
+
+PictureSet mesh_set(std::string label, std::string colour, const TriangleMesh& mesh, const Eigen::Matrix3d& R) {
+  PictureSet s{std::move(label), std::move(colour)};
+  s.points = R * mesh.vertices;
+  std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> sides;
+  for (Eigen::Index f = 0; f < mesh.faces.rows(); ++f) {
+    const std::array<int, 3> t{mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2)};
+    s.triangles.push_back(t);
+    const Eigen::Vector3d a = mesh.vertices.col(t[0]), b = mesh.vertices.col(t[1]), c = mesh.vertices.col(t[2]);
+    const Eigen::Vector3d normal = (b - a).cross(c - a).normalized();
+    for (int k = 0; k < 3; ++k) {
+      const int i = t[static_cast<std::size_t>(k)], j = t[static_cast<std::size_t>((k + 1) % 3)];
+      sides[{std::min(i, j), std::max(i, j)}].push_back(normal);
+    }
+  }
+  const double crease = std::cos(20.0 * M_PI / 180.0);
+  for (const auto& [side, normals] : sides)
+    if (normals.size() != 2 || normals[0].dot(normals[1]) < crease) s.edges.push_back({side.first, side.second});
   return s;
 }
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "capkit/capacity/geometry/ellipsoid.hpp"
+#include "capkit/capacity/geometry/mesh_export.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
 #include "cli/pictures/skeleton.hpp"
 #include "cli/pictures/svg.hpp"
@@ -48,6 +49,9 @@ struct PictureSet {
   std::string colour;  ///< SVG colour
   Eigen::Matrix3Xd points = Eigen::Matrix3Xd(3, 0);  ///< polytope vertices (set units)
   std::vector<std::array<int, 2>> edges{};           ///< polytope edges (columns of points)
+  /// A non-convex closed mesh's triangles (columns of points): drawn filled, their union its
+  /// projection, instead of the filled convex outline of the points.
+  std::vector<std::array<int, 3>> triangles{};
   bool is_ellipsoid = false;
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< ellipsoid {centre + S^½ u | ‖u‖ ≤ 1}
   Eigen::Matrix3d shape = Eigen::Matrix3d::Zero();   ///< S, symmetric positive semi-definite
@@ -61,6 +65,10 @@ struct PictureSet {
 [[nodiscard]] PictureSet polytope_set(std::string label, std::string colour, const Polytope& P,
                                       const Eigen::Ref<const Eigen::MatrixXd>& basis,
                                       const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity());
+/// A closed triangle mesh in x, y, z (e.g. an alpha wrap) as a picture set: R · (its vertices), its
+/// triangles and its edges between faces of different normals (creases of more than 20°).
+[[nodiscard]] PictureSet mesh_set(std::string label, std::string colour, const TriangleMesh& mesh,
+                                  const Eigen::Matrix3d& R = Eigen::Matrix3d::Identity());
 /// An ellipsoid of the task space with basis P as a picture set (centre R Pᵀ c, shape
 /// (R Pᵀ) S (R Pᵀ)ᵀ in 3-D). @throws as polytope_set.
 [[nodiscard]] PictureSet ellipsoid_set(std::string label, std::string colour, const Ellipsoid& E,
