@@ -10,8 +10,6 @@ is the joint torque the actuators must also supply (gravity compensation), tau =
 as pycapacity's. Differences: docs/python.md (errors instead of printed messages, limits never
 swapped, M symmetric positive definite).
 """
-import itertools
-
 import numpy as np
 
 from capkit import _core
@@ -110,42 +108,62 @@ def reachable_space_approximation(M, J, q0, horizon, t_max, t_min, t_bias=None, 
     return _polytope(result, options, torque_vertices=result.inputs.joint_torques)
 
 
+def alpha_shape_with_cgal(coords, alpha=None):
+    """The alpha wrap of the points ``coords`` (N x 3, a row per point) by CGAL's 3-D alpha wrapping
+    (capkit::alpha_wrap, Portaneri et al. 2022): a closed, outward-oriented triangle mesh containing
+    every point, its vertices at the offset 0.01 from them, no cavity narrower than a ball of radius
+    alpha carved. ``alpha``: a number or a list of numbers (their mean, as pycapacity's), default the
+    diagonal of the points' bounding box / 5. Returns pycapacity's (vertices, faces): the mesh's
+    vertices (v x 3) and its triangles as coordinates (k x 3 x 3, face i's corners faces[i, 0..2],
+    counter-clockwise seen from outside)."""
+    points = np.asarray(coords, dtype=float)
+    if points.ndim != 2 or points.shape[1] != 3:
+        raise ValueError("alpha_shape_with_cgal: expected coords of shape (N, 3), got {}".format(points.shape))
+    value = None if alpha is None else float(np.mean(alpha))
+    wrap = _core.alpha_wrap(points.T, alpha=value)
+    vertices = wrap.vertices.T.copy()
+    return vertices, vertices[wrap.faces]
+
+
 def reachable_space_nonlinear(forward_func, q0, time_horizon, q_max, q_min, dq_max, dq_min, options=None):
-    """The positions reachable within ``time_horizon`` (s) from q0 at a constant joint velocity,
-    through the forward kinematics ``forward_func(q)`` (the position, any shape): the convex hull of
-    forward_func(q0 + dq h) over samples dq of the box lower <= dq <= upper, with
-    upper = min(dq_max, (q_max - q0) / h) and lower = max(dq_min, (q_min - q0) / h) (so q stays within
-    its limits). The samples: every face of the box of dimension ``facet_dim`` (option, default 1),
-    each on a grid of ``n_samples`` + 1 points per free joint (option, default 3), the other joints
-    at their bounds (pycapacity's grid of [0, 1), plus 1: without it the corner where every joint
-moves at its upper bound is never sampled). ``calculate_faces`` computes the faces; the non-convex shape (``convex_hull``
-    False, CGAL in pycapacity) is not available and raises ValueError."""
+    """The positions reachable within ``time_horizon`` h (s) from q0 at a constant joint velocity,
+    through the forward kinematics ``forward_func(q)`` (the position, any shape):
+
+        C = { forward_func(q0 + dq h) | lower <= dq <= upper },
+        upper = min(dq_max, (q_max - q0) / h), lower = max(dq_min, (q_min - q0) / h)
+
+    (so q stays within its limits), sampled by capkit's joint_box_samples
+    (capkit/robots/nonlinear_reachable_space.hpp): every face of the box of dimension up to
+    ``facet_dim`` (option, default 1) on a grid of ``n_samples`` + 1 points per free joint (option,
+    default 3: pycapacity's grid of [0, 1) plus 1, without which the corner where every joint moves
+    at its upper bound is never sampled), the other joints at their bounds. ``convex_hull`` (default
+    True): the convex hull of the sampled positions (``calculate_faces`` adds the faces); False: their
+    alpha wrap (alpha_shape_with_cgal, option ``alpha``, default the bounding-box diagonal / 5), a
+    closed non-convex mesh: vertices 3 x v, face_indices k x 3, faces, and ``volume``, ``alpha``,
+    ``offset`` (0.01) of the wrap."""
     options = dict(options or {})
-    if not options.get("convex_hull", True):
-        raise ValueError("reachable_space_nonlinear: option 'convex_hull' False (an alpha shape) is not available")
     n_samples, facet_dim = int(options.get("n_samples", 3)), int(options.get("facet_dim", 1))
     q0 = np.asarray(q0, dtype=float).reshape(-1)
-    n, h = q0.size, float(time_horizon)
-    if not 0 <= facet_dim <= n or n_samples < 1 or not h > 0:
-        raise ValueError("reachable_space_nonlinear: expected 0 <= facet_dim <= {} (got {}), n_samples >= 1 (got {}) "
-                         "and time_horizon > 0 (got {})".format(n, facet_dim, n_samples, time_horizon))
+    h = float(time_horizon)
+    if n_samples < 1 or not h > 0:
+        raise ValueError("reachable_space_nonlinear: expected n_samples >= 1 (got {}) and time_horizon > 0 (got {})"
+                         .format(n_samples, time_horizon))
     vectors = [np.asarray(v, dtype=float).reshape(-1) for v in (q_max, q_min, dq_max, dq_min)]
-    upper = np.minimum(vectors[2], (vectors[0] - q0) / h)
-    lower = np.maximum(vectors[3], (vectors[1] - q0) / h)
+    upper = q0 + np.minimum(vectors[2], (vectors[0] - q0) / h) * h
+    lower = q0 + np.maximum(vectors[3], (vectors[1] - q0) / h) * h
     if np.any(lower > upper):
         raise ValueError("reachable_space_nonlinear: q0 is outside [q_min, q_max] or dq_min > dq_max")
-    grid = np.arange(n_samples + 1) / n_samples  # pycapacity's grid [0, 1) and the upper bound
-    fractions = []
-    for free in itertools.combinations(range(n), facet_dim):
-        fixed = [j for j in range(n) if j not in free]
-        for corner in itertools.product((0.0, 1.0), repeat=len(fixed)):
-            for t in itertools.product(grid, repeat=facet_dim):
-                s = np.empty(n)
-                s[fixed], s[list(free)] = corner, t
-                fractions.append(s)
-    dq = lower + np.unique(np.array(fractions), axis=0) * (upper - lower)
-    points = np.array([np.asarray(forward_func(q0 + v * h), dtype=float).reshape(-1) for v in dq]).T
-    poly = Polytope._from_capkit(_core.Polytope.from_vertices(points))
-    if options.get("calculate_faces", False):
-        poly.faces = face_index_to_vertex(poly.vertices, poly.face_indices)
+    sampling = _core.robots.NonlinearReachableOptions(face_dim=facet_dim, samples_per_dim=n_samples + 1)
+    q = _core.robots.joint_box_samples(lower, upper, sampling)
+    points = np.array([np.asarray(forward_func(q[:, j]), dtype=float).reshape(-1) for j in range(q.shape[1])]).T
+    if options.get("convex_hull", True):
+        poly = Polytope._from_capkit(_core.Polytope.from_vertices(points))
+        if options.get("calculate_faces", False):
+            poly.faces = face_index_to_vertex(poly.vertices, poly.face_indices)
+        return poly
+    alpha = options.get("alpha")
+    wrap = _core.alpha_wrap(points, alpha=None if alpha is None else float(np.mean(alpha)))
+    poly = Polytope(vertices=wrap.vertices, face_indices=wrap.faces)
+    poly.faces = face_index_to_vertex(poly.vertices, poly.face_indices)
+    poly.volume, poly.alpha, poly.offset = wrap.volume, wrap.alpha, wrap.offset
     return poly

@@ -5,6 +5,7 @@
 #include "bindings.hpp"
 
 #include "capkit/capacity/geometry/affine_hull.hpp"
+#include "capkit/capacity/geometry/alpha_wrap.hpp"
 #include "capkit/capacity/geometry/chebyshev_ball.hpp"
 #include "capkit/capacity/geometry/ellipsoid.hpp"
 #include "capkit/capacity/geometry/hausdorff_distance.hpp"
@@ -112,11 +113,37 @@ void bind_ellipsoid(py::module_& m) {
   m.def("boundary_points", &boundary_points, py::arg("E"), py::arg("count"), "dim x count points on E's boundary");
 }
 
+void bind_alpha_wrap(py::module_& m) {
+  py::class_<AlphaWrap>(m, "AlphaWrap",
+                        "a closed, outward-oriented triangle mesh around a point set (CGAL's alpha wrap; "
+                        "capkit/capacity/geometry/alpha_wrap.hpp)")
+      .def_property_readonly("vertices", [](const AlphaWrap& w) { return Eigen::MatrixXd(w.mesh.vertices); },
+                             "3 x v, a column per vertex")
+      .def_property_readonly("faces", [](const AlphaWrap& w) { return Eigen::MatrixXi(w.mesh.faces); },
+                             "k x 3 vertex indices, counter-clockwise seen from outside")
+      .def_readonly("volume", &AlphaWrap::volume)
+      .def_readonly("alpha", &AlphaWrap::alpha)
+      .def_readonly("offset", &AlphaWrap::offset)
+      .def("__repr__", [](const AlphaWrap& w) {
+        return "AlphaWrap(" + std::to_string(w.mesh.vertices.cols()) + " vertices, " +
+               std::to_string(w.mesh.faces.rows()) + " faces, volume=" + std::to_string(w.volume) +
+               ", alpha=" + std::to_string(w.alpha) + ", offset=" + std::to_string(w.offset) + ")";
+      });
+  m.def(
+      "alpha_wrap",
+      [](const MatrixRef& points, std::optional<double> alpha, double offset) {
+        return alpha_wrap(points, AlphaWrapOptions{alpha, offset});
+      },
+      py::arg("points"), py::arg("alpha") = py::none(), py::arg("offset") = AlphaWrapOptions{}.offset, Release(),
+      "the alpha wrap of the columns of points (3 x n); alpha None: bounding-box diagonal / 5");
+}
+
 }  // namespace
 
 void bind_geometry(py::module_& m) {
   bind_polytope(m);
   bind_ellipsoid(m);
+  bind_alpha_wrap(m);
 }
 
 }  // namespace capkit::python

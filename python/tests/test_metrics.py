@@ -206,3 +206,85 @@ def test_nonlinear_reachable_space_equals_pycapacitys():
     assert within(theirs.vertices, ours.H, ours.d, 1e-9)
     upper_corner = planar_arm(REACH["q0"] + np.minimum(REACH["dq_max"], (REACH["q_max"] - REACH["q0"]) / 0.5) * 0.5)
     assert not within(upper_corner[:, None], *capkit.algorithms.vertex_to_hspace(theirs.vertices), 1e-6)
+
+
+def spatial_arm(q):
+    """The tip of a 3-joint spatial arm: a yaw at the base, two pitches (links 0.6, 0.5 m)."""
+    reach = 0.6 * np.cos(q[1]) + 0.5 * np.cos(q[1] + q[2])
+    height = 0.6 * np.sin(q[1]) + 0.5 * np.sin(q[1] + q[2])
+    return np.array([reach * np.cos(q[0]), reach * np.sin(q[0]), height])
+
+
+SPATIAL = dict(q0=np.array([0.0, 0.4, 0.8]), time_horizon=0.5, q_max=np.full(3, 3.0), q_min=np.full(3, -3.0),
+               dq_max=np.array([2.0, 1.0, 2.0]), dq_min=-np.array([2.0, 1.0, 2.0]))
+
+
+def closed_and_oriented(faces):
+    """Every directed edge once and its reverse once."""
+    edges = {}
+    for a, b, c in faces:
+        for e in ((a, b), (b, c), (c, a)):
+            edges[e] = edges.get(e, 0) + 1
+    return all(n == 1 and edges.get((e[1], e[0])) == 1 for e, n in edges.items())
+
+
+def mesh_volume(vertices, faces):
+    a, b, c = (vertices[:, faces[:, k]] for k in range(3))
+    return float(np.sum(a * np.cross(b, c, axis=0)) / 6)
+
+
+def winding_numbers(vertices, faces, points):
+    """The winding number of the mesh (3 x v, k x 3) about each column of points (solid angles)."""
+    out = []
+    for p in points.T:
+        a, b, c = (vertices[:, faces[:, k]] - p[:, None] for k in range(3))
+        la, lb, lc = (np.linalg.norm(x, axis=0) for x in (a, b, c))
+        numerator = np.sum(a * np.cross(b, c, axis=0), axis=0)
+        denominator = la * lb * lc + np.sum(a * b, 0) * lc + np.sum(b * c, 0) * la + np.sum(c * a, 0) * lb
+        out.append(np.sum(2 * np.arctan2(numerator, denominator)) / (4 * np.pi))
+    return np.array(out)
+
+
+def test_nonlinear_reachable_space_alpha_wrap_is_a_closed_mesh_around_every_sample():
+    options = {"n_samples": 4, "facet_dim": 1, "convex_hull": False}
+    poly = robot.reachable_space_nonlinear(spatial_arm, options=options, **SPATIAL)
+    hull = robot.reachable_space_nonlinear(spatial_arm, options={"n_samples": 4, "facet_dim": 1}, **SPATIAL)
+    q0, h = SPATIAL["q0"], SPATIAL["time_horizon"]
+    upper = np.minimum(SPATIAL["dq_max"], (SPATIAL["q_max"] - q0) / h)
+    lower = np.maximum(SPATIAL["dq_min"], (SPATIAL["q_min"] - q0) / h)
+    grid = np.array(list(itertools.product([0, 0.25, 0.5, 0.75, 1], repeat=3)))
+    on_edges = grid[np.isin(grid, (0, 1)).sum(axis=1) >= 2]
+    samples = np.array([spatial_arm(q0 + (lower + t * (upper - lower)) * h) for t in on_edges]).T
+    assert poly.vertices.shape[0] == 3 and poly.face_indices.shape[1] == 3
+    assert closed_and_oriented(poly.face_indices)
+    assert np.isclose(mesh_volume(poly.vertices, poly.face_indices), poly.volume, rtol=1e-9) and poly.volume > 0
+    assert np.all(winding_numbers(poly.vertices, poly.face_indices, samples) > 0.5)
+    diagonal = np.linalg.norm(samples.max(axis=1) - samples.min(axis=1))
+    assert np.isclose(poly.alpha, diagonal / 5) and poly.offset == 0.01  # pycapacity's defaults
+    assert within(poly.vertices, hull.H, hull.d, 1.01 * poly.offset)  # inside the hull, up to the offset
+    assert poly.volume < capkit.geometry.volume(capkit.geometry.Polytope.from_vertices(hull.vertices))
+    assert len(poly.faces) == poly.face_indices.shape[0] and np.array_equal(poly.faces[0],
+                                                                             poly.vertices[:, poly.face_indices[0]])
+    again = robot.reachable_space_nonlinear(spatial_arm, options=dict(options, alpha=[0.1, 0.3]), **SPATIAL)
+    assert again.alpha == 0.2  # a list's mean, as pycapacity's
+
+
+def test_alpha_shape_with_cgal_returns_pycapacitys_vertices_and_faces():
+    g = np.linspace(0, 4, 17)
+    block = np.array([(x, y, z) for x in g for y in g for z in g[:9] if x <= 1 or y <= 1])  # an L, N x 3
+    vertices, faces = robot.alpha_shape_with_cgal(block, alpha=0.6)
+    assert vertices.shape[1] == 3 and faces.shape[1:] == (3, 3)
+    # every corner of every face is a vertex; the faces close a volume near the block's (4² − 3²) · 2
+    index = {tuple(v): i for i, v in enumerate(vertices)}
+    triangles = np.array([[index[tuple(corner)] for corner in face] for face in faces])
+    assert closed_and_oriented(triangles)
+    assert abs(mesh_volume(vertices.T, triangles) - 14) < 1.4
+    assert np.all(winding_numbers(vertices.T, triangles, block.T[:, ::5]) > 0.5)
+    same, _ = robot.alpha_shape_with_cgal(block, alpha=[0.5, 0.7])
+    assert np.array_equal(same, vertices)
+    default, _ = robot.alpha_shape_with_cgal(block)  # alpha = diagonal / 5 = 1.2: coarser, fewer vertices
+    assert len(default) < len(vertices)
+    with pytest.raises(ValueError, match=r"coords of shape \(N, 3\)"):
+        robot.alpha_shape_with_cgal(block[:, :2])
+    with pytest.raises(ValueError, match="options.alpha"):
+        robot.alpha_shape_with_cgal(block, alpha=-1)
