@@ -20,7 +20,10 @@ set(CAPKIT_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python (with numpy, pytes
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The programs in BINDIR and the libraries in LIBDIR find the libraries by a relative path (also
+# in the layout of the pip package, setup.py: capkit/bin beside capkit/lib).
+file(RELATIVE_PATH capkit_bin_to_lib /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${capkit_bin_to_lib}")
 
 add_library(capkit_warnings INTERFACE)
 target_compile_options(capkit_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local

@@ -26,6 +26,7 @@ else()
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/studies.cpp PROPERTIES HEADER_FILE_ONLY ON)
 endif()
 set_target_properties(capkit_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+target_compile_definitions(capkit_python PRIVATE CAPKIT_VERSION="${PROJECT_VERSION}")  # capkit.__version__
 
 # The pure-Python modules beside the extension, copied at build time (edits need no re-configure).
 file(GLOB python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capkit/*.py)

@@ -16,6 +16,7 @@ Errors are exceptions: ``InvalidArgument`` (a ValueError naming the argument), `
 See docs/python.md.
 """
 from capkit import _core
+from capkit._core import __version__
 from capkit._core import EmptySet, InvalidArgument, ModelError, SolverError, UnboundedSet, UrdfError
 from capkit._core import metrics
 from capkit import algorithms, examples, geometry, human, objects, robot

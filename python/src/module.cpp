@@ -26,6 +26,7 @@ std::string attribute_repr(const py::handle& self, const char* name, std::initia
 PYBIND11_MODULE(_core, m) {
   namespace cp = capkit::python;
   m.doc() = "capkit's C++ library: sets on matrices, the algorithms, and the model layers";
+  m.attr("__version__") = CAPKIT_VERSION;  // CMakeLists.txt's project(VERSION)
   cp::bind_errors(m);
   cp::bind_geometry(m);
   cp::bind_algorithms(m);

@@ -16,3 +16,9 @@ endforeach()
 add_test(NAME python.peer_suite COMMAND ${CAPKIT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_peer_tests.py)
 set_tests_properties(python.peer_suite PROPERTIES ENVIRONMENT "${python_env}" LABELS python TIMEOUT 300
                      SKIP_RETURN_CODE 77)
+# python.pip_install: the README's `pip install --no-build-isolation .` and `pip wheel` from a clean
+# clone into temporary venvs (pip_install_check.py): a whole build of the project, minutes on 2 cores
+# (label pip: `ctest -LE pip` leaves it out; skipped without git).
+add_test(NAME python.pip_install COMMAND ${CAPKIT_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/pip_install_check.py)
+set_tests_properties(python.pip_install PROPERTIES ENVIRONMENT "${python_env}" LABELS "python;pip" TIMEOUT 3600
+                     SKIP_RETURN_CODE 77)
