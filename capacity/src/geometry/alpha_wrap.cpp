@@ -83,7 +83,9 @@ AlphaWrap alpha_wrap(const Eigen::Ref<const Eigen::MatrixXd>& points, const Alph
                       std::to_string(wrap.number_of_faces()) + " faces");
   out.volume = PMP::volume(wrap);
 
-  // Surface_mesh's indices are dense after alpha_wrap_3 (nothing removed): vertex i is column i.
+  // Dense indices (alpha_wrap_3 builds the mesh from a soup; collect_garbage makes sure): vertex i is
+  // column i.
+  if (wrap.has_garbage()) wrap.collect_garbage();
   out.mesh.vertices.resize(3, static_cast<Eigen::Index>(wrap.number_of_vertices()));
   for (const Mesh::Vertex_index v : wrap.vertices()) {
     const Point& p = wrap.point(v);
