@@ -20,7 +20,10 @@ set(CAPKIT_PYTHON /usr/bin/python3 CACHE FILEPATH "The Python (with numpy, pytes
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The programs in BINDIR and the libraries in LIBDIR find the libraries by a relative path (also
+# in the layout of the pip package, setup.py: capkit/bin beside capkit/lib).
+file(RELATIVE_PATH capkit_bin_to_lib /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${CMAKE_INSTALL_LIBDIR})
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${capkit_bin_to_lib}")
 
 add_library(capkit_warnings INTERFACE)
 target_compile_options(capkit_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
@@ -33,6 +36,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(CGAL 5.5 REQUIRED CONFIG)  # header-only, inside capacity/src/geometry/alpha_wrap.cpp only
 
 add_subdirectory(capacity)
 if(CAPKIT_BUILD_MUSCULOSKELETAL AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/musculoskeletal/CMakeLists.txt)

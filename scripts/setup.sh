@@ -13,6 +13,7 @@ packages=(
   librsvg2-bin libpng-dev
   libjs-three  # three.js, inlined into the 3-D viewer pages (apps/cli/view/)
   chromium python3-websockets  # the viewer pages' tests in headless Chromium (tests/apps/viewer_browser_test.py)
+  libcgal-dev libgmp-dev libmpfr-dev  # CGAL's alpha wrapping (capacity/src/geometry/alpha_wrap.cpp); GMP/MPFR its exact numbers
 )
 missing=()
 for p in "${packages[@]}"; do
