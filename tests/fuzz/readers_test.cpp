@@ -3,6 +3,7 @@
 #include "readers.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -27,9 +28,13 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// Writes `text` to a scratch file named like the fuzzer's input and reads it.
+// Writes `text` to a scratch file named like the fuzzer's input and reads it. The file is in a
+// folder of this process: ctest runs these tests in parallel processes, which would otherwise
+// write one another's input.
 Outcome read(const std::string& name, const std::string& text, const std::string& extension) {
-  const fs::path file = fs::temp_directory_path() / ("capkit-fuzz-test-input" + extension);
+  const fs::path folder = fs::temp_directory_path() / ("capkit-fuzz-test-" + std::to_string(::getpid()));
+  fs::create_directories(folder);
+  const fs::path file = folder / ("capkit-fuzz-test-input" + extension);
   std::ofstream(file) << text;
   return reader(name).read(text, file);
 }
