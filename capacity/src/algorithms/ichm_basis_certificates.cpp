@@ -67,7 +67,7 @@ bool solve_square(const Eigen::MatrixXd& E, Eigen::MatrixXd& work, const Eigen::
 
 }  // namespace
 
-bool SupportSolver::point_from_basis(int basis, Optimum& o) {
+const VariableStatus* SupportSolver::partition(int basis) {
   const VariableStatus* st = statuses(basis);
   const Eigen::Index n = lp_columns(), m = lp_rows();
   basic_columns_.clear();
@@ -77,6 +77,12 @@ bool SupportSolver::point_from_basis(int basis, Optimum& o) {
     if (st[j] == VariableStatus::basic) basic_columns_.push_back(j);
   for (Eigen::Index i = 0; i < m; ++i)
     (st[n + i] == VariableStatus::basic ? basic_rows_ : fixed_rows_).push_back(i);
+  return st;
+}
+
+bool SupportSolver::point_from_basis(int basis, Optimum& o) {
+  const VariableStatus* st = partition(basis);
+  const Eigen::Index n = lp_columns(), m = lp_rows();
   if (r_.z_form) {
     // z: Dⱼᵀz = costⱼ for the basic λⱼ, zᵢ = 0 for the basic rows
     if (basic_columns_.size() + basic_rows_.size() != static_cast<std::size_t>(m)) return false;
@@ -135,15 +141,8 @@ bool SupportSolver::point_from_basis(int basis, Optimum& o) {
 }
 
 double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
-  const VariableStatus* st = statuses(basis);
-  const Eigen::Index n = lp_columns(), m = lp_rows();
-  basic_columns_.clear();
-  fixed_rows_.clear();
-  basic_rows_.clear();
-  for (Eigen::Index j = 0; j < n; ++j)
-    if (st[j] == VariableStatus::basic) basic_columns_.push_back(j);
-  for (Eigen::Index i = 0; i < m; ++i)
-    (st[n + i] == VariableStatus::basic ? basic_rows_ : fixed_rows_).push_back(i);
+  partition(basis);
+  const Eigen::Index n = lp_columns();
   if (basic_columns_.size() != fixed_rows_.size()) return kInfinity;
   const auto k = static_cast<Eigen::Index>(fixed_rows_.size());
   system_.resize(k, k);

@@ -133,6 +133,9 @@ class SupportSolver {
   LpBasis warm_;
   Eigen::MatrixXd system_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  // The statuses of kept basis `basis`, its basic columns, basic rows and fixed (nonbasic) rows into
+  // the workspace below.
+  const VariableStatus* partition(int basis);
   // point_from_basis() / bound_from_basis() workspace
   std::vector<Eigen::Index> basic_columns_, fixed_rows_, basic_rows_;
   Eigen::VectorXd values_, rhs_, multipliers_;
