@@ -218,7 +218,6 @@ class IncrementalHull {
   IncrementalHull(const Eigen::MatrixXd& points, const std::vector<int>& ids,
                   const std::vector<std::array<int, 3>>& triangles, const std::vector<int>& moved,
                   double merge_distance, double scale);
-  [[nodiscard]] bool triangles() const { return !qhull_; }
 
   // Adds point ξ with index `id`; false if it lies inside the current hull.
   bool add(const HullVector& xi, int id);
