@@ -9,8 +9,9 @@
 // forces) and close to it. Each h(u) then lies in the adult range of docs/models.md ("The hand
 // force polytope against published hand strength"), widened by the tolerance stated there, where
 // the doc says the model agrees; where it says the model exceeds voluntary strength (every muscle
-// fully active at once), the test asserts that it does, below 2 kN. Sources of every number:
-// docs/models.md.
+// fully active at once), the test asserts that it does, below 2 kN, and that what limits it at the
+// LP optimum is what the doc says (the coordinate whose muscles give the largest fraction of their
+// torque that way). Sources of every number: docs/models.md.
 
 #include <gtest/gtest.h>
 
@@ -64,6 +65,10 @@ enum class Expect { in_range, above };
 struct Case {
   std::string model, posture;
   std::vector<Expect> expect;  // per direction
+  // per direction, for a force above its range: the coordinate the doc names as what limits it (the
+  // one limiting_coordinate() finds at the LP optimum, at ≥ kSaturated of its capacity), or "" for
+  // several joints together (none at kSaturated); not checked for a force in range
+  std::vector<std::string> limited_by;
   bool singular;  // the shoulder's gimbal singularity (zero elevation): J nearly rank 2, a hidden rotation
 };
 
@@ -73,7 +78,36 @@ struct Case {
 // rounding noise), and the force balance about the rotation they hide is added, from the
 // evaluation's SingularLimit: wᵀ(Jᵀ f − N F + g) = 0 (evaluator.hpp; without it the set reaches
 // 2–4 kN forward, where the postures around it stay at a few hundred newtons).
-std::vector<double> supports_by_lp(const cm::Evaluation& e) {
+// What limits the force at an LP optimum: the coordinate whose muscle torque (N F)ᵢ uses the
+// largest fraction of what its muscles can give that way, Σₖ Nᵢₖ·(F_max,k if Nᵢₖ has τᵢ's sign,
+// else F_min,k); the shoulder's hidden rotation (SingularLimit) counts as a coordinate.
+constexpr double kSaturated = 0.8;  // of a coordinate's capacity: it limits the force
+struct Limit {
+  std::string coordinate;
+  double torque = 0, capacity = 0;  // N m
+};
+Limit limiting_coordinate(const cm::Evaluation& e, const std::vector<std::string>& names, const Eigen::VectorXd& F) {
+  Limit best;
+  double best_fraction = -1;
+  const auto consider = [&](const std::string& name, const Eigen::VectorXd& row) {
+    const double torque = row.dot(F);
+    double capacity = 0;
+    for (Eigen::Index k = 0; k < F.size(); ++k)
+      capacity += (row(k) > 0) == (torque > 0) ? row(k) * e.F_max(k) : row(k) * e.F_min(k);
+    if (std::abs(capacity) < 1.0 || (capacity > 0) != (torque > 0)) return;  // N m: a coordinate its muscles barely move
+    if (torque / capacity > best_fraction) best_fraction = torque / capacity, best = Limit{name, torque, capacity};
+  };
+  for (Eigen::Index i = 0; i < e.N.rows(); ++i) consider(names[static_cast<std::size_t>(i)], e.N.row(i).transpose());
+  if (e.singular_limit) consider("hidden rotation", e.singular_limit->N);
+  return best;
+}
+
+struct Support {
+  double h = std::numeric_limits<double>::quiet_NaN();  // N
+  Limit limit;
+};
+
+std::vector<Support> supports_by_lp(const cm::Evaluation& e, const std::vector<std::string>& names) {
   const Eigen::Index m = e.N.cols();
   Eigen::MatrixXd full(e.N.rows(), 3 + m);
   full << e.J.transpose(), -e.N;
@@ -97,20 +131,20 @@ std::vector<double> supports_by_lp(const cm::Evaluation& e) {
   lower << Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity()), e.F_min;
   upper << Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), e.F_max;
   capkit::ClpSolver solver(capkit::LinearProgram(A, b, b, lower, upper));
-  std::vector<double> h;
+  std::vector<Support> h;
   for (const Direction& d : directions) {
     Eigen::VectorXd c = Eigen::VectorXd::Zero(3 + m);
     c.head<3>() = d.u;
     const capkit::LpResult r = solver.maximize(c);
     EXPECT_TRUE(r.optimal()) << capkit::to_string(r.status) << " for " << d.name;
-    h.push_back(r.optimal() ? r.objective : std::numeric_limits<double>::quiet_NaN());
+    h.push_back(r.optimal() ? Support{r.objective, limiting_coordinate(e, names, r.x.tail(m))} : Support{});
   }
   return h;
 }
 
 // The supports of one model at one posture, both ways, checked against each other and against the
 // ranges; returns h(u) by direction name.
-std::map<std::string, double> check_model(const cm::Evaluator& evaluator, const Eigen::VectorXd& q,
+std::map<std::string, Support> check_model(const cm::Evaluator& evaluator, const Eigen::VectorXd& q,
                                           const std::string& frame, const Case& c) {
   const cm::HumanCapacityOptions options = [] {
     cm::HumanCapacityOptions o;
@@ -130,7 +164,10 @@ std::map<std::string, double> check_model(const cm::Evaluator& evaluator, const 
     EXPECT_GT(smallest, 0.03) << c.model << " " << c.posture;
   }
   EXPECT_TRUE(capacity.failures.empty()) << c.model << " " << c.posture;
-  const std::vector<double> h = supports_by_lp(capacity.evaluation);
+  const std::vector<std::string>& names = evaluator.coordinate_names();
+  const std::vector<Support> supports = supports_by_lp(capacity.evaluation, names);
+  std::vector<double> h;
+  for (const Support& s : supports) h.push_back(s.h);
   if (c.singular && capacity.evaluation.singular_limit) {
     // The limit of the neighbouring postures: 1e-3 rad of the unlocking coordinate away, a regular
     // posture (no row left out, none added), the supports move by O(1e-3).
@@ -138,11 +175,11 @@ std::map<std::string, double> check_model(const cm::Evaluator& evaluator, const 
     near(capacity.evaluation.singular_limit->coordinate) += 1e-3;
     const cm::Evaluation neighbour = cm::evaluate(evaluator, near, {frame, Eigen::Vector3d::Zero()});
     EXPECT_FALSE(neighbour.singular_limit);
-    const std::vector<double> h_near = supports_by_lp(neighbour);
+    const std::vector<Support> h_near = supports_by_lp(neighbour, names);
     for (std::size_t i = 0; i < directions.size(); ++i)
-      EXPECT_NEAR(h[i], h_near[i], 0.01 * std::abs(h_near[i]) + 1.0) << c.model << " " << directions[i].name;
+      EXPECT_NEAR(h[i], h_near[i].h, 0.01 * std::abs(h_near[i].h) + 1.0) << c.model << " " << directions[i].name;
   }
-  std::map<std::string, double> out;
+  std::map<std::string, Support> out;
   if (!capacity.force_polytope) {
     ADD_FAILURE() << c.model << " " << c.posture << ": no force polytope";
     return out;
@@ -164,18 +201,28 @@ std::map<std::string, double> check_model(const cm::Evaluator& evaluator, const 
       EXPECT_LE(h[i], (1.0 + kTolerance) * r.high) << where;
     } else {
       EXPECT_GT(h[i], (1.0 + kTolerance) * r.high) << where << ": the doc says it exceeds the range";
+      const Limit& limit = supports[i].limit;
+      if (c.limited_by[i].empty()) {
+        EXPECT_LT(limit.torque / limit.capacity, kSaturated) << where << ": " << limit.coordinate;
+      } else {
+        EXPECT_EQ(limit.coordinate, c.limited_by[i]) << where << ": the doc names what limits it";
+        EXPECT_GE(limit.torque / limit.capacity, kSaturated) << where << ": " << limit.coordinate;
+      }
     }
-    out[d.name] = h[i];
+    out[d.name] = supports[i];
   }
   return out;
 }
 
-void print_table(const std::string& model, const std::string& posture, const std::map<std::string, double>& h) {
+void print_table(const std::string& model, const std::string& posture, const std::map<std::string, Support>& h) {
   std::ostringstream s;
-  s << std::fixed << std::setprecision(0);
+  s << std::fixed << std::setprecision(1);
   for (const Direction& d : directions) {
     const auto it = h.find(d.name);
-    if (it != h.end()) s << "| " << model << " | " << posture << " | " << d.name << " | " << it->second << " |\n";
+    if (it != h.end())
+      s << "| " << model << " | " << posture << " | " << d.name << " | " << it->second.h << " | "
+        << it->second.limit.coordinate << " " << it->second.limit.torque << " of " << it->second.limit.capacity
+        << " N m |\n";
   }
   std::cout << s.str();
 }
@@ -206,8 +253,10 @@ constexpr Expect in = Expect::in_range, above = Expect::above;
 TEST(MoblArmsStrength, MaximalHandForcesAtReferenceAndArmAtSideAreWithinAdultRanges) {
   CAPKIT_SHARED_FILE_OR_SKIP(file, capkit::testing::mobl_arms);
   const cm::Evaluator mobl(cm::read_osim(file));
-  const Case reference{"MoBL-ARMS", "reference", {above, above, in, in, in, in}, false};
-  const Case at_side{"MoBL-ARMS", "arm_at_side_elbow_90", {above, above, above, in, in, in}, true};
+  const Case reference{"MoBL-ARMS", "reference", {above, above, in, in, in, in},
+                       {"elbow_flexion", "elbow_flexion", "", "", "", ""}, false};
+  const Case at_side{"MoBL-ARMS", "arm_at_side_elbow_90", {above, above, above, in, in, in},
+                     {"hidden rotation", "elbow_flexion", "elbow_flexion", "", "", ""}, true};
   print_table("MoBL-ARMS", "reference",
               check_model(mobl, mobl_posture(mobl, 1.0472, 0.6981, 1.5708), "hand", reference));
   print_table("MoBL-ARMS", "arm_at_side_elbow_90",
@@ -216,8 +265,10 @@ TEST(MoblArmsStrength, MaximalHandForcesAtReferenceAndArmAtSideAreWithinAdultRan
 
 TEST(UpperLimbStrength, MaximalHandForcesAtReferenceAndArmAtSideAreWithinAdultRanges) {
   const cm::Evaluator yaml(cm::load_model(capkit::testing::source_dir() / "data/models/upper_limb_7dof.yaml"));
-  const Case reference{"upper_limb_7dof", "reference", {above, above, in, in, in, in}, false};
-  const Case at_side{"upper_limb_7dof", "arm_at_side_elbow_90", {above, above, in, in, in, in}, true};
+  const Case reference{"upper_limb_7dof", "reference", {above, above, in, in, in, in},
+                       {"", "elbow_flexion", "", "", "", ""}, false};
+  const Case at_side{"upper_limb_7dof", "arm_at_side_elbow_90", {above, above, in, in, in, in},
+                     {"hidden rotation", "elbow_flexion", "", "", "", ""}, true};
   const std::string frame = yaml.model().end_effector;
   print_table("upper_limb_7dof", "reference", check_model(yaml, yaml.posture("reference"), frame, reference));
   print_table("upper_limb_7dof", "arm_at_side_elbow_90",
