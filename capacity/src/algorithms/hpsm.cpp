@@ -251,11 +251,10 @@ void add_facet_pair(ZonotopeParts& z, FacetScratch& s, const Eigen::VectorXd& n,
   }
 }
 
-/// k >= 3: every facet pair of the zonotope, after the candidate count is checked.
-void enumerate_by_facets(ZonotopeParts& z, const HpsmOptions& options, HpsmReport& report) {
-  const Eigen::Index k = z.k, m = z.m;
+/// C(m, k−1) facet candidates of m generator directions in k dimensions. @throws InvalidArgument
+/// naming 'B' above options.max_facet_candidates.
+std::int64_t checked_facet_candidates(Eigen::Index m, Eigen::Index k, const HpsmOptions& options) {
   const std::int64_t candidates = binomial(m, k - 1);
-  report.facet_candidates = candidates;
   if (candidates > options.max_facet_candidates) {
     std::ostringstream s;
     s << "has " << m << " distinct generator directions in " << k << " dimensions, giving C(" << m
@@ -264,6 +263,14 @@ void enumerate_by_facets(ZonotopeParts& z, const HpsmOptions& options, HpsmRepor
       << " (raise the limit, or use an approximation such as ICHM)";
     checks::fail(kWhere, "B", s.str());
   }
+  return candidates;
+}
+
+/// k >= 3: every facet pair of the zonotope, after the candidate count is checked.
+void enumerate_by_facets(ZonotopeParts& z, const HpsmOptions& options, HpsmReport& report) {
+  const Eigen::Index k = z.k, m = z.m;
+  const std::int64_t candidates = checked_facet_candidates(m, k, options);
+  report.facet_candidates = candidates;
   const std::size_t facets = static_cast<std::size_t>(std::min<std::int64_t>(candidates, 1 << 20)) * 2;
   z.T.reserve(facets * k);
   z.Hrows.reserve(facets * k);
@@ -315,51 +322,36 @@ Polytope to_ambient(const ZonotopeParts& z, const HullBasis& basis, const Eigen:
   return Polytope::from_vertices_and_halfspaces(V, H, d, F);
 }
 
-/// The box corner y (L × n) of each vertex: y_i = y_max_i where the sign of generator group[i]
-/// agrees with member i's, y_min_i otherwise, mid_i for a zero generator (either bit); no branch
-/// per entry.
-Eigen::MatrixXd box_corners(const BitKeyTable& table, const MergedGenerators& merged,
-                            const Eigen::Ref<const Eigen::VectorXd>& y_min,
-                            const Eigen::Ref<const Eigen::VectorXd>& y_max,
-                            const Eigen::VectorXd& mid) {
+/// The box corner y (L × n, into Y) of each vertex: y_i = y_max_i where the sign of generator
+/// group[i] agrees with member i's, y_min_i otherwise, mid_i for a zero generator (either bit); no
+/// branch per entry. choice and bit are scratch.
+void box_corners(const BitKeyTable& table, const std::vector<int>& group, const std::vector<int>& member_sign,
+                 const Eigen::Ref<const Eigen::VectorXd>& y_min, const Eigen::Ref<const Eigen::VectorXd>& y_max,
+                 Eigen::Matrix2Xd& choice, std::vector<Eigen::Index>& bit, Eigen::MatrixXd& Y) {
   const Eigen::Index L = y_min.size();
-  Eigen::Matrix2Xd choice(2, L);
-  std::vector<Eigen::Index> bit(static_cast<std::size_t>(L), 0);
+  choice.resize(2, L);
+  bit.assign(static_cast<std::size_t>(L), 0);
   for (Eigen::Index i = 0; i < L; ++i) {
-    if (merged.group[i] < 0) {
-      choice.col(i).setConstant(mid(i));
+    if (group[i] < 0) {
+      choice.col(i).setConstant(0.5 * (y_min(i) + y_max(i)));
     } else {
-      bit[i] = merged.group[i];
-      choice.col(i) = merged.member_sign[i] > 0 ? Eigen::Vector2d(y_min(i), y_max(i))
-                                                : Eigen::Vector2d(y_max(i), y_min(i));
+      bit[i] = group[i];
+      choice.col(i) = member_sign[i] > 0 ? Eigen::Vector2d(y_min(i), y_max(i))
+                                         : Eigen::Vector2d(y_max(i), y_min(i));
     }
   }
   const Eigen::Index nv = table.size();
-  Eigen::MatrixXd Y(L, nv);
+  Y.resize(L, nv);
   for (Eigen::Index v = 0; v < nv; ++v) {
     const std::uint64_t* s = table.key(v);
     double* y = Y.col(v).data();
     for (Eigen::Index i = 0; i < L; ++i) y[i] = choice(get_bit(s, bit[i]) ? 1 : 0, i);
   }
-  return Y;
 }
 
-}  // namespace
-
-ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
-                    const Eigen::Ref<const Eigen::VectorXd>& y_min,
-                    const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options) {
-  check_matrix_and_limits(kWhere, "B", B, "y_min", y_min, "y_max", y_max, B.cols(),
-                          "(the columns of B)", options.tolerance);
-  // {B y} = s_B s_y {(B / s_B)(y / s_y)}: far from 1, computed at unit scale (exact powers of two)
-  const double s_B = unit_power_of_two(B.cwiseAbs().maxCoeff());
-  const double s_y = unit_power_of_two(std::max(y_min.cwiseAbs().maxCoeff(), y_max.cwiseAbs().maxCoeff()));
-  if (s_B != 1 || s_y != 1) {
-    ZonotopeResult r = hpsm(B / s_B, y_min / s_y, y_max / s_y, options);
-    r.polytope = scaled(r.polytope, s_B * s_y);
-    r.inputs *= s_y;
-    return r;
-  }
+/// Any dimension and rank: the zonotope through its hull basis and the enumerations above.
+ZonotopeResult hpsm_general(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::VectorXd>& y_min,
+                            const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options) {
   const double tol = options.tolerance;
   const Eigen::VectorXd mid = 0.5 * (y_min + y_max);
   const Eigen::VectorXd half = 0.5 * (y_max - y_min);
@@ -385,7 +377,211 @@ ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
   else
     enumerate_by_facets(parts, options, result.report);
   result.polytope = to_ambient(parts, basis, c);
-  result.inputs = box_corners(parts.table, merged, y_min, y_max, mid);
+  Eigen::Matrix2Xd choice;
+  std::vector<Eigen::Index> bit;
+  box_corners(parts.table, merged.group, merged.member_sign, y_min, y_max, choice, bit, result.inputs);
+  return result;
+}
+
+}  // namespace
+
+/// The 3-D full-rank path's memory: generators, merged directions, the vertex table and the lists
+/// the facets and vertices are collected in (all reused: cleared, never shrunk).
+struct HpsmWorkspace::Data {
+  Eigen::Matrix3Xd g, G, reps;  // generators; merged directions (first m columns); their unit directions
+  Eigen::VectorXd length, G_length, p;
+  std::vector<int> group, member_sign, in_plane, polygon, faces;
+  std::vector<double> T, Hrows, offsets;  // vertices, 3 per vertex; facet normals, 3 per facet; offsets
+  std::vector<std::uint64_t> key;
+  BitKeyTable table{64, 32};
+  Eigen::Matrix2Xd h, choice;
+  Walk walk;
+  std::vector<Eigen::Index> bit;
+};
+
+HpsmWorkspace::HpsmWorkspace() : data_(std::make_unique<Data>()) {}
+HpsmWorkspace::~HpsmWorkspace() = default;
+HpsmWorkspace::HpsmWorkspace(HpsmWorkspace&&) noexcept = default;
+HpsmWorkspace& HpsmWorkspace::operator=(HpsmWorkspace&&) noexcept = default;
+
+namespace {
+
+/// The vertex base + Σ_{r ∈ members} ±G_r (signs from w.key) of the 3-D path; its index.
+int add_vertex_3d(HpsmWorkspace::Data& w, const Eigen::Vector3d& base, const std::vector<int>& members) {
+  bool inserted = false;
+  const Eigen::Index index = w.table.insert(w.key.data(), inserted);
+  if (inserted) {
+    Eigen::Vector3d t = base;
+    for (const int r : members) t += (get_bit(w.key.data(), r) ? 1.0 : -1.0) * w.G.col(r);
+    w.T.insert(w.T.end(), t.data(), t.data() + 3);
+  }
+  return static_cast<int>(index);
+}
+
+/// key bit r = (side · p_r >= 0) for the m generators.
+void set_signs_3d(HpsmWorkspace::Data& w, Eigen::Index m, int side) {
+  for (std::size_t word = 0; word < w.key.size(); ++word) {
+    const Eigen::Index begin = 64 * static_cast<Eigen::Index>(word), end = std::min(m, begin + 64);
+    std::uint64_t bits = 0;
+    for (Eigen::Index r = begin; r < end; ++r) bits |= std::uint64_t{side * w.p(r) >= 0} << (r - begin);
+    w.key[word] = bits;
+  }
+}
+
+/// dim = 3: the zonotope computed directly in ℝ³ when its generators clearly span it (else false,
+/// nothing written): the same generators, merging, facets (from the pairs of merged directions: a
+/// facet from the first two generators in its plane, as for_each_facet) and vertices (each facet
+/// polygon walked as add_facet_pair does) as the general path, in fixed-size arithmetic and the
+/// workspace's memory, written into `result`.
+bool hpsm_3d(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::VectorXd>& y_min,
+             const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options, HpsmWorkspace::Data& w,
+             ZonotopeResult& result) {
+  const Eigen::Index L = B.cols();
+  const double tol = options.tolerance;
+  w.g.resize(3, L);
+  w.length.resize(L);
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (Eigen::Index i = 0; i < L; ++i) {
+    c += B.col(i) * (0.5 * (y_min(i) + y_max(i)));
+    w.g.col(i) = B.col(i) * (0.5 * (y_max(i) - y_min(i)));
+    w.length(i) = w.g.col(i).norm();
+  }
+  const double scale = w.length.maxCoeff();
+  if (!(scale > 0)) return false;
+  // clearly of full rank (hull_basis's closed-form test), else the general path decides the rank
+  Eigen::Matrix3d gram = Eigen::Matrix3d::Zero();
+  for (Eigen::Index i = 0; i < L; ++i) {
+    const Eigen::Vector3d u = w.g.col(i) / scale;
+    gram.noalias() += u * u.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+  eigen.computeDirect(gram, Eigen::EigenvaluesOnly);
+  if (!(eigen.eigenvalues()(0) > 1e-4 * eigen.eigenvalues()(2))) return false;
+
+  // parallel generators merged (merge_parallel_generators)
+  w.G.resize(3, L);
+  w.reps.resize(3, L);
+  w.group.assign(static_cast<std::size_t>(L), -1);
+  w.member_sign.assign(static_cast<std::size_t>(L), 1);
+  Eigen::Index m = 0;
+  for (Eigen::Index i = 0; i < L; ++i) {
+    if (w.length(i) <= tol * scale) continue;
+    const Eigen::Vector3d u = w.g.col(i) / w.g.col(i).norm();
+    Eigen::Index r = 0;
+    for (; r < m; ++r) {
+      const double dot = u.dot(w.reps.col(r));
+      if ((u - dot * w.reps.col(r)).norm() <= tol) break;
+    }
+    if (r == m) {
+      w.reps.col(m) = u;
+      w.G.col(m++).setZero();
+    }
+    w.member_sign[i] = u.dot(w.reps.col(r)) >= 0 ? 1 : -1;
+    w.group[i] = static_cast<int>(r);
+    w.G.col(r) += w.member_sign[i] * w.g.col(i);
+  }
+  result.report.rank = 3;
+  result.report.generators = m;
+  result.report.facet_candidates = checked_facet_candidates(m, 3, options);
+
+  w.G_length.resize(m);
+  for (Eigen::Index r = 0; r < m; ++r) w.G_length(r) = w.G.col(r).norm();
+  w.p.resize(m);
+  w.key.assign(static_cast<std::size_t>((m + 63) / 64), 0);
+  w.table.reset(m, m * (m - 1) + 2);  // at most 2 Σ_{j<3} C(m−1, j) vertices
+  w.T.clear();
+  w.Hrows.clear();
+  w.offsets.clear();
+  w.faces.clear();
+  w.h.resize(2, m);
+  for (Eigen::Index a = 0; a < m; ++a)
+    for (Eigen::Index b = a + 1; b < m; ++b) {
+      Eigen::Vector3d n = w.G.col(a).cross(w.G.col(b));
+      const double norm = n.norm();
+      if (!(norm > tol * w.G_length(a) * w.G_length(b))) continue;
+      n /= norm;
+      w.in_plane.clear();
+      for (Eigen::Index r = 0; r < m; ++r) {
+        w.p(r) = w.G.col(r).dot(n);
+        if (std::abs(w.p(r)) <= tol * w.G_length(r)) w.in_plane.push_back(static_cast<int>(r));
+      }
+      if (w.in_plane.size() < 2 || w.in_plane[0] != a || w.in_plane[1] != b) continue;  // found from its first pair
+      // the facet pair ±n: the +n facet is centre + the zonotope of its in-plane generators, the −n
+      // facet its mirror image
+      const double offset = w.p.cwiseAbs().sum();
+      for (const double side : {1.0, -1.0}) {
+        w.Hrows.insert(w.Hrows.end(), {side * n(0), side * n(1), side * n(2)});
+        w.offsets.push_back(offset);
+      }
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // Σ_{r ∉ plane} sign(p_r) G_r
+      for (Eigen::Index r = 0, next = 0; r < m; ++r) {
+        if (next < static_cast<Eigen::Index>(w.in_plane.size()) && w.in_plane[next] == r) {
+          ++next;
+          continue;
+        }
+        centre += (w.p(r) >= 0 ? 1.0 : -1.0) * w.G.col(r);
+      }
+      const Eigen::Index q = static_cast<Eigen::Index>(w.in_plane.size());
+      const Eigen::Matrix<double, 3, 2> E = facet_basis_3d(n);
+      for (Eigen::Index j = 0; j < q; ++j) w.h.col(j).noalias() = E.transpose() * w.G.col(w.in_plane[j]);
+      walk_polygon(w.h.leftCols(q), w.walk);
+      for (int side : {1, -1}) {
+        set_signs_3d(w, m, side);
+        w.polygon.clear();
+        for (Eigen::Index v = 0; v < 2 * q; ++v) {
+          for (Eigen::Index t = 0; t < q; ++t)
+            set_bit(w.key.data(), w.in_plane[w.walk.order[t]], side * w.walk.sign(v, t) > 0);
+          w.polygon.push_back(add_vertex_3d(w, side > 0 ? centre : Eigen::Vector3d(-centre), w.in_plane));
+        }
+        // mirrored, the polygon has the opposite orientation: its fan is reversed
+        for (std::size_t v = 1; v + 1 < w.polygon.size(); ++v)
+          w.faces.insert(w.faces.end(), {w.polygon[0], w.polygon[side > 0 ? v : v + 1], w.polygon[side > 0 ? v + 1 : v]});
+      }
+    }
+
+  const Eigen::Index nv = w.table.size(), nf = static_cast<Eigen::Index>(w.offsets.size());
+  PolytopeAccess::rewrite_full_dimensional(result.polytope, [&](Eigen::MatrixXd& V, Eigen::MatrixXd& H,
+                                                                Eigen::VectorXd& d, Eigen::MatrixXi& F) {
+    V.resize(3, nv);
+    V = Eigen::Map<const Eigen::Matrix3Xd>(w.T.data(), 3, nv).colwise() + c;
+    H.resize(nf, 3);
+    H = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(w.Hrows.data(), nf, 3);
+    d.resize(nf);
+    for (Eigen::Index f = 0; f < nf; ++f) d(f) = w.offsets[f] + H.row(f).dot(c);
+    F.resize(static_cast<Eigen::Index>(w.faces.size()) / 3, 3);
+    for (Eigen::Index t = 0; t < F.rows(); ++t)
+      for (int j = 0; j < 3; ++j) F(t, j) = w.faces[3 * t + j];
+  });
+  box_corners(w.table, w.group, w.member_sign, y_min, y_max, w.choice, w.bit, result.inputs);
+  return true;
+}
+
+}  // namespace
+
+void hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::VectorXd>& y_min,
+          const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options,
+          HpsmWorkspace& workspace, ZonotopeResult& result) {
+  check_matrix_and_limits(kWhere, "B", B, "y_min", y_min, "y_max", y_max, B.cols(),
+                          "(the columns of B)", options.tolerance);
+  // {B y} = s_B s_y {(B / s_B)(y / s_y)}: far from 1, computed at unit scale (exact powers of two)
+  const double s_B = unit_power_of_two(B.cwiseAbs().maxCoeff());
+  const double s_y = unit_power_of_two(std::max(y_min.cwiseAbs().maxCoeff(), y_max.cwiseAbs().maxCoeff()));
+  if (s_B != 1 || s_y != 1) {
+    hpsm(B / s_B, y_min / s_y, y_max / s_y, options, workspace, result);
+    result.polytope = scaled(result.polytope, s_B * s_y);
+    result.inputs *= s_y;
+    return;
+  }
+  if (B.rows() == 3 && hpsm_3d(B, y_min, y_max, options, workspace.data(), result)) return;
+  result = hpsm_general(B, y_min, y_max, options);
+}
+
+ZonotopeResult hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B,
+                    const Eigen::Ref<const Eigen::VectorXd>& y_min,
+                    const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options) {
+  HpsmWorkspace workspace;
+  ZonotopeResult result;
+  hpsm(B, y_min, y_max, options, workspace, result);
   return result;
 }
 

@@ -27,10 +27,14 @@ void check_matrix_and_limits(const char* where, const char* name,
       << ", expected at least one row and one column";
     checks::fail(where, name, s.str());
   }
-  checks::finite(where, name, matrix);
-  checks::size(where, min_name, min, count, count_note);
-  checks::size(where, max_name, max, count, count_note);
-  checks::bounds(where, min_name, min, max_name, max);
+  // the checks' names and notes are strings: made only when a check fails (no allocation per call)
+  if (!matrix.allFinite()) checks::finite(where, name, matrix);
+  if (min.size() != count || max.size() != count || !min.allFinite() || !max.allFinite() ||
+      (min.array() > max.array()).any()) {
+    checks::size(where, min_name, min, count, count_note);
+    checks::size(where, max_name, max, count, count_note);
+    checks::bounds(where, min_name, min, max_name, max);
+  }
   if (!(tolerance > 0 && tolerance < 1e-2))
     checks::fail(where, "options.tolerance",
                  "is " + std::to_string(tolerance) + ", expected a number in (0, 1e-2)");

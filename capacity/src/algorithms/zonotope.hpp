@@ -63,8 +63,16 @@ void for_each_facet(const Eigen::Ref<const Eigen::MatrixXd>& G, double tolerance
 /// addressing, no allocation per lookup.
 class BitKeyTable {
  public:
-  explicit BitKeyTable(Eigen::Index bits) : words_(std::max<Eigen::Index>(1, (bits + 63) / 64)) {
-    slots_.assign(1024, -1);
+  /// For keys of `bits` bits, with room for `expected` keys before the slots grow.
+  explicit BitKeyTable(Eigen::Index bits, Eigen::Index expected = 512) { reset(bits, expected); }
+  /// Empties the table for keys of `bits` bits, keeping its storage (slots for at least `expected`
+  /// keys): a table reused from call to call allocates nothing once it has seen its largest size.
+  void reset(Eigen::Index bits, Eigen::Index expected) {
+    words_ = std::max<Eigen::Index>(1, (bits + 63) / 64);
+    keys_.clear();
+    std::size_t slots = 16;
+    while (slots < 2 * static_cast<std::size_t>(std::max<Eigen::Index>(expected, 1))) slots *= 2;
+    slots_.assign(std::max(slots, slots_.size()), -1);
   }
   Eigen::Index words() const { return words_; }
   Eigen::Index size() const { return static_cast<Eigen::Index>(keys_.size()) / words_; }

@@ -95,6 +95,13 @@ double pseudo_angle(double x, double y) {
 
 void triangulate_facet(const Eigen::Ref<const Eigen::MatrixXd>& V, const Eigen::Vector3d& normal,
                        const std::vector<int>& ids, std::vector<Eigen::Vector3i>& triangles) {
+  std::vector<std::pair<double, int>> by_angle;
+  triangulate_facet(V, normal, ids, triangles, by_angle);
+}
+
+void triangulate_facet(const Eigen::Ref<const Eigen::MatrixXd>& V, const Eigen::Vector3d& normal,
+                       const std::vector<int>& ids, std::vector<Eigen::Vector3i>& triangles,
+                       std::vector<std::pair<double, int>>& by_angle) {
   if (ids.size() < 3) return;
   const Eigen::Vector3d n = normal.normalized();
   // e1, e2, n right-handed.
@@ -105,8 +112,7 @@ void triangulate_facet(const Eigen::Ref<const Eigen::MatrixXd>& V, const Eigen::
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (int id : ids) centre += V.col(id).head<3>();
   centre /= static_cast<double>(ids.size());
-  std::vector<std::pair<double, int>> by_angle;
-  by_angle.reserve(ids.size());
+  by_angle.clear();
   for (int id : ids) {
     const Eigen::Vector3d p = V.col(id).head<3>() - centre;
     by_angle.emplace_back(pseudo_angle(p.dot(e1), p.dot(e2)), id);

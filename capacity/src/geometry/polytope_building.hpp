@@ -7,9 +7,13 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace capkit {
+namespace detail {
+Eigen::VectorXi boundary_of(const Eigen::Ref<const Eigen::MatrixXd>& V);  // (documented below)
+}  // namespace detail
 
 /// Builds Polytope values from already-consistent parts (the hull builders use it).
 struct PolytopeAccess {
@@ -17,6 +21,21 @@ struct PolytopeAccess {
                        Eigen::VectorXi boundary, AffineHull hull) {
     return Polytope(std::move(V), std::move(H), std::move(d), std::move(faces), std::move(boundary),
                     std::move(hull));
+  }
+  /// Rewrites P in place as the full-dimensional polytope that write(V, H, d, faces) puts into P's
+  /// own matrices (which keep their storage when resized to their sizes: no allocation when the
+  /// sizes repeat), then sets its affine hull and boundary as detail::full_dimensional_polytope does.
+  template <class Write>
+  static void rewrite_full_dimensional(Polytope& P, Write&& write) {
+    write(P.vertices_, P.H_, P.d_, P.faces_);
+    const Eigen::Index dim = P.vertices_.rows();
+    P.affine_hull_.origin.resize(dim);
+    P.affine_hull_.origin.noalias() = P.vertices_.rowwise().mean();
+    P.affine_hull_.basis.setIdentity(dim, dim);
+    if (dim == 3)
+      P.boundary_.resize(0);
+    else
+      P.boundary_ = detail::boundary_of(P.vertices_);
   }
 };
 
@@ -57,6 +76,10 @@ AffineHull affine_hull_of(const Eigen::Ref<const Eigen::MatrixXd>& points, doubl
 /// the given normal (3-D), counter-clockwise seen from the side the normal points to.
 void triangulate_facet(const Eigen::Ref<const Eigen::MatrixXd>& V, const Eigen::Vector3d& normal,
                        const std::vector<int>& ids, std::vector<Eigen::Vector3i>& triangles);
+/// The same, sorting in `by_angle` (reused across calls: no allocation once large enough).
+void triangulate_facet(const Eigen::Ref<const Eigen::MatrixXd>& V, const Eigen::Vector3d& normal,
+                       const std::vector<int>& ids, std::vector<Eigen::Vector3i>& triangles,
+                       std::vector<std::pair<double, int>>& by_angle);
 
 /// Indices of the 2-D points (columns of V, in convex position) in counter-clockwise order.
 Eigen::VectorXi counter_clockwise_order(const Eigen::Ref<const Eigen::MatrixXd>& V);

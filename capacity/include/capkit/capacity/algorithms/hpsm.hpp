@@ -25,11 +25,14 @@
 ///    k-dimensional zonotope in its affine hull, represented as Polytope documents (in-hull facets,
 ///    then ± rows of the hull's normals; a flat polygon in 3-D is triangulated once);
 ///  - all generators zero: the point {c}.
+/// In 3-D at full rank (the usual task-space set) the facets are enumerated from the generator pairs
+/// directly (normals by cross products, each facet polygon's vertices from its sign vectors).
 /// Cost: C(G, k−1) facet candidates for G distinct generator directions, each O(G·k); the result has
 /// at most 2·C(G, k−1) facets and 2·Σ_{j<k} C(G−1, j) vertices.
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 
 #include "capkit/capacity/polytope_result.hpp"
 
@@ -69,5 +72,36 @@ using ZonotopeResult = PolytopeResult<Eigen::MatrixXd, HpsmReport>;
                                   const Eigen::Ref<const Eigen::VectorXd>& y_min,
                                   const Eigen::Ref<const Eigen::VectorXd>& y_max,
                                   const HpsmOptions& options = {});
+
+}  // namespace capkit
+
+namespace capkit {
+
+/// Scratch memory of hpsm() reused from call to call (generators, the vertex table, the facet
+/// lists): one per thread, like multibody::Workspace. With it and a previous result to overwrite, a
+/// 3-D full-rank call allocates nothing once it has seen its sizes (the same vertex and facet counts
+/// as a previous call reuse the result's matrices).
+class HpsmWorkspace {
+ public:
+  HpsmWorkspace();
+  ~HpsmWorkspace();
+  HpsmWorkspace(HpsmWorkspace&&) noexcept;
+  HpsmWorkspace& operator=(HpsmWorkspace&&) noexcept;
+  HpsmWorkspace(const HpsmWorkspace&) = delete;
+  HpsmWorkspace& operator=(const HpsmWorkspace&) = delete;
+
+  struct Data;  // defined in the library's sources
+  [[nodiscard]] Data& data() { return *data_; }
+
+ private:
+  std::unique_ptr<Data> data_;
+};
+
+/// hpsm() written into `result` (its previous polytope's and inputs' storage reused), with the
+/// scratch of `workspace`: the same set, vertex for vertex, as the function above.
+/// @throws as hpsm(); `result` is then unspecified.
+void hpsm(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::VectorXd>& y_min,
+          const Eigen::Ref<const Eigen::VectorXd>& y_max, const HpsmOptions& options,
+          HpsmWorkspace& workspace, ZonotopeResult& result);
 
 }  // namespace capkit
