@@ -14,11 +14,7 @@ namespace capkit::robots {
 namespace {
 
 constexpr const char* kWhere = "RobotCapacityTracker";
-
-multibody::Evaluation evaluate_at(const Robot& robot, multibody::Workspace& workspace,
-                                  const Eigen::Ref<const Eigen::VectorXd>& q, const multibody::EndEffector& end_effector) {
-  return multibody::evaluate(robot.evaluator(), workspace, q, end_effector, multibody::EvaluationOptions{/*mass_matrix=*/true});
-}
+const multibody::EvaluationOptions kEvaluation{/*mass_matrix=*/true};
 
 }  // namespace
 
@@ -32,7 +28,7 @@ RobotCapacityTracker::RobotCapacityTracker(const Robot& robot, multibody::EndEff
     checks::fail(kWhere, "options.horizon", s.str());
   }
   try {
-    (void)evaluate_at(robot_, workspace_, robot_.default_posture(), end_effector_);
+    (void)multibody::evaluate(robot_.evaluator(), workspace_, robot_.default_posture(), end_effector_, kEvaluation);
   } catch (const InvalidArgument&) {  // at the default posture only the frame can be wrong
     checks::fail(kWhere, "end_effector",
                  "names '" + end_effector_.frame + "', which is no body, frame or marker of robot '" + robot_.name() + "'");
@@ -41,10 +37,11 @@ RobotCapacityTracker::RobotCapacityTracker(const Robot& robot, multibody::EndEff
 
 const RobotCapacity& RobotCapacityTracker::update(const Eigen::Ref<const Eigen::VectorXd>& q) {
   const auto start = std::chrono::steady_clock::now();
-  current_.evaluation = evaluate_at(robot_, workspace_, q, end_effector_);  // throws for a bad q, nothing changed
+  // throws for a bad q, nothing changed
+  multibody::evaluate(robot_.evaluator(), workspace_, q, end_effector_, kEvaluation, current_.evaluation);
   const auto evaluated = std::chrono::steady_clock::now();
   timing_.evaluation = std::chrono::duration<double>(evaluated - start).count();
-  detail::compute_robot_sets(robot_, options_, current_, &warm_, &timing_);
+  detail::compute_robot_sets(robot_, options_, current_, &warm_, &timing_, &polytopes_);
   timing_.total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ++updates_;
   return current_;

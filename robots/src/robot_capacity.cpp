@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "capkit/capacity/checks.hpp"
@@ -81,12 +82,13 @@ metrics::robot::ReachableSpaceProblem reachable_space_inputs(const Robot& robot,
 }
 
 void detail::compute_robot_sets(const Robot& robot, const RobotCapacityOptions& options, RobotCapacity& out,
-                                IchmWarmStart* warm_start, RobotCapacityTiming* timing) {
+                                IchmWarmStart* warm_start, RobotCapacityTiming* timing,
+                                metrics::robot::RobotPolytopeWorkspace* polytopes) {
   const RobotMetricSwitches& on = options.compute;
   const RobotLimits& l = robot.limits();
-  out.velocity_polytope.reset();
+  std::optional<metrics::robot::RobotPolytopeWorkspace> own;
+  if (!polytopes && (on.velocity_polytope || on.force_polytope)) polytopes = &own.emplace();
   out.acceleration_polytope.reset();
-  out.force_polytope.reset();
   out.velocity_ellipsoid.reset();
   out.acceleration_ellipsoid.reset();
   out.force_ellipsoid.reset();
@@ -94,7 +96,9 @@ void detail::compute_robot_sets(const Robot& robot, const RobotCapacityOptions& 
   out.failures.clear();
   out.failure_kinds.clear();
   const multibody::Evaluation& e = out.evaluation;
-  const Eigen::VectorXd t_bias = bias(e, options);
+  // the gravity itself as the bias (no copy per frame), or zero
+  const Eigen::VectorXd zero_bias = options.gravity_bias ? Eigen::VectorXd() : Eigen::VectorXd::Zero(e.gravity.size());
+  const Eigen::Ref<const Eigen::VectorXd> t_bias = options.gravity_bias ? e.gravity : zero_bias;
   const auto velocity_limits = [&](const char* where) { check_limits(robot, where, true, false, false); };
   const auto torque_limits = [&](const char* where) { check_limits(robot, where, false, true, false); };
   const auto slot = [&](double RobotCapacityTiming::*field) -> double* {
@@ -103,9 +107,10 @@ void detail::compute_robot_sets(const Robot& robot, const RobotCapacityOptions& 
     return &(timing->*field);
   };
   timed(slot(&RobotCapacityTiming::velocity_polytope), [&] {
-    metrics::compute_set(on.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures, [&] {
+    metrics::compute_set_in_place(on.velocity_polytope, "velocity_polytope", out.velocity_polytope, out.failures,
+                                  [&](CapacityPolytope<HpsmReport>& set) {
       velocity_limits("velocity_polytope");
-      return metrics::robot::velocity_polytope(e.J, l.dq_min, l.dq_max, options.hpsm);
+      metrics::robot::velocity_polytope(e.J, l.dq_min, l.dq_max, options.hpsm, *polytopes, set);
     }, &out.failure_kinds);
   });
   timed(slot(&RobotCapacityTiming::acceleration_polytope), [&] {
@@ -115,9 +120,10 @@ void detail::compute_robot_sets(const Robot& robot, const RobotCapacityOptions& 
     }, &out.failure_kinds);
   });
   timed(slot(&RobotCapacityTiming::force_polytope), [&] {
-    metrics::compute_set(on.force_polytope, "force_polytope", out.force_polytope, out.failures, [&] {
+    metrics::compute_set_in_place(on.force_polytope, "force_polytope", out.force_polytope, out.failures,
+                                  [&](CapacityPolytope<Vepoli2Report>& set) {
       torque_limits("force_polytope");
-      return metrics::robot::force_polytope(e.J, l.t_min, l.t_max, t_bias, options.vepoli2);
+      metrics::robot::force_polytope(e.J, l.t_min, l.t_max, t_bias, options.vepoli2, *polytopes, set);
     }, &out.failure_kinds);
   });
   timed(slot(&RobotCapacityTiming::ellipsoids), [&] {
@@ -146,7 +152,7 @@ void detail::compute_robot_sets(const Robot& robot, const RobotCapacityOptions& 
 RobotCapacity robot_capacity(const Robot& robot, multibody::Workspace& workspace,
                              const Eigen::Ref<const Eigen::VectorXd>& q, const RobotCapacityOptions& options) {
   RobotCapacity out{evaluate(robot, workspace, q), {}, {}, {}, {}, {}, {}, {}, {}, {}};
-  detail::compute_robot_sets(robot, options, out, nullptr, nullptr);
+  detail::compute_robot_sets(robot, options, out, nullptr, nullptr, nullptr);
   return out;
 }
 

@@ -80,15 +80,39 @@ BENCHMARK(BM_PandaTrackerEvaluationOnly)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PandaTrackerForceAndVelocityPolytopes)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PandaTrackerAllSets)->Unit(benchmark::kMicrosecond);
 
-// Each set alone on the frames' evaluations (what the tracker calls per frame after the evaluation).
+// Each set alone on the frames' evaluations, as the tracker calls it per frame after the evaluation:
+// written into the previous frame's result with one workspace. "ByValue": the functions returning a
+// new result (their own scratch and matrices each call).
 void BM_PandaVelocityPolytopeAlongPath(benchmark::State& state) {
+  const capkit::robots::RobotLimits& l = panda().limits();
+  capkit::metrics::robot::RobotPolytopeWorkspace workspace;
+  capkit::CapacityPolytope<capkit::HpsmReport> out;
+  for (auto _ : state)
+    for (const auto& e : evaluations()) {
+      capkit::metrics::robot::velocity_polytope(e.J, l.dq_min, l.dq_max, {}, workspace, out);
+      benchmark::DoNotOptimize(out);
+    }
+  state.counters["frame"] = frame_time();
+}
+void BM_PandaForcePolytopeAlongPath(benchmark::State& state) {
+  const capkit::robots::RobotLimits& l = panda().limits();
+  capkit::metrics::robot::RobotPolytopeWorkspace workspace;
+  capkit::CapacityPolytope<capkit::Vepoli2Report> out;
+  for (auto _ : state)
+    for (const auto& e : evaluations()) {
+      capkit::metrics::robot::force_polytope(e.J, l.t_min, l.t_max, e.gravity, {}, workspace, out);
+      benchmark::DoNotOptimize(out);
+    }
+  state.counters["frame"] = frame_time();
+}
+void BM_PandaVelocityPolytopeByValueAlongPath(benchmark::State& state) {
   const capkit::robots::RobotLimits& l = panda().limits();
   for (auto _ : state)
     for (const auto& e : evaluations())
       benchmark::DoNotOptimize(capkit::metrics::robot::velocity_polytope(e.J, l.dq_min, l.dq_max));
   state.counters["frame"] = frame_time();
 }
-void BM_PandaForcePolytopeAlongPath(benchmark::State& state) {
+void BM_PandaForcePolytopeByValueAlongPath(benchmark::State& state) {
   const capkit::robots::RobotLimits& l = panda().limits();
   for (auto _ : state)
     for (const auto& e : evaluations())
@@ -97,6 +121,8 @@ void BM_PandaForcePolytopeAlongPath(benchmark::State& state) {
 }
 BENCHMARK(BM_PandaVelocityPolytopeAlongPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PandaForcePolytopeAlongPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PandaVelocityPolytopeByValueAlongPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PandaForcePolytopeByValueAlongPath)->Unit(benchmark::kMicrosecond);
 
 // The reachable space alone over the same frames in one run, path by path: cold (robot_capacity),
 // then warm (one tracker along the path, from a cold first frame). The iteration time is both

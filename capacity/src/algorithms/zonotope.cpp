@@ -213,15 +213,19 @@ namespace {
 
 /// affine_rank() with the points as Dim-vectors (fixed for 2 and 3: no loop set-up per point).
 template <int Dim>
-Eigen::Index affine_rank_of(const Eigen::Ref<const Eigen::MatrixXd>& P, double tolerance, Eigen::MatrixXd& scratch) {
+Eigen::Index affine_rank_of(const Eigen::Ref<const Eigen::MatrixXd>& P, double tolerance, Eigen::MatrixXd& scratch,
+                            Eigen::Index enough) {
   using Point = Eigen::Matrix<double, Dim, 1>;
   const Eigen::Index n = P.cols(), dim = P.rows();
   // scratch: the centred points in columns 0 … n−1; column n the direction q
   if (scratch.rows() != dim || scratch.cols() < n + 1) scratch.resize(dim, std::max(n + 1, scratch.cols()));
   const auto point = [&](Eigen::Index c) { return Eigen::Map<Point>(scratch.col(c).data(), dim); };
+  const auto input = [&](Eigen::Index c) { return Eigen::Map<const Point>(P.col(c).data(), dim); };
   Eigen::Map<Point> q = point(n);
-  q = P.rowwise().mean();
-  for (Eigen::Index c = 0; c < n; ++c) point(c) = P.col(c) - q;
+  q = input(0);  // the centroid, summed a point at a time (no reduction set-up for a few points)
+  for (Eigen::Index c = 1; c < n; ++c) q += input(c);
+  q /= static_cast<double>(n);
+  for (Eigen::Index c = 0; c < n; ++c) point(c) = input(c) - q;
   // The column of largest squared norm (the first of equal ones) and that norm.
   const auto farthest = [&](Eigen::Index& far) {
     double largest = -1;
@@ -238,7 +242,7 @@ Eigen::Index affine_rank_of(const Eigen::Ref<const Eigen::MatrixXd>& P, double t
   for (Eigen::Index c = 0; c < n; ++c) point(c) /= spread;
   // pivoted Gram–Schmidt: the point farthest from the span found so far gives its next direction
   Eigen::Index rank = 0;
-  for (; rank < dim; ++rank) {
+  for (; rank < std::min(dim, enough); ++rank) {
     if (!(farthest(far) > tolerance * tolerance)) break;
     q = point(far).normalized();
     for (Eigen::Index c = 0; c < n; ++c) point(c) -= q.dot(point(c)) * q;
@@ -248,12 +252,14 @@ Eigen::Index affine_rank_of(const Eigen::Ref<const Eigen::MatrixXd>& P, double t
 
 }  // namespace
 
-Eigen::Index affine_rank(const Eigen::Ref<const Eigen::MatrixXd>& P, double tolerance, Eigen::MatrixXd& scratch) {
-  if (P.cols() < 2) return 0;
+Eigen::Index affine_rank(const Eigen::Ref<const Eigen::MatrixXd>& P, double tolerance, Eigen::MatrixXd& scratch,
+                         Eigen::Index enough) {
+  if (P.cols() < 2 || enough == 0) return 0;
+  if (enough < 0) enough = P.rows();  // Eigen::Dynamic: the rank itself
   switch (P.rows()) {
-    case 2: return affine_rank_of<2>(P, tolerance, scratch);
-    case 3: return affine_rank_of<3>(P, tolerance, scratch);
-    default: return affine_rank_of<Eigen::Dynamic>(P, tolerance, scratch);
+    case 2: return affine_rank_of<2>(P, tolerance, scratch, enough);
+    case 3: return affine_rank_of<3>(P, tolerance, scratch, enough);
+    default: return affine_rank_of<Eigen::Dynamic>(P, tolerance, scratch, enough);
   }
 }
 

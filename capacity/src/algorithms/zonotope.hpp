@@ -140,8 +140,8 @@ inline bool get_bit(const std::uint64_t* key, Eigen::Index i) { return (key[i / 
 /// span of the centroid and those directions (spread = the largest distance to the centroid).
 [[nodiscard]] Eigen::Index affine_rank(const Eigen::Ref<const Eigen::MatrixXd>& P, double tolerance);
 /// The same, working in `scratch` (resized as needed; reused across calls, it allocates nothing once
-/// large enough).
+/// large enough); with `enough`, min(rank, enough) (it stops at `enough` directions).
 [[nodiscard]] Eigen::Index affine_rank(const Eigen::Ref<const Eigen::MatrixXd>& P, double tolerance,
-                                       Eigen::MatrixXd& scratch);
+                                       Eigen::MatrixXd& scratch, Eigen::Index enough = Eigen::Dynamic);
 
 }  // namespace capkit::detail

@@ -34,15 +34,15 @@ ArmLimits arm_limits(const std::string& where, const Eigen::Ref<const Eigen::Mat
   return a;
 }
 
-/// VEPOLI² on {f | lo <= A f <= hi} with the errors restated for the force polytope.
-Vepoli2Result force_section(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& A,
-                            const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
-                            const std::string& J_names, const Vepoli2Options& options) {
+/// solve() (VEPOLI² on {f | lo <= A f <= hi}, A with `cols` columns) with the errors restated for the
+/// force polytope.
+template <class Solve>
+auto restating_force_errors(const std::string& where, Eigen::Index cols, const std::string& J_names, Solve&& solve) {
   try {
-    return vepoli2(A, lo, hi, options);
+    return solve();
   } catch (const UnboundedSet&) {
     throw UnboundedSet(where + ": the force set is unbounded: " + J_names + " has rank < " +
-                       std::to_string(A.cols()) +
+                       std::to_string(cols) +
                        " (its rows), so a force in its left null space costs no joint torque");
   } catch (const EmptySet&) {
     throw EmptySet(where + ": the force set is empty: no force f satisfies t_min <= J^T f + t_bias "
@@ -50,6 +50,12 @@ Vepoli2Result force_section(const std::string& where, const Eigen::Ref<const Eig
   } catch (const InvalidArgument& e) {  // only the candidate count can fail here (A = Jᵀ)
     throw InvalidArgument(where + ": " + e.what());
   }
+}
+
+Vepoli2Result force_section(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                            const Eigen::VectorXd& lo, const Eigen::VectorXd& hi,
+                            const std::string& J_names, const Vepoli2Options& options) {
+  return restating_force_errors(where, A.cols(), J_names, [&] { return vepoli2(A, lo, hi, options); });
 }
 }  // namespace
 
@@ -92,6 +98,48 @@ CapacityPolytope<Vepoli2Report> force_polytope(const Eigen::Ref<const Eigen::Mat
   CapacityPolytope<Vepoli2Report> r{std::move(s.polytope), {}, s.report, {}};
   r.inputs.joint_torques = s.inputs.colwise() + a.bias;
   return r;
+}
+
+void velocity_polytope(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& dq_min,
+                       const Eigen::Ref<const Eigen::VectorXd>& dq_max, const HpsmOptions& options,
+                       RobotPolytopeWorkspace& workspace, CapacityPolytope<HpsmReport>& out) {
+  static const std::string where = "velocity_polytope", why = "(the columns of J)";  // static: no allocation per call
+  check_jacobian(where, "J", J);
+  checks::bounds(where, "dq_min", dq_min, "dq_max", dq_max, J.cols(), why);
+  ZonotopeResult z{std::move(out.polytope), std::move(out.inputs.joint_velocities), {}, {}};
+  hpsm(J, dq_min, dq_max, options, workspace.hpsm, z);
+  out.polytope = std::move(z.polytope);
+  out.inputs.joint_velocities = std::move(z.inputs);
+  out.report = z.report;
+}
+
+void force_polytope(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& t_min,
+                    const Eigen::Ref<const Eigen::VectorXd>& t_max, const Eigen::Ref<const Eigen::VectorXd>& t_bias,
+                    const Vepoli2Options& options, RobotPolytopeWorkspace& workspace,
+                    CapacityPolytope<Vepoli2Report>& out) {
+  static const std::string where = "force_polytope", why = "(the columns of J)", J_names = "argument 'J'";
+  check_jacobian(where, "J", J);
+  checks::bounds(where, "t_min", t_min, "t_max", t_max, J.cols(), why);
+  const bool biased = t_bias.size() != 0;  // as bias_or_zero: empty is none
+  if (biased) {
+    checks::size(where, "t_bias", t_bias, J.cols(), why);
+    checks::finite(where, "t_bias", t_bias);
+  }
+  workspace.A = J.transpose();
+  workspace.lo = t_min;
+  workspace.hi = t_max;
+  if (biased) {
+    workspace.lo -= t_bias;
+    workspace.hi -= t_bias;
+  }
+  Vepoli2Result s{std::move(out.polytope), std::move(out.inputs.joint_torques), {}, {}};
+  restating_force_errors(where, workspace.A.cols(), J_names, [&] {
+    vepoli2(workspace.A, workspace.lo, workspace.hi, options, workspace.vepoli2, s);
+  });
+  out.polytope = std::move(s.polytope);
+  out.inputs.joint_torques = std::move(s.inputs);
+  if (biased) out.inputs.joint_torques.colwise() += t_bias;
+  out.report = s.report;
 }
 
 namespace {

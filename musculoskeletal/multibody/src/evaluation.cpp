@@ -55,15 +55,26 @@ void dynamics(const Impl& impl, const Kinematics& k, bool mass_matrix, Workspace
       for (Eigen::Index j = 0; j < i; ++j) out.M(i, j) = out.M(j, i) = 0.5 * (out.M(i, j) + out.M(j, i));
 }
 
-// Everything from the kinematics the workspace holds, for the point `offset` in the frame `target`.
-Evaluation evaluation_at(Workspace::Data& w, const Impl::Target& target, const Eigen::Vector3d& offset,
-                         const EvaluationOptions& options) {
+// Everything from the kinematics the workspace holds, for the point `offset` in the frame `target`,
+// into `out`.
+void evaluation_at(Workspace::Data& w, const Impl::Target& target, const Eigen::Vector3d& offset,
+                   const EvaluationOptions& options, Evaluation& out) {
   const Kinematics& k = w.kinematics;
-  Evaluation out;
   out.q = k.q();
   end_effector(k, target, offset, w, out);
+  if (!options.mass_matrix) out.M.resize(0, 0);
   dynamics(*w.owner, k, options.mass_matrix, w, out);
+}
+
+Evaluation evaluation_at(Workspace::Data& w, const Impl::Target& target, const Eigen::Vector3d& offset,
+                         const EvaluationOptions& options) {
+  Evaluation out;
+  evaluation_at(w, target, offset, options, out);
   return out;
+}
+
+void check_offset(const EndEffector& end_effector) {  // (the names are strings: made only on failure)
+  if (!end_effector.offset.allFinite()) checks::finite("evaluate", "end_effector.offset", end_effector.offset);
 }
 
 }  // namespace
@@ -74,7 +85,7 @@ Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Kine
   if (&kinematics != &w.kinematics)
     checks::fail("evaluate", "kinematics", "is not the kinematics 'workspace' holds (kinematics(evaluator, "
                                            "workspace, q) returns them)");
-  checks::finite("evaluate", "end_effector.offset", end_effector.offset);
+  check_offset(end_effector);
   return evaluation_at(w, w.owner->target(end_effector.frame), end_effector.offset, options);
 }
 
@@ -82,10 +93,20 @@ Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Eige
                     const EndEffector& end_effector, const EvaluationOptions& options) {
   Workspace::Data& w = workspace.memory(evaluator, "evaluate");
   evaluator.check_posture("evaluate", q);
-  checks::finite("evaluate", "end_effector.offset", end_effector.offset);
+  check_offset(end_effector);
   const Impl::Target& target = w.owner->target(end_effector.frame);  // reported before any work
   w.compute_kinematics(q);
   return evaluation_at(w, target, end_effector.offset, options);
+}
+
+void evaluate(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& q,
+              const EndEffector& end_effector, const EvaluationOptions& options, Evaluation& out) {
+  Workspace::Data& w = workspace.memory(evaluator, "evaluate");
+  evaluator.check_posture("evaluate", q);
+  check_offset(end_effector);
+  const Impl::Target& target = w.owner->target(end_effector.frame);  // reported before any work
+  w.compute_kinematics(q);
+  evaluation_at(w, target, end_effector.offset, options, out);
 }
 
 Evaluation evaluate(const Evaluator& evaluator, const Eigen::Ref<const Eigen::VectorXd>& q,

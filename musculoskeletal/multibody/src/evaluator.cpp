@@ -246,8 +246,9 @@ Eigen::VectorXd Evaluator::q_min() const { return bound(*impl_, &Coordinate::min
 Eigen::VectorXd Evaluator::q_max() const { return bound(*impl_, &Coordinate::max); }
 
 void Evaluator::check_posture(const std::string& where, const Eigen::Ref<const Eigen::VectorXd>& q) const {
-  checks::size(where, "q", q, dof(), "(the independent coordinates of model '" + impl_->model.name + "')");
-  checks::finite(where, "q", q);
+  // (the note is a string: made only when the size is wrong)
+  if (q.size() != dof()) checks::size(where, "q", q, dof(), "(the independent coordinates of model '" + impl_->model.name + "')");
+  if (!q.allFinite()) checks::finite(where, "q", q);
 }
 
 Eigen::VectorXd Evaluator::all_coordinates(const Eigen::Ref<const Eigen::VectorXd>& q) const {

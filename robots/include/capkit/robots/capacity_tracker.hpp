@@ -97,6 +97,7 @@ class RobotCapacityTracker {
   multibody::EndEffector end_effector_;
   RobotCapacityOptions options_;
   multibody::Workspace workspace_;
+  metrics::robot::RobotPolytopeWorkspace polytopes_;  // the velocity and force polytopes' scratch
   IchmWarmStart warm_;
   RobotCapacity current_;
   RobotCapacityTiming timing_;

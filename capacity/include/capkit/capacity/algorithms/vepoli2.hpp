@@ -27,6 +27,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 
 #include "capkit/capacity/polytope_result.hpp"
 
@@ -60,5 +61,32 @@ using Vepoli2Result = PolytopeResult<Eigen::MatrixXd, Vepoli2Report>;
                                     const Eigen::Ref<const Eigen::VectorXd>& b_min,
                                     const Eigen::Ref<const Eigen::VectorXd>& b_max,
                                     const Vepoli2Options& options = {});
+
+/// Scratch memory of vepoli2() reused from call to call (the normalised limits, the vertex table,
+/// the facet lists): one per thread, like multibody::Workspace. With it and a previous result to
+/// overwrite, a full-dimensional call allocates nothing once it has seen its sizes (the same vertex
+/// and facet counts as a previous call reuse the result's matrices).
+class Vepoli2Workspace {
+ public:
+  Vepoli2Workspace();
+  ~Vepoli2Workspace();
+  Vepoli2Workspace(Vepoli2Workspace&&) noexcept;
+  Vepoli2Workspace& operator=(Vepoli2Workspace&&) noexcept;
+  Vepoli2Workspace(const Vepoli2Workspace&) = delete;
+  Vepoli2Workspace& operator=(const Vepoli2Workspace&) = delete;
+
+  struct Data;  // defined in the library's sources
+  [[nodiscard]] Data& data() { return *data_; }
+
+ private:
+  std::unique_ptr<Data> data_;
+};
+
+/// vepoli2() written into `result` (its previous polytope's and inputs' storage reused), with the
+/// scratch of `workspace`: the same set, vertex for vertex, as the function above.
+/// @throws as vepoli2(); `result` is then unspecified.
+void vepoli2(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& b_min,
+             const Eigen::Ref<const Eigen::VectorXd>& b_max, const Vepoli2Options& options,
+             Vepoli2Workspace& workspace, Vepoli2Result& result);
 
 }  // namespace capkit

@@ -59,6 +59,29 @@ namespace capkit::metrics::robot {
                                                  const Eigen::Ref<const Eigen::VectorXd>& t_bias = Eigen::VectorXd(),
                                                  const Vepoli2Options& options = {});
 
+/// Memory that the in-place velocity_polytope and force_polytope below reuse from call to call (the
+/// algorithms' scratch, Jᵀ and the torque box less the bias; nothing in it is a result): one per
+/// thread, like multibody::Workspace.
+struct RobotPolytopeWorkspace {
+  HpsmWorkspace hpsm;
+  Vepoli2Workspace vepoli2;
+  Eigen::MatrixXd A;       ///< Jᵀ
+  Eigen::VectorXd lo, hi;  ///< t_min − t_bias, t_max − t_bias
+};
+
+/// velocity_polytope() and force_polytope() written into `out`, the previous result (its polytope's
+/// and joint quantities' matrices reused), with the scratch of `workspace`: the same sets, vertex for
+/// vertex, and the same failures. For a 3-D task space at full rank they allocate nothing once the
+/// vertex and facet counts repeat those of the previous call (a controller's frames).
+/// @throws as the functions above; `out` is then unspecified.
+void velocity_polytope(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& dq_min,
+                       const Eigen::Ref<const Eigen::VectorXd>& dq_max, const HpsmOptions& options,
+                       RobotPolytopeWorkspace& workspace, CapacityPolytope<HpsmReport>& out);
+void force_polytope(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& t_min,
+                    const Eigen::Ref<const Eigen::VectorXd>& t_max, const Eigen::Ref<const Eigen::VectorXd>& t_bias,
+                    const Vepoli2Options& options, RobotPolytopeWorkspace& workspace,
+                    CapacityPolytope<Vepoli2Report>& out);
+
 // force_polytope_sum and force_polytope_intersection take the same two-arm arguments in
 // pycapacity's order, so their declarations look alike; their checks are shared (two_arm_limits).
 

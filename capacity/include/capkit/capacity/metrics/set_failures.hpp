@@ -41,6 +41,15 @@ using SetFailureKinds = std::map<std::string, SetFailureKind>;
   return FailureKind::other;
 }
 
+/// failures[name] (and (*kinds)[name]) for `error`, as compute_set records it.
+inline void record_failure(const char* name, const std::exception& error, SetFailures& failures,
+                           SetFailureKinds* kinds) {
+  failures[name] = error.what();
+  if (!kinds) return;
+  const auto* solver = dynamic_cast<const SolverError*>(&error);
+  (*kinds)[name] = {failure_kind(error), solver ? solver->detail() : std::string()};
+}
+
 /// When `on`: out = compute(), or, if compute() throws, failures[name] = the exception's text (and
 /// (*kinds)[name] = its kind and a solver's detail when `kinds` is given) and `out` stays empty.
 /// When not `on`: nothing.
@@ -53,10 +62,26 @@ void compute_set(bool on, const char* name, std::optional<Result>& out, SetFailu
   try {
     out = std::forward<Compute>(compute)();
   } catch (const std::exception& error) {
-    failures[name] = error.what();
-    if (!kinds) return;
-    const auto* solver = dynamic_cast<const SolverError*>(&error);
-    (*kinds)[name] = {failure_kind(error), solver ? solver->detail() : std::string()};
+    record_failure(name, error, failures, kinds);
+  }
+}
+
+/// compute_set for a set written into its previous value (its storage reused, e.g. a tracker's
+/// frames): when `on`, fill(*out) with out emplaced first when empty; if fill throws, out is reset
+/// and the failure recorded as compute_set does. When not `on`: out is reset.
+template <typename Result, typename Fill>
+void compute_set_in_place(bool on, const char* name, std::optional<Result>& out, SetFailures& failures, Fill&& fill,
+                          SetFailureKinds* kinds = nullptr) {
+  if (!on) {
+    out.reset();
+    return;
+  }
+  if (!out) out.emplace();
+  try {
+    std::forward<Fill>(fill)(*out);
+  } catch (const std::exception& error) {
+    out.reset();
+    record_failure(name, error, failures, kinds);
   }
 }
 

@@ -45,6 +45,8 @@ struct Evaluation;
                                   const EndEffector& end_effector, const EvaluationOptions& options);
 [[nodiscard]] Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Kinematics& kinematics,
                                   const EndEffector& end_effector, const EvaluationOptions& options);
+void evaluate(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& q,
+              const EndEffector& end_effector, const EvaluationOptions& options, Evaluation& out);
 [[nodiscard]] double kinetic_energy(const Evaluator& evaluator, const Eigen::Ref<const Eigen::VectorXd>& q,
                                     const Eigen::Ref<const Eigen::VectorXd>& dq);
 [[nodiscard]] Eigen::VectorXd inverse_dynamics(const Evaluator& evaluator, Workspace& workspace,
@@ -115,6 +117,8 @@ class Workspace {
                              const EndEffector&, const EvaluationOptions&);
   friend Evaluation evaluate(const Evaluator&, Workspace&, const Kinematics&, const EndEffector&,
                              const EvaluationOptions&);
+  friend void evaluate(const Evaluator&, Workspace&, const Eigen::Ref<const Eigen::VectorXd>&, const EndEffector&,
+                       const EvaluationOptions&, Evaluation&);
   friend double kinetic_energy(const Evaluator&, const Eigen::Ref<const Eigen::VectorXd>&,
                                const Eigen::Ref<const Eigen::VectorXd>&);
   friend Eigen::VectorXd inverse_dynamics(const Evaluator&, Workspace&, const Eigen::Ref<const Eigen::VectorXd>&,
@@ -155,6 +159,11 @@ struct Evaluation {
                                   const EndEffector& end_effector, const EvaluationOptions& options = {});
 [[nodiscard]] Evaluation evaluate(const Evaluator& evaluator, const Eigen::Ref<const Eigen::VectorXd>& q,
                                   const EndEffector& end_effector, const EvaluationOptions& options = {});
+/// The same evaluation written into `out` (its vectors and matrices reused: once they have this
+/// model's sizes it allocates nothing, for a controller's frames).
+/// @throws as above; `out` is then unchanged.
+void evaluate(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& q,
+              const EndEffector& end_effector, const EvaluationOptions& options, Evaluation& out);
 
 /// Single quantities (each makes its own workspace): the end-effector pose, the kinetic energy
 /// ½ q̇ᵀ M q̇ as computed by Simbody from body velocities, and the potential energy
