@@ -239,6 +239,19 @@ std::int64_t checked_candidates(Eigen::Index r, Eigen::Index m, const Vepoli2Opt
   return candidates;
 }
 
+/// A cheap sufficient test that the points V.col(ids) (3-D, at least 3) have affine rank >= 2 for
+/// affine_rank(…, tol): the triangle of the first three has its least height h above 8 tol R, R the
+/// largest distance to the first point. (No line passes within h/2 of all three corners, and
+/// affine_rank's spread is at most 2R: a margin of 2 over its threshold.) False: undecided.
+bool clearly_planar_spread(const Eigen::Ref<const Eigen::MatrixXd>& V, const std::vector<int>& ids, double tol) {
+  const Eigen::Vector3d a = V.col(ids[0]), ab = V.col(ids[1]) - a, ac = V.col(ids[2]) - a;
+  double R2 = 0;
+  for (const int id : ids) R2 = std::max(R2, (V.col(id) - a).squaredNorm());
+  const double longest2 = std::max({ab.squaredNorm(), ac.squaredNorm(), (ac - ab).squaredNorm()});
+  // h = |ab × ac| / longest > 8 tol R, squared
+  return ab.cross(ac).squaredNorm() > 64 * tol * tol * R2 * longest2;
+}
+
 /// The full-dimensional polytope of vertices V (m × nv, m >= 2, their active limits in w.table),
 /// written into `out`: its facets are the limits active at an (m−1)-dimensional set of vertices.
 void with_facets(const Eigen::Ref<const Eigen::MatrixXd>& V, Data& w, double tol, Polytope& out) {
@@ -268,8 +281,11 @@ void with_facets(const Eigen::Ref<const Eigen::MatrixXd>& V, Data& w, double tol
         if (get_bit(w.table.key(t), 2 * j + (side > 0 ? 1 : 0))) w.on.push_back(static_cast<int>(t));
       const Eigen::Index count = static_cast<Eigen::Index>(w.on.size());
       if (count < m) continue;
-      for (Eigen::Index t = 0; t < count; ++t) w.P.col(t) = V.col(w.on[static_cast<std::size_t>(t)]);
-      if (affine_rank(w.P.leftCols(count), tol, w.rank_scratch, m - 1) < m - 1 || !new_facet(w.on)) continue;
+      if (!(m == 3 && clearly_planar_spread(V, w.on, tol))) {
+        for (Eigen::Index t = 0; t < count; ++t) w.P.col(t) = V.col(w.on[static_cast<std::size_t>(t)]);
+        if (affine_rank(w.P.leftCols(count), tol, w.rank_scratch, m - 1) < m - 1) continue;
+      }
+      if (!new_facet(w.on)) continue;
       for (Eigen::Index i = 0; i < m; ++i) w.Hrows.push_back(side * w.An(j, i));
       w.offsets.push_back(side > 0 ? w.hi(j) : -w.lo(j));
       if (m == 3)
