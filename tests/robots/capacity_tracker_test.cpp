@@ -287,10 +287,64 @@ TEST(RobotCapacityTracker, OnePerThreadGivesTheSameSequence) {
   for (const auto& t : threaded) EXPECT_EQ(t, serial);
 }
 
-// What an update allocates, frame after frame (the sizes of the sets steady): exactly what its
-// computations allocate when called alone — the evaluation and each set's algorithm — and nothing
-// of the tracker's own beyond the bias vector (its result, failure maps and warm start are reused).
-// The counts are recorded (RecordProperty) and quoted in capacity_tracker.hpp.
+/// The sizes of a polytope's matrices (vertices, facets, faces; 0 when absent).
+template <typename Set>
+std::vector<Eigen::Index> matrix_sizes(const std::optional<Set>& set) {
+  if (!set) return {0, 0, 0};
+  return {set->polytope.num_vertices(), set->polytope.H().rows(), set->polytope.faces().rows()};
+}
+
+// The force and velocity polytopes alone (the control-loop configuration): after the first frame an
+// update allocates nothing — the evaluation and both polytopes are written into the previous frame's
+// matrices with the tracker's workspaces — on every frame whose polytopes have the previous frame's
+// vertex, facet and face counts (an Eigen matrix keeps its storage only at its size). A frame where a
+// count changes reallocates those matrices (a polytope's V, H, d, faces and its joint quantities:
+// at most 10), and the workspaces' lists grow the first time a count exceeds all before: along the
+// benchmark's 500-frame path, a second pass (the workspaces at their largest) allocates only on the
+// frames where a count changes. The counts are recorded (RecordProperty).
+TEST(RobotCapacityTracker, ForceAndVelocityPolytopesAllocateNothingAfterTheFirstFrame) {
+  if (!CAPKIT_COUNT_ALLOCATIONS) GTEST_SKIP() << "skipped: allocations are not counted under AddressSanitizer";
+  RobotCapacityOptions options;
+  options.compute = {true, false, true, false, false, false, false};
+  RobotCapacityTracker tracker(panda(), panda().end_effector(), options);
+  const MatrixXd path = capkit::testing::smooth_joint_path(panda(), 500);
+  const long first = allocations_of([&] { static_cast<void>(tracker.update(path.col(0))); });
+  EXPECT_GT(first, 0) << "the first frame sizes the result (the counter counts)";
+  for (int pass = 0; pass < 2; ++pass) {
+    SCOPED_TRACE("pass " + std::to_string(pass));
+    long total = 0, resized_frames = 0, steady_frames = 0;
+    for (Eigen::Index k = pass == 0 ? 1 : 0; k < path.cols(); ++k) {
+      SCOPED_TRACE("frame " + std::to_string(k));
+      const auto before = std::make_pair(matrix_sizes(tracker.current().velocity_polytope),
+                                         matrix_sizes(tracker.current().force_polytope));
+      const long update = allocations_of([&] { static_cast<void>(tracker.update(path.col(k))); });
+      const RobotCapacity& c = tracker.current();
+      ASSERT_TRUE(c.velocity_polytope && c.force_polytope) << "both sets at every frame of the path";
+      ASSERT_TRUE(c.failures.empty());
+      total += update;
+      if (std::make_pair(matrix_sizes(c.velocity_polytope), matrix_sizes(c.force_polytope)) == before) {
+        ++steady_frames;
+        EXPECT_EQ(update, 0) << "an update allocated with the sets' sizes unchanged";
+      } else {
+        ++resized_frames;
+        if (pass == 1) {
+          EXPECT_LE(update, 10) << "a size change reallocates the result's matrices only";
+        }
+      }
+    }
+    EXPECT_GT(steady_frames, 400) << "steady frames along the path";
+    const std::string name = pass == 0 ? "first_pass" : "second_pass";
+    RecordProperty("allocations_" + name, std::to_string(total));
+    RecordProperty("frames_with_a_size_change_" + name, std::to_string(resized_frames));
+  }
+  RecordProperty("allocations_first_update", std::to_string(first));
+}
+
+// What an update allocates with every set on, frame after frame (the sizes of the sets steady):
+// nothing for the evaluation and the force and velocity polytopes (above), and exactly what the
+// other sets' computations allocate when called alone, and nothing of the tracker's own beyond the
+// reachable space's problem (its result, failure maps and warm start are reused). The counts are
+// recorded (RecordProperty) and quoted in capacity_tracker.hpp.
 TEST(RobotCapacityTracker, AllocatesOnlyWhatItsComputationsAllocate) {
   if (!CAPKIT_COUNT_ALLOCATIONS) GTEST_SKIP() << "skipped: allocations are not counted under AddressSanitizer";
   const RobotCapacityOptions options;  // every set
@@ -301,35 +355,39 @@ TEST(RobotCapacityTracker, AllocatesOnlyWhatItsComputationsAllocate) {
   IchmWarmStart warm;  // the reachable space alone, warm-started along the same frames
   static_cast<void>(metrics::robot::reachable_space_approximation(
       reachable_space_inputs(panda(), evaluate(panda(), workspace, path.col(0)), options), options.reachable_space, &warm));
+  // the in-place computations alone, into results of their own
+  multibody::Evaluation e = evaluate(panda(), workspace, path.col(0));
+  metrics::robot::RobotPolytopeWorkspace polytopes;
+  CapacityPolytope<HpsmReport> velocity;
+  CapacityPolytope<Vepoli2Report> force;
   const RobotLimits& l = panda().limits();
+  metrics::robot::velocity_polytope(e.J, l.dq_min, l.dq_max, options.hpsm, polytopes, velocity);
+  metrics::robot::force_polytope(e.J, l.t_min, l.t_max, e.gravity, options.vepoli2, polytopes, force);
   int steady = 0;
   long fewest = std::numeric_limits<long>::max(), most = 0;
   for (Eigen::Index k = 1; k < path.cols(); ++k) {
     SCOPED_TRACE("frame " + std::to_string(k));
     const auto sizes = [](const RobotCapacity& c) {
-      return std::vector<Eigen::Index>{c.velocity_polytope->polytope.num_vertices(),
-                                       c.acceleration_polytope->polytope.num_vertices(),
-                                       c.force_polytope->polytope.num_vertices(),
-                                       c.reachable_space->polytope.num_vertices()};
+      return std::vector<std::vector<Eigen::Index>>{matrix_sizes(c.velocity_polytope), matrix_sizes(c.acceleration_polytope),
+                                                    matrix_sizes(c.force_polytope), matrix_sizes(c.reachable_space)};
     };
-    const std::vector<Eigen::Index> before = sizes(tracker.current());
+    const auto before = sizes(tracker.current());
     const long update = allocations_of([&] { static_cast<void>(tracker.update(path.col(k))); });
     const RobotCapacity& c = tracker.current();
-    multibody::Evaluation e;
     const long evaluation = allocations_of([&] {
-      e = multibody::evaluate(panda().evaluator(), workspace, path.col(k), panda().end_effector(), {true});
+      multibody::evaluate(panda().evaluator(), workspace, path.col(k), panda().end_effector(), {true}, e);
     });
     const metrics::robot::ReachableSpaceProblem problem = reachable_space_inputs(panda(), e, options);
     std::map<std::string, long> counts{
         {"evaluation", evaluation},
         {"velocity_polytope", allocations_of([&] {
-           static_cast<void>(metrics::robot::velocity_polytope(e.J, l.dq_min, l.dq_max, options.hpsm));
+           metrics::robot::velocity_polytope(e.J, l.dq_min, l.dq_max, options.hpsm, polytopes, velocity);
          })},
         {"acceleration_polytope", allocations_of([&] {
            static_cast<void>(metrics::robot::acceleration_polytope(e.J, e.M, l.t_min, l.t_max, e.gravity, options.hpsm));
          })},
         {"force_polytope", allocations_of([&] {
-           static_cast<void>(metrics::robot::force_polytope(e.J, l.t_min, l.t_max, e.gravity, options.vepoli2));
+           metrics::robot::force_polytope(e.J, l.t_min, l.t_max, e.gravity, options.vepoli2, polytopes, force);
          })},
         {"ellipsoids", allocations_of([&] {
            static_cast<void>(metrics::robot::velocity_ellipsoid(e.J, l.dq_max));
@@ -340,12 +398,13 @@ TEST(RobotCapacityTracker, AllocatesOnlyWhatItsComputationsAllocate) {
            static_cast<void>(metrics::robot::reachable_space_approximation(problem, options.reachable_space, &warm));
          })}};
     if (sizes(c) != before) continue;  // the sizes changed: not a steady frame
+    EXPECT_EQ(counts["evaluation"], 0);
     long sum = 0;
     for (const auto& [name, count] : counts) sum += count;
     // the reachable space's problem is assembled once more by the tracker (its J, M, limits: a few
-    // vectors and matrices), the bias vector once: within 16 of the sum
+    // vectors and matrices): within 16 of the sum
     EXPECT_LE(update, sum + 16) << "the tracker itself allocates";
-    EXPECT_GE(update, counts["evaluation"] + counts["force_polytope"]);
+    EXPECT_GE(update, counts["acceleration_polytope"] + counts["ellipsoids"]);
     fewest = std::min(fewest, update);
     most = std::max(most, update);
     if (steady++ == 0) {

@@ -164,7 +164,8 @@ void check_bounded(const Eigen::Ref<const Eigen::MatrixXd>& A, double largest_ro
   if (largest_row > 0 && m == 3) {
     // The usual 3-D set in closed form (computeDirect: absolute error ~eps λ_max, far below a
     // smallest eigenvalue 1e-6 λ_max): clearly of full rank; in doubt, the general test below.
-    const Eigen::Matrix3d gram = (A / largest_row).transpose().lazyProduct(A / largest_row);
+    // (A itself in the product, scaled after: scaled operands would be evaluated into temporaries)
+    const Eigen::Matrix3d gram = A.transpose().lazyProduct(A) / (largest_row * largest_row);
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
     eigen.computeDirect(gram, Eigen::EigenvaluesOnly);
     const Eigen::Vector3d& lambda = eigen.eigenvalues();
