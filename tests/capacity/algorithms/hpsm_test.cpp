@@ -212,6 +212,104 @@ TEST(Hpsm, RankDeficientMatrixGivesTheFlatPolygonInItsAffineHull) {
   EXPECT_EQ(point.polytope.vertices().col(0), Eigen::Vector3d::Zero());
 }
 
+/// Every facet of a full-dimensional 3-D polytope is tight on at least 3 affinely independent
+/// vertices (the tight vertices, centred, have two singular values clearly above zero).
+void expect_facets_on_three_independent_vertices(const Polytope& P) {
+  const double scale = extent(P);
+  for (Eigen::Index f = 0; f < P.H().rows(); ++f) {
+    std::vector<Eigen::Index> on;
+    for (Eigen::Index v = 0; v < P.num_vertices(); ++v)
+      if (std::abs(P.H().row(f).dot(P.vertices().col(v)) - P.d()(f)) <= 1e-9 * scale) on.push_back(v);
+    ASSERT_GE(on.size(), 3u) << "facet " << f;
+    Eigen::MatrixXd X(3, static_cast<Eigen::Index>(on.size()));
+    for (std::size_t j = 0; j < on.size(); ++j) X.col(static_cast<Eigen::Index>(j)) = P.vertices().col(on[j]);
+    X = X.colwise() - X.rowwise().mean();
+    const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::MatrixXd>(X).singularValues();
+    EXPECT_GT(sv(1), 1e-6 * scale) << "facet " << f << " is tight on collinear vertices only";
+  }
+}
+
+// The in-place overload (hpsm_3d at full rank, the general path otherwise) with one workspace and
+// one result reused across inputs whose sizes grow, shrink and degenerate: each result equals the
+// function returning a new one, matrix for matrix, and the brute force (every box corner mapped,
+// Qhull's hull of them: expect_zonotope), each facet tight on 3 affinely independent vertices.
+TEST(Hpsm, InPlaceWithOneWorkspaceEqualsTheBruteForceOnEveryInput) {
+  std::mt19937 rng(20);
+  struct Case {
+    Eigen::MatrixXd B;
+    Eigen::VectorXd lo, hi;
+  };
+  std::vector<Case> cases;
+  const auto box = [](Eigen::Index L) {
+    return std::make_pair(Eigen::VectorXd(-Eigen::VectorXd::LinSpaced(L, 0.5, 2)), Eigen::VectorXd(Eigen::VectorXd::LinSpaced(L, 1, 3)));
+  };
+  for (const Eigen::Index L : {7, 3, 9, 4}) {  // generic: the Panda's 7 joints, a parallelepiped, more, fewer
+    const auto [lo, hi] = box(L);
+    cases.push_back({random_matrix(rng, 3, L), lo, hi});
+  }
+  {  // parallel, anti-parallel, zero and coplanar columns
+    const Eigen::Vector3d a(1, 0.2, -0.3), b(0.1, 1, 0.4), c(-0.5, 0.3, 1);
+    Eigen::MatrixXd B(3, 8);
+    B << a, 2 * a, -0.5 * a, Eigen::Vector3d::Zero(), b, c, a + b, b - 2 * a;
+    const auto [lo, hi] = box(8);
+    cases.push_back({B, lo, hi});
+  }
+  {  // zero-width generators (y_min = y_max) among generic ones
+    auto [lo, hi] = box(7);
+    lo(2) = hi(2) = 0.7;
+    lo(5) = hi(5) = -1.2;
+    cases.push_back({random_matrix(rng, 3, 7), lo, hi});
+  }
+  {  // rank-deficient J (rank 2: the flat polygon) and rank 1 (a segment)
+    const Eigen::Vector3d u(1, 1, 0), w(0, 1, 1);
+    Eigen::MatrixXd B(3, 7);
+    B << u, w, u + 2 * w, u - w, 3 * u + w, -u, 0.5 * w;
+    const auto [lo, hi] = box(7);
+    cases.push_back({B, lo, hi});
+    Eigen::MatrixXd S(3, 3);
+    S << u, -2 * u, 0.1 * u;
+    const auto [lo1, hi1] = box(3);
+    cases.push_back({S, lo1, hi1});
+  }
+  {  // generators nearly in a plane (σ₃ small): the general path decides the rank
+    Eigen::MatrixXd B = random_matrix(rng, 3, 6);
+    B.row(2) = 1e-3 * B.row(0) + 1e-3 * B.row(1) + 1e-4 * B.row(2);
+    const auto [lo, hi] = box(6);
+    cases.push_back({B, lo, hi});
+  }
+  {  // extreme scale (computed at unit scale)
+    const auto [lo, hi] = box(7);
+    cases.push_back({1e120 * random_matrix(rng, 3, 7), lo, hi});
+  }
+  cases.push_back(cases.front());  // back to the first: the reused memory changes nothing
+  HpsmWorkspace workspace;
+  ZonotopeResult in_place;
+  for (std::size_t t = 0; t < cases.size(); ++t) {
+    SCOPED_TRACE("case " + std::to_string(t));
+    const Case& c = cases[t];
+    hpsm(c.B, c.lo, c.hi, {}, workspace, in_place);
+    const ZonotopeResult fresh = hpsm(c.B, c.lo, c.hi);
+    EXPECT_EQ(in_place.polytope.vertices(), fresh.polytope.vertices());
+    EXPECT_EQ(in_place.polytope.H(), fresh.polytope.H());
+    EXPECT_EQ(in_place.polytope.d(), fresh.polytope.d());
+    EXPECT_EQ(in_place.polytope.faces(), fresh.polytope.faces());
+    EXPECT_EQ(in_place.polytope.affine_hull().basis, fresh.polytope.affine_hull().basis);
+    EXPECT_EQ(in_place.inputs, fresh.inputs);
+    EXPECT_EQ(in_place.report.rank, fresh.report.rank);
+    EXPECT_EQ(in_place.report.generators, fresh.report.generators);
+    if (c.B.cwiseAbs().maxCoeff() > 1e100) continue;  // (the oracles' products would overflow)
+    expect_zonotope(in_place, c.B, c.lo, c.hi, rng);
+    if (in_place.polytope.is_full_dimensional()) {
+      expect_facets_on_three_independent_vertices(in_place.polytope);
+      testing::expect_closed_outward_mesh(in_place.polytope);
+    }
+  }
+  EXPECT_EQ(cases.front().B.cols(), 7);
+  hpsm(cases.front().B, cases.front().lo, cases.front().hi, {}, workspace, in_place);
+  EXPECT_EQ(in_place.polytope.num_vertices(), 7 * 6 + 2) << "7 generic generators: 2 Σ_{j<3} C(6, j) vertices";
+  EXPECT_EQ(in_place.polytope.H().rows(), 2 * 21) << "and 2 C(7, 2) facets";
+}
+
 TEST(Hpsm, ZeroLimitsAndExtremeScales) {
   std::mt19937 rng(11);
   const Eigen::MatrixXd B = random_matrix(rng, 3, 6);

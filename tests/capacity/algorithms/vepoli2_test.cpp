@@ -153,6 +153,72 @@ TEST(Vepoli2, ZeroWidthLimitsGiveALowerDimensionalSet) {
   EXPECT_LE(point.polytope.vertices().norm(), 1e-15);
 }
 
+// The in-place overload with one workspace and one result reused across inputs whose sizes grow,
+// shrink and degenerate (a force polytope's 7 × 3 Jᵀ with a bias, parallel and zero rows, a planar
+// set, zero-width limits, an extreme scale): each result equals the function returning a new one,
+// matrix for matrix, and the brute force and CLP (expect_section); each 3-D facet is tight on 3
+// affinely independent vertices.
+TEST(Vepoli2, InPlaceWithOneWorkspaceEqualsTheBruteForceOnEveryInput) {
+  std::mt19937 rng(20);
+  struct Case {
+    Eigen::MatrixXd A;
+    Eigen::VectorXd lo, hi;
+  };
+  std::vector<Case> cases;
+  for (const Eigen::Index n : {7, 4, 9}) {  // a Panda-like Jᵀ, fewer and more joints, biased limits
+    const Eigen::VectorXd bias = 0.3 * Eigen::VectorXd::LinSpaced(n, -1, 1);
+    cases.push_back({random_matrix(rng, n, 3), -Eigen::VectorXd::Ones(n) - bias, Eigen::VectorXd::LinSpaced(n, 0.5, 2) - bias});
+  }
+  {  // parallel rows, a zero row, a redundant row through a vertex
+    Eigen::MatrixXd A(6, 3);
+    A << 1, 0, 0, 2, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 1, 0, 0, 0;
+    const Eigen::VectorXd hi = (Eigen::VectorXd(6) << 1, 1, 1, 1, 3, 1).finished();
+    cases.push_back({A, -hi, hi});
+  }
+  cases.push_back({random_matrix(rng, 5, 2), -Eigen::VectorXd::Ones(5), Eigen::VectorXd::Ones(5)});  // planar
+  {  // zero-width limits: a lower-dimensional set
+    Eigen::MatrixXd A(4, 3);
+    A << 1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 1, 0;
+    cases.push_back({A, Eigen::Vector4d(-1, -1, 0, -5), Eigen::Vector4d(1, 1, 0, 5)});
+  }
+  cases.push_back({1e-130 * random_matrix(rng, 7, 3), -Eigen::VectorXd::Ones(7), Eigen::VectorXd::Ones(7)});
+  cases.push_back(cases.front());  // back to the first: the reused memory changes nothing
+  Vepoli2Workspace workspace;
+  Vepoli2Result in_place;
+  for (std::size_t t = 0; t < cases.size(); ++t) {
+    SCOPED_TRACE("case " + std::to_string(t));
+    const Case& c = cases[t];
+    vepoli2(c.A, c.lo, c.hi, {}, workspace, in_place);
+    const Vepoli2Result fresh = vepoli2(c.A, c.lo, c.hi);
+    EXPECT_EQ(in_place.polytope.vertices(), fresh.polytope.vertices());
+    EXPECT_EQ(in_place.polytope.H(), fresh.polytope.H());
+    EXPECT_EQ(in_place.polytope.d(), fresh.polytope.d());
+    EXPECT_EQ(in_place.polytope.faces(), fresh.polytope.faces());
+    EXPECT_EQ(in_place.polytope.boundary(), fresh.polytope.boundary());
+    EXPECT_EQ(in_place.polytope.affine_hull().basis, fresh.polytope.affine_hull().basis);
+    EXPECT_EQ(in_place.inputs, fresh.inputs);
+    EXPECT_EQ(in_place.report.candidates, fresh.report.candidates);
+    EXPECT_EQ(in_place.report.feasible, fresh.report.feasible);
+    if (c.A.cwiseAbs().maxCoeff() < 1e-100) continue;  // (the oracles' products would underflow)
+    if (in_place.polytope.is_full_dimensional()) expect_section(in_place, c.A, c.lo, c.hi, rng);
+    if (in_place.polytope.is_full_dimensional() && c.A.cols() == 3) {
+      const Polytope& P = in_place.polytope;
+      testing::expect_closed_outward_mesh(P);
+      const double scale = extent(P);
+      for (Eigen::Index f = 0; f < P.H().rows(); ++f) {  // tight on 3 affinely independent vertices
+        std::vector<Eigen::Vector3d> on;
+        for (Eigen::Index v = 0; v < P.num_vertices(); ++v)
+          if (std::abs(P.H().row(f).dot(P.vertices().col(v)) - P.d()(f)) <= 1e-9 * scale) on.push_back(P.vertices().col(v));
+        ASSERT_GE(on.size(), 3u) << "facet " << f;
+        double widest = 0;
+        for (std::size_t j = 1; j < on.size(); ++j)
+          for (std::size_t k = j + 1; k < on.size(); ++k) widest = std::max(widest, (on[j] - on[0]).cross(on[k] - on[0]).norm());
+        EXPECT_GT(widest, 1e-9 * scale * scale) << "facet " << f << " is tight on collinear vertices only";
+      }
+    }
+  }
+}
+
 TEST(Vepoli2, ExtremeScalesGiveTheScaledAnswer) {
   std::mt19937 rng(21);
   const Eigen::MatrixXd A = random_matrix(rng, 7, 3);

@@ -244,6 +244,55 @@ TEST(RobotMetrics, InverseInertiaAgreesWithEigensInverseAtEveryArmSize) {
     }
 }
 
+// The in-place velocity and force polytopes with one workspace and one result each, across arms of
+// 7, 6 and 3 joints, biased and not, a rank-deficient J and failures: the same sets and joint
+// quantities, matrix for matrix, as the functions returning new results, and the same messages.
+TEST(RobotMetrics, InPlacePolytopesEqualTheFunctionsReturningNewResults) {
+  std::mt19937 rng(20);
+  RobotPolytopeWorkspace workspace;
+  CapacityPolytope<HpsmReport> velocity;
+  CapacityPolytope<Vepoli2Report> force;
+  const auto same = [](const auto& a, const auto& b) {
+    EXPECT_EQ(a.polytope.vertices(), b.polytope.vertices());
+    EXPECT_EQ(a.polytope.H(), b.polytope.H());
+    EXPECT_EQ(a.polytope.d(), b.polytope.d());
+    EXPECT_EQ(a.polytope.faces(), b.polytope.faces());
+    EXPECT_EQ(a.inputs.joint_velocities, b.inputs.joint_velocities);
+    EXPECT_EQ(a.inputs.joint_torques, b.inputs.joint_torques);
+  };
+  Eigen::MatrixXd planar(3, 3);
+  planar << 1, 0.5, 0.2, 0.3, 1, -0.4, 0, 0, 0;
+  for (const Eigen::MatrixXd& J : {random_matrix(rng, 3, 7), random_matrix(rng, 3, 6), planar, random_matrix(rng, 3, 7)}) {
+    const Eigen::Index n = J.cols();
+    SCOPED_TRACE(n);
+    const Eigen::VectorXd lo = -Eigen::VectorXd::LinSpaced(n, 1, 2), hi = Eigen::VectorXd::LinSpaced(n, 0.5, 3);
+    const Eigen::VectorXd bias = 0.2 * Eigen::VectorXd::LinSpaced(n, -1, 1);
+    velocity_polytope(J, lo, hi, {}, workspace, velocity);
+    same(velocity, velocity_polytope(J, lo, hi));
+    for (const Eigen::VectorXd& b : {bias, Eigen::VectorXd()}) {
+      if (J.row(2).isZero()) {  // rank 2: unbounded, said as force_polytope says it
+        EXPECT_EQ(message_of<UnboundedSet>([&] { force_polytope(J, lo, hi, b, {}, workspace, force); }),
+                  message_of<UnboundedSet>([&] { (void)force_polytope(J, lo, hi, b); }));
+        continue;
+      }
+      force_polytope(J, lo, hi, b, {}, workspace, force);
+      same(force, force_polytope(J, lo, hi, b));
+    }
+  }
+  const Eigen::MatrixXd J2 = Eigen::MatrixXd::Ones(1, 2);  // a bias no force can balance
+  EXPECT_EQ(message_of<EmptySet>([&] {
+              force_polytope(J2, -Eigen::Vector2d::Ones(), Eigen::Vector2d::Ones(), Eigen::Vector2d(2, -2), {}, workspace, force);
+            }),
+            "force_polytope: the force set is empty: no force f satisfies t_min <= J^T f + t_bias <= "
+            "t_max (the torque bias is beyond what the limits can supply)");
+  const Eigen::MatrixXd J = Eigen::MatrixXd::Identity(3, 4);
+  const Eigen::VectorXd lo = -Eigen::VectorXd::Ones(4), hi = Eigen::VectorXd::Ones(4);
+  EXPECT_EQ(message_of([&] { force_polytope(J, lo, hi, Eigen::Vector3d::Zero(), {}, workspace, force); }),
+            "force_polytope: argument 't_bias' has size 3, expected 4 (the columns of J)");
+  EXPECT_EQ(message_of([&] { velocity_polytope(J, lo, Eigen::VectorXd::Ones(5), {}, workspace, velocity); }),
+            "velocity_polytope: argument 'dq_max' has size 5, expected 4 (the columns of J)");
+}
+
 TEST(RobotMetrics, BadInputIsRejectedNamingTheArgument) {
   const Eigen::MatrixXd J = Eigen::MatrixXd::Identity(3, 4);
   const Eigen::VectorXd lo = -Eigen::VectorXd::Ones(4), hi = Eigen::VectorXd::Ones(4);
