@@ -27,21 +27,21 @@
 /// the warm start; trackers of one Robot may run in parallel threads.
 ///
 /// Memory: the tracker's own storage (the result, the warm start, the failure maps) is reused from
-/// frame to frame, but the computations it calls return their results in new matrices, so an
-/// update is not free of heap allocations. Measured on the Panda along a smooth path, the sizes of
-/// the sets steady (tests/robots/capacity_tracker_test.cpp, AllocatesOnlyWhatItsComputationsAllocate):
-/// 1 213 to 1 289 allocations an update with every set on (the refinement's rounds vary), which
-/// are those of
-///  - the evaluation (multibody::evaluate returns a new Evaluation: q, J, J6, M, g): ≈ 8–12;
-///  - HPSM, velocity and acceleration polytopes (capacity/algorithms: generator lists, facet
-///    candidates, the Polytope's V, H, d, faces and the joint quantities): 121 and 142;
-///  - VEPOLI², force polytope (candidate lists, the Polytope, the torques): 160;
+/// frame to frame. The evaluation (multibody::evaluate into the previous Evaluation) and the velocity
+/// and force polytopes (written into the previous frame's with the tracker's
+/// metrics::robot::RobotPolytopeWorkspace) allocate nothing once their sizes repeat: with only those
+/// two sets on, an update after the first allocates nothing on every frame whose polytopes have the
+/// previous frame's vertex, facet and face counts, and reallocates those matrices (≈ 6) where a count
+/// changes — 27 of the 500 frames of the benchmark's Panda path, 162 allocations in all
+/// (tests/robots/capacity_tracker_test.cpp, ForceAndVelocityPolytopesAllocateNothingAfterTheFirstFrame).
+/// The other sets return new results: with every set on, 862 to 941 allocations an update
+/// (AllocatesOnlyWhatItsComputationsAllocate), which are those of
+///  - HPSM, acceleration polytope (J M⁻¹, generator lists, facet candidates, its Polytope): 73;
 ///  - the three ellipsoids (an SVD's work space, axes, radii): 17;
 ///  - ICHM, reachable space (its LP tableaux, the triangle hull, the warm start's bases): ≈ 790;
-///  - the tracker itself: ≈ 13 (the bias vector; the reachable space's problem, J, M and limits
-///    copied into its matrices).
-/// They do not grow along a motion. An update free of allocations needs in-place variants of the
-/// evaluation and of the algorithms (results written into the previous frame's matrices).
+///  - the tracker itself: ≈ 12 (the reachable space's problem, J, M and limits copied into its
+///    matrices).
+/// They do not grow along a motion.
 
 #include <Eigen/Core>
 
