@@ -30,7 +30,8 @@ void bind_hpsm(py::module_& m) {
         return attribute_repr(self, "HpsmReport", {"rank", "generators", "facet_candidates"});
       });
   bind_polytope_result<ZonotopeResult>(m, "HpsmResult", "hpsm's zonotope; inputs: the y (L x k) of each vertex");
-  m.def("hpsm", &hpsm, py::arg("B"), py::arg("y_min"), py::arg("y_max"), py::arg("options") = HpsmOptions{},
+  m.def("hpsm", py::overload_cast<const MatrixRef&, const VectorRef&, const VectorRef&, const HpsmOptions&>(&hpsm),
+        py::arg("B"), py::arg("y_min"), py::arg("y_max"), py::arg("options") = HpsmOptions{},
         Release(), "the zonotope {B y | y_min <= y <= y_max} by the hyperplane shifting method");
 }
 
@@ -51,7 +52,8 @@ void bind_vepoli2(py::module_& m) {
       .def_readonly("feasible", &Vepoli2Report::feasible)
       .def("__repr__", [](py::handle self) { return attribute_repr(self, "Vepoli2Report", {"candidates", "feasible"}); });
   bind_polytope_result<Vepoli2Result>(m, "Vepoli2Result", "vepoli2's polytope; inputs: b = A x (n x k) at each vertex");
-  m.def("vepoli2", &vepoli2, py::arg("A"), py::arg("b_min"), py::arg("b_max"),
+  m.def("vepoli2", py::overload_cast<const MatrixRef&, const VectorRef&, const VectorRef&, const Vepoli2Options&>(&vepoli2),
+        py::arg("A"), py::arg("b_min"), py::arg("b_max"),
         py::arg("options") = Vepoli2Options{}, Release(),
         "the vertices of {x | A x = b, b_min <= b <= b_max} by VEPOLI²");
 }

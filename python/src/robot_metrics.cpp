@@ -15,7 +15,9 @@ namespace {
 
 void bind_polytopes(py::module_& m) {
   namespace robot = metrics::robot;
-  m.def("velocity_polytope", &robot::velocity_polytope, py::arg("J"), py::arg("dq_min"), py::arg("dq_max"),
+  m.def("velocity_polytope",
+        py::overload_cast<const MatrixRef&, const VectorRef&, const VectorRef&, const HpsmOptions&>(&robot::velocity_polytope),
+        py::arg("J"), py::arg("dq_min"), py::arg("dq_max"),
         py::arg("options") = HpsmOptions{}, Release(), "{J dq | dq_min <= dq <= dq_max} (HPSM)");
   m.def(
       "acceleration_polytope",
