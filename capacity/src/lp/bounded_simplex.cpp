@@ -20,14 +20,102 @@ constexpr double kPivotTolerance = 1e-9;
 // Degenerate pivots in a row before Bland's rule takes over.
 constexpr int kDegenerateRunBeforeBland = 8;
 
-// y = M x. Below a few hundred entries Eigen's coefficient-based product beats its blocked
-// matrix-vector kernel, whose set-up dominates at these sizes (the ICHM LPs are ≈ 7 × 14).
-template <typename Matrix, typename Vector>
-void multiply(Eigen::VectorXd& y, const Matrix& M, const Vector& x) {
-  if (M.size() <= 256)
-    y.noalias() = M.lazyProduct(x);
-  else
+// y = M x. Below a few hundred entries a sum of M's columns (contiguous, vectorised) beats
+// Eigen's blocked matrix-vector kernel, whose set-up dominates at these sizes (the ICHM LPs are
+// ≈ 7 × 14), and its coefficient-based product, which walks M's rows with a stride.
+void multiply(Eigen::VectorXd& y, const Eigen::MatrixXd& M, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (M.size() > 256) {
     y.noalias() = M * x;
+    return;
+  }
+  const Eigen::Index rows = M.rows();
+  y.setZero(rows);
+  double* out = y.data();
+  for (Eigen::Index k = 0; k < M.cols(); ++k) {
+    const double xk = x(k);
+    if (xk == 0.0) continue;
+    const double* column = M.data() + k * rows;
+    for (Eigen::Index i = 0; i < rows; ++i) out[i] += xk * column[i];
+  }
+}
+
+// y = Mᵀ x: a dot product with each (contiguous) column of M.
+void multiply_transposed(Eigen::VectorXd& y, const Eigen::MatrixXd& M, const Eigen::VectorXd& x) {
+  if (M.size() > 256) {
+    y.noalias() = M.transpose() * x;
+    return;
+  }
+  const Eigen::Index rows = M.rows();
+  y.resize(M.cols());
+  for (Eigen::Index k = 0; k < M.cols(); ++k) {
+    const double* column = M.data() + k * rows;
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < rows; ++i) sum += column[i] * x(i);
+    y(k) = sum;
+  }
+}
+
+// The solves with a small LU (P B = L U, L unit lower): x = B⁻¹ b (lu_solve), x = B⁻ᵀ b
+// (lu_solve_transposed) and B⁻¹ (lu_inverse), by substitution on the factors in place — Eigen's
+// triangular solvers cost several times the arithmetic at m ≈ 7.
+void lu_solve(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  const Eigen::MatrixXd& LU = lu.matrixLU();
+  const auto& p = lu.permutationP().indices();
+  const Eigen::Index m = LU.rows();
+  x.resize(m);
+  for (Eigen::Index i = 0; i < m; ++i) x(p(i)) = b(i);
+  for (Eigen::Index i = 1; i < m; ++i) {
+    double v = x(i);
+    for (Eigen::Index k = 0; k < i; ++k) v -= LU(i, k) * x(k);
+    x(i) = v;
+  }
+  for (Eigen::Index i = m - 1; i >= 0; --i) {
+    double v = x(i);
+    for (Eigen::Index k = i + 1; k < m; ++k) v -= LU(i, k) * x(k);
+    x(i) = v / LU(i, i);
+  }
+}
+
+void lu_solve_transposed(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::VectorXd& b,
+                         Eigen::VectorXd& work, Eigen::VectorXd& x) {
+  const Eigen::MatrixXd& LU = lu.matrixLU();
+  const auto& p = lu.permutationP().indices();
+  const Eigen::Index m = LU.rows();
+  work = b;  // Uᵀ then Lᵀ, then x = Pᵀ w
+  for (Eigen::Index i = 0; i < m; ++i) {
+    double v = work(i);
+    for (Eigen::Index k = 0; k < i; ++k) v -= LU(k, i) * work(k);
+    work(i) = v / LU(i, i);
+  }
+  for (Eigen::Index i = m - 1; i >= 0; --i) {
+    double v = work(i);
+    for (Eigen::Index k = i + 1; k < m; ++k) v -= LU(k, i) * work(k);
+    work(i) = v;
+  }
+  x.resize(m);
+  for (Eigen::Index i = 0; i < m; ++i) x(i) = work(p(i));
+}
+
+void lu_inverse(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, Eigen::MatrixXd& inverse) {
+  const Eigen::MatrixXd& LU = lu.matrixLU();
+  const auto& p = lu.permutationP().indices();
+  const Eigen::Index m = LU.rows();
+  inverse.setZero(m, m);
+  for (Eigen::Index j = 0; j < m; ++j) {  // column j: U⁻¹ L⁻¹ e_p(j), zero above p(j) after L⁻¹
+    double* x = inverse.col(j).data();
+    const Eigen::Index start = p(j);
+    x[start] = 1.0;
+    for (Eigen::Index i = start + 1; i < m; ++i) {
+      double v = 0.0;
+      for (Eigen::Index k = start; k < i; ++k) v -= LU(i, k) * x[k];
+      x[i] = v;
+    }
+    for (Eigen::Index i = m - 1; i >= 0; --i) {
+      double v = x[i];
+      for (Eigen::Index k = i + 1; k < m; ++k) v -= LU(i, k) * x[k];
+      x[i] = v / LU(i, i);
+    }
+  }
 }
 
 // For the stages of the simplex loop that it must inline: the pricing, called out of line (GCC
@@ -254,8 +342,8 @@ struct BoundedSimplex::Impl {
     if (factor_is_warm && warm_factor.has_inverse) {
       Binv = warm_factor.inverse;
     } else {
-      if (m <= 16) {  // column by column: vector triangular solves beat the blocked ones here
-        for (Eigen::Index j = 0; j < m; ++j) Binv.col(j) = lu.solve(Eigen::VectorXd::Unit(m, j));
+      if (m <= 16) {  // column by column: substitutions beat the blocked solves here
+        lu_inverse(lu, Binv);
       } else {
         Binv = lu.inverse();
       }
@@ -271,13 +359,10 @@ struct BoundedSimplex::Impl {
   // π = Pᵀ L⁻ᵀ U⁻ᵀ c_B, solved in place; Eigen's lu.transpose().solve() allocates temporaries).
   void compute_dual() {
     if (inverse_ready) {
-      multiply(dual, Binv.transpose(), cost_basic);
+      multiply_transposed(dual, Binv, cost_basic);
       return;
     }
-    work = cost_basic;
-    lu.matrixLU().triangularView<Eigen::Upper>().transpose().solveInPlace(work);
-    lu.matrixLU().triangularView<Eigen::UnitLower>().transpose().solveInPlace(work);
-    dual.noalias() = lu.permutationP().transpose() * work;
+    lu_solve_transposed(lu, cost_basic, work, dual);
   }
 
   // The basic values from the nonbasic ones through the current inverse: removes the drift of
@@ -289,7 +374,7 @@ struct BoundedSimplex::Impl {
     if (inverse_ready)
       multiply(basic_values, Binv, rhs);
     else
-      basic_values = lu.solve(rhs);
+      lu_solve(lu, rhs, basic_values);
     for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = basic_values(i);
     fresh = true;
   }
@@ -453,6 +538,10 @@ struct BoundedSimplex::Impl {
           return phase1 || primal_infeasibility() > options.primal_tolerance ? Outcome::infeasible
                                                                              : Outcome::optimal;
         recompute_basic_values();  // confirm on fresh values
+        // Phase 2's reduced costs depend on the basis alone, not on the values: pricing again
+        // would find no entering variable again.
+        if (!phase1)
+          return primal_infeasibility() > options.primal_tolerance ? Outcome::infeasible : Outcome::optimal;
         continue;
       }
       if (iterations >= options.max_iterations) return Outcome::iteration_limit;
