@@ -141,18 +141,33 @@ bool SupportSolver::point_from_basis(int basis, Optimum& o) {
 }
 
 double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
+  if (!r_.z_form) {
+    // y-form: the Lagrangian bound of the basis' multipliers π = M u, reduced costs d = D u
+    const BoundFactor& f = bound_factor(basis);
+    if (f.k < 0) return kInfinity;
+    const Eigen::Index n = lp_columns(), dim = u.size(), k = f.k;
+    const double* lower = bound_data_.data() + f.begin;
+    const double* upper = lower + k;
+    const Eigen::Map<const Eigen::MatrixXd> M(upper + k, k, dim), D(upper + k + k * dim, n, dim);
+    double bound = u.dot(r_.c0);
+    for (Eigen::Index a = 0; a < k; ++a) {
+      const double pi = M.row(a).dot(u);
+      if (pi != 0) bound += pi > 0 ? pi * upper[a] : pi * lower[a];
+    }
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double d = D.row(j).dot(u);
+      bound += d >= 0 ? d * r_.y_max(j) : d * r_.y_min(j);
+    }
+    return std::isfinite(bound) ? bound : kInfinity;
+  }
   partition(basis);
-  const Eigen::Index n = lp_columns();
   if (basic_columns_.size() != fixed_rows_.size()) return kInfinity;
   const auto k = static_cast<Eigen::Index>(fixed_rows_.size());
   system_.resize(k, k);
   for (Eigen::Index a = 0; a < k; ++a)
-    for (Eigen::Index b = 0; b < k; ++b) {
-      const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
-      const Eigen::Index j = basic_columns_[static_cast<std::size_t>(b)];
-      system_(a, b) = r_.z_form ? r_.D(i, j) : r_.rows(i, j);
-    }
-  if (r_.z_form) {
+    for (Eigen::Index b = 0; b < k; ++b)
+      system_(a, b) = r_.D(fixed_rows_[static_cast<std::size_t>(a)], basic_columns_[static_cast<std::size_t>(b)]);
+  {
     // λ_B from the fixed rows of D λ = w; feasible λ gives costᵀλ ≥ h_X(u)
     const OutputVector w = r_.P.transpose() * u;
     rhs_.resize(k);
@@ -174,23 +189,80 @@ double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
     }
     return bound;
   }
-  // y-form: π from the basic columns, then the Lagrangian bound (valid for any π)
-  Eigen::VectorXd& c = cost_;
-  c.noalias() = r_.C.transpose().lazyProduct(u);
-  rhs_.resize(k);
-  for (Eigen::Index b = 0; b < k; ++b) rhs_(b) = c(basic_columns_[static_cast<std::size_t>(b)]);
-  if (!solve_square(system_, work_, rhs_, multipliers_, true)) multipliers_.setZero(k);
-  double bound = u.dot(r_.c0);
-  Eigen::VectorXd& d = c;  // the reduced costs c − Rᵀπ, in place
+}
+
+// y-form, for every u: π solves R[fixed, basic]ᵀ π = c_B = C[:, basic]ᵀ u, so π = M u with
+// M = R[fixed, basic]⁻ᵀ C[:, basic]ᵀ (M = 0 when that matrix is singular: the bound holds for any
+// π), and d = c − R[fixed, :]ᵀ π = D u with D = Cᵀ − R[fixed, :]ᵀ M.
+const SupportSolver::BoundFactor& SupportSolver::bound_factor(int basis) {
+  const auto b = static_cast<std::size_t>(basis);
+  if (b >= bound_factor_of_.size()) bound_factor_of_.resize(std::max<std::size_t>(2 * b + 16, 64), -1);
+  if (bound_factor_of_[b] >= 0) return bound_factors_[static_cast<std::size_t>(bound_factor_of_[b])];
+  bound_factor_of_[b] = static_cast<int>(bound_factors_.size());
+  BoundFactor& f = bound_factors_.emplace_back();
+  partition(basis);
+  if (basic_columns_.size() != fixed_rows_.size()) return f;  // k = −1: no bound
+  const Eigen::Index n = lp_columns(), dim = r_.dim;
+  const auto k = static_cast<Eigen::Index>(fixed_rows_.size());
+  f.k = k;
+  f.begin = bound_data_.size();
+  bound_data_.resize(f.begin + static_cast<std::size_t>(2 * k + (k + n) * dim));
+  double* lower = bound_data_.data() + f.begin;
+  double* upper = lower + k;
+  Eigen::Map<Eigen::MatrixXd> M(upper + k, k, dim), D(upper + k + k * dim, n, dim);
+  // [R[fixed, basic]ᵀ | C[:, basic]ᵀ] (k × (k + dim), row-major in factor_work_), eliminated with
+  // partial pivoting as solve_square() does, the dim right-hand sides at once
+  const Eigen::Index w = k + dim;
+  std::vector<double>& T = factor_work_;
+  T.resize(static_cast<std::size_t>(k * w));
+  const auto at = [&](Eigen::Index r, Eigen::Index c) -> double& { return T[static_cast<std::size_t>(r * w + c)]; };
+  double largest = 0;
   for (Eigen::Index a = 0; a < k; ++a) {
     const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
-    const double pi = multipliers_(a);
-    if (pi == 0) continue;
-    d.noalias() -= pi * r_.rows.row(i).transpose();
-    bound += pi > 0 ? pi * r_.row_upper(i) : pi * r_.row_lower(i);
+    lower[a] = r_.row_lower(i);
+    upper[a] = r_.row_upper(i);
+    for (Eigen::Index c = 0; c < k; ++c) {
+      at(c, a) = r_.rows(i, basic_columns_[static_cast<std::size_t>(c)]);
+      largest = std::max(largest, std::abs(at(c, a)));
+    }
   }
-  for (Eigen::Index j = 0; j < n; ++j) bound += d(j) >= 0 ? d(j) * r_.y_max(j) : d(j) * r_.y_min(j);
-  return std::isfinite(bound) ? bound : kInfinity;
+  for (Eigen::Index c = 0; c < k; ++c)
+    for (Eigen::Index t = 0; t < dim; ++t) at(c, k + t) = r_.C(t, basic_columns_[static_cast<std::size_t>(c)]);
+  bool singular = false;
+  for (Eigen::Index c = 0; c < k; ++c) {
+    Eigen::Index p = c;
+    for (Eigen::Index r = c + 1; r < k; ++r)
+      if (std::abs(at(r, c)) > std::abs(at(p, c))) p = r;
+    if (!(std::abs(at(p, c)) > 1e-12 * largest)) {
+      singular = true;
+      break;
+    }
+    if (p != c)
+      for (Eigen::Index j = c; j < w; ++j) std::swap(at(p, j), at(c, j));
+    for (Eigen::Index r = c + 1; r < k; ++r) {
+      const double factor = at(r, c) / at(c, c);
+      if (factor == 0) continue;
+      for (Eigen::Index j = c + 1; j < w; ++j) at(r, j) -= factor * at(c, j);
+    }
+  }
+  if (singular) {
+    M.setZero();
+  } else {
+    for (Eigen::Index t = 0; t < dim; ++t)
+      for (Eigen::Index c = k - 1; c >= 0; --c) {
+        double v = at(c, k + t);
+        for (Eigen::Index j = c + 1; j < k; ++j) v -= at(c, j) * M(j, t);
+        M(c, t) = v / at(c, c);
+      }
+    if (!M.allFinite()) M.setZero();
+  }
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index t = 0; t < dim; ++t) {
+      double v = r_.C(t, j);
+      for (Eigen::Index a = 0; a < k; ++a) v -= r_.rows(fixed_rows_[static_cast<std::size_t>(a)], j) * M(a, t);
+      D(j, t) = v;
+    }
+  return f;
 }
 
 }  // namespace capkit::detail::ichm_steps

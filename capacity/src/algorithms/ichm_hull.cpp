@@ -172,12 +172,25 @@ void IncrementalHull::merge() {
     return false;
   };
   bool joined = false;
+  // a pair's test is kept with the two triangles' ids (triangles never change, ids are never
+  // reused): the next merge repeats it only for the pairs that are new
+  if (pair_tests_.size() < slots.size()) pair_tests_.resize(slots.size());
   for (std::size_t s = 0; s < slots.size(); ++s) {
     const detail::TriangleHull::Triangle& t = slots[s];
     if (!t.alive) continue;
-    for (int n : t.neighbour) {
+    PairTests& kept = pair_tests_[s];
+    if (kept.id != t.id) kept = PairTests{t.id, {kNoId, kNoId, kNoId}, 0};
+    for (std::size_t i = 0; i < 3; ++i) {
+      const int n = t.neighbour[i];
       const detail::TriangleHull::Triangle& u = slots[static_cast<std::size_t>(n)];
-      if (static_cast<std::size_t>(n) < s || !far_corner_within(t, u) || !far_corner_within(u, t)) continue;
+      if (static_cast<std::size_t>(n) < s) continue;
+      if (kept.neighbour[i] != u.id) {
+        kept.neighbour[i] = u.id;
+        const auto bit = static_cast<unsigned char>(1U << i);
+        kept.coplanar = static_cast<unsigned char>(far_corner_within(t, u) && far_corner_within(u, t)
+                                                       ? kept.coplanar | bit : kept.coplanar & ~bit);
+      }
+      if ((kept.coplanar >> i & 1U) == 0) continue;
       const int a = root(static_cast<int>(s)), b = root(n);
       if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
       joined = true;

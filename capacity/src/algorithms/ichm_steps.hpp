@@ -89,7 +89,8 @@ class SupportSolver {
   bool point_from_basis(int basis, Optimum& o);
   double bound_from_basis(int basis, const OutputVector& u);
 
-  // Stores a basis given as (columns + rows) statuses (a warm start's), returns its index.
+  // Stores a basis given as (columns + rows) statuses (a warm start's), returns its index (that of
+  // an equal basis adopted before, if any).
   int adopt(const VariableStatus* statuses);
   // The statuses of kept basis `basis` (basis_size() of them).
   [[nodiscard]] const VariableStatus* statuses(int basis) const;
@@ -140,6 +141,19 @@ class SupportSolver {
   std::vector<Eigen::Index> basic_columns_, fixed_rows_, basic_rows_;
   Eigen::VectorXd values_, rhs_, multipliers_;
   Eigen::MatrixXd work_;
+  // The y-form's bound of a basis is linear in u up to its max terms (π = M u, d = D u, see
+  // bound_from_basis()): M, D and the fixed rows' bounds are computed once a basis, when it first
+  // gives a bound, and kept here (the facets around one vertex share its basis, round after round).
+  struct BoundFactor {
+    std::size_t begin = 0;  // into bound_data_: lower (k), upper (k), M (k × dim), D (n × dim)
+    Eigen::Index k = -1;    // fixed rows; −1: the basis gives no bound
+  };
+  const BoundFactor& bound_factor(int basis);
+  std::vector<int> bound_factor_of_;  // by basis: index into bound_factors_, or −1 (not yet)
+  std::vector<BoundFactor> bound_factors_;
+  std::vector<double> bound_data_, factor_work_;
+  std::vector<std::pair<std::uint64_t, int>> adopted_;  // adopt(): (hash, basis) of each adopted
+  std::vector<int> adopted_table_;                       // and their hash table (into adopted_)
 };
 
 
@@ -279,6 +293,14 @@ class IncrementalHull {
   std::size_t facet_count_ = 0;
   std::vector<int> facet_of_;  // by triangle slot: its facet (−1: dead)
   std::vector<int> parent_, boundary_slot_, edge_from_;  // merge()'s workspace
+  // by slot: the coplanarity tests of its triangle (id) with its neighbours (their ids), one bit each
+  static constexpr unsigned kNoId = ~0U;
+  struct PairTests {
+    unsigned id = kNoId;
+    std::array<unsigned, 3> neighbour{kNoId, kNoId, kNoId};
+    unsigned char coplanar = 0;
+  };
+  std::vector<PairTests> pair_tests_;
   std::vector<std::pair<int, int>> boundary_;
   std::vector<int> ids_;  // the point index of each of Qhull's point numbers
   std::vector<detail::Qhull::Facet> facets_;

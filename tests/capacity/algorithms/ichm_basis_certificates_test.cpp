@@ -1,0 +1,138 @@
+// The bases ICHM keeps, evaluated without a simplex (capacity/src/algorithms/ichm_basis_certificates.cpp):
+// the y-form's bound of a basis, kept as linear maps of the direction (π = M u, d = D u) once per
+// basis, is an upper bound on the support in every direction and the support itself in the
+// direction the basis is optimal for — both against CLP on the original constraints (z, y); a
+// basis adopted twice is one basis. On the reachable spaces of random 7-joint arms, whose LPs have
+// torque rows, and on the bench cases' arms when ../shared is there.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <vector>
+
+#include "algorithms/ichm_steps.hpp"
+#include "algorithms/ichm_test_util.hpp"
+#include "capkit/capacity/metrics/reachable_space.hpp"
+#include "shared_data.hpp"
+
+namespace capkit::detail::ichm_steps {
+namespace {
+
+using capkit::testing::json_matrix;
+using capkit::testing::json_vector;
+using capkit::testing::OriginalLp;
+using capkit::testing::random_matrix;
+using metrics::robot::ReachableSpaceProblem;
+
+// A 7-joint arm whose torque limits bind within the horizon (the LP has rows, not just a box).
+ReachableSpaceProblem random_arm(std::mt19937& rng) {
+  ReachableSpaceProblem p;
+  p.J = random_matrix(3, 7, rng);
+  const Eigen::MatrixXd R = random_matrix(7, 7, rng);
+  p.M = R * R.transpose() + Eigen::MatrixXd::Identity(7, 7);
+  p.q0 = random_matrix(7, 1, rng, -0.5, 0.5);
+  p.horizon = 0.2;
+  p.t_max = random_matrix(7, 1, rng, 5, 20);
+  p.t_min = -p.t_max;
+  p.dq_max = random_matrix(7, 1, rng, 0.5, 2);
+  p.dq_min = -p.dq_max;
+  p.q_max = Eigen::VectorXd::Constant(7, 0.55);
+  p.q_min = -p.q_max;
+  return p;
+}
+
+std::vector<IchmProblem> problems() {
+  std::vector<IchmProblem> out;
+  std::mt19937 rng(41);
+  for (int k = 0; k < 6; ++k) out.push_back(metrics::robot::reachable_space_problem(random_arm(rng)));
+  for (int index = 0; index < 3; ++index) {  // the bench cases' arms, when ../shared is there
+    char name[64];
+    std::snprintf(name, sizeof name, "bench-cases/robot_reachable_space/%03d.json", index);
+    const std::filesystem::path path = capkit::testing::shared_dir() / name;
+    if (!std::filesystem::exists(path)) continue;
+    const nlohmann::json c = capkit::testing::load_json(path);
+    const nlohmann::json& in = c.at("inputs");
+    ReachableSpaceProblem p;
+    p.J = json_matrix(in.at("J"));
+    p.M = json_matrix(in.at("M"));
+    p.q0 = json_vector(in.at("q0"));
+    p.t_min = json_vector(in.at("t_min"));
+    p.t_max = json_vector(in.at("t_max"));
+    p.dq_min = json_vector(in.at("dq_min"));
+    p.dq_max = json_vector(in.at("dq_max"));
+    p.q_min = json_vector(in.at("q_min"));
+    p.q_max = json_vector(in.at("q_max"));
+    p.horizon = c.at("options").at("horizon");
+    out.push_back(metrics::robot::reachable_space_problem(p));
+  }
+  return out;
+}
+
+OutputVector unit_direction(std::mt19937& rng) {
+  const Eigen::Vector3d v = random_matrix(3, 1, rng);
+  return v.normalized();
+}
+
+TEST(IchmBasisCertificates, BoundOfABasisIsAnUpperBoundAndTightWhereItIsOptimal) {
+  std::mt19937 rng(7);
+  int with_rows = 0;
+  for (const IchmProblem& p : problems()) {
+    const Reduction r = reduce(p);
+    ASSERT_FALSE(r.z_form);
+    if (r.rows.rows() == 0) continue;  // a box: no basis, no bound
+    ++with_rows;
+    SupportSolver lp(r);
+    OriginalLp clp(p);
+    std::vector<int> bases;
+    for (int k = 0; k < 12; ++k) {
+      const OutputVector u = unit_direction(rng);
+      const Optimum o = lp.maximize(u, bases.empty() ? -1 : bases.back());
+      ASSERT_GE(o.basis, 0);
+      bases.push_back(o.basis);
+      const double h = clp.support(u);
+      const double eps = 1e-9 * (1 + std::abs(h));
+      // optimal for u: the bound is h_X(u), once computed and again from the kept factor
+      const double first = lp.bound_from_basis(o.basis, u);
+      EXPECT_NEAR(first, h, 1e-7 * (1 + std::abs(h))) << "direction " << k;
+      EXPECT_EQ(lp.bound_from_basis(o.basis, u), first);
+      // any other direction: an upper bound (weak duality), whichever basis gives it
+      for (int b : bases) {
+        const OutputVector v = unit_direction(rng);
+        const double bound = lp.bound_from_basis(b, v);
+        EXPECT_GE(bound, clp.support(v) - eps) << "basis " << b << ", direction " << k;
+      }
+    }
+  }
+  EXPECT_GT(with_rows, 0);
+}
+
+TEST(IchmBasisCertificates, AnEqualBasisAdoptedTwiceIsOneBasis) {
+  std::mt19937 rng(8);
+  const IchmProblem p = metrics::robot::reachable_space_problem(random_arm(rng));
+  const Reduction r = reduce(p);
+  ASSERT_GT(r.rows.rows(), 0);
+  SupportSolver lp(r);
+  std::vector<int> found;
+  for (int k = 0; k < 40; ++k) found.push_back(lp.maximize(unit_direction(rng), -1).basis);
+  const std::size_t size = lp.basis_size();
+  std::vector<std::vector<VariableStatus>> statuses;
+  for (int b : found) statuses.emplace_back(lp.statuses(b), lp.statuses(b) + size);
+  std::vector<int> adopted;
+  for (const std::vector<VariableStatus>& s : statuses) adopted.push_back(lp.adopt(s.data()));
+  for (std::size_t i = 0; i < statuses.size(); ++i) {
+    EXPECT_EQ(lp.adopt(statuses[i].data()), adopted[i]);  // again: the same basis
+    for (std::size_t j = 0; j < statuses.size(); ++j)
+      EXPECT_EQ(adopted[i] == adopted[j], statuses[i] == statuses[j]) << i << ", " << j;
+    // the adopted basis is the one found: its basic solution is that optimum
+    Optimum from_basis;
+    ASSERT_TRUE(lp.point_from_basis(adopted[i], from_basis));
+    Optimum original;
+    ASSERT_TRUE(lp.point_from_basis(found[i], original));
+    EXPECT_LE((from_basis.x - original.x).cwiseAbs().maxCoeff(), 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace capkit::detail::ichm_steps
