@@ -41,7 +41,7 @@ bool IncrementalHull::add(const HullVector& xi, int id, const FacetPlane* beyond
   const int added = mesh_.add(Eigen::Vector3d(scaled(0), scaled(1), scaled(2)), beyond ? beyond->slot : -1);
   if (added == 1) merged_ = false;
   if (added >= 0) return added == 1;
-  build_qhull(mesh_.points());  // a configuration the triangle hull does not settle: Qhull does
+  build_qhull(Eigen::MatrixXd(mesh_.points()));  // a configuration the triangle hull does not settle: Qhull does
   return true;
 }
 
@@ -149,7 +149,7 @@ void IncrementalHull::merge() {
   if (merged_) return;
   merged_ = true;
   const std::vector<detail::TriangleHull::Triangle>& slots = mesh_.slots();
-  const Eigen::Matrix3Xd& points = mesh_.points();
+  const auto points = mesh_.points();
   const double eps = mesh_.eps();
   // coplanar neighbours (each one's far corner within eps of the other's plane) are joined
   facet_of_.assign(slots.size(), -1);
@@ -232,11 +232,11 @@ void IncrementalHull::singleton_facets() {
 
 bool IncrementalHull::merge_facets() {
   const std::vector<detail::TriangleHull::Triangle>& slots = mesh_.slots();
-  const Eigen::Matrix3Xd& points = mesh_.points();
+  const auto points = mesh_.points();
   const double eps = mesh_.eps();
   // a point of a merged facet's boundary is a vertex when three facets or more meet at it (not
   // when it lies on an edge): the facets around it, counted as the changes of facet along its star
-  const auto is_vertex = [&](int s, int p) {
+  const auto walk_is_vertex = [&](int s, int p) {
     int changes = 0;
     const detail::TriangleHull::Triangle* t = &slots[static_cast<std::size_t>(s)];
     for (int steps = 0; steps <= 256; ++steps) {
@@ -249,6 +249,14 @@ bool IncrementalHull::merge_facets() {
       if (t == &slots[static_cast<std::size_t>(s)]) break;
     }
     return changes >= 3;
+  };
+  // (the count is the point's, whichever triangle of its star the walk starts from: kept by point
+  // for this merge, as a point on a boundary is asked by every merged facet around it)
+  vertex_of_.assign(static_cast<std::size_t>(points.cols()), -1);
+  const auto is_vertex = [&](int s, int p) {
+    signed char& known = vertex_of_[static_cast<std::size_t>(p)];
+    if (known < 0) known = walk_is_vertex(s, p) ? 1 : 0;
+    return known == 1;
   };
   std::vector<std::pair<int, int>>& boundary = boundary_;
   for (std::size_t g = 0; g < facet_count_; ++g) {

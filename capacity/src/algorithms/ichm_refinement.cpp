@@ -351,9 +351,8 @@ void set_inner(IchmResult& result, const Supports& s, const Frame& frame, const 
     const auto point = static_cast<std::size_t>(inner.vertices[static_cast<std::size_t>(j)]);
     const Optimum& o = s.points[point];
     V.col(j) = o.x;
-    const Eigen::VectorXd y = s.lp.y_of(o, s.directions[point]);
-    Y.col(j) = y;
-    s.lp.z_of(o, y, Z.col(j));
+    s.lp.y_of(o, s.directions[point], Y.col(j));
+    s.lp.z_of(o, Y.col(j), Z.col(j));
   }
   if (frame.Q.cols() == dim && dim >= 2) {
     result.polytope = with_hull_facets(V, inner.vertices, s.points.size(), frame, inner.facets);

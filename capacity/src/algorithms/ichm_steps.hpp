@@ -67,7 +67,8 @@ using OutputVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 
 struct Optimum {
   OutputVector x;
-  Eigen::VectorXd y, z;  // y empty over a box (see SupportSolver::y_of); z only in the z-form (z_of)
+  Eigen::VectorXd y, z;  // y empty over a box (see SupportSolver::y_of) but at a warm start's corner; z
+                         // only in the z-form (z_of)
   double value = 0;  // uᵀx
   int basis = -1;    // index into SupportSolver::bases (-1: no basis, the LP has no rows)
 };
@@ -103,12 +104,13 @@ class SupportSolver {
 
   // z at an optimum, into `z` (in the y-form computed here, for the few optima that become
   // vertices).
-  void z_of(const Optimum& o, const Eigen::VectorXd& y, Eigen::Ref<Eigen::VectorXd> z) const;
+  void z_of(const Optimum& o, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> z) const;
 
   // y at the optimum `o` of direction u. Over a box (no LP rows) y is the corner that u's cost
   // picks, a function of u alone: it is recomputed here for the few optima that become vertices
   // rather than stored for every LP.
-  [[nodiscard]] Eigen::VectorXd y_of(const Optimum& o, const OutputVector& u) const;
+  // (Into `y`, of size L.)
+  void y_of(const Optimum& o, const OutputVector& u, Eigen::Ref<Eigen::VectorXd> y) const;
 
   int lp_count = 0;
   long simplex_iterations = 0;
@@ -301,6 +303,7 @@ class IncrementalHull {
     unsigned char coplanar = 0;
   };
   std::vector<PairTests> pair_tests_;
+  std::vector<signed char> vertex_of_;  // merge_facets(): by point, is it a vertex (−1: not asked yet)
   std::vector<std::pair<int, int>> boundary_;
   std::vector<int> ids_;  // the point index of each of Qhull's point numbers
   std::vector<detail::Qhull::Facet> facets_;

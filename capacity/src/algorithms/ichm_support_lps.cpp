@@ -23,6 +23,9 @@ inline auto box_corner(const Eigen::VectorXd& cost, const Eigen::VectorXd& y_min
 
 SupportSolver::SupportSolver(const Reduction& r) : r_(r) {
   bases_.reserve(4096);
+  bound_factor_of_.reserve(512);
+  bound_factors_.reserve(512);
+  bound_data_.reserve(8192);
   basic_columns_.reserve(64);
   fixed_rows_.reserve(64);
   basic_rows_.reserve(64);
@@ -46,20 +49,26 @@ Optimum SupportSolver::maximize(const OutputVector& u, int warm) {
 
 // z at an optimum, into `z` (in the y-form computed here, for the few optima that become
 // vertices).
-void SupportSolver::z_of(const Optimum& o, const Eigen::VectorXd& y, Eigen::Ref<Eigen::VectorXd> z) const {
-  if (r_.z_form)
+void SupportSolver::z_of(const Optimum& o, const Eigen::Ref<const Eigen::VectorXd>& y,
+                         Eigen::Ref<Eigen::VectorXd> z) const {
+  if (r_.z_form) {
     z = o.z;
-  else
-    z = r_.ZB * y + r_.Zb;
+    return;
+  }
+  z.noalias() = r_.ZB * y;
+  z += r_.Zb;
 }
 
 // y at the optimum `o` of direction u. Over a box (no LP rows) y is the corner that u's cost
 // picks, a function of u alone: it is recomputed here for the few optima that become vertices
 // rather than stored for every LP.
-Eigen::VectorXd SupportSolver::y_of(const Optimum& o, const OutputVector& u) const {
-  if (solver_ || r_.z_form) return o.y;
+void SupportSolver::y_of(const Optimum& o, const OutputVector& u, Eigen::Ref<Eigen::VectorXd> y) const {
+  if (solver_ || r_.z_form || o.y.size() > 0) {  // (a warm start's corner keeps its y)
+    y = o.y;
+    return;
+  }
   const Eigen::VectorXd cost = r_.C.transpose().lazyProduct(u);  // as maximize_y computed it
-  return box_corner(cost, r_.y_min, r_.y_max);
+  y = box_corner(cost, r_.y_min, r_.y_max);
 }
 
 // The optimal bases, one after another in one array (columns then rows, n + m statuses each),

@@ -57,15 +57,30 @@ bool WarmStartAccess::start(const IchmWarmStart& warm, Supports& s, const Reduct
   const Eigen::Index V = warm.vertex_directions_.cols();
   const std::size_t size = lp.basis_size();
   const bool bases = size > 0;
+  if (!bases && warm.vertex_bases_.size() != static_cast<std::size_t>(V * r.y_min.size())) {
+    why = "the warm start's corners are of a box of another size";
+    return false;
+  }
   // 1. each vertex from its basis, or (when it left it) by LP from that basis: point k is vertex k
   std::vector<int> moved_basis;  // the bases of certificates.moved
   certificates.identity.reserve(static_cast<std::size_t>(V));
   Optimum o;
+  const auto L = static_cast<std::size_t>(r.y_min.size());
   for (Eigen::Index k = 0; k < V; ++k) {
     const OutputVector u = warm.vertex_directions_.col(k);
     certificates.identity.push_back(static_cast<int>(k));
-    if (!bases) {  // over a box the LP is a corner: no basis to keep
-      s.solve(u, -1);
+    if (!bases) {  // over a box a vertex is a corner of it: the same corner is a point of X now
+      const VariableStatus* corner = warm.vertex_bases_.data() + static_cast<std::size_t>(k) * L;
+      o.y.resize(r.y_min.size());
+      for (std::size_t j = 0; j < L; ++j) {
+        const auto i = static_cast<Eigen::Index>(j);
+        o.y(i) = corner[j] == VariableStatus::at_upper ? r.y_max(i) : r.y_min(i);
+      }
+      o.x.noalias() = r.C * o.y;
+      o.x += r.c0;
+      o.basis = -1;
+      s.add_point(o, u);
+      ++report.vertices_from_bases;
       continue;
     }
     const int basis = lp.adopt(warm.vertex_bases_.data() + static_cast<std::size_t>(k) * size);
@@ -131,11 +146,18 @@ void WarmStartAccess::keep(IchmWarmStart& warm, const Reduction& r, const Suppor
   warm.vertex_directions_.resize(r.dim, V);
   warm.vertex_bases_.reserve(static_cast<std::size_t>(V) * size);
   std::vector<int> position(s.points.size(), -1);
+  Eigen::VectorXd y(size == 0 ? r.y_min.size() : 0);  // over a box: a vertex's corner
   for (Eigen::Index j = 0; j < V; ++j) {
     const auto point = static_cast<std::size_t>(inner.vertices[static_cast<std::size_t>(j)]);
     position[point] = static_cast<int>(j);
     warm.vertex_directions_.col(j) = s.directions[point];
-    if (size == 0) continue;
+    if (size == 0) {  // over a box: its corner
+      lp.y_of(s.points[point], s.directions[point], y);
+      for (Eigen::Index i = 0; i < y.size(); ++i)
+        warm.vertex_bases_.push_back(y(i) == r.y_max(i) && r.y_max(i) != r.y_min(i) ? VariableStatus::at_upper
+                                                                                    : VariableStatus::at_lower);
+      continue;
+    }
     const VariableStatus* st = lp.statuses(s.points[point].basis);
     warm.vertex_bases_.insert(warm.vertex_bases_.end(), st, st + static_cast<std::ptrdiff_t>(size));
   }

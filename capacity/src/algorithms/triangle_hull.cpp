@@ -191,14 +191,15 @@ int TriangleHull::flip(int s, int i) {
 bool TriangleHull::assign(const Eigen::Matrix3Xd& points, const std::vector<std::array<int, 3>>& triangles,
                           const std::vector<int>& moved, double eps) {
   points_ = points;
+  count_ = points.cols();
   eps_ = eps;
   const std::vector<std::array<int, 3>>* mesh = &triangles;
   std::vector<std::array<int, 3>> collapsed;
   // a moved vertex that landed on another is removed (onto that one when they share an edge)
   std::vector<char>& removed = mark_;
-  removed.assign(static_cast<std::size_t>(points_.cols()), 0);
+  removed.assign(static_cast<std::size_t>(count_), 0);
   for (int v : moved)
-    for (Eigen::Index w = 0; w < points_.cols(); ++w)
+    for (Eigen::Index w = 0; w < count_; ++w)
       if (w != v && removed[static_cast<std::size_t>(w)] == 0 && (points_.col(w) - points_.col(v)).norm() <= eps_) {
         if (mesh != &collapsed) collapsed = triangles;
         mesh = &collapsed;
@@ -248,6 +249,7 @@ bool TriangleHull::assign(const Eigen::Matrix3Xd& points, const std::vector<std:
 
 bool TriangleHull::build(const Eigen::Matrix3Xd& points, double eps) {
   points_ = points;
+  count_ = points.cols();
   eps_ = eps;
   const Eigen::Index n = points.cols();
   if (n < 4) return false;
@@ -391,8 +393,8 @@ int TriangleHull::insert(int number, int hint) {
 
 int TriangleHull::add(const Eigen::Vector3d& p, int hint) {
   const int number = num_points();
-  points_.conservativeResize(3, number + 1);
-  points_.col(number) = p;
+  if (count_ == points_.cols()) points_.conservativeResize(3, std::max<Eigen::Index>(64, 2 * count_));  // room to grow
+  points_.col(count_++) = p;
   return insert(number, hint);
 }
 

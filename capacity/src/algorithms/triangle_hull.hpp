@@ -50,8 +50,8 @@ class TriangleHull {
   int add(const Eigen::Vector3d& p, int hint = -1);
   int insert(int number, int hint = -1);
 
-  [[nodiscard]] int num_points() const { return static_cast<int>(points_.cols()); }
-  [[nodiscard]] const Eigen::Matrix3Xd& points() const { return points_; }
+  [[nodiscard]] int num_points() const { return static_cast<int>(count_); }
+  [[nodiscard]] auto points() const { return points_.leftCols(count_); }
   [[nodiscard]] const std::vector<Triangle>& slots() const { return triangles_; }  // alive or not
   [[nodiscard]] double eps() const { return eps_; }
 
@@ -72,7 +72,8 @@ class TriangleHull {
   // In triangle `slot`, the neighbour across its edge (from, to) becomes `neighbour`.
   void relink(int slot, int from, int to, int neighbour);
 
-  Eigen::Matrix3Xd points_;
+  Eigen::Matrix3Xd points_;  // the first count_ columns: the points (the rest is room for more)
+  Eigen::Index count_ = 0;
   std::vector<Triangle> triangles_;
   double eps_ = 0;
   unsigned next_id_ = 0;

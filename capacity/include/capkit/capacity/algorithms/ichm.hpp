@@ -172,7 +172,8 @@ class IchmWarmStart {
   bool z_form_ = false;
   Eigen::Index dim_ = 0, lp_columns_ = 0, lp_rows_ = 0;      // the LP's shape
   Eigen::MatrixXd vertex_directions_;                         // dim × V: each vertex's LP direction
-  std::vector<VariableStatus> vertex_bases_;                  // V × (columns + rows) statuses
+  std::vector<VariableStatus> vertex_bases_;                  // V × (columns + rows) statuses,
+                                                              // over a box V × L: each vertex's corner
   std::vector<std::pair<std::uint64_t, int>> facet_keys_;     // (vertex-set key, facet), sorted
   std::vector<VariableStatus> facet_bases_;                   // per facet its certifying basis
   std::vector<std::array<int, 3>> triangles_;                 // 3-D: the hull's triangles (vertices)
