@@ -1,6 +1,6 @@
 #include "capkit/capacity/lp/bounded_simplex.hpp"
 
-#include <Eigen/LU>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -55,12 +55,45 @@ void multiply_transposed(Eigen::VectorXd& y, const Eigen::MatrixXd& M, const Eig
   }
 }
 
+// P B = L U with partial pivoting (L unit lower, both in LU), P as Eigen's PartialPivLU gives it:
+// row i of B is row p(i) of P B. Unblocked, in place: at the sizes of the simplex bases here
+// (m ≈ 7) Eigen's blocked driver costs more than the elimination.
+struct SmallLu {
+  Eigen::MatrixXd LU;
+  Eigen::VectorXi p;
+  std::vector<Eigen::Index> order;  // compute()'s workspace: the row of B at each position
+  void compute(const Eigen::MatrixXd& B) {
+    LU = B;
+    const Eigen::Index m = B.rows();
+    order.resize(static_cast<std::size_t>(m));
+    for (Eigen::Index i = 0; i < m; ++i) order[static_cast<std::size_t>(i)] = i;
+    for (Eigen::Index c = 0; c < m; ++c) {
+      Eigen::Index pivot = c;
+      for (Eigen::Index r = c + 1; r < m; ++r)
+        if (std::abs(LU(r, c)) > std::abs(LU(pivot, c))) pivot = r;
+      if (pivot != c) {
+        LU.row(pivot).swap(LU.row(c));
+        std::swap(order[static_cast<std::size_t>(pivot)], order[static_cast<std::size_t>(c)]);
+      }
+      const double d = LU(c, c);
+      if (d == 0.0) continue;  // singular: refactor() sees the zero pivot
+      for (Eigen::Index r = c + 1; r < m; ++r) {
+        const double f = LU(r, c) /= d;
+        if (f == 0.0) continue;
+        for (Eigen::Index j = c + 1; j < m; ++j) LU(r, j) -= f * LU(c, j);
+      }
+    }
+    p.resize(m);
+    for (Eigen::Index i = 0; i < m; ++i) p(order[static_cast<std::size_t>(i)]) = static_cast<int>(i);
+  }
+};
+
 // The solves with a small LU (P B = L U, L unit lower): x = B⁻¹ b (lu_solve), x = B⁻ᵀ b
 // (lu_solve_transposed) and B⁻¹ (lu_inverse), by substitution on the factors in place — Eigen's
 // triangular solvers cost several times the arithmetic at m ≈ 7.
-void lu_solve(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
-  const Eigen::MatrixXd& LU = lu.matrixLU();
-  const auto& p = lu.permutationP().indices();
+void lu_solve(const SmallLu& lu, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  const Eigen::MatrixXd& LU = lu.LU;
+  const Eigen::VectorXi& p = lu.p;
   const Eigen::Index m = LU.rows();
   x.resize(m);
   for (Eigen::Index i = 0; i < m; ++i) x(p(i)) = b(i);
@@ -76,10 +109,10 @@ void lu_solve(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::Vecto
   }
 }
 
-void lu_solve_transposed(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const Eigen::VectorXd& b,
+void lu_solve_transposed(const SmallLu& lu, const Eigen::VectorXd& b,
                          Eigen::VectorXd& work, Eigen::VectorXd& x) {
-  const Eigen::MatrixXd& LU = lu.matrixLU();
-  const auto& p = lu.permutationP().indices();
+  const Eigen::MatrixXd& LU = lu.LU;
+  const Eigen::VectorXi& p = lu.p;
   const Eigen::Index m = LU.rows();
   work = b;  // Uᵀ then Lᵀ, then x = Pᵀ w
   for (Eigen::Index i = 0; i < m; ++i) {
@@ -96,9 +129,9 @@ void lu_solve_transposed(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, const E
   for (Eigen::Index i = 0; i < m; ++i) x(i) = work(p(i));
 }
 
-void lu_inverse(const Eigen::PartialPivLU<Eigen::MatrixXd>& lu, Eigen::MatrixXd& inverse) {
-  const Eigen::MatrixXd& LU = lu.matrixLU();
-  const auto& p = lu.permutationP().indices();
+void lu_inverse(const SmallLu& lu, Eigen::MatrixXd& inverse) {
+  const Eigen::MatrixXd& LU = lu.LU;
+  const Eigen::VectorXi& p = lu.p;
   const Eigen::Index m = LU.rows();
   inverse.setZero(m, m);
   for (Eigen::Index j = 0; j < m; ++j) {  // column j: U⁻¹ L⁻¹ e_p(j), zero above p(j) after L⁻¹
@@ -151,7 +184,7 @@ struct BoundedSimplex::Impl {
   Eigen::VectorXd may_increase, may_decrease, score;  // pricing masks and scores
   Eigen::VectorXd cost, cost_basic, dual, reduced, alpha, rhs, basic_values, row_alpha, rho, work;
   Eigen::MatrixXd basis_matrix;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  SmallLu lu;
   // The last warm start, loaded and factorised (its statuses and pricing masks, LU, inverse once
   // built, and — for the program's own row bounds — its values): runs of LPs warm-started from one
   // basis (ICHM: the facets around one new vertex) skip the check, the load and the LU. A hit
@@ -161,7 +194,7 @@ struct BoundedSimplex::Impl {
     std::vector<VariableStatus> statuses;
     std::vector<Eigen::Index> head;
     Eigen::VectorXd may_increase, may_decrease, z;
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+    SmallLu lu;
     Eigen::MatrixXd inverse;
     bool has_inverse = false;
     bool has_values = false;  // z is that of the program's own row bounds
@@ -207,7 +240,8 @@ struct BoundedSimplex::Impl {
     score.resize(N);
     rhs.resize(m);
     basic_values.resize(m);
-    lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m);
+    lu.LU.resize(m, m);
+    lu.p.resize(m);
     run_phase_one();
   }
 
@@ -287,7 +321,7 @@ struct BoundedSimplex::Impl {
     // Partial pivoting with a threshold test on the pivots, as simplex codes do: a basis whose
     // smallest pivot is below 1e-11 of the largest is singular (the scaled data are of order 1).
     lu.compute(basis_matrix);
-    const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+    const auto pivots = lu.LU.diagonal().cwiseAbs();
     if (!(pivots.minCoeff() > 1e-11 * pivots.maxCoeff())) return false;
     inverse_ready = false;  // a solve from an optimal warm start never needs it
     recompute_basic_values();
@@ -342,11 +376,7 @@ struct BoundedSimplex::Impl {
     if (factor_is_warm && warm_factor.has_inverse) {
       Binv = warm_factor.inverse;
     } else {
-      if (m <= 16) {  // column by column: substitutions beat the blocked solves here
-        lu_inverse(lu, Binv);
-      } else {
-        Binv = lu.inverse();
-      }
+      lu_inverse(lu, Binv);  // column by column, by substitution
       if (factor_is_warm) {
         warm_factor.inverse = Binv;
         warm_factor.has_inverse = true;

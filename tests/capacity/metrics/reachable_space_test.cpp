@@ -138,6 +138,48 @@ TEST(ReachableSpace, WarmStartedAlongAMotion) {
   EXPECT_EQ(reachable_space_approximation(p, IchmOptions{1e-4}, &warm).report.start, IchmStart::cold);
 }
 
+// Over a box (torque limits so wide that the velocity and position limits imply them: the LPs are
+// the box's corners, without bases), the warm start re-evaluates each previous vertex's corner on
+// the moved problem instead of solving an LP for it: each frame certified by CLP on pycapacity's
+// formulation as a cold solve is, within the tolerance of the cold set, and with fewer LPs.
+TEST(ReachableSpace, WarmStartedOverABoxReusesTheCorners) {
+  std::mt19937 rng(23);
+  ReachableSpaceProblem p = random_robot(rng);
+  p.t_max *= 1e4;
+  p.t_min *= 1e4;
+  const Eigen::MatrixXd dJ = 0.01 * random_matrix(3, 5, rng);
+  IchmWarmStart warm;
+  for (int k = 0; k < 6; ++k) {
+    SCOPED_TRACE("frame " + std::to_string(k));
+    const CapacityPolytope<IchmReport> r = reachable_space_approximation(p, IchmOptions{1e-4}, &warm);
+    const CapacityPolytope<IchmReport> cold = reachable_space_approximation(p, IchmOptions{1e-4});
+    ASSERT_TRUE(r.report.converged) << r.report.summary();
+    EXPECT_EQ(r.report.simplex_iterations, 0);  // a box: no simplex
+    EXPECT_EQ(r.report.start, k == 0 ? IchmStart::cold : IchmStart::warm) << r.report.start_note;
+    if (k > 0) {
+      EXPECT_GT(r.report.vertices_from_bases, 0);
+      EXPECT_LT(r.report.lp_count, cold.report.lp_count);
+    }
+    testing::OriginalLp lp(pycapacity_form(p));
+    double worst = -1;
+    for (Eigen::Index i = 0; i < r.polytope.H().rows(); ++i) {
+      const Eigen::VectorXd n = r.polytope.H().row(i).transpose();
+      worst = std::max(worst, lp.support(n) - r.polytope.d()(i));
+    }
+    EXPECT_LE(worst, 1e-4 + 1e-8 * extent(r.polytope));
+    for (Eigen::Index j = 0; j < r.polytope.num_vertices(); ++j) {  // a point of the set: x = J Δq
+      const Eigen::VectorXd dq = r.inputs.joint_displacements.col(j);
+      EXPECT_LT((p.J * dq - r.polytope.vertices().col(j)).norm(), 1e-12);
+      EXPECT_LE((p.q0 + dq - p.q_max).maxCoeff(), 1e-9);
+      EXPECT_LE((p.q_min - p.q0 - dq).maxCoeff(), 1e-9);
+      EXPECT_LE((dq * 2 / p.horizon - p.dq_max).maxCoeff(), 1e-9);
+    }
+    EXPECT_LE(hausdorff_distance(r.polytope, cold.polytope), 1e-4);
+    p.J += dJ;
+    p.q0 = (p.q0.array() + 0.002).matrix();
+  }
+}
+
 TEST(ReachableSpace, BenchCasesAgainstReference) {
   for (int index = 0; index < 3; ++index) {
     char name[64];
