@@ -141,8 +141,10 @@ bool SupportSolver::point_from_basis(int basis, Optimum& o) {
 }
 
 double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
-  if (!r_.z_form) {
-    // y-form: the Lagrangian bound of the basis' multipliers π = M u, reduced costs d = D u
+  const bool adopted = static_cast<std::size_t>(basis) < adopted_flag_.size() && adopted_flag_[static_cast<std::size_t>(basis)] != 0;
+  if (!r_.z_form && !adopted) {
+    // y-form, a basis of this solve's LPs (asked again round after round): the Lagrangian bound
+    // of its multipliers π = M u, reduced costs d = D u
     const BoundFactor& f = bound_factor(basis);
     if (f.k < 0) return kInfinity;
     const Eigen::Index n = lp_columns(), dim = u.size(), k = f.k;
@@ -161,13 +163,17 @@ double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
     return std::isfinite(bound) ? bound : kInfinity;
   }
   partition(basis);
+  const Eigen::Index n = lp_columns();
   if (basic_columns_.size() != fixed_rows_.size()) return kInfinity;
   const auto k = static_cast<Eigen::Index>(fixed_rows_.size());
   system_.resize(k, k);
   for (Eigen::Index a = 0; a < k; ++a)
-    for (Eigen::Index b = 0; b < k; ++b)
-      system_(a, b) = r_.D(fixed_rows_[static_cast<std::size_t>(a)], basic_columns_[static_cast<std::size_t>(b)]);
-  {
+    for (Eigen::Index b = 0; b < k; ++b) {
+      const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
+      const Eigen::Index j = basic_columns_[static_cast<std::size_t>(b)];
+      system_(a, b) = r_.z_form ? r_.D(i, j) : r_.rows(i, j);
+    }
+  if (r_.z_form) {
     // λ_B from the fixed rows of D λ = w; feasible λ gives costᵀλ ≥ h_X(u)
     const OutputVector w = r_.P.transpose() * u;
     rhs_.resize(k);
@@ -189,6 +195,24 @@ double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
     }
     return bound;
   }
+  // y-form, a warm start's basis (asked once or twice a solve, where a factor would cost more):
+  // π from the basic columns, then the Lagrangian bound (valid for any π)
+  Eigen::VectorXd& c = cost_;
+  c.noalias() = r_.C.transpose().lazyProduct(u);
+  rhs_.resize(k);
+  for (Eigen::Index b = 0; b < k; ++b) rhs_(b) = c(basic_columns_[static_cast<std::size_t>(b)]);
+  if (!solve_square(system_, work_, rhs_, multipliers_, true)) multipliers_.setZero(k);
+  double bound = u.dot(r_.c0);
+  Eigen::VectorXd& d = c;  // the reduced costs c − Rᵀπ, in place
+  for (Eigen::Index a = 0; a < k; ++a) {
+    const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
+    const double pi = multipliers_(a);
+    if (pi == 0) continue;
+    d.noalias() -= pi * r_.rows.row(i).transpose();
+    bound += pi > 0 ? pi * r_.row_upper(i) : pi * r_.row_lower(i);
+  }
+  for (Eigen::Index j = 0; j < n; ++j) bound += d(j) >= 0 ? d(j) * r_.y_max(j) : d(j) * r_.y_min(j);
+  return std::isfinite(bound) ? bound : kInfinity;
 }
 
 // y-form, for every u: π solves R[fixed, basic]ᵀ π = c_B = C[:, basic]ᵀ u, so π = M u with

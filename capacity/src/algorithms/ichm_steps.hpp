@@ -86,7 +86,7 @@ class SupportSolver {
   //    y-form the LP's own (y), in the z-form its dual's (z, the row multipliers) — into `o` when
   //    it is feasible (a point of X, its value left to the caller); false otherwise.
   //  bound_from_basis: an upper bound on h_X(u) by weak duality (see ichm.hpp), +∞ when the basis
-  //    gives none.
+  //    gives none; in the y-form, for a basis of this solve's LPs, from its bound factor (kept).
   bool point_from_basis(int basis, Optimum& o);
   double bound_from_basis(int basis, const OutputVector& u);
 
@@ -156,6 +156,7 @@ class SupportSolver {
   std::vector<double> bound_data_, factor_work_;
   std::vector<std::pair<std::uint64_t, int>> adopted_;  // adopt(): (hash, basis) of each adopted
   std::vector<int> adopted_table_;                       // and their hash table (into adopted_)
+  std::vector<char> adopted_flag_;                       // by basis: adopted (else an LP's)
 };
 
 

@@ -113,6 +113,8 @@ int SupportSolver::adopt(const VariableStatus* statuses) {
     if (a.first == hash && std::equal(statuses, statuses + size, this->statuses(a.second))) return a.second;
   }
   bases_.insert(bases_.end(), statuses, statuses + static_cast<std::ptrdiff_t>(size));
+  adopted_flag_.resize(static_cast<std::size_t>(stored_) + 1, 0);
+  adopted_flag_[static_cast<std::size_t>(stored_)] = 1;
   adopted_table_[slot] = static_cast<int>(adopted_.size());
   adopted_.emplace_back(hash, stored_);
   return stored_++;
