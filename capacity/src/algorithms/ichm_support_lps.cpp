@@ -25,7 +25,7 @@ SupportSolver::SupportSolver(const Reduction& r) : r_(r) {
   bases_.reserve(4096);
   bound_factor_of_.reserve(512);
   bound_factors_.reserve(512);
-  bound_data_.reserve(8192);
+  bound_data_.reserve(2048);
   basic_columns_.reserve(64);
   fixed_rows_.reserve(64);
   basic_rows_.reserve(64);
