@@ -69,7 +69,7 @@ void IncrementalHull::neighbours(std::vector<int>& first, std::vector<int>& adja
     const MeshFacet& f = mesh_facets_[g];
     const auto begin = static_cast<std::ptrdiff_t>(adjacent.size());
     first.push_back(static_cast<int>(begin));
-    for (int s : f.triangles)
+    for (int s : triangles_of(f))
       for (int n : slots[static_cast<std::size_t>(s)].neighbour) {
         const int h = facet_of_[static_cast<std::size_t>(n)];
         if (h != static_cast<int>(g) && std::find(adjacent.begin() + begin, adjacent.end(), h) == adjacent.end())
@@ -86,7 +86,8 @@ std::vector<HullFacet> IncrementalHull::facets() {
     out.reserve(facet_count_);
     for (std::size_t g = 0; g < facet_count_; ++g) {
       const MeshFacet& f = mesh_facets_[g];
-      out.push_back(HullFacet{plane_of(f), f.ring});
+      const Range ring = ring_of(f);
+      out.push_back(HullFacet{plane_of(f), std::vector<int>(ring.begin(), ring.end())});
       for (int& c : out.back().ring) c = ids_[static_cast<std::size_t>(c)];
     }
     return out;
@@ -111,8 +112,10 @@ std::vector<int> IncrementalHull::vertices() {
     out = qhull_->vertices();
   } else {
     merge();
-    for (std::size_t g = 0; g < facet_count_; ++g)
-      out.insert(out.end(), mesh_facets_[g].ring.begin(), mesh_facets_[g].ring.end());
+    for (std::size_t g = 0; g < facet_count_; ++g) {
+      const Range ring = ring_of(mesh_facets_[g]);
+      out.insert(out.end(), ring.begin(), ring.end());
+    }
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
   }
@@ -126,7 +129,8 @@ std::vector<std::vector<int>> IncrementalHull::facet_points() {
     merge();
     std::vector<std::vector<int>> out;
     for (std::size_t g = 0; g < facet_count_; ++g) {
-      out.push_back(mesh_facets_[g].ring);
+      const Range ring = ring_of(mesh_facets_[g]);
+      out.emplace_back(ring.begin(), ring.end());
       for (int& c : out.back()) c = ids_[static_cast<std::size_t>(c)];
     }
     return out;
@@ -140,8 +144,7 @@ std::vector<std::vector<int>> IncrementalHull::facet_points() {
 IncrementalHull::MeshFacet& IncrementalHull::new_facet() {
   if (facet_count_ == mesh_facets_.size()) mesh_facets_.emplace_back();
   MeshFacet& f = mesh_facets_[facet_count_++];
-  f.triangles.clear();  // (the storage is kept: no allocation round after round)
-  f.ring.clear();
+  f = MeshFacet{};
   return f;
 }
 
@@ -197,17 +200,33 @@ void IncrementalHull::merge() {
     }
   }
   if (joined) {
-    // the facets, numbered in the order of their first triangle
+    // the facets, numbered in the order of their first triangle; their triangles counted, then
+    // listed (in ascending slots) at their ranges of facet_triangles_
+    std::size_t alive = 0;
     for (std::size_t s = 0; s < slots.size(); ++s) {
       if (!slots[s].alive) continue;
+      ++alive;
       const auto r = static_cast<std::size_t>(root(static_cast<int>(s)));
       if (facet_of_[r] < 0) {
         facet_of_[r] = static_cast<int>(facet_count_);
         new_facet();
       }
       facet_of_[s] = facet_of_[r];
-      mesh_facets_[static_cast<std::size_t>(facet_of_[s])].triangles.push_back(static_cast<int>(s));
+      ++mesh_facets_[static_cast<std::size_t>(facet_of_[s])].triangles_count;
     }
+    std::size_t begin = 0;
+    for (std::size_t g = 0; g < facet_count_; ++g) {
+      mesh_facets_[g].triangles_begin = begin;
+      begin += mesh_facets_[g].triangles_count;
+      mesh_facets_[g].triangles_count = 0;
+    }
+    facet_triangles_.resize(alive);
+    for (std::size_t s = 0; s < slots.size(); ++s) {
+      if (!slots[s].alive) continue;
+      MeshFacet& f = mesh_facets_[static_cast<std::size_t>(facet_of_[s])];
+      facet_triangles_[f.triangles_begin + f.triangles_count++] = static_cast<int>(s);
+    }
+    facet_rings_.clear();
     if (merge_facets()) return;
     facet_of_.assign(slots.size(), -1);
     facet_count_ = 0;
@@ -218,12 +237,18 @@ void IncrementalHull::merge() {
 void IncrementalHull::singleton_facets() {
   // each triangle a facet of its own, every corner a vertex
   const std::vector<detail::TriangleHull::Triangle>& slots = mesh_.slots();
+  facet_triangles_.clear();
+  facet_rings_.clear();
   for (std::size_t s = 0; s < slots.size(); ++s) {
     if (!slots[s].alive) continue;
     facet_of_[s] = static_cast<int>(facet_count_);
     MeshFacet& f = new_facet();
-    f.triangles.push_back(static_cast<int>(s));
-    f.ring.assign(slots[s].corner.begin(), slots[s].corner.end());
+    f.triangles_begin = facet_triangles_.size();
+    f.triangles_count = 1;
+    facet_triangles_.push_back(static_cast<int>(s));
+    f.ring_begin = facet_rings_.size();
+    f.ring_count = 3;
+    facet_rings_.insert(facet_rings_.end(), slots[s].corner.begin(), slots[s].corner.end());
     f.normal = slots[s].normal;
     f.offset = slots[s].offset;
     f.id = slots[s].id;
@@ -261,9 +286,12 @@ bool IncrementalHull::merge_facets() {
   std::vector<std::pair<int, int>>& boundary = boundary_;
   for (std::size_t g = 0; g < facet_count_; ++g) {
     MeshFacet& f = mesh_facets_[g];
-    if (f.triangles.size() == 1) {  // a triangle: its plane, its corners
-      const detail::TriangleHull::Triangle& t = slots[static_cast<std::size_t>(f.triangles.front())];
-      f.ring.assign(t.corner.begin(), t.corner.end());
+    const Range triangles = triangles_of(f);
+    f.ring_begin = facet_rings_.size();
+    if (triangles.size() == 1) {  // a triangle: its plane, its corners
+      const detail::TriangleHull::Triangle& t = slots[static_cast<std::size_t>(triangles.front())];
+      facet_rings_.insert(facet_rings_.end(), t.corner.begin(), t.corner.end());
+      f.ring_count = 3;
       f.normal = t.normal;
       f.offset = t.offset;
       f.id = t.id;
@@ -272,8 +300,8 @@ bool IncrementalHull::merge_facets() {
     // the plane: the area-weighted normal, the offset of its outermost corner; every corner
     // within eps of it
     Eigen::Vector3d area = Eigen::Vector3d::Zero();
-    unsigned id = slots[static_cast<std::size_t>(f.triangles.front())].id;
-    for (int s : f.triangles) {
+    unsigned id = slots[static_cast<std::size_t>(triangles.front())].id;
+    for (int s : triangles) {
       const detail::TriangleHull::Triangle& t = slots[static_cast<std::size_t>(s)];
       area += (points.col(t.corner[1]) - points.col(t.corner[0])).cross(points.col(t.corner[2]) - points.col(t.corner[0]));
       id = std::min(id, t.id);
@@ -282,7 +310,7 @@ bool IncrementalHull::merge_facets() {
     f.normal = area.normalized();
     f.id = id;
     double high = -std::numeric_limits<double>::infinity(), low = -high;
-    for (int s : f.triangles)
+    for (int s : triangles)
       for (int c : slots[static_cast<std::size_t>(s)].corner) {
         const double h = f.normal.dot(points.col(c));
         high = std::max(high, h);
@@ -293,7 +321,7 @@ bool IncrementalHull::merge_facets() {
     // the ring: the boundary edges (from, to) chained, the vertices kept
     boundary.clear();
     boundary_slot_.clear();
-    for (int s : f.triangles) {
+    for (int s : triangles) {
       const detail::TriangleHull::Triangle& t = slots[static_cast<std::size_t>(s)];
       for (std::size_t i = 0; i < 3; ++i)
         if (facet_of_[static_cast<std::size_t>(t.neighbour[i])] != static_cast<int>(g)) {
@@ -309,7 +337,8 @@ bool IncrementalHull::merge_facets() {
       if (from >= 0) disk = false;  // a point starts two boundary edges
       from = static_cast<int>(e);
     }
-    f.ring.clear();
+    std::vector<int>& ring = ring_;
+    ring.clear();
     int at = boundary.front().first;
     for (std::size_t step = 0; step < boundary.size() && disk; ++step) {
       const int e = edge_from_[static_cast<std::size_t>(at)];
@@ -317,11 +346,13 @@ bool IncrementalHull::merge_facets() {
         disk = false;
         break;
       }
-      if (is_vertex(boundary_slot_[static_cast<std::size_t>(e)], at)) f.ring.push_back(at);
+      if (is_vertex(boundary_slot_[static_cast<std::size_t>(e)], at)) ring.push_back(at);
       at = boundary[static_cast<std::size_t>(e)].second;
     }
     for (const std::pair<int, int>& e : boundary) edge_from_[static_cast<std::size_t>(e.first)] = -1;
-    if (!disk || at != boundary.front().first || f.ring.size() < 3) return false;  // not one cycle
+    if (!disk || at != boundary.front().first || ring.size() < 3) return false;  // not one cycle
+    facet_rings_.insert(facet_rings_.end(), ring.begin(), ring.end());
+    f.ring_count = ring.size();
   }
   return true;
 }
@@ -339,8 +370,9 @@ FacetPlane IncrementalHull::plane_of(const MeshFacet& f) const {
   p.offset = f.offset * scale_;
   // the newest of its vertices (as Qhull's first vertex is): the LPs of the facets around a new
   // vertex then start from one basis, whose factorisation the LP solver keeps
-  p.first_vertex = ids_[static_cast<std::size_t>(*std::max_element(f.ring.begin(), f.ring.end()))];
-  p.slot = f.triangles.front();
+  const Range ring = ring_of(f);
+  p.first_vertex = ids_[static_cast<std::size_t>(*std::max_element(ring.begin(), ring.end()))];
+  p.slot = triangles_of(f).front();
   return p;
 }
 

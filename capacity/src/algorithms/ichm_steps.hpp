@@ -265,14 +265,32 @@ class IncrementalHull {
  private:
   static std::string merge_option(double merge_distance);
   FacetPlane plane_of(const detail::Qhull::Facet& facet) const;
-  // A facet of the triangle hull: its triangles (slots), its plane, the ring of its vertices.
+  // A facet of the triangle hull: its triangles (slots, ascending), its plane, the ring of its
+  // vertices (point numbers, counter-clockwise seen from outside) — the two lists as ranges of
+  // facet_triangles_ and facet_rings_, shared by all facets (no allocation per facet).
   struct MeshFacet {
-    std::vector<int> triangles;
-    std::vector<int> ring;  // point numbers, counter-clockwise seen from outside
+    std::size_t triangles_begin = 0, triangles_count = 0;
+    std::size_t ring_begin = 0, ring_count = 0;
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();
     double offset = 0;
     unsigned id = 0;  // the smallest id of its triangles
   };
+  struct Range {  // [first, last) of ints
+    const int* first;
+    const int* last;
+    [[nodiscard]] const int* begin() const { return first; }
+    [[nodiscard]] const int* end() const { return last; }
+    [[nodiscard]] std::size_t size() const { return static_cast<std::size_t>(last - first); }
+    [[nodiscard]] int front() const { return *first; }
+  };
+  [[nodiscard]] Range triangles_of(const MeshFacet& f) const {
+    const int* first = facet_triangles_.data() + f.triangles_begin;
+    return {first, first + f.triangles_count};
+  }
+  [[nodiscard]] Range ring_of(const MeshFacet& f) const {
+    const int* first = facet_rings_.data() + f.ring_begin;
+    return {first, first + f.ring_count};
+  }
   FacetPlane plane_of(const MeshFacet& f) const;
   void build_qhull(const Eigen::MatrixXd& scaled_points);
   // The triangle hull's facets (mesh_facets_, facet_of_) from its triangles, once after each change:
@@ -294,6 +312,8 @@ class IncrementalHull {
   bool merged_ = false;          // mesh_facets_ describe mesh_
   std::vector<MeshFacet> mesh_facets_;  // the first facet_count_ are the hull's
   std::size_t facet_count_ = 0;
+  std::vector<int> facet_triangles_, facet_rings_;  // the facets' triangles and rings (MeshFacet)
+  std::vector<int> ring_;                           // merge_facets()' workspace
   std::vector<int> facet_of_;  // by triangle slot: its facet (−1: dead)
   std::vector<int> parent_, boundary_slot_, edge_from_;  // merge()'s workspace
   // by slot: the coplanarity tests of its triangle (id) with its neighbours (their ids), one bit each
