@@ -106,10 +106,9 @@ class SupportSolver {
   // vertices).
   void z_of(const Optimum& o, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> z) const;
 
-  // y at the optimum `o` of direction u. Over a box (no LP rows) y is the corner that u's cost
-  // picks, a function of u alone: it is recomputed here for the few optima that become vertices
-  // rather than stored for every LP.
-  // (Into `y`, of size L.)
+  // y at the optimum `o` of direction u, into `y` (size L). Over a box (no LP rows) y is the corner
+  // that u's cost picks, a function of u alone: it is recomputed here for the few optima that
+  // become vertices rather than stored for every LP.
   void y_of(const Optimum& o, const OutputVector& u, Eigen::Ref<Eigen::VectorXd> y) const;
 
   int lp_count = 0;
@@ -144,8 +143,9 @@ class SupportSolver {
   Eigen::VectorXd values_, rhs_, multipliers_;
   Eigen::MatrixXd work_;
   // The y-form's bound of a basis is linear in u up to its max terms (π = M u, d = D u, see
-  // bound_from_basis()): M, D and the fixed rows' bounds are computed once a basis, when it first
-  // gives a bound, and kept here (the facets around one vertex share its basis, round after round).
+  // bound_from_basis()): for a basis of this solve's LPs, M, D and the fixed rows' bounds are
+  // computed when it first gives a bound and kept here (the facets around one vertex share its
+  // basis, round after round).
   struct BoundFactor {
     std::size_t begin = 0;  // into bound_data_: lower (k), upper (k), M (k × dim), D (n × dim)
     Eigen::Index k = -1;    // fixed rows; −1: the basis gives no bound
