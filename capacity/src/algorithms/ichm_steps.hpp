@@ -67,7 +67,8 @@ using OutputVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 
 struct Optimum {
   OutputVector x;
-  Eigen::VectorXd y, z;  // y empty over a box (see SupportSolver::y_of); z only in the z-form (z_of)
+  Eigen::VectorXd y, z;  // y empty over a box (see SupportSolver::y_of) but at a warm start's corner; z
+                         // only in the z-form (z_of)
   double value = 0;  // uᵀx
   int basis = -1;    // index into SupportSolver::bases (-1: no basis, the LP has no rows)
 };
@@ -85,11 +86,12 @@ class SupportSolver {
   //    y-form the LP's own (y), in the z-form its dual's (z, the row multipliers) — into `o` when
   //    it is feasible (a point of X, its value left to the caller); false otherwise.
   //  bound_from_basis: an upper bound on h_X(u) by weak duality (see ichm.hpp), +∞ when the basis
-  //    gives none.
+  //    gives none; in the y-form, for a basis of this solve's LPs, from its bound factor (kept).
   bool point_from_basis(int basis, Optimum& o);
   double bound_from_basis(int basis, const OutputVector& u);
 
-  // Stores a basis given as (columns + rows) statuses (a warm start's), returns its index.
+  // Stores a basis given as (columns + rows) statuses (a warm start's), returns its index (that of
+  // an equal basis adopted before, if any).
   int adopt(const VariableStatus* statuses);
   // The statuses of kept basis `basis` (basis_size() of them).
   [[nodiscard]] const VariableStatus* statuses(int basis) const;
@@ -102,12 +104,12 @@ class SupportSolver {
 
   // z at an optimum, into `z` (in the y-form computed here, for the few optima that become
   // vertices).
-  void z_of(const Optimum& o, const Eigen::VectorXd& y, Eigen::Ref<Eigen::VectorXd> z) const;
+  void z_of(const Optimum& o, const Eigen::Ref<const Eigen::VectorXd>& y, Eigen::Ref<Eigen::VectorXd> z) const;
 
-  // y at the optimum `o` of direction u. Over a box (no LP rows) y is the corner that u's cost
-  // picks, a function of u alone: it is recomputed here for the few optima that become vertices
-  // rather than stored for every LP.
-  [[nodiscard]] Eigen::VectorXd y_of(const Optimum& o, const OutputVector& u) const;
+  // y at the optimum `o` of direction u, into `y` (size L). Over a box (no LP rows) y is the corner
+  // that u's cost picks, a function of u alone: it is recomputed here for the few optima that
+  // become vertices rather than stored for every LP.
+  void y_of(const Optimum& o, const OutputVector& u, Eigen::Ref<Eigen::VectorXd> y) const;
 
   int lp_count = 0;
   long simplex_iterations = 0;
@@ -140,6 +142,21 @@ class SupportSolver {
   std::vector<Eigen::Index> basic_columns_, fixed_rows_, basic_rows_;
   Eigen::VectorXd values_, rhs_, multipliers_;
   Eigen::MatrixXd work_;
+  // The y-form's bound of a basis is linear in u up to its max terms (π = M u, d = D u, see
+  // bound_from_basis()): for a basis of this solve's LPs, M, D and the fixed rows' bounds are
+  // computed when it first gives a bound and kept here (the facets around one vertex share its
+  // basis, round after round).
+  struct BoundFactor {
+    std::size_t begin = 0;  // into bound_data_: lower (k), upper (k), M (k × dim), D (n × dim)
+    Eigen::Index k = -1;    // fixed rows; −1: the basis gives no bound
+  };
+  const BoundFactor& bound_factor(int basis);
+  std::vector<int> bound_factor_of_;  // by basis: index into bound_factors_, or −1 (not yet)
+  std::vector<BoundFactor> bound_factors_;
+  std::vector<double> bound_data_, factor_work_;
+  std::vector<std::pair<std::uint64_t, int>> adopted_;  // adopt(): (hash, basis) of each adopted
+  std::vector<int> adopted_table_;                       // and their hash table (into adopted_)
+  std::vector<char> adopted_flag_;                       // by basis: adopted (else an LP's)
 };
 
 
@@ -248,14 +265,32 @@ class IncrementalHull {
  private:
   static std::string merge_option(double merge_distance);
   FacetPlane plane_of(const detail::Qhull::Facet& facet) const;
-  // A facet of the triangle hull: its triangles (slots), its plane, the ring of its vertices.
+  // A facet of the triangle hull: its triangles (slots, ascending), its plane, the ring of its
+  // vertices (point numbers, counter-clockwise seen from outside) — the two lists as ranges of
+  // facet_triangles_ and facet_rings_, shared by all facets (no allocation per facet).
   struct MeshFacet {
-    std::vector<int> triangles;
-    std::vector<int> ring;  // point numbers, counter-clockwise seen from outside
+    std::size_t triangles_begin = 0, triangles_count = 0;
+    std::size_t ring_begin = 0, ring_count = 0;
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();
     double offset = 0;
     unsigned id = 0;  // the smallest id of its triangles
   };
+  struct Range {  // [first, last) of ints
+    const int* first;
+    const int* last;
+    [[nodiscard]] const int* begin() const { return first; }
+    [[nodiscard]] const int* end() const { return last; }
+    [[nodiscard]] std::size_t size() const { return static_cast<std::size_t>(last - first); }
+    [[nodiscard]] int front() const { return *first; }
+  };
+  [[nodiscard]] Range triangles_of(const MeshFacet& f) const {
+    const int* first = facet_triangles_.data() + f.triangles_begin;
+    return {first, first + f.triangles_count};
+  }
+  [[nodiscard]] Range ring_of(const MeshFacet& f) const {
+    const int* first = facet_rings_.data() + f.ring_begin;
+    return {first, first + f.ring_count};
+  }
   FacetPlane plane_of(const MeshFacet& f) const;
   void build_qhull(const Eigen::MatrixXd& scaled_points);
   // The triangle hull's facets (mesh_facets_, facet_of_) from its triangles, once after each change:
@@ -277,8 +312,19 @@ class IncrementalHull {
   bool merged_ = false;          // mesh_facets_ describe mesh_
   std::vector<MeshFacet> mesh_facets_;  // the first facet_count_ are the hull's
   std::size_t facet_count_ = 0;
+  std::vector<int> facet_triangles_, facet_rings_;  // the facets' triangles and rings (MeshFacet)
+  std::vector<int> ring_;                           // merge_facets()' workspace
   std::vector<int> facet_of_;  // by triangle slot: its facet (−1: dead)
   std::vector<int> parent_, boundary_slot_, edge_from_;  // merge()'s workspace
+  // by slot: the coplanarity tests of its triangle (id) with its neighbours (their ids), one bit each
+  static constexpr unsigned kNoId = ~0U;
+  struct PairTests {
+    unsigned id = kNoId;
+    std::array<unsigned, 3> neighbour{kNoId, kNoId, kNoId};
+    unsigned char coplanar = 0;
+  };
+  std::vector<PairTests> pair_tests_;
+  std::vector<signed char> vertex_of_;  // merge_facets(): by point, is it a vertex (−1: not asked yet)
   std::vector<std::pair<int, int>> boundary_;
   std::vector<int> ids_;  // the point index of each of Qhull's point numbers
   std::vector<detail::Qhull::Facet> facets_;

@@ -1,6 +1,8 @@
 // ICHM's support values h_X(u) = max uᵀx, one LP each, warm-started from the basis of an earlier
 // optimum (ichm_steps.hpp).
 #include <Eigen/LU>
+#include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,6 +23,9 @@ inline auto box_corner(const Eigen::VectorXd& cost, const Eigen::VectorXd& y_min
 
 SupportSolver::SupportSolver(const Reduction& r) : r_(r) {
   bases_.reserve(4096);
+  bound_factor_of_.reserve(512);
+  bound_factors_.reserve(512);
+  bound_data_.reserve(2048);
   basic_columns_.reserve(64);
   fixed_rows_.reserve(64);
   basic_rows_.reserve(64);
@@ -44,20 +49,26 @@ Optimum SupportSolver::maximize(const OutputVector& u, int warm) {
 
 // z at an optimum, into `z` (in the y-form computed here, for the few optima that become
 // vertices).
-void SupportSolver::z_of(const Optimum& o, const Eigen::VectorXd& y, Eigen::Ref<Eigen::VectorXd> z) const {
-  if (r_.z_form)
+void SupportSolver::z_of(const Optimum& o, const Eigen::Ref<const Eigen::VectorXd>& y,
+                         Eigen::Ref<Eigen::VectorXd> z) const {
+  if (r_.z_form) {
     z = o.z;
-  else
-    z = r_.ZB * y + r_.Zb;
+    return;
+  }
+  z.noalias() = r_.ZB * y;
+  z += r_.Zb;
 }
 
 // y at the optimum `o` of direction u. Over a box (no LP rows) y is the corner that u's cost
 // picks, a function of u alone: it is recomputed here for the few optima that become vertices
 // rather than stored for every LP.
-Eigen::VectorXd SupportSolver::y_of(const Optimum& o, const OutputVector& u) const {
-  if (solver_ || r_.z_form) return o.y;
+void SupportSolver::y_of(const Optimum& o, const OutputVector& u, Eigen::Ref<Eigen::VectorXd> y) const {
+  if (solver_ || r_.z_form || o.y.size() > 0) {  // (a warm start's corner keeps its y)
+    y = o.y;
+    return;
+  }
   const Eigen::VectorXd cost = r_.C.transpose().lazyProduct(u);  // as maximize_y computed it
-  return box_corner(cost, r_.y_min, r_.y_max);
+  y = box_corner(cost, r_.y_min, r_.y_max);
 }
 
 // The optimal bases, one after another in one array (columns then rows, n + m statuses each),
@@ -78,8 +89,34 @@ int SupportSolver::keep(const LpBasis& basis) {
   return stored_++;
 }
 
+// An adopted basis equal to one adopted before is that one (a warm start offers each vertex's
+// basis, and facets certified by their vertices' bases offer them again): its bound factor is
+// then computed once. Open addressing over FNV-1a hashes of the statuses.
 int SupportSolver::adopt(const VariableStatus* statuses) {
-  bases_.insert(bases_.end(), statuses, statuses + static_cast<std::ptrdiff_t>(basis_size()));
+  const std::size_t size = basis_size();
+  std::uint64_t hash = 1469598103934665603ULL;
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= static_cast<std::uint64_t>(statuses[i]);
+    hash *= 1099511628211ULL;
+  }
+  if (2 * (adopted_.size() + 1) > adopted_table_.size()) {  // grow and re-insert
+    adopted_table_.assign(std::max<std::size_t>(64, 4 * adopted_.size()), -1);
+    for (std::size_t a = 0; a < adopted_.size(); ++a) {
+      std::size_t slot = adopted_[a].first & (adopted_table_.size() - 1);
+      while (adopted_table_[slot] >= 0) slot = (slot + 1) & (adopted_table_.size() - 1);
+      adopted_table_[slot] = static_cast<int>(a);
+    }
+  }
+  std::size_t slot = hash & (adopted_table_.size() - 1);
+  for (; adopted_table_[slot] >= 0; slot = (slot + 1) & (adopted_table_.size() - 1)) {
+    const std::pair<std::uint64_t, int>& a = adopted_[static_cast<std::size_t>(adopted_table_[slot])];
+    if (a.first == hash && std::equal(statuses, statuses + size, this->statuses(a.second))) return a.second;
+  }
+  bases_.insert(bases_.end(), statuses, statuses + static_cast<std::ptrdiff_t>(size));
+  adopted_flag_.resize(static_cast<std::size_t>(stored_) + 1, 0);
+  adopted_flag_[static_cast<std::size_t>(stored_)] = 1;
+  adopted_table_[slot] = static_cast<int>(adopted_.size());
+  adopted_.emplace_back(hash, stored_);
   return stored_++;
 }
 

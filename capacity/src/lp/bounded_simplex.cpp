@@ -1,6 +1,6 @@
 #include "capkit/capacity/lp/bounded_simplex.hpp"
 
-#include <Eigen/LU>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -20,14 +20,135 @@ constexpr double kPivotTolerance = 1e-9;
 // Degenerate pivots in a row before Bland's rule takes over.
 constexpr int kDegenerateRunBeforeBland = 8;
 
-// y = M x. Below a few hundred entries Eigen's coefficient-based product beats its blocked
-// matrix-vector kernel, whose set-up dominates at these sizes (the ICHM LPs are ≈ 7 × 14).
-template <typename Matrix, typename Vector>
-void multiply(Eigen::VectorXd& y, const Matrix& M, const Vector& x) {
-  if (M.size() <= 256)
-    y.noalias() = M.lazyProduct(x);
-  else
+// y = M x. Below a few hundred entries a sum of M's columns (contiguous, vectorised) beats
+// Eigen's blocked matrix-vector kernel, whose set-up dominates at these sizes (the ICHM LPs are
+// ≈ 7 × 14), and its coefficient-based product, which walks M's rows with a stride.
+void multiply(Eigen::VectorXd& y, const Eigen::MatrixXd& M, const Eigen::Ref<const Eigen::VectorXd>& x) {
+  if (M.size() > 256) {
     y.noalias() = M * x;
+    return;
+  }
+  const Eigen::Index rows = M.rows();
+  y.setZero(rows);
+  double* out = y.data();
+  for (Eigen::Index k = 0; k < M.cols(); ++k) {
+    const double xk = x(k);
+    if (xk == 0.0) continue;
+    const double* column = M.data() + k * rows;
+    for (Eigen::Index i = 0; i < rows; ++i) out[i] += xk * column[i];
+  }
+}
+
+// y = Mᵀ x: a dot product with each (contiguous) column of M.
+void multiply_transposed(Eigen::VectorXd& y, const Eigen::MatrixXd& M, const Eigen::VectorXd& x) {
+  if (M.size() > 256) {
+    y.noalias() = M.transpose() * x;
+    return;
+  }
+  const Eigen::Index rows = M.rows();
+  y.resize(M.cols());
+  for (Eigen::Index k = 0; k < M.cols(); ++k) {
+    const double* column = M.data() + k * rows;
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < rows; ++i) sum += column[i] * x(i);
+    y(k) = sum;
+  }
+}
+
+// P B = L U with partial pivoting (L unit lower, both in LU), P as Eigen's PartialPivLU gives it:
+// row i of B is row p(i) of P B. Unblocked, in place: at the sizes of the simplex bases here
+// (m ≈ 7) Eigen's blocked driver costs more than the elimination.
+struct SmallLu {
+  Eigen::MatrixXd LU;
+  Eigen::VectorXi p;
+  std::vector<Eigen::Index> order;  // compute()'s workspace: the row of B at each position
+  void compute(const Eigen::MatrixXd& B) {
+    LU = B;
+    const Eigen::Index m = B.rows();
+    order.resize(static_cast<std::size_t>(m));
+    for (Eigen::Index i = 0; i < m; ++i) order[static_cast<std::size_t>(i)] = i;
+    for (Eigen::Index c = 0; c < m; ++c) {
+      Eigen::Index pivot = c;
+      for (Eigen::Index r = c + 1; r < m; ++r)
+        if (std::abs(LU(r, c)) > std::abs(LU(pivot, c))) pivot = r;
+      if (pivot != c) {
+        LU.row(pivot).swap(LU.row(c));
+        std::swap(order[static_cast<std::size_t>(pivot)], order[static_cast<std::size_t>(c)]);
+      }
+      const double d = LU(c, c);
+      if (d == 0.0) continue;  // singular: refactor() sees the zero pivot
+      for (Eigen::Index r = c + 1; r < m; ++r) {
+        const double f = LU(r, c) /= d;
+        if (f == 0.0) continue;
+        for (Eigen::Index j = c + 1; j < m; ++j) LU(r, j) -= f * LU(c, j);
+      }
+    }
+    p.resize(m);
+    for (Eigen::Index i = 0; i < m; ++i) p(order[static_cast<std::size_t>(i)]) = static_cast<int>(i);
+  }
+};
+
+// The solves with a small LU (P B = L U, L unit lower): x = B⁻¹ b (lu_solve), x = B⁻ᵀ b
+// (lu_solve_transposed) and B⁻¹ (lu_inverse), by substitution on the factors in place — Eigen's
+// triangular solvers cost several times the arithmetic at m ≈ 7.
+void lu_solve(const SmallLu& lu, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  const Eigen::MatrixXd& LU = lu.LU;
+  const Eigen::VectorXi& p = lu.p;
+  const Eigen::Index m = LU.rows();
+  x.resize(m);
+  for (Eigen::Index i = 0; i < m; ++i) x(p(i)) = b(i);
+  for (Eigen::Index i = 1; i < m; ++i) {
+    double v = x(i);
+    for (Eigen::Index k = 0; k < i; ++k) v -= LU(i, k) * x(k);
+    x(i) = v;
+  }
+  for (Eigen::Index i = m - 1; i >= 0; --i) {
+    double v = x(i);
+    for (Eigen::Index k = i + 1; k < m; ++k) v -= LU(i, k) * x(k);
+    x(i) = v / LU(i, i);
+  }
+}
+
+void lu_solve_transposed(const SmallLu& lu, const Eigen::VectorXd& b,
+                         Eigen::VectorXd& work, Eigen::VectorXd& x) {
+  const Eigen::MatrixXd& LU = lu.LU;
+  const Eigen::VectorXi& p = lu.p;
+  const Eigen::Index m = LU.rows();
+  work = b;  // Uᵀ then Lᵀ, then x = Pᵀ w
+  for (Eigen::Index i = 0; i < m; ++i) {
+    double v = work(i);
+    for (Eigen::Index k = 0; k < i; ++k) v -= LU(k, i) * work(k);
+    work(i) = v / LU(i, i);
+  }
+  for (Eigen::Index i = m - 1; i >= 0; --i) {
+    double v = work(i);
+    for (Eigen::Index k = i + 1; k < m; ++k) v -= LU(k, i) * work(k);
+    work(i) = v;
+  }
+  x.resize(m);
+  for (Eigen::Index i = 0; i < m; ++i) x(i) = work(p(i));
+}
+
+void lu_inverse(const SmallLu& lu, Eigen::MatrixXd& inverse) {
+  const Eigen::MatrixXd& LU = lu.LU;
+  const Eigen::VectorXi& p = lu.p;
+  const Eigen::Index m = LU.rows();
+  inverse.setZero(m, m);
+  for (Eigen::Index j = 0; j < m; ++j) {  // column j: U⁻¹ L⁻¹ e_p(j), zero above p(j) after L⁻¹
+    double* x = inverse.col(j).data();
+    const Eigen::Index start = p(j);
+    x[start] = 1.0;
+    for (Eigen::Index i = start + 1; i < m; ++i) {
+      double v = 0.0;
+      for (Eigen::Index k = start; k < i; ++k) v -= LU(i, k) * x[k];
+      x[i] = v;
+    }
+    for (Eigen::Index i = m - 1; i >= 0; --i) {
+      double v = x[i];
+      for (Eigen::Index k = i + 1; k < m; ++k) v -= LU(i, k) * x[k];
+      x[i] = v / LU(i, i);
+    }
+  }
 }
 
 // For the stages of the simplex loop that it must inline: the pricing, called out of line (GCC
@@ -63,7 +184,7 @@ struct BoundedSimplex::Impl {
   Eigen::VectorXd may_increase, may_decrease, score;  // pricing masks and scores
   Eigen::VectorXd cost, cost_basic, dual, reduced, alpha, rhs, basic_values, row_alpha, rho, work;
   Eigen::MatrixXd basis_matrix;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  SmallLu lu;
   // The last warm start, loaded and factorised (its statuses and pricing masks, LU, inverse once
   // built, and — for the program's own row bounds — its values): runs of LPs warm-started from one
   // basis (ICHM: the facets around one new vertex) skip the check, the load and the LU. A hit
@@ -73,7 +194,7 @@ struct BoundedSimplex::Impl {
     std::vector<VariableStatus> statuses;
     std::vector<Eigen::Index> head;
     Eigen::VectorXd may_increase, may_decrease, z;
-    Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+    SmallLu lu;
     Eigen::MatrixXd inverse;
     bool has_inverse = false;
     bool has_values = false;  // z is that of the program's own row bounds
@@ -119,7 +240,8 @@ struct BoundedSimplex::Impl {
     score.resize(N);
     rhs.resize(m);
     basic_values.resize(m);
-    lu = Eigen::PartialPivLU<Eigen::MatrixXd>(m);
+    lu.LU.resize(m, m);
+    lu.p.resize(m);
     run_phase_one();
   }
 
@@ -199,7 +321,7 @@ struct BoundedSimplex::Impl {
     // Partial pivoting with a threshold test on the pivots, as simplex codes do: a basis whose
     // smallest pivot is below 1e-11 of the largest is singular (the scaled data are of order 1).
     lu.compute(basis_matrix);
-    const auto pivots = lu.matrixLU().diagonal().cwiseAbs();
+    const auto pivots = lu.LU.diagonal().cwiseAbs();
     if (!(pivots.minCoeff() > 1e-11 * pivots.maxCoeff())) return false;
     inverse_ready = false;  // a solve from an optimal warm start never needs it
     recompute_basic_values();
@@ -254,11 +376,7 @@ struct BoundedSimplex::Impl {
     if (factor_is_warm && warm_factor.has_inverse) {
       Binv = warm_factor.inverse;
     } else {
-      if (m <= 16) {  // column by column: vector triangular solves beat the blocked ones here
-        for (Eigen::Index j = 0; j < m; ++j) Binv.col(j) = lu.solve(Eigen::VectorXd::Unit(m, j));
-      } else {
-        Binv = lu.inverse();
-      }
+      lu_inverse(lu, Binv);  // column by column, by substitution
       if (factor_is_warm) {
         warm_factor.inverse = Binv;
         warm_factor.has_inverse = true;
@@ -271,13 +389,10 @@ struct BoundedSimplex::Impl {
   // π = Pᵀ L⁻ᵀ U⁻ᵀ c_B, solved in place; Eigen's lu.transpose().solve() allocates temporaries).
   void compute_dual() {
     if (inverse_ready) {
-      multiply(dual, Binv.transpose(), cost_basic);
+      multiply_transposed(dual, Binv, cost_basic);
       return;
     }
-    work = cost_basic;
-    lu.matrixLU().triangularView<Eigen::Upper>().transpose().solveInPlace(work);
-    lu.matrixLU().triangularView<Eigen::UnitLower>().transpose().solveInPlace(work);
-    dual.noalias() = lu.permutationP().transpose() * work;
+    lu_solve_transposed(lu, cost_basic, work, dual);
   }
 
   // The basic values from the nonbasic ones through the current inverse: removes the drift of
@@ -289,7 +404,7 @@ struct BoundedSimplex::Impl {
     if (inverse_ready)
       multiply(basic_values, Binv, rhs);
     else
-      basic_values = lu.solve(rhs);
+      lu_solve(lu, rhs, basic_values);
     for (Eigen::Index i = 0; i < m; ++i) z(head_of(i)) = basic_values(i);
     fresh = true;
   }
@@ -453,6 +568,10 @@ struct BoundedSimplex::Impl {
           return phase1 || primal_infeasibility() > options.primal_tolerance ? Outcome::infeasible
                                                                              : Outcome::optimal;
         recompute_basic_values();  // confirm on fresh values
+        // Phase 2's reduced costs depend on the basis alone, not on the values: pricing again
+        // would find no entering variable again.
+        if (!phase1)
+          return primal_infeasibility() > options.primal_tolerance ? Outcome::infeasible : Outcome::optimal;
         continue;
       }
       if (iterations >= options.max_iterations) return Outcome::iteration_limit;
