@@ -167,89 +167,190 @@ namespace {
 
 constexpr Eigen::Index kMaxFixedColumns = 128;
 
-/// One-sided Jacobi on the rows of A (Dim × k): plane rotations G from the left make the rows of
-/// W = Gᵀ A orthogonal; then A = G W = G diag(σ) V with σ the row norms of W. Each rotation zeroes
-/// the product of two rows; sweeps until every pair is orthogonal to machine precision. G starts as
-/// the eigenvectors of A Aᵀ in closed form (computeDirect): W's rows are then orthogonal up to that
-/// solver's error (~eps κ²), and a sweep or two of rotations bring them to full accuracy.
+/// The one-sided Jacobi tolerance: rows i, j of W count as orthogonal when
+/// |W_i · W_j| <= τ ‖W_i‖ ‖W_j‖, τ = 16 ε (ε = 2.2e-16, so τ = 3.6e-15). Then W Wᵀ = D^½ (I + F) D^½
+/// (D = diag ‖W_i‖², |F_ij| <= τ) and its eigenvalues are those of D times factors within
+/// [1 − ‖F‖, 1 + ‖F‖] (Ostrowski): each σ_i = ‖W_i‖ within a relative (dim − 1) τ / 2 of the
+/// singular value, however small (Demmel & Veselić 1992); the axes G orthonormal to the same τ.
+constexpr double kOrthogonal = 16 * std::numeric_limits<double>::epsilon();
+
 template <int Dim>
-Eigen::MatrixXd jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::VectorXd& radii) {
+using Rows = Eigen::Matrix<double, Dim, Eigen::Dynamic, Eigen::RowMajor, Dim, kMaxFixedColumns>;
+
+/// Modified Gram–Schmidt, twice ("twice is enough"), on the columns of G (nearly orthonormal).
+template <int Dim>
+void orthonormalise(Eigen::Matrix<double, Dim, Dim>& G) {
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < Dim; ++i) {
+      for (int j = 0; j < i; ++j) G.col(i) -= G.col(j).dot(G.col(i)) * G.col(j);
+      G.col(i).normalize();
+    }
+}
+
+/// The factor of column j of B = A diag(s) (or diag(s)⁻¹; 1 for an empty s).
+double column_factor(const Eigen::Ref<const Eigen::VectorXd>& s, ColumnScale scale, Eigen::Index j) {
+  return s.size() == 0 ? 1.0 : scale == ColumnScale::times ? s(j) : 1 / s(j);
+}
+
+/// X = Σ_j x_j x_jᵀ over j < k, with column(j, x) writing x_j (Dim entries) into x.
+template <int Dim, class Column>
+void accumulate_outer_products(Eigen::Index k, Column column, Eigen::Matrix<double, Dim, Dim>& X) {
+  double sum[Dim][Dim] = {};
+  double x[Dim];
+  for (Eigen::Index j = 0; j < k; ++j) {
+    column(j, x);
+    for (int r = 0; r < Dim; ++r)
+      for (int c = r; c < Dim; ++c) sum[r][c] += x[r] * x[c];
+  }
+  for (int r = 0; r < Dim; ++r)
+    for (int c = r; c < Dim; ++c) X(r, c) = X(c, r) = sum[r][c];
+}
+
+/// One-sided Jacobi on the rows of B = A diag(s) (Dim × k): plane rotations G from the left make
+/// the rows of W = Gᵀ B orthogonal; then B = G W = G diag(σ) V with σ the row norms of W. G starts
+/// as the closed-form eigenvectors of B Bᵀ (computeDirect), made orthonormal to τ where they are
+/// not (computeDirect's vectors of nearly repeated eigenvalues are orthogonal only to ~1e-9). W's
+/// rows are then usually orthogonal to τ at once: the test of W Wᵀ, accumulated column by column
+/// without storing W, is the certificate, and nothing is rotated. Otherwise (a nearly singular B,
+/// whose small σ the eigenvalues of B Bᵀ give only to ~1e-8 σ_max; a B Bᵀ that overflowed) W is
+/// formed and sweeps of rotations bring its rows there. Column by column in fixed-size vectors:
+/// no heap, no loop of dynamic length but the one over the k columns.
+template <int Dim>
+void jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
+                       ColumnScale scale, Eigen::MatrixXd& axes, Eigen::VectorXd& radii) {
   using Square = Eigen::Matrix<double, Dim, Dim>;
-  Square S;
-  S.noalias() = A.lazyProduct(A.transpose());  // coefficient-wise: no GEMM set-up at 3 × 7
+  const Eigen::Index k = A.cols();
+  Eigen::Matrix<double, Dim, Eigen::Dynamic, Eigen::ColMajor, Dim, kMaxFixedColumns> B(Dim, k);
+  double largest = 0;
+  for (Eigen::Index j = 0; j < k; ++j) {
+    const double f = column_factor(s, scale, j);
+    for (int i = 0; i < Dim; ++i) {
+      B(i, j) = f * A(i, j);
+      largest = std::max(largest, std::abs(B(i, j)));
+    }
+  }
+  // Far from 1, B Bᵀ and the rotations' squared norms under- or overflow: work on B / 2^k (exact)
+  // and scale the radii back.
+  const double power = unit_power_of_two(largest);
+  if (power != 1) B /= power;
+  // The sums below run over the k columns with Dim × Dim scalar accumulators (the compiler unrolls
+  // the fixed loops): at k ~ 7, Eigen's per-column 3-vector products cost twice as much.
+  Square S, P;  // B Bᵀ, then W Wᵀ (upper triangles, mirrored)
+  accumulate_outer_products<Dim>(k, [&](Eigen::Index j, double* b) {
+    for (int i = 0; i < Dim; ++i) b[i] = B(i, j);
+  }, S);
   Eigen::SelfAdjointEigenSolver<Square> eigen;
   eigen.computeDirect(S);
   Square G = eigen.eigenvectors();
-  if (!G.allFinite()) G.setIdentity();  // A Aᵀ overflowed: start from the rows themselves
-  Eigen::Matrix<double, Dim, Eigen::Dynamic, Eigen::RowMajor, Dim, kMaxFixedColumns> W(Dim, A.cols());
-  W.noalias() = G.transpose().lazyProduct(A);
-  const double eps = std::numeric_limits<double>::epsilon();
-  for (int sweep = 0; sweep < 30; ++sweep) {
-    bool rotated = false;
-    for (int i = 0; i + 1 < Dim; ++i)
-      for (int j = i + 1; j < Dim; ++j) {
-        const double a = W.row(i).squaredNorm(), b = W.row(j).squaredNorm(), c = W.row(i).dot(W.row(j));
-        if (!(c * c > eps * eps * a * b)) continue;  // |c| <= eps √(ab): orthogonal to machine precision
-        rotated = true;
-        // tan θ = t, the smaller root of t² + 2ζt − 1 = 0: rows i, j orthogonal after the rotation
-        const double zeta = (b - a) / (2 * c);
-        const double t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
-        const double cs = 1 / std::sqrt(1 + t * t), sn = cs * t;
-        for (Eigen::Index k = 0; k < W.cols(); ++k) {
-          const double x = W(i, k), y = W(j, k);
-          W(i, k) = cs * x - sn * y;
-          W(j, k) = sn * x + cs * y;
-        }
-        for (int k = 0; k < Dim; ++k) {
-          const double x = G(k, i), y = G(k, j);
-          G(k, i) = cs * x - sn * y;
-          G(k, j) = sn * x + cs * y;
-        }
-      }
-    if (!rotated) break;
+  if (!G.allFinite()) {
+    G.setIdentity();  // B Bᵀ overflowed: start from the rows themselves
+  } else if ((G.transpose() * G - Square::Identity()).cwiseAbs().maxCoeff() > kOrthogonal) {
+    orthonormalise(G);
   }
-  Eigen::Matrix<double, Dim, 1> sigma = W.rowwise().norm();
-  Eigen::MatrixXd axes(Dim, Dim);
+  accumulate_outer_products<Dim>(k, [&](Eigen::Index j, double* w) {  // w = Gᵀ b_j
+    for (int i = 0; i < Dim; ++i) {
+      w[i] = G(0, i) * B(0, j);
+      for (int m = 1; m < Dim; ++m) w[i] += G(m, i) * B(m, j);
+    }
+  }, P);
+  Eigen::Matrix<double, Dim, 1> a = P.diagonal();  // ‖W_i‖²
+  const auto orthogonal = [](double c, double a_i, double a_j) {  // |c| <= τ √(a_i a_j)
+    return !(c * c > kOrthogonal * kOrthogonal * a_i * a_j);
+  };
+  bool certified = true;
+  for (int i = 0; i + 1 < Dim; ++i)
+    for (int j = i + 1; j < Dim; ++j) certified = certified && orthogonal(P(i, j), a(i), a(j));
+  if (!certified) {
+    Rows<Dim> W(Dim, k);
+    W.noalias() = G.transpose() * B;
+    for (int sweep = 0; sweep < 30; ++sweep) {
+      bool rotated = false;
+      for (int i = 0; i + 1 < Dim; ++i)
+        for (int j = i + 1; j < Dim; ++j) {
+          const double c = W.row(i).dot(W.row(j));
+          if (orthogonal(c, a(i), a(j))) continue;
+          rotated = true;
+          // tan θ = t, the smaller root of t² + 2ζt − 1 = 0: rows i, j orthogonal after the rotation
+          const double zeta = (a(j) - a(i)) / (2 * c);
+          const double t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
+          const double cs = 1 / std::sqrt(1 + t * t), sn = cs * t;
+          for (Eigen::Index m = 0; m < k; ++m) {
+            const double x = W(i, m), y = W(j, m);
+            W(i, m) = cs * x - sn * y;
+            W(j, m) = sn * x + cs * y;
+          }
+          for (int m = 0; m < Dim; ++m) {
+            const double x = G(m, i), y = G(m, j);
+            G(m, i) = cs * x - sn * y;
+            G(m, j) = sn * x + cs * y;
+          }
+          a(i) = W.row(i).squaredNorm();
+          a(j) = W.row(j).squaredNorm();
+        }
+      if (!rotated) break;
+    }
+  }
+  axes.resize(Dim, Dim);
   radii.resize(Dim);
   for (int i = 0; i < Dim; ++i) {  // decreasing radii: pick the largest left, Dim <= 3 times
-    Eigen::Index largest = 0;
-    sigma.maxCoeff(&largest);
-    radii(i) = sigma(largest);
-    axes.col(i) = G.col(largest);
-    sigma(largest) = -1;
+    Eigen::Index index = 0;
+    a.maxCoeff(&index);
+    radii(i) = power * std::sqrt(a(index));
+    axes.col(i).template head<Dim>() = G.col(index);  // fixed size: no call to memcpy
+    a(index) = -1;
   }
-  return axes;
+}
+
+/// B = A diag(s) / power (power a power of two: exact).
+void scaled_columns(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
+                    ColumnScale scale, double power, Eigen::MatrixXd& B) {
+  for (Eigen::Index j = 0; j < A.cols(); ++j) B.col(j) = (column_factor(s, scale, j) / power) * A.col(j);
+}
+
+/// max |A diag(s)|, in one pass.
+double largest_scaled_entry(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
+                            ColumnScale scale) {
+  double largest = 0;
+  for (Eigen::Index j = 0; j < A.cols(); ++j)
+    largest = std::max(largest, std::abs(column_factor(s, scale, j)) * A.col(j).cwiseAbs().maxCoeff());
+  return largest;
 }
 
 }  // namespace
 
-Eigen::MatrixXd image_of_unit_ball_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::VectorXd& radii) {
-  // Far from 1, A Aᵀ and the rotations' squared norms under- or overflow: work on A / 2^k (exact)
-  // and scale the radii back.
-  if (const double scale = unit_power_of_two(A.size() > 0 ? A.cwiseAbs().maxCoeff() : 0.0); scale != 1) {
-    Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(A / scale, radii);
-    radii *= scale;
-    return axes;
+void image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
+                        ColumnScale scale, Eigen::MatrixXd& axes, Eigen::VectorXd& radii) {
+  const Eigen::Index dim = A.rows(), k = A.cols();
+  if (k <= kMaxFixedColumns && dim == 3) return jacobi_axes_radii<3>(A, s, scale, axes, radii);
+  if (k <= kMaxFixedColumns && dim == 2) return jacobi_axes_radii<2>(A, s, scale, axes, radii);
+  // Far from 1, B Bᵀ and the squared norms under- or overflow: work on B / 2^k (exact) and scale
+  // the radii back.
+  const double power = unit_power_of_two(A.size() > 0 ? largest_scaled_entry(A, s, scale) : 0.0);
+  if (dim == 1) {  // a segment: U = [1], σ = ‖B‖
+    double sum = 0;
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const double b = (column_factor(s, scale, j) / power) * A(0, j);
+      sum += b * b;
+    }
+    axes.setOnes(1, 1);
+    radii.setConstant(1, std::sqrt(sum) * power);
+    return;
   }
-  if (A.rows() == 1) {  // a segment: U = [1], σ = ‖A‖
-    radii = Eigen::VectorXd::Constant(1, A.norm());
-    return Eigen::MatrixXd::Ones(1, 1);
-  }
-  if (A.cols() <= kMaxFixedColumns) {
-    if (A.rows() == 2) return jacobi_axes_radii<2>(A, radii);
-    if (A.rows() == 3) return jacobi_axes_radii<3>(A, radii);
-  }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU);
-  radii = Eigen::VectorXd::Zero(A.rows());
-  radii.head(svd.singularValues().size()) = svd.singularValues();
-  return svd.matrixU();
+  Eigen::MatrixXd B(dim, k);
+  scaled_columns(A, s, scale, power, B);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU);
+  radii.setZero(dim);
+  radii.head(svd.singularValues().size()) = power * svd.singularValues();
+  axes = svd.matrixU();
 }
 
-Ellipsoid centred_ellipsoid(const std::string& where, Eigen::MatrixXd axes, Eigen::VectorXd radii) {
-  if (!radii.allFinite())
+void centre_at_origin(const std::string& where, Ellipsoid& out) {
+  Eigen::VectorXd& radii = EllipsoidAccess::radii(out);
+  EllipsoidAccess::center(out).setZero(radii.size());
+  if (!radii.allFinite()) {
+    radii.setZero();  // out stays a valid Ellipsoid (the point {0}) under the exception
     throw SolverError(where + ": the ellipsoid's radii overflowed (the inputs' scale is too large)");
-  const Eigen::Index dim = axes.rows();
-  return EllipsoidAccess::make(Eigen::VectorXd::Zero(dim), std::move(axes), std::move(radii));
+  }
 }
 
 }  // namespace capkit::detail

@@ -40,6 +40,15 @@ Eigen::MatrixXd inverse_square_root_factor(const std::string& where, const std::
   return svd.matrixU() * s.cwiseInverse().asDiagonal();
 }
 
+/// The ellipsoid {A diag(s) u | ‖u‖ <= 1} centred at 0 (s empty: {A u}).
+Ellipsoid centred_image_of_unit_ball(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                     const Eigen::Ref<const Eigen::VectorXd>& s) {
+  Ellipsoid E = EllipsoidAccess::make(Eigen::VectorXd(), Eigen::MatrixXd(), Eigen::VectorXd());
+  image_of_unit_ball(A, s, ColumnScale::times, EllipsoidAccess::axes(E), EllipsoidAccess::radii(E));
+  centre_at_origin(where, E);
+  return E;
+}
+
 CapacityPolytope<HpsmReport> muscle_zonotope(const Eigen::Ref<const Eigen::MatrixXd>& B,
                                      const Eigen::Ref<const Eigen::MatrixXd>& N,
                                      const Eigen::Ref<const Eigen::VectorXd>& F_min,
@@ -94,9 +103,7 @@ Ellipsoid velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
                        std::to_string(N.rows()) +
                        " (its rows), so some joint velocity stretches no muscle");
   }
-  Eigen::VectorXd radii;
-  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * factor, radii);
-  return centred_ellipsoid(where, std::move(axes), std::move(radii));
+  return centred_image_of_unit_ball(where, J * factor, Eigen::VectorXd());
 }
 
 Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
@@ -108,9 +115,7 @@ Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   check_moment_arms(where, N, J.cols(), "(rows: the columns of J)");
   check_positive(where, "F_max", F_max, N.cols(), false);
   const Eigen::MatrixXd B = J * solve_inertia(where, M, N);
-  Eigen::VectorXd radii;
-  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(B * F_max.asDiagonal(), radii);
-  return centred_ellipsoid(where, std::move(axes), std::move(radii));
+  return centred_image_of_unit_ball(where, B, F_max);
 }
 
 Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
@@ -123,12 +128,15 @@ Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   const Eigen::MatrixXd factor = inverse_square_root_factor(
       where, "some joint torque no muscle produces", N * F_max.asDiagonal());
   Eigen::VectorXd sigma;
-  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * factor, sigma);
+  Eigen::MatrixXd axes;
+  image_of_unit_ball(J * factor, Eigen::VectorXd(), ColumnScale::times, axes, sigma);
   if (numerical_rank(sigma, ellipsoid_rank_tolerance) < J.rows())
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
                        std::to_string(J.rows()) +
                        " (its rows), so a force in its left null space costs no joint torque");
-  return centred_ellipsoid(where, std::move(axes), sigma.cwiseInverse());
+  Ellipsoid E = EllipsoidAccess::make(Eigen::VectorXd(), std::move(axes), sigma.cwiseInverse());
+  centre_at_origin(where, E);
+  return E;
 }
 
 }  // namespace capkit::metrics::human

@@ -166,44 +166,66 @@ CapacityPolytope<Vepoli2Report> force_polytope_intersection(
   return r;
 }
 
+void velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& dq_max,
+                        Ellipsoid& out) {
+  static const std::string where = "velocity_ellipsoid";  // static: no allocation per call
+  check_jacobian_and_limits(where, J, "dq_max", dq_max, false);
+  image_of_unit_ball(J, dq_max, ColumnScale::times, EllipsoidAccess::axes(out), EllipsoidAccess::radii(out));
+  centre_at_origin(where, out);
+}
+
+void acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::MatrixXd>& M,
+                            const Eigen::Ref<const Eigen::VectorXd>& t_max, Ellipsoid& out) {
+  static const std::string where = "acceleration_ellipsoid";  // static: no allocation per call
+  check_jacobian_and_limits(where, J, "t_max", t_max, false);
+  const Eigen::MatrixXd B = jacobian_inverse_inertia(where, J, M);  // J M⁻¹
+  image_of_unit_ball(B, t_max, ColumnScale::times, EllipsoidAccess::axes(out), EllipsoidAccess::radii(out));
+  centre_at_origin(where, out);
+}
+
+void force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& t_max,
+                     Ellipsoid& out) {
+  static const std::string where = "force_ellipsoid";  // static: no allocation per call
+  check_jacobian_and_limits(where, J, "t_max", t_max, true);
+  Eigen::VectorXd& radii = EllipsoidAccess::radii(out);
+  image_of_unit_ball(J, t_max, ColumnScale::divided_by, EllipsoidAccess::axes(out), radii);  // radii = σ
+  if (numerical_rank(radii, ellipsoid_rank_tolerance) < J.rows())
+    throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
+                       std::to_string(J.rows()) +
+                       " (its rows), so a force in its left null space costs no joint torque");
+  radii = radii.cwiseInverse();  // 1/σ, in place
+  centre_at_origin(where, out);
+}
+
+namespace {
+
+/// An Ellipsoid for the in-place metrics to write into: its arrays of `dim` allocated, no more.
+Ellipsoid storage_for(Eigen::Index dim) {
+  return EllipsoidAccess::make(Eigen::VectorXd(dim), Eigen::MatrixXd(dim, dim), Eigen::VectorXd(dim));
+}
+
+}  // namespace
+
 Ellipsoid velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
                              const Eigen::Ref<const Eigen::VectorXd>& dq_max) {
-  static const std::string where = "velocity_ellipsoid";  // static: no allocation per call
-  check_jacobian(where, "J", J);
-  checks::size(where, "dq_max", dq_max, J.cols(), "(the columns of J)");
-  checks::limits(where, "dq_max", dq_max, false);
-  Eigen::VectorXd radii;
-  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * dq_max.asDiagonal(), radii);
-  return centred_ellipsoid(where, std::move(axes), std::move(radii));
+  Ellipsoid E = storage_for(J.rows());
+  velocity_ellipsoid(J, dq_max, E);
+  return E;
 }
 
 Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                  const Eigen::Ref<const Eigen::MatrixXd>& M,
                                  const Eigen::Ref<const Eigen::VectorXd>& t_max) {
-  static const std::string where = "acceleration_ellipsoid";  // static: no allocation per call
-  check_jacobian(where, "J", J);
-  checks::size(where, "t_max", t_max, J.cols(), "(the columns of J)");
-  checks::limits(where, "t_max", t_max, false);
-  Eigen::MatrixXd A = jacobian_inverse_inertia(where, J, M);
-  A.array().rowwise() *= t_max.transpose().array();  // J M⁻¹ diag(t_max), in place
-  Eigen::VectorXd radii;
-  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(A, radii);
-  return centred_ellipsoid(where, std::move(axes), std::move(radii));
+  Ellipsoid E = storage_for(J.rows());
+  acceleration_ellipsoid(J, M, t_max, E);
+  return E;
 }
 
 Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
                           const Eigen::Ref<const Eigen::VectorXd>& t_max) {
-  static const std::string where = "force_ellipsoid";  // static: no allocation per call
-  check_jacobian(where, "J", J);
-  checks::size(where, "t_max", t_max, J.cols(), "(the columns of J)");
-  checks::limits(where, "t_max", t_max, true);
-  Eigen::VectorXd sigma;
-  Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(J * t_max.cwiseInverse().asDiagonal(), sigma);
-  if (numerical_rank(sigma, ellipsoid_rank_tolerance) < J.rows())
-    throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
-                       std::to_string(J.rows()) +
-                       " (its rows), so a force in its left null space costs no joint torque");
-  return centred_ellipsoid(where, std::move(axes), sigma.cwiseInverse());
+  Ellipsoid E = storage_for(J.rows());
+  force_ellipsoid(J, t_max, E);
+  return E;
 }
 
 }  // namespace capkit::metrics::robot

@@ -8,9 +8,12 @@
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
+#include <vector>
 #include "error_message.hpp"
 #include "random_matrix.hpp"
 
@@ -159,6 +162,74 @@ TEST(Ellipsoid, FixedSizePathEqualsTheGeneralSvd) {
             EXPECT_THROW((void)metrics::robot::force_ellipsoid(J, Eigen::VectorXd::Ones(k)), UnboundedSet);
           }
         }
+}
+
+// The fixed path's accuracy where computeDirect alone is weak. A = Q diag(σ) H / 2 with Q =
+// [[1,2,2],[2,1,-2],[2,-2,1]] (Q Qᵀ = 9 I) and H / 2 a 3 × 4 block of a Hadamard matrix (orthonormal
+// rows of ±1/2): with σ of few significant bits every entry of A is exact, so its singular values
+// are exactly 3σ — the oracle. σ nearly repeated (computeDirect's eigenvectors are then orthogonal
+// only to ~1e-9), repeated, and spread over 1e12: every radius within 1e-14 of the largest of 3σ,
+// the axes orthonormal to 1e-14 (RᵀR = I), the shape matrix R diag(r²) Rᵀ equal to A Aᵀ to 1e-14
+// of its norm, and the support h(u) = ‖Aᵀ u‖ (the definition, sqrt(uᵀ A Aᵀ u)) in random directions
+// u to 1e-14; the 2-D block (Q2 = [[1,2],[2,-1]]) likewise. The second half: random A = U diag(σ) Vᵀ
+// of condition 1e3 … 1e12 or with σ repeated to 1e-6 … 1e-12, against the iterative solver
+// (JacobiSVD) to 1e-13, the axes orthonormal to 1e-14 (without the repair of computeDirect's
+// eigenvectors: ~1e-9 at nearly repeated σ).
+TEST(Ellipsoid, FixedSizePathIsAccurateAtRepeatedAndSpreadRadii) {
+  const Eigen::Matrix3d Q = (Eigen::Matrix3d() << 1, 2, 2, 2, 1, -2, 2, -2, 1).finished();
+  const Eigen::Matrix<double, 3, 4> H =
+      0.5 * (Eigen::Matrix<double, 3, 4>() << 1, 1, 1, 1, 1, -1, 1, -1, 1, 1, -1, -1).finished();
+  const double t = std::ldexp(1.0, -30), tiny = std::ldexp(1.0, -40);
+  std::mt19937 rng(31);
+  std::normal_distribution<double> g;
+  const auto check = [&](const Eigen::MatrixXd& A, const Eigen::VectorXd& expected) {
+    const Ellipsoid E = metrics::robot::velocity_ellipsoid(A, Eigen::VectorXd::Ones(A.cols()));
+    const Eigen::Index n = A.rows();
+    const double largest = expected.maxCoeff();
+    Eigen::VectorXd sorted = expected;
+    std::sort(sorted.data(), sorted.data() + n, std::greater<>());
+    EXPECT_LE((E.radii() - sorted).cwiseAbs().maxCoeff(), 1e-14 * largest)
+        << E.radii().transpose() << " vs " << sorted.transpose();
+    EXPECT_LE((E.axes().transpose() * E.axes() - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff(), 1e-14);
+    const Eigen::MatrixXd S = A * A.transpose();
+    EXPECT_LE((E.shape_matrix() - S).cwiseAbs().maxCoeff(), 1e-14 * S.cwiseAbs().maxCoeff());
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::VectorXd u(n);
+      for (Eigen::Index i = 0; i < n; ++i) u(i) = g(rng);
+      u.normalize();
+      EXPECT_NEAR(support(E, u), (A.transpose() * u).norm(), 1e-14 * largest);
+    }
+  };
+  for (const Eigen::Vector3d& sigma : {Eigen::Vector3d(1, 1 + t, 2), Eigen::Vector3d(1, 1 + t, 1 + 2 * t),
+                                      Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(2, 1, 1), Eigen::Vector3d(1, 1, 0.5),
+                                      Eigen::Vector3d(1, t, tiny), Eigen::Vector3d(1, 1, tiny)}) {
+    SCOPED_TRACE(::testing::Message() << "sigma " << sigma.transpose());
+    check(Q * sigma.asDiagonal() * H, 3 * sigma);
+    const Eigen::Matrix2d Q2 = (Eigen::Matrix2d() << 1, 2, 2, -1).finished();  // Q2 Q2ᵀ = 5 I
+    const Eigen::Vector2d s2 = sigma.head<2>();
+    check(Q2 * s2.asDiagonal() * H.topRows<2>(), std::sqrt(5.0) * s2);
+  }
+  std::vector<Eigen::VectorXd> spreads;  // condition 1e3 … 1e12, and nearly repeated σ
+  for (const double condition : {1e3, 1e6, 1e9, 1e12})
+    for (const Eigen::Index dim : {2, 3})
+      spreads.push_back(Eigen::VectorXd::LinSpaced(dim, 0, 1).unaryExpr([&](double x) { return std::pow(condition, -x); }));
+  for (const double gap : {1e-6, 1e-9, 1e-12}) {
+    spreads.push_back(Eigen::Vector3d(1, 1 - gap, 0.3));
+    spreads.push_back(Eigen::Vector3d(1, 1 - gap, 1 - 2 * gap));
+    spreads.push_back(Eigen::Vector2d(1, 1 - gap));
+  }
+  for (const Eigen::VectorXd& sigma : spreads)
+    for (int trial = 0; trial < 5; ++trial) {
+      const Eigen::Index dim = sigma.size();
+      SCOPED_TRACE(::testing::Message() << dim << " x 7, sigma " << sigma.transpose());
+      const Eigen::MatrixXd A = random_rotation(dim, rng) * sigma.asDiagonal() *
+                                random_rotation(7, rng).topRows(dim);
+      const Eigen::VectorXd oracle = Eigen::JacobiSVD<Eigen::MatrixXd>(A).singularValues();
+      const Ellipsoid E = metrics::robot::velocity_ellipsoid(A, Eigen::VectorXd::Ones(7));
+      EXPECT_LE((E.radii() - oracle).cwiseAbs().maxCoeff(), 1e-13 * oracle(0))
+          << E.radii().transpose() << " vs " << oracle.transpose();
+      EXPECT_LE((E.axes().transpose() * E.axes() - Eigen::MatrixXd::Identity(dim, dim)).cwiseAbs().maxCoeff(), 1e-14);
+    }
 }
 
 TEST(Ellipsoid, ErrorsNameTheArgument) {

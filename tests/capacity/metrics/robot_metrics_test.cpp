@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <limits>
 
 #include <Eigen/Dense>
 #include <random>
@@ -216,6 +217,80 @@ TEST(RobotMetrics, EllipsoidBoundariesSatisfyTheirDefinitions) {
   EXPECT_EQ(message_of<UnboundedSet>([&] { (void)force_ellipsoid(Jr, limit); }),
             "force_ellipsoid: the force ellipsoid is unbounded: argument 'J' has rank < 3 (its rows), "
             "so a force in its left null space costs no joint torque");
+}
+
+// The in-place overloads write the value functions' ellipsoids bit for bit into any Ellipsoid: one
+// of another dimension is resized, one of the right dimension keeps its arrays (the same storage,
+// frame after frame); refused inputs leave it unchanged, a singular J's force ellipsoid throws and
+// leaves a valid ellipsoid.
+TEST(RobotMetrics, InPlaceEllipsoidsEqualTheValueFunctionsAndKeepTheirStorage) {
+  std::mt19937 rng(21);
+  const Eigen::VectorXd limit = Eigen::VectorXd::LinSpaced(7, 0.5, 3);
+  const Eigen::MatrixXd M = random_inertia(rng, 7);
+  const auto same = [](const Ellipsoid& a, const Ellipsoid& b) {
+    return a.center() == b.center() && a.axes() == b.axes() && a.radii() == b.radii();
+  };
+  Ellipsoid v(Eigen::VectorXd::Zero(2), Eigen::MatrixXd::Identity(2, 2), Eigen::VectorXd::Ones(2));
+  Ellipsoid a = v, f = v;
+  const double *center = nullptr, *axes = nullptr, *radii = nullptr;
+  for (int frame = 0; frame < 4; ++frame) {
+    SCOPED_TRACE(::testing::Message() << "frame " << frame);
+    const Eigen::MatrixXd J = random_matrix(rng, 3, 7);
+    velocity_ellipsoid(J, limit, v);
+    acceleration_ellipsoid(J, M, limit, a);
+    force_ellipsoid(J, limit, f);
+    EXPECT_TRUE(same(v, velocity_ellipsoid(J, limit)));
+    EXPECT_TRUE(same(a, acceleration_ellipsoid(J, M, limit)));
+    EXPECT_TRUE(same(f, force_ellipsoid(J, limit)));
+    if (frame > 0) {
+      EXPECT_EQ(v.center().data(), center);
+      EXPECT_EQ(v.axes().data(), axes);
+      EXPECT_EQ(v.radii().data(), radii);
+    }
+    center = v.center().data();
+    axes = v.axes().data();
+    radii = v.radii().data();
+  }
+  const Ellipsoid before = v;
+  EXPECT_EQ(message_of([&] { velocity_ellipsoid(random_matrix(rng, 3, 7), -limit, v); }),
+            "velocity_ellipsoid: argument 'dq_max' is -0.5 at index 0, expected limits >= 0");
+  EXPECT_TRUE(same(v, before));
+  Eigen::MatrixXd Jr = random_matrix(rng, 3, 7);
+  Jr.row(2) = Jr.row(0);
+  EXPECT_THROW(force_ellipsoid(Jr, limit, f), UnboundedSet);
+  EXPECT_NO_THROW(Ellipsoid(f.center(), f.axes(), f.radii()));  // still a valid ellipsoid
+}
+
+// The one-pass checks of the ellipsoids give the messages of the checks they stand for, whichever
+// argument fails first: J's shape, J's entries, the limits' size, entries and sign.
+TEST(RobotMetrics, EllipsoidChecksNameTheFirstBadArgument) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  Eigen::MatrixXd J = Eigen::MatrixXd::Identity(3, 4);
+  const Eigen::VectorXd ok = Eigen::VectorXd::Ones(4);
+  EXPECT_EQ(message_of([&] { (void)velocity_ellipsoid(Eigen::MatrixXd(0, 4), ok); }),
+            "velocity_ellipsoid: argument 'J' is 0x4, expected at least one row and one column");
+  J(1, 2) = inf;
+  EXPECT_EQ(message_of([&] { (void)force_ellipsoid(J, Eigen::VectorXd::Ones(3)); }),
+            "force_ellipsoid: argument 'J' has a non-finite entry inf at (1, 2), expected finite numbers");
+  J(1, 2) = 0;
+  EXPECT_EQ(message_of([&] { (void)force_ellipsoid(J, Eigen::VectorXd::Ones(3)); }),
+            "force_ellipsoid: argument 't_max' has size 3, expected 4 (the columns of J)");
+  Eigen::VectorXd bad = ok;
+  bad(3) = nan;
+  EXPECT_EQ(message_of([&] { (void)velocity_ellipsoid(J, bad); }),
+            "velocity_ellipsoid: argument 'dq_max' has a non-finite entry nan at (3, 0), expected finite numbers");
+  bad(3) = 0;
+  EXPECT_NO_THROW((void)velocity_ellipsoid(J, bad));
+  EXPECT_EQ(message_of([&] { (void)acceleration_ellipsoid(J, Eigen::MatrixXd::Identity(4, 4), -bad); }),
+            "acceleration_ellipsoid: argument 't_max' is -1 at index 0, expected limits >= 0");
+  EXPECT_EQ(message_of([&] { (void)force_ellipsoid(J, bad); }),
+            "force_ellipsoid: argument 't_max' is 0 at index 3, expected limits > 0");
+  const Eigen::MatrixXd wide = Eigen::MatrixXd::Identity(3, 6);  // a block: J with an outer stride
+  EXPECT_NO_THROW((void)velocity_ellipsoid(wide.leftCols(4), ok));
+  Eigen::MatrixXd wide_nan = wide;
+  wide_nan(1, 3) = nan;
+  EXPECT_EQ(message_of([&] { (void)velocity_ellipsoid(wide_nan.topRows(2).leftCols(4), ok); }),
+            "velocity_ellipsoid: argument 'J' has a non-finite entry nan at (1, 3), expected finite numbers");
 }
 
 // Arms up to 8 joints take the fixed-capacity substitution, larger ones Eigen's general solve: both

@@ -10,7 +10,9 @@
 /// the affine subspace c + span{R_i | r_i > 0}; all radii zero gives the point {c}.
 /// This is pycapacity's (radii, rotation) convention. Units are those of the space (SI).
 ///
-/// Value type: immutable, copyable, invariants checked on construction.
+/// Value type: copyable, invariants checked on construction, no mutators; its value changes only as
+/// a whole (assignment, or a metric's overload that writes a new ellipsoid into its storage, e.g.
+/// metrics::robot::velocity_ellipsoid(J, dq_max, out)).
 
 #include <Eigen/Core>
 
@@ -47,6 +49,7 @@ class Ellipsoid {
 
  private:
   friend struct EllipsoidAccess;  // the metrics in capacity/src, whose parts are valid by construction
+                                  // (ellipsoid_building.hpp)
   struct Unchecked {};
   Ellipsoid(Unchecked, Eigen::VectorXd center, Eigen::MatrixXd axes, Eigen::VectorXd radii)
       : center_(std::move(center)), axes_(std::move(axes)), radii_(std::move(radii)) {}

@@ -102,4 +102,18 @@ namespace capkit::metrics::robot {
 [[nodiscard]] Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                         const Eigen::Ref<const Eigen::VectorXd>& t_max);
 
+/// The same ellipsoids written into `out` (any Ellipsoid, e.g. the previous frame's), for loops
+/// that follow a motion: `out` keeps its storage when its dimension is J's rows — no allocation
+/// (but the acceleration ellipsoid's J M⁻¹, one matrix). Equal to the functions
+/// above, bit for bit.
+/// @throws as the functions above. `out` is unchanged when the inputs are refused
+///         (InvalidArgument); after an UnboundedSet or SolverError it holds a valid ellipsoid
+///         of no meaning.
+void velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& dq_max,
+                        Ellipsoid& out);
+void acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::MatrixXd>& M,
+                            const Eigen::Ref<const Eigen::VectorXd>& t_max, Ellipsoid& out);
+void force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& t_max,
+                     Ellipsoid& out);
+
 }  // namespace capkit::metrics::robot
