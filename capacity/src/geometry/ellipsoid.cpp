@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 
 namespace capkit {
@@ -192,53 +193,40 @@ double column_factor(const Eigen::Ref<const Eigen::VectorXd>& s, ColumnScale sca
   return s.size() == 0 ? 1.0 : scale == ColumnScale::times ? s(j) : 1 / s(j);
 }
 
-/// X = Σ_j x_j x_jᵀ over j < k, with column(j, x) writing x_j (Dim entries) into x.
-template <int Dim, class Column>
-void accumulate_outer_products(Eigen::Index k, Column column, Eigen::Matrix<double, Dim, Dim>& X) {
-  double sum[Dim][Dim] = {};
-  double x[Dim];
-  for (Eigen::Index j = 0; j < k; ++j) {
-    column(j, x);
-    for (int r = 0; r < Dim; ++r)
-      for (int c = r; c < Dim; ++c) sum[r][c] += x[r] * x[c];
-  }
-  for (int r = 0; r < Dim; ++r)
-    for (int c = r; c < Dim; ++c) X(r, c) = X(c, r) = sum[r][c];
-}
-
 /// One-sided Jacobi on the rows of B = A diag(s) (Dim × k): plane rotations G from the left make
 /// the rows of W = Gᵀ B orthogonal; then B = G W = G diag(σ) V with σ the row norms of W. G starts
 /// as the closed-form eigenvectors of B Bᵀ (computeDirect), made orthonormal to τ where they are
-/// not (computeDirect's vectors of nearly repeated eigenvalues are orthogonal only to ~1e-9). W's
-/// rows are then usually orthogonal to τ at once: the test of W Wᵀ, accumulated column by column
-/// without storing W, is the certificate, and nothing is rotated. Otherwise (a nearly singular B,
-/// whose small σ the eigenvalues of B Bᵀ give only to ~1e-8 σ_max; a B Bᵀ that overflowed) W is
-/// formed and sweeps of rotations bring its rows there. Column by column in fixed-size vectors:
-/// no heap, no loop of dynamic length but the one over the k columns.
-template <int Dim>
-void jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
+/// not (computeDirect's vectors are orthogonal only to ~1e-12 … 1e-9 at nearly repeated or widely
+/// spread eigenvalues). W's rows are then usually orthogonal to τ at once: the test of W Wᵀ is the
+/// certificate, and nothing is rotated. Otherwise (a nearly singular B, whose small σ the
+/// eigenvalues of B Bᵀ give only to ~1e-8 σ_max; a B Bᵀ that overflowed) sweeps of rotations bring
+/// W's rows there. B and W are row-major, in storage of Cols columns (k <= Cols = 8: fixed size,
+/// the columns past k zero, which changes neither B Bᵀ nor W Wᵀ, and every product unrolled and
+/// vectorised) or of k columns (Cols = Dynamic, k <= kMaxFixedColumns); never on the heap.
+template <int Dim, int Cols>
+bool jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
                        ColumnScale scale, Eigen::MatrixXd& axes, Eigen::VectorXd& radii) {
   using Square = Eigen::Matrix<double, Dim, Dim>;
+  using Block = std::conditional_t<Cols == Eigen::Dynamic, Rows<Dim>, Eigen::Matrix<double, Dim, Cols, Eigen::RowMajor>>;
   const Eigen::Index k = A.cols();
-  Eigen::Matrix<double, Dim, Eigen::Dynamic, Eigen::ColMajor, Dim, kMaxFixedColumns> B(Dim, k);
+  Block B(Dim, Cols == Eigen::Dynamic ? k : Cols);
+  if constexpr (Cols != Eigen::Dynamic) B.setZero();  // the padding columns zero
   double largest = 0;
+  bool finite = true;  // |x| <= max is false for NaN and ±Inf
   for (Eigen::Index j = 0; j < k; ++j) {
     const double f = column_factor(s, scale, j);
     for (int i = 0; i < Dim; ++i) {
-      B(i, j) = f * A(i, j);
-      largest = std::max(largest, std::abs(B(i, j)));
+      const double x = std::abs(B(i, j) = f * A(i, j));
+      finite = finite && x <= std::numeric_limits<double>::max();
+      largest = std::max(largest, x);
     }
   }
   // Far from 1, B Bᵀ and the rotations' squared norms under- or overflow: work on B / 2^k (exact)
   // and scale the radii back.
-  const double power = unit_power_of_two(largest);
+  const double power = finite ? unit_power_of_two(largest) : 1.0;
   if (power != 1) B /= power;
-  // The sums below run over the k columns with Dim × Dim scalar accumulators (the compiler unrolls
-  // the fixed loops): at k ~ 7, Eigen's per-column 3-vector products cost twice as much.
-  Square S, P;  // B Bᵀ, then W Wᵀ (upper triangles, mirrored)
-  accumulate_outer_products<Dim>(k, [&](Eigen::Index j, double* b) {
-    for (int i = 0; i < Dim; ++i) b[i] = B(i, j);
-  }, S);
+  Square S;
+  S.noalias() = B.lazyProduct(B.transpose());
   Eigen::SelfAdjointEigenSolver<Square> eigen;
   eigen.computeDirect(S);
   Square G = eigen.eigenvectors();
@@ -247,12 +235,10 @@ void jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::
   } else if ((G.transpose() * G - Square::Identity()).cwiseAbs().maxCoeff() > kOrthogonal) {
     orthonormalise(G);
   }
-  accumulate_outer_products<Dim>(k, [&](Eigen::Index j, double* w) {  // w = Gᵀ b_j
-    for (int i = 0; i < Dim; ++i) {
-      w[i] = G(0, i) * B(0, j);
-      for (int m = 1; m < Dim; ++m) w[i] += G(m, i) * B(m, j);
-    }
-  }, P);
+  Block W(Dim, B.cols());
+  W.noalias() = G.transpose().lazyProduct(B);
+  Square P;  // W Wᵀ
+  P.noalias() = W.lazyProduct(W.transpose());
   Eigen::Matrix<double, Dim, 1> a = P.diagonal();  // ‖W_i‖²
   const auto orthogonal = [](double c, double a_i, double a_j) {  // |c| <= τ √(a_i a_j)
     return !(c * c > kOrthogonal * kOrthogonal * a_i * a_j);
@@ -261,8 +247,6 @@ void jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::
   for (int i = 0; i + 1 < Dim; ++i)
     for (int j = i + 1; j < Dim; ++j) certified = certified && orthogonal(P(i, j), a(i), a(j));
   if (!certified) {
-    Rows<Dim> W(Dim, k);
-    W.noalias() = G.transpose() * B;
     for (int sweep = 0; sweep < 30; ++sweep) {
       bool rotated = false;
       for (int i = 0; i + 1 < Dim; ++i)
@@ -274,7 +258,7 @@ void jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::
           const double zeta = (a(j) - a(i)) / (2 * c);
           const double t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
           const double cs = 1 / std::sqrt(1 + t * t), sn = cs * t;
-          for (Eigen::Index m = 0; m < k; ++m) {
+          for (Eigen::Index m = 0; m < W.cols(); ++m) {
             const double x = W(i, m), y = W(j, m);
             W(i, m) = cs * x - sn * y;
             W(j, m) = sn * x + cs * y;
@@ -299,6 +283,7 @@ void jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::
     axes.col(i).template head<Dim>() = G.col(index);  // fixed size: no call to memcpy
     a(index) = -1;
   }
+  return finite;
 }
 
 /// B = A diag(s) / power (power a power of two: exact).
@@ -307,25 +292,32 @@ void scaled_columns(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref
   for (Eigen::Index j = 0; j < A.cols(); ++j) B.col(j) = (column_factor(s, scale, j) / power) * A.col(j);
 }
 
-/// max |A diag(s)|, in one pass.
+/// max |A diag(s)|, in one pass; NaN when an entry is NaN.
 double largest_scaled_entry(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
                             ColumnScale scale) {
   double largest = 0;
-  for (Eigen::Index j = 0; j < A.cols(); ++j)
-    largest = std::max(largest, std::abs(column_factor(s, scale, j)) * A.col(j).cwiseAbs().maxCoeff());
+  for (Eigen::Index j = 0; j < A.cols(); ++j) {
+    const double x = std::abs(column_factor(s, scale, j)) * A.col(j).cwiseAbs().maxCoeff<Eigen::PropagateNaN>();
+    if (std::isnan(x)) return x;
+    largest = std::max(largest, x);
+  }
   return largest;
 }
 
 }  // namespace
 
-void image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
+bool image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
                         ColumnScale scale, Eigen::MatrixXd& axes, Eigen::VectorXd& radii) {
   const Eigen::Index dim = A.rows(), k = A.cols();
-  if (k <= kMaxFixedColumns && dim == 3) return jacobi_axes_radii<3>(A, s, scale, axes, radii);
-  if (k <= kMaxFixedColumns && dim == 2) return jacobi_axes_radii<2>(A, s, scale, axes, radii);
+  if (k <= 8 && dim == 3) return jacobi_axes_radii<3, 8>(A, s, scale, axes, radii);  // an arm's J
+  if (k <= 8 && dim == 2) return jacobi_axes_radii<2, 8>(A, s, scale, axes, radii);
+  if (k <= kMaxFixedColumns && dim == 3) return jacobi_axes_radii<3, Eigen::Dynamic>(A, s, scale, axes, radii);
+  if (k <= kMaxFixedColumns && dim == 2) return jacobi_axes_radii<2, Eigen::Dynamic>(A, s, scale, axes, radii);
   // Far from 1, B Bᵀ and the squared norms under- or overflow: work on B / 2^k (exact) and scale
   // the radii back.
-  const double power = unit_power_of_two(A.size() > 0 ? largest_scaled_entry(A, s, scale) : 0.0);
+  const double largest = A.size() > 0 ? largest_scaled_entry(A, s, scale) : 0.0;
+  const bool finite = largest <= std::numeric_limits<double>::max();
+  const double power = unit_power_of_two(largest);
   if (dim == 1) {  // a segment: U = [1], σ = ‖B‖
     double sum = 0;
     for (Eigen::Index j = 0; j < k; ++j) {
@@ -334,14 +326,20 @@ void image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen:
     }
     axes.setOnes(1, 1);
     radii.setConstant(1, std::sqrt(sum) * power);
-    return;
+    return finite;
   }
   Eigen::MatrixXd B(dim, k);
   scaled_columns(A, s, scale, power, B);
+  if (!finite) {  // JacobiSVD does not take non-finite entries: radii NaN, the caller reports
+    axes.setIdentity(dim, dim);
+    radii.setConstant(dim, std::numeric_limits<double>::quiet_NaN());
+    return false;
+  }
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU);
   radii.setZero(dim);
   radii.head(svd.singularValues().size()) = power * svd.singularValues();
   axes = svd.matrixU();
+  return true;
 }
 
 void centre_at_origin(const std::string& where, Ellipsoid& out) {

@@ -41,7 +41,9 @@ enum class ColumnScale { times, divided_by };
 /// alone give ~1e-8, too large to tell a singular force ellipsoid. The rotations are a repair:
 /// where computeDirect's eigenvectors already make the rows orthogonal (a B far from singular and
 /// without nearly repeated σ) none is made. Otherwise: Eigen's JacobiSVD of B.
-void image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
+/// @returns whether every entry of B is finite (when not, the radii are not finite either, or NaN:
+///          the caller tells a non-finite A from an overflow).
+bool image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
                         ColumnScale scale, Eigen::MatrixXd& axes, Eigen::VectorXd& radii);
 
 /// Completes `out`, whose axes (orthonormal by construction) and radii (>= 0, derived from

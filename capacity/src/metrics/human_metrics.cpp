@@ -44,7 +44,8 @@ Eigen::MatrixXd inverse_square_root_factor(const std::string& where, const std::
 Ellipsoid centred_image_of_unit_ball(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& A,
                                      const Eigen::Ref<const Eigen::VectorXd>& s) {
   Ellipsoid E = EllipsoidAccess::make(Eigen::VectorXd(), Eigen::MatrixXd(), Eigen::VectorXd());
-  image_of_unit_ball(A, s, ColumnScale::times, EllipsoidAccess::axes(E), EllipsoidAccess::radii(E));
+  // A's entries are checked: non-finite B would be an overflow, which centre_at_origin reports
+  static_cast<void>(image_of_unit_ball(A, s, ColumnScale::times, EllipsoidAccess::axes(E), EllipsoidAccess::radii(E)));
   centre_at_origin(where, E);
   return E;
 }
@@ -129,7 +130,7 @@ Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
       where, "some joint torque no muscle produces", N * F_max.asDiagonal());
   Eigen::VectorXd sigma;
   Eigen::MatrixXd axes;
-  image_of_unit_ball(J * factor, Eigen::VectorXd(), ColumnScale::times, axes, sigma);
+  static_cast<void>(image_of_unit_ball(J * factor, Eigen::VectorXd(), ColumnScale::times, axes, sigma));
   if (numerical_rank(sigma, ellipsoid_rank_tolerance) < J.rows())
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
                        std::to_string(J.rows()) +

@@ -19,24 +19,14 @@ void check_jacobian(const std::string& where, const std::string& name,
   checks::finite(where, name, J);
 }
 
-void check_jacobian_and_limits(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& J,
-                               const std::string& v_name, const Eigen::Ref<const Eigen::VectorXd>& v, bool strict) {
-  // One pass over each, and-ing comparisons (which, unlike sums, the compiler may reorder and
-  // vectorise): |x| <= max is false for NaN and ±Inf.
+void check_jacobian_shape_and_limits(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                     const std::string& v_name, const Eigen::Ref<const Eigen::VectorXd>& v,
+                                     bool strict) {
+  // |x| <= max is false for NaN and ±Inf; x >= the least subnormal is x > 0.
   constexpr double largest = std::numeric_limits<double>::max();
+  const double least = strict ? std::numeric_limits<double>::denorm_min() : 0.0;
   bool pass = J.rows() >= 1 && J.cols() >= 1 && v.size() == J.cols();
-  if (pass) {
-    const double* x = v.data();
-    for (Eigen::Index j = 0; j < v.size(); ++j) pass &= x[j] <= largest && (strict ? x[j] > 0 : x[j] >= 0);
-    const Eigen::Index rows = J.rows(), stride = J.outerStride();
-    if (stride == rows) {  // contiguous columns: one loop over the entries
-      const double* y = J.data();
-      for (Eigen::Index p = 0; p < J.size(); ++p) pass &= std::abs(y[p]) <= largest;
-    } else {
-      for (Eigen::Index j = 0; j < J.cols(); ++j)
-        for (Eigen::Index i = 0; i < rows; ++i) pass &= std::abs(J.data()[j * stride + i]) <= largest;
-    }
-  }
+  for (Eigen::Index j = 0; pass && j < v.size(); ++j) pass = v(j) >= least && v(j) <= largest;
   if (pass) return;
   check_jacobian(where, "J", J);  // the check that fails throws its message
   checks::size(where, v_name, v, J.cols(), "(the columns of J)");

@@ -9,12 +9,15 @@ namespace capkit::detail {
 void check_jacobian(const std::string& where, const std::string& name,
                     const Eigen::Ref<const Eigen::MatrixXd>& J);
 
-/// check_jacobian(where, "J", J), then checks::size (the columns of J) and checks::limits (strict:
-/// > 0, else >= 0) of the limits `v` named `v_name`: the same messages, but when every check passes
-/// (the closed-form ellipsoids' every call) one vectorised pass over J and one over v, without
-/// building any text.
-void check_jacobian_and_limits(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& J,
-                               const std::string& v_name, const Eigen::Ref<const Eigen::VectorXd>& v, bool strict);
+/// The checks of a Jacobian J and its limits `v` (named `v_name`): check_jacobian(where, "J", J),
+/// then checks::size (the columns of J) and checks::limits (strict: > 0, else >= 0) of v, with
+/// their messages in their order — but J's entries are checked here only when another check fails.
+/// When J's shape and v pass, the caller must check J's entries: the ellipsoids do so in the one
+/// pass that scales J's columns (image_of_unit_ball returns whether those are finite) and call
+/// check_jacobian when they are not. No text is built when everything passes.
+void check_jacobian_shape_and_limits(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                     const std::string& v_name, const Eigen::Ref<const Eigen::VectorXd>& v,
+                                     bool strict);
 
 /// M⁻¹ X for a joint-space inertia M of n = X.rows() joints, checked by checks::inertia (which
 /// names 'M').

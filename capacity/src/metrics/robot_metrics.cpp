@@ -169,26 +169,30 @@ CapacityPolytope<Vepoli2Report> force_polytope_intersection(
 void velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& dq_max,
                         Ellipsoid& out) {
   static const std::string where = "velocity_ellipsoid";  // static: no allocation per call
-  check_jacobian_and_limits(where, J, "dq_max", dq_max, false);
-  image_of_unit_ball(J, dq_max, ColumnScale::times, EllipsoidAccess::axes(out), EllipsoidAccess::radii(out));
+  check_jacobian_shape_and_limits(where, J, "dq_max", dq_max, false);
+  if (!image_of_unit_ball(J, dq_max, ColumnScale::times, EllipsoidAccess::axes(out), EllipsoidAccess::radii(out)))
+    check_jacobian(where, "J", J);  // J diag(dq_max) not finite: J's entries, or an overflow (below)
   centre_at_origin(where, out);
 }
 
 void acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::MatrixXd>& M,
                             const Eigen::Ref<const Eigen::VectorXd>& t_max, Ellipsoid& out) {
   static const std::string where = "acceleration_ellipsoid";  // static: no allocation per call
-  check_jacobian_and_limits(where, J, "t_max", t_max, false);
+  check_jacobian_shape_and_limits(where, J, "t_max", t_max, false);
+  checks::finite(where, "J", J);
   const Eigen::MatrixXd B = jacobian_inverse_inertia(where, J, M);  // J M⁻¹
-  image_of_unit_ball(B, t_max, ColumnScale::times, EllipsoidAccess::axes(out), EllipsoidAccess::radii(out));
+  static_cast<void>(image_of_unit_ball(B, t_max, ColumnScale::times, EllipsoidAccess::axes(out),
+                                       EllipsoidAccess::radii(out)));  // not finite: an overflow (below)
   centre_at_origin(where, out);
 }
 
 void force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& t_max,
                      Ellipsoid& out) {
   static const std::string where = "force_ellipsoid";  // static: no allocation per call
-  check_jacobian_and_limits(where, J, "t_max", t_max, true);
+  check_jacobian_shape_and_limits(where, J, "t_max", t_max, true);
   Eigen::VectorXd& radii = EllipsoidAccess::radii(out);
-  image_of_unit_ball(J, t_max, ColumnScale::divided_by, EllipsoidAccess::axes(out), radii);  // radii = σ
+  if (!image_of_unit_ball(J, t_max, ColumnScale::divided_by, EllipsoidAccess::axes(out), radii))  // radii = σ
+    check_jacobian(where, "J", J);  // J diag(t_max)⁻¹ not finite: J's entries, or an overflow
   if (numerical_rank(radii, ellipsoid_rank_tolerance) < J.rows())
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
                        std::to_string(J.rows()) +
