@@ -94,7 +94,8 @@ void rotation(const std::string& where, const std::string& name, const Eigen::Re
 
 double symmetric_inertia(const std::string& where, const std::string& name,
                          const Eigen::Ref<const Eigen::MatrixXd>& M, Eigen::Index n) {
-  shape(where, name, M, n, n, "(the joint-space inertia, n x n)");
+  static const std::string why = "(the joint-space inertia, n x n)";  // made once: no allocation a call
+  shape(where, name, M, n, n, why);
   finite(where, name, M);
   if (n == 0) return 0;
   // one pass over the upper triangle: max |M| and the pair (i < j) farthest apart

@@ -53,11 +53,14 @@ void bind_polytopes(py::module_& m) {
 
 void bind_ellipsoids(py::module_& m) {
   namespace robot = metrics::robot;
-  m.def("velocity_ellipsoid", &robot::velocity_ellipsoid, py::arg("J"), py::arg("dq_max"), Release(),
-        "{J dq | |diag(dq_max)^-1 dq| <= 1}");
-  m.def("acceleration_ellipsoid", &robot::acceleration_ellipsoid, py::arg("J"), py::arg("M"), py::arg("t_max"),
-        Release(), "{J M^-1 tau | |diag(t_max)^-1 tau| <= 1}");
-  m.def("force_ellipsoid", &robot::force_ellipsoid, py::arg("J"), py::arg("t_max"), Release(),
+  // the value functions (each has an overload writing into an existing Ellipsoid, for C++ loops)
+  m.def("velocity_ellipsoid", py::overload_cast<const MatrixRef&, const VectorRef&>(&robot::velocity_ellipsoid),
+        py::arg("J"), py::arg("dq_max"), Release(), "{J dq | |diag(dq_max)^-1 dq| <= 1}");
+  m.def("acceleration_ellipsoid",
+        py::overload_cast<const MatrixRef&, const MatrixRef&, const VectorRef&>(&robot::acceleration_ellipsoid),
+        py::arg("J"), py::arg("M"), py::arg("t_max"), Release(), "{J M^-1 tau | |diag(t_max)^-1 tau| <= 1}");
+  m.def("force_ellipsoid", py::overload_cast<const MatrixRef&, const VectorRef&>(&robot::force_ellipsoid),
+        py::arg("J"), py::arg("t_max"), Release(),
         "{f | |diag(t_max)^-1 J^T f| <= 1}");
 }
 

@@ -4,7 +4,9 @@
 #include <cmath>
 #include <exception>
 #include <map>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "capkit/capacity/checks.hpp"
 #include "capkit/capacity/metrics/set_failures.hpp"
@@ -55,6 +57,17 @@ void timed(double* seconds, Compute&& compute) {
   *seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+/// The ellipsoid write(E) computes in place, in the storage of `previous` (the last frame's, moved
+/// from; emptied) when there is one: a tracker's ellipsoids allocate nothing from frame to frame.
+template <typename Write>
+Ellipsoid in_storage_of(std::optional<Ellipsoid>& previous, Write&& write) {
+  Ellipsoid E = previous ? std::move(*previous)
+                         : Ellipsoid(Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Identity(1, 1), Eigen::VectorXd::Zero(1));
+  previous.reset();
+  write(E);
+  return E;
+}
+
 }  // namespace
 
 metrics::robot::ReachableSpaceProblem reachable_space_inputs(const Robot& robot, const multibody::Evaluation& e,
@@ -87,6 +100,10 @@ void detail::compute_robot_sets(const Robot& robot, const RobotCapacityOptions& 
   out.velocity_polytope.reset();
   out.acceleration_polytope.reset();
   out.force_polytope.reset();
+  // the previous sets' ellipsoids lend their storage to this one's (reset: empty on a failure)
+  std::optional<Ellipsoid> last_velocity = std::move(out.velocity_ellipsoid),
+                           last_acceleration = std::move(out.acceleration_ellipsoid),
+                           last_force = std::move(out.force_ellipsoid);
   out.velocity_ellipsoid.reset();
   out.acceleration_ellipsoid.reset();
   out.force_ellipsoid.reset();
@@ -123,15 +140,16 @@ void detail::compute_robot_sets(const Robot& robot, const RobotCapacityOptions& 
   timed(slot(&RobotCapacityTiming::ellipsoids), [&] {
     metrics::compute_set(on.velocity_ellipsoid, "velocity_ellipsoid", out.velocity_ellipsoid, out.failures, [&] {
       velocity_limits("velocity_ellipsoid");
-      return metrics::robot::velocity_ellipsoid(e.J, l.dq_max);
+      return in_storage_of(last_velocity, [&](Ellipsoid& E) { metrics::robot::velocity_ellipsoid(e.J, l.dq_max, E); });
     }, &out.failure_kinds);
     metrics::compute_set(on.acceleration_ellipsoid, "acceleration_ellipsoid", out.acceleration_ellipsoid, out.failures, [&] {
       torque_limits("acceleration_ellipsoid");
-      return metrics::robot::acceleration_ellipsoid(e.J, e.M, l.t_max);
+      return in_storage_of(last_acceleration,
+                           [&](Ellipsoid& E) { metrics::robot::acceleration_ellipsoid(e.J, e.M, l.t_max, E); });
     }, &out.failure_kinds);
     metrics::compute_set(on.force_ellipsoid, "force_ellipsoid", out.force_ellipsoid, out.failures, [&] {
       torque_limits("force_ellipsoid");
-      return metrics::robot::force_ellipsoid(e.J, l.t_max);
+      return in_storage_of(last_force, [&](Ellipsoid& E) { metrics::robot::force_ellipsoid(e.J, l.t_max, E); });
     }, &out.failure_kinds);
   });
   timed(slot(&RobotCapacityTiming::reachable_space), [&] {

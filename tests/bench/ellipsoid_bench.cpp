@@ -2,9 +2,10 @@
 // Target (issue 20): within 2× of the bare computation. The bare computation of a 3 × 7 velocity
 // ellipsoid is S = J diag(q̇_max)² Jᵀ in fixed-size Eigen types and SelfAdjointEigenSolver's
 // computeDirect (radii √λ, axes the eigenvectors): no checks, no accuracy repair, no allocation.
-// capkit's velocity_ellipsoid checks its inputs, repairs computeDirect's small radii by one-sided
-// Jacobi rotations on J diag(q̇_max) (relative accuracy of every radius, not only the largest) and
-// returns an Ellipsoid that owns its arrays.
+// capkit's velocity_ellipsoid checks its inputs, certifies computeDirect's axes on J diag(q̇_max)
+// (W = Gᵀ J diag(q̇_max) with orthogonal rows: every radius to relative accuracy, not only the
+// largest; one-sided Jacobi rotations where that fails, none on this arm) and returns an Ellipsoid that owns its arrays (three allocations a call, and their release); the
+// in-place overloads write into an existing Ellipsoid's arrays instead (none).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Eigenvalues>
@@ -65,6 +66,35 @@ void BM_ForceEllipsoid(benchmark::State& state) {
   time_on_arm(state, [](const auto& J, const auto&, const auto& t_max) { return robot::force_ellipsoid(J, t_max); });
 }
 BENCHMARK(BM_ForceEllipsoid);
+
+/// Times metric(J, dq_max, t_max, out) writing into one Ellipsoid, as a loop over frames does (the
+/// tracker): no allocation.
+template <typename Metric>
+void time_in_place(benchmark::State& state, Metric metric) {
+  const Arm a = arm();
+  const Eigen::MatrixXd J = a.J;
+  const Eigen::VectorXd dq_max = a.dq_max, t_max = a.t_max;
+  capkit::Ellipsoid out = robot::velocity_ellipsoid(J, dq_max);
+  for (auto _ : state) {
+    metric(J, dq_max, t_max, out);
+    benchmark::DoNotOptimize(out.radii().data());
+    benchmark::ClobberMemory();
+  }
+}
+
+void BM_VelocityEllipsoidInPlace(benchmark::State& state) {
+  time_in_place(state, [](const auto& J, const auto& dq_max, const auto&, auto& out) {
+    robot::velocity_ellipsoid(J, dq_max, out);
+  });
+}
+BENCHMARK(BM_VelocityEllipsoidInPlace);
+
+void BM_ForceEllipsoidInPlace(benchmark::State& state) {
+  time_in_place(state, [](const auto& J, const auto&, const auto& t_max, auto& out) {
+    robot::force_ellipsoid(J, t_max, out);
+  });
+}
+BENCHMARK(BM_ForceEllipsoidInPlace);
 
 }  // namespace
 

@@ -357,5 +357,37 @@ TEST(RobotCapacityTracker, AllocatesOnlyWhatItsComputationsAllocate) {
   RecordProperty("allocations_per_update_range", std::to_string(fewest) + " to " + std::to_string(most));
 }
 
+// The ellipsoids are written into the previous frame's (RobotCapacityTracker's memory note): their
+// arrays are the same from frame to frame, and an update with the velocity and force ellipsoids on
+// allocates exactly what one with no set on does (the evaluation, the bias); the acceleration
+// ellipsoid adds its J M⁻¹ alone. The values are the cold computation's (FollowsASmoothPath…).
+TEST(RobotCapacityTracker, EllipsoidsKeepTheirStorageFromFrameToFrame) {
+  RobotCapacityOptions none;
+  none.compute = {false, false, false, false, false, false, false};
+  RobotCapacityOptions ellipsoids = none, acceleration = none;
+  ellipsoids.compute.velocity_ellipsoid = ellipsoids.compute.force_ellipsoid = true;
+  acceleration.compute.acceleration_ellipsoid = true;
+  RobotCapacityTracker bare(panda(), panda().end_effector(), none), tracker(panda(), panda().end_effector(), ellipsoids),
+      with_acceleration(panda(), panda().end_effector(), acceleration);
+  const MatrixXd path = capkit::testing::smooth_joint_path(panda(), 8);
+  for (RobotCapacityTracker* t : {&bare, &tracker, &with_acceleration}) static_cast<void>(t->update(path.col(0)));
+  const double* velocity_axes = tracker.current().velocity_ellipsoid->axes().data();
+  const double* force_radii = tracker.current().force_ellipsoid->radii().data();
+  for (Eigen::Index k = 1; k < path.cols(); ++k) {
+    SCOPED_TRACE("frame " + std::to_string(k));
+    const long base = allocations_of([&] { static_cast<void>(bare.update(path.col(k))); });
+    const long with_ellipsoids = allocations_of([&] { static_cast<void>(tracker.update(path.col(k))); });
+    const long with_inverse = allocations_of([&] { static_cast<void>(with_acceleration.update(path.col(k))); });
+    if (CAPKIT_COUNT_ALLOCATIONS) {
+      EXPECT_EQ(with_ellipsoids, base);
+      EXPECT_EQ(with_inverse, base + 1);
+    }
+    ASSERT_TRUE(tracker.current().velocity_ellipsoid && tracker.current().force_ellipsoid);
+    EXPECT_EQ(tracker.current().velocity_ellipsoid->axes().data(), velocity_axes);
+    EXPECT_EQ(tracker.current().force_ellipsoid->radii().data(), force_radii);
+    EXPECT_TRUE(tracker.current().failures.empty());
+  }
+}
+
 }  // namespace
 }  // namespace capkit::robots

@@ -210,35 +210,52 @@ bool jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::
   using Block = std::conditional_t<Cols == Eigen::Dynamic, Rows<Dim>, Eigen::Matrix<double, Dim, Cols, Eigen::RowMajor>>;
   const Eigen::Index k = A.cols();
   Block B(Dim, Cols == Eigen::Dynamic ? k : Cols);
-  if constexpr (Cols != Eigen::Dynamic) B.setZero();  // the padding columns zero
   double largest = 0;
   bool finite = true;  // |x| <= max is false for NaN and ±Inf
-  for (Eigen::Index j = 0; j < k; ++j) {
-    const double f = column_factor(s, scale, j);
-    for (int i = 0; i < Dim; ++i) {
-      const double x = std::abs(B(i, j) = f * A(i, j));
-      finite = finite && x <= std::numeric_limits<double>::max();
-      largest = std::max(largest, x);
+  if constexpr (Cols != Eigen::Dynamic) {
+    B.setZero();  // the padding columns
+    if (s.size() == 0) {
+      for (Eigen::Index j = 0; j < k; ++j) B.col(j) = A.col(j).template head<Dim>();
+    } else if (scale == ColumnScale::times) {
+      for (Eigen::Index j = 0; j < k; ++j) B.col(j) = s(j) * A.col(j).template head<Dim>();
+    } else {
+      for (Eigen::Index j = 0; j < k; ++j) B.col(j) = (1 / s(j)) * A.col(j).template head<Dim>();
+    }
+    largest = B.cwiseAbs().template maxCoeff<Eigen::PropagateNaN>();  // vectorised, NaN propagated
+    finite = largest <= std::numeric_limits<double>::max();
+  } else {
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const double f = column_factor(s, scale, j);
+      for (int i = 0; i < Dim; ++i) {
+        const double x = std::abs(B(i, j) = f * A(i, j));
+        finite = finite && x <= std::numeric_limits<double>::max();
+        largest = std::max(largest, x);
+      }
     }
   }
   // Far from 1, B Bᵀ and the rotations' squared norms under- or overflow: work on B / 2^k (exact)
   // and scale the radii back.
   const double power = finite ? unit_power_of_two(largest) : 1.0;
   if (power != 1) B /= power;
-  Square S;
-  S.noalias() = B.lazyProduct(B.transpose());
+  Square S;  // B Bᵀ: the upper triangle's dot products of rows, mirrored
+  for (int i = 0; i < Dim; ++i)
+    for (int j = i; j < Dim; ++j) S(i, j) = S(j, i) = B.row(i).dot(B.row(j));
   Eigen::SelfAdjointEigenSolver<Square> eigen;
   eigen.computeDirect(S);
   Square G = eigen.eigenvectors();
   if (!G.allFinite()) {
     G.setIdentity();  // B Bᵀ overflowed: start from the rows themselves
-  } else if ((G.transpose() * G - Square::Identity()).cwiseAbs().maxCoeff() > kOrthogonal) {
-    orthonormalise(G);
+  } else {
+    double error = 0;  // max |GᵀG − I| over the upper triangle
+    for (int i = 0; i < Dim; ++i)
+      for (int j = i; j < Dim; ++j) error = std::max(error, std::abs(G.col(i).dot(G.col(j)) - (i == j ? 1.0 : 0.0)));
+    if (error > kOrthogonal) orthonormalise(G);
   }
   Block W(Dim, B.cols());
   W.noalias() = G.transpose().lazyProduct(B);
-  Square P;  // W Wᵀ
-  P.noalias() = W.lazyProduct(W.transpose());
+  Square P;  // W Wᵀ, likewise
+  for (int i = 0; i < Dim; ++i)
+    for (int j = i; j < Dim; ++j) P(i, j) = P(j, i) = W.row(i).dot(W.row(j));
   Eigen::Matrix<double, Dim, 1> a = P.diagonal();  // ‖W_i‖²
   const auto orthogonal = [](double c, double a_i, double a_j) {  // |c| <= τ √(a_i a_j)
     return !(c * c > kOrthogonal * kOrthogonal * a_i * a_j);

@@ -27,21 +27,23 @@
 /// the warm start; trackers of one Robot may run in parallel threads.
 ///
 /// Memory: the tracker's own storage (the result, the warm start, the failure maps) is reused from
-/// frame to frame, but the computations it calls return their results in new matrices, so an
-/// update is not free of heap allocations. Measured on the Panda along a smooth path, the sizes of
-/// the sets steady (tests/robots/capacity_tracker_test.cpp, AllocatesOnlyWhatItsComputationsAllocate):
-/// 1 213 to 1 289 allocations an update with every set on (the refinement's rounds vary), which
-/// are those of
-///  - the evaluation (multibody::evaluate returns a new Evaluation: q, J, J6, M, g): ≈ 8–12;
+/// frame to frame, and the ellipsoids are written into the previous frame's (their arrays kept), but
+/// the other computations it calls return their results in new matrices, so an update is not free
+/// of heap allocations. Measured on the Panda along a smooth path, the sizes of the sets steady
+/// (tests/robots/capacity_tracker_test.cpp, AllocatesOnlyWhatItsComputationsAllocate): 975 to
+/// 1 052 allocations an update with every set on (the refinement's rounds vary), which are those of
+///  - the evaluation (multibody::evaluate returns a new Evaluation: q, J, J6, M, g): 8;
 ///  - HPSM, velocity and acceleration polytopes (capacity/algorithms: generator lists, facet
-///    candidates, the Polytope's V, H, d, faces and the joint quantities): 121 and 142;
-///  - VEPOLI², force polytope (candidate lists, the Polytope, the torques): 160;
-///  - the three ellipsoids (an SVD's work space, axes, radii): 17;
-///  - ICHM, reachable space (its LP tableaux, the triangle hull, the warm start's bases): ≈ 790;
+///    candidates, the Polytope's V, H, d, faces and the joint quantities): 58 and 63;
+///  - VEPOLI², force polytope (candidate lists, the Polytope, the torques): 73;
+///  - the three ellipsoids: 10 through the functions that return a new Ellipsoid (three arrays
+///    each, and J M⁻¹), 1 here (J M⁻¹: written in place into the previous frame's;
+///    EllipsoidsKeepTheirStorageFromFrameToFrame);
+///  - ICHM, reachable space (its LP tableaux, the triangle hull, the warm start's bases): ≈ 760;
 ///  - the tracker itself: ≈ 13 (the bias vector; the reachable space's problem, J, M and limits
 ///    copied into its matrices).
 /// They do not grow along a motion. An update free of allocations needs in-place variants of the
-/// evaluation and of the algorithms (results written into the previous frame's matrices).
+/// evaluation and of the other algorithms (results written into the previous frame's matrices).
 
 #include <Eigen/Core>
 
