@@ -293,12 +293,17 @@ bool jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::
   }
   axes.resize(Dim, Dim);
   radii.resize(Dim);
-  for (int i = 0; i < Dim; ++i) {  // decreasing radii: pick the largest left, Dim <= 3 times
-    Eigen::Index index = 0;
-    a.maxCoeff(&index);
-    radii(i) = power * std::sqrt(a(index));
-    axes.col(i).template head<Dim>() = G.col(index);  // fixed size: no call to memcpy
-    a(index) = -1;
+  // decreasing radii: the order by insertion (Dim <= 3 entries), then the square roots, which
+  // do not wait on one another
+  int order[Dim];
+  for (int i = 0; i < Dim; ++i) {
+    int j = i;
+    for (; j > 0 && a(order[j - 1]) < a(i); --j) order[j] = order[j - 1];
+    order[j] = i;
+  }
+  for (int i = 0; i < Dim; ++i) {
+    radii(i) = power * std::sqrt(a(order[i]));
+    axes.col(i).template head<Dim>() = G.col(order[i]);  // fixed size: no call to memcpy
   }
   return finite;
 }
