@@ -171,7 +171,7 @@ constexpr Eigen::Index kMaxFixedColumns = 128;
 /// The one-sided Jacobi tolerance: rows i, j of W count as orthogonal when
 /// |W_i · W_j| <= τ ‖W_i‖ ‖W_j‖, τ = 16 ε (ε = 2.2e-16, so τ = 3.6e-15). Then W Wᵀ = D^½ (I + F) D^½
 /// (D = diag ‖W_i‖², |F_ij| <= τ) and its eigenvalues are those of D times factors within
-/// [1 − ‖F‖, 1 + ‖F‖] (Ostrowski): each σ_i = ‖W_i‖ within a relative (dim − 1) τ / 2 of the
+/// [1 − ‖F‖, 1 + ‖F‖] (Ostrowski): each σ_i = ‖W_i‖ within a relative (dim − 1) τ / 2 of W's
 /// singular value, however small (Demmel & Veselić 1992); the axes G orthonormal to the same τ.
 constexpr double kOrthogonal = 16 * std::numeric_limits<double>::epsilon();
 

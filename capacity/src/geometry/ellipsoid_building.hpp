@@ -36,9 +36,10 @@ enum class ColumnScale { times, divided_by };
 /// dim = 1: U = [1], σ = ‖B‖. dim = 2, 3 (and k <= 128), in fixed-size storage, B never formed on
 /// the heap: one-sided Jacobi rotations of B's rows (Hestenes 1958) started from the closed-form
 /// eigenvectors of B Bᵀ (computeDirect), to the tolerance 16 ε of orthogonality of the rows — every
-/// σ_i within a relative 3.6e-15 of the singular value, the accuracy of a Jacobi SVD (Demmel &
-/// Veselić 1992): a rank-deficient B gives σ_min / σ_max ~ 1e-16, where the eigenvalues of B Bᵀ
-/// alone give ~1e-8, too large to tell a singular force ellipsoid. The rotations are a repair:
+/// σ_i within a relative 3.6e-15 of the singular value of W = Gᵀ B (whose rounding is ~ε σ_max): each
+/// radius to ~ε σ_max, the accuracy of a Jacobi SVD (Demmel & Veselić 1992): a rank-deficient B gives
+/// σ_min / σ_max ~ 1e-16, where the eigenvalues of B Bᵀ alone give ~1e-8, too large to tell a
+/// singular force ellipsoid. The rotations are a repair:
 /// where computeDirect's eigenvectors already make the rows orthogonal (a B far from singular and
 /// without nearly repeated σ) none is made. Otherwise: Eigen's JacobiSVD of B.
 /// @returns whether every entry of B is finite (when not, the radii are not finite either, or NaN:
