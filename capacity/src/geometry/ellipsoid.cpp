@@ -364,11 +364,18 @@ bool image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen:
   return true;
 }
 
+void reset_to_origin(Ellipsoid& out) {
+  const Eigen::Index dim = EllipsoidAccess::axes(out).rows();
+  EllipsoidAccess::center(out).setZero(dim);
+  EllipsoidAccess::axes(out).setIdentity(dim, dim);
+  EllipsoidAccess::radii(out).setZero(dim);
+}
+
 void centre_at_origin(const std::string& where, Ellipsoid& out) {
   Eigen::VectorXd& radii = EllipsoidAccess::radii(out);
   EllipsoidAccess::center(out).setZero(radii.size());
   if (!radii.allFinite()) {
-    radii.setZero();  // out stays a valid Ellipsoid (the point {0}) under the exception
+    reset_to_origin(out);  // a valid Ellipsoid under the exception
     throw SolverError(where + ": the ellipsoid's radii overflowed (the inputs' scale is too large)");
   }
 }

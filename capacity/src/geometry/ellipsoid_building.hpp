@@ -47,10 +47,14 @@ enum class ColumnScale { times, divided_by };
 bool image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
                         ColumnScale scale, Eigen::MatrixXd& axes, Eigen::VectorXd& radii);
 
+/// Makes `out` the point {0} of its axes' dimension (centre 0, axes I, radii 0): what a metric
+/// writing in place leaves under an exception thrown after it wrote (a valid Ellipsoid).
+void reset_to_origin(Ellipsoid& out);
+
 /// Completes `out`, whose axes (orthonormal by construction) and radii (>= 0, derived from
 /// image_of_unit_ball's σ) were written in place, without the public constructor's checks of
 /// those: its centre set to 0. The radii are still checked finite: an overflow is a SolverError
-/// naming `where`, `out` then the point {0} (still a valid Ellipsoid).
+/// naming `where`, `out` then reset_to_origin.
 void centre_at_origin(const std::string& where, Ellipsoid& out);
 
 }  // namespace capkit::detail

@@ -166,12 +166,24 @@ CapacityPolytope<Vepoli2Report> force_polytope_intersection(
   return r;
 }
 
+namespace {
+
+/// After image_of_unit_ball wrote a non-finite B = J diag(s) into `out`: J's entries (check_jacobian's
+/// message, `out` reset to a valid ellipsoid first), or else an overflow that centre_at_origin reports.
+void refuse_non_finite(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& J, Ellipsoid& out) {
+  if (J.allFinite()) return;
+  reset_to_origin(out);
+  check_jacobian(where, "J", J);
+}
+
+}  // namespace
+
 void velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& dq_max,
                         Ellipsoid& out) {
   static const std::string where = "velocity_ellipsoid";  // static: no allocation per call
   check_jacobian_shape_and_limits(where, J, "dq_max", dq_max, false);
   if (!image_of_unit_ball(J, dq_max, ColumnScale::times, EllipsoidAccess::axes(out), EllipsoidAccess::radii(out)))
-    check_jacobian(where, "J", J);  // J diag(dq_max) not finite: J's entries, or an overflow (below)
+    refuse_non_finite(where, J, out);  // J diag(dq_max) not finite: J's entries, or an overflow (below)
   centre_at_origin(where, out);
 }
 
@@ -192,11 +204,13 @@ void force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Re
   check_jacobian_shape_and_limits(where, J, "t_max", t_max, true);
   Eigen::VectorXd& radii = EllipsoidAccess::radii(out);
   if (!image_of_unit_ball(J, t_max, ColumnScale::divided_by, EllipsoidAccess::axes(out), radii))  // radii = σ
-    check_jacobian(where, "J", J);  // J diag(t_max)⁻¹ not finite: J's entries, or an overflow
-  if (numerical_rank(radii, ellipsoid_rank_tolerance) < J.rows())
+    refuse_non_finite(where, J, out);  // J diag(t_max)⁻¹ not finite: J's entries, or an overflow
+  if (numerical_rank(radii, ellipsoid_rank_tolerance) < J.rows()) {
+    reset_to_origin(out);  // a valid Ellipsoid under the exception
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
                        std::to_string(J.rows()) +
                        " (its rows), so a force in its left null space costs no joint torque");
+  }
   radii = radii.cwiseInverse();  // 1/σ, in place
   centre_at_origin(where, out);
 }

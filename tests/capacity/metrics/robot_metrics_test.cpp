@@ -259,6 +259,12 @@ TEST(RobotMetrics, InPlaceEllipsoidsEqualTheValueFunctionsAndKeepTheirStorage) {
   Jr.row(2) = Jr.row(0);
   EXPECT_THROW(force_ellipsoid(Jr, limit, f), UnboundedSet);
   EXPECT_NO_THROW(Ellipsoid(f.center(), f.axes(), f.radii()));  // still a valid ellipsoid
+  EXPECT_EQ(f.radii(), Eigen::VectorXd::Zero(3));                 // the point {0}
+  Jr(1, 4) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(message_of([&] { velocity_ellipsoid(Jr, limit, v); }),
+            "velocity_ellipsoid: argument 'J' has a non-finite entry nan at (1, 4), expected finite numbers");
+  EXPECT_NO_THROW(Ellipsoid(v.center(), v.axes(), v.radii()));
+  EXPECT_EQ(v.radii(), Eigen::VectorXd::Zero(3));
 }
 
 // The one-pass checks of the ellipsoids give the messages of the checks they stand for, whichever

@@ -106,9 +106,11 @@ namespace capkit::metrics::robot {
 /// that follow a motion: `out` keeps its storage when its dimension is J's rows — no allocation
 /// (but the acceleration ellipsoid's J M⁻¹, one matrix). Equal to the functions
 /// above, bit for bit.
-/// @throws as the functions above. `out` is unchanged when the inputs are refused
-///         (InvalidArgument); after an UnboundedSet or SolverError it holds a valid ellipsoid
-///         of no meaning.
+/// @throws as the functions above. `out` is unchanged when the inputs are refused before it is
+///         written (J's shape, M, the limits; J's entries for the acceleration ellipsoid); after an
+///         exception that follows (J not finite for the velocity and force ellipsoids, found in
+///         the pass that scales its columns; UnboundedSet; SolverError) it is the point {0} of J's
+///         dimension (a valid Ellipsoid).
 void velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::VectorXd>& dq_max,
                         Ellipsoid& out);
 void acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Ref<const Eigen::MatrixXd>& M,
