@@ -11,6 +11,7 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 
 namespace capkit {
@@ -167,89 +168,216 @@ namespace {
 
 constexpr Eigen::Index kMaxFixedColumns = 128;
 
-/// One-sided Jacobi on the rows of A (Dim × k): plane rotations G from the left make the rows of
-/// W = Gᵀ A orthogonal; then A = G W = G diag(σ) V with σ the row norms of W. Each rotation zeroes
-/// the product of two rows; sweeps until every pair is orthogonal to machine precision. G starts as
-/// the eigenvectors of A Aᵀ in closed form (computeDirect): W's rows are then orthogonal up to that
-/// solver's error (~eps κ²), and a sweep or two of rotations bring them to full accuracy.
+/// The one-sided Jacobi tolerance: rows i, j of W count as orthogonal when
+/// |W_i · W_j| <= τ ‖W_i‖ ‖W_j‖, τ = 16 ε (ε = 2.2e-16, so τ = 3.6e-15). Then W Wᵀ = D^½ (I + F) D^½
+/// (D = diag ‖W_i‖², |F_ij| <= τ) and its eigenvalues are those of D times factors within
+/// [1 − ‖F‖, 1 + ‖F‖] (Ostrowski): each σ_i = ‖W_i‖ within a relative (dim − 1) τ / 2 of W's
+/// singular value, however small (Demmel & Veselić 1992); the axes G orthonormal to the same τ.
+constexpr double kOrthogonal = 16 * std::numeric_limits<double>::epsilon();
+
 template <int Dim>
-Eigen::MatrixXd jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::VectorXd& radii) {
+using Rows = Eigen::Matrix<double, Dim, Eigen::Dynamic, Eigen::RowMajor, Dim, kMaxFixedColumns>;
+
+/// Modified Gram–Schmidt, twice ("twice is enough"), on the columns of G (nearly orthonormal).
+template <int Dim>
+void orthonormalise(Eigen::Matrix<double, Dim, Dim>& G) {
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < Dim; ++i) {
+      for (int j = 0; j < i; ++j) G.col(i) -= G.col(j).dot(G.col(i)) * G.col(j);
+      G.col(i).normalize();
+    }
+}
+
+/// The factor of column j of B = A diag(s) (or diag(s)⁻¹; 1 for an empty s).
+double column_factor(const Eigen::Ref<const Eigen::VectorXd>& s, ColumnScale scale, Eigen::Index j) {
+  return s.size() == 0 ? 1.0 : scale == ColumnScale::times ? s(j) : 1 / s(j);
+}
+
+/// One-sided Jacobi on the rows of B = A diag(s) (Dim × k): plane rotations G from the left make
+/// the rows of W = Gᵀ B orthogonal; then B = G W = G diag(σ) V with σ the row norms of W. G starts
+/// as the closed-form eigenvectors of B Bᵀ (computeDirect), made orthonormal to τ where they are
+/// not (computeDirect's vectors are orthogonal only to ~1e-12 … 1e-9 at nearly repeated or widely
+/// spread eigenvalues). W's rows are then usually orthogonal to τ at once: the test of W Wᵀ is the
+/// certificate, and nothing is rotated. Otherwise (a nearly singular B, whose small σ the
+/// eigenvalues of B Bᵀ give only to ~1e-8 σ_max; a B Bᵀ that overflowed) sweeps of rotations bring
+/// W's rows there. B and W are row-major, in storage of Cols columns (k <= Cols = 8: fixed size,
+/// the columns past k zero, which changes neither B Bᵀ nor W Wᵀ, and every product unrolled and
+/// vectorised) or of k columns (Cols = Dynamic, k <= kMaxFixedColumns); never on the heap.
+template <int Dim, int Cols>
+bool jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
+                       ColumnScale scale, Eigen::MatrixXd& axes, Eigen::VectorXd& radii) {
   using Square = Eigen::Matrix<double, Dim, Dim>;
-  Square S;
-  S.noalias() = A.lazyProduct(A.transpose());  // coefficient-wise: no GEMM set-up at 3 × 7
+  using Block = std::conditional_t<Cols == Eigen::Dynamic, Rows<Dim>, Eigen::Matrix<double, Dim, Cols, Eigen::RowMajor>>;
+  const Eigen::Index k = A.cols();
+  Block B(Dim, Cols == Eigen::Dynamic ? k : Cols);
+  double largest = 0;
+  bool finite = true;  // |x| <= max is false for NaN and ±Inf
+  if constexpr (Cols != Eigen::Dynamic) {
+    B.setZero();  // the padding columns
+    if (s.size() == 0) {
+      for (Eigen::Index j = 0; j < k; ++j) B.col(j) = A.col(j).template head<Dim>();
+    } else if (scale == ColumnScale::times) {
+      for (Eigen::Index j = 0; j < k; ++j) B.col(j) = s(j) * A.col(j).template head<Dim>();
+    } else {
+      for (Eigen::Index j = 0; j < k; ++j) B.col(j) = (1 / s(j)) * A.col(j).template head<Dim>();
+    }
+    largest = B.cwiseAbs().template maxCoeff<Eigen::PropagateNaN>();  // vectorised, NaN propagated
+    finite = largest <= std::numeric_limits<double>::max();
+  } else {
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const double f = column_factor(s, scale, j);
+      for (int i = 0; i < Dim; ++i) {
+        const double x = std::abs(B(i, j) = f * A(i, j));
+        finite = finite && x <= std::numeric_limits<double>::max();
+        largest = std::max(largest, x);
+      }
+    }
+  }
+  // Far from 1, B Bᵀ and the rotations' squared norms under- or overflow: work on B / 2^k (exact)
+  // and scale the radii back.
+  const double power = finite ? unit_power_of_two(largest) : 1.0;
+  if (power != 1) B /= power;
+  Square S;  // B Bᵀ: the upper triangle's dot products of rows, mirrored
+  for (int i = 0; i < Dim; ++i)
+    for (int j = i; j < Dim; ++j) S(i, j) = S(j, i) = B.row(i).dot(B.row(j));
   Eigen::SelfAdjointEigenSolver<Square> eigen;
   eigen.computeDirect(S);
   Square G = eigen.eigenvectors();
-  if (!G.allFinite()) G.setIdentity();  // A Aᵀ overflowed: start from the rows themselves
-  Eigen::Matrix<double, Dim, Eigen::Dynamic, Eigen::RowMajor, Dim, kMaxFixedColumns> W(Dim, A.cols());
-  W.noalias() = G.transpose().lazyProduct(A);
-  const double eps = std::numeric_limits<double>::epsilon();
-  for (int sweep = 0; sweep < 30; ++sweep) {
-    bool rotated = false;
-    for (int i = 0; i + 1 < Dim; ++i)
-      for (int j = i + 1; j < Dim; ++j) {
-        const double a = W.row(i).squaredNorm(), b = W.row(j).squaredNorm(), c = W.row(i).dot(W.row(j));
-        if (!(c * c > eps * eps * a * b)) continue;  // |c| <= eps √(ab): orthogonal to machine precision
-        rotated = true;
-        // tan θ = t, the smaller root of t² + 2ζt − 1 = 0: rows i, j orthogonal after the rotation
-        const double zeta = (b - a) / (2 * c);
-        const double t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
-        const double cs = 1 / std::sqrt(1 + t * t), sn = cs * t;
-        for (Eigen::Index k = 0; k < W.cols(); ++k) {
-          const double x = W(i, k), y = W(j, k);
-          W(i, k) = cs * x - sn * y;
-          W(j, k) = sn * x + cs * y;
-        }
-        for (int k = 0; k < Dim; ++k) {
-          const double x = G(k, i), y = G(k, j);
-          G(k, i) = cs * x - sn * y;
-          G(k, j) = sn * x + cs * y;
-        }
-      }
-    if (!rotated) break;
+  if (!G.allFinite()) {
+    G.setIdentity();  // B Bᵀ overflowed: start from the rows themselves
+  } else {
+    double error = 0;  // max |GᵀG − I| over the upper triangle
+    for (int i = 0; i < Dim; ++i)
+      for (int j = i; j < Dim; ++j) error = std::max(error, std::abs(G.col(i).dot(G.col(j)) - (i == j ? 1.0 : 0.0)));
+    if (error > kOrthogonal) orthonormalise(G);
   }
-  Eigen::Matrix<double, Dim, 1> sigma = W.rowwise().norm();
-  Eigen::MatrixXd axes(Dim, Dim);
+  Block W(Dim, B.cols());
+  W.noalias() = G.transpose().lazyProduct(B);
+  Square P;  // W Wᵀ, likewise
+  for (int i = 0; i < Dim; ++i)
+    for (int j = i; j < Dim; ++j) P(i, j) = P(j, i) = W.row(i).dot(W.row(j));
+  Eigen::Matrix<double, Dim, 1> a = P.diagonal();  // ‖W_i‖²
+  const auto orthogonal = [](double c, double a_i, double a_j) {  // |c| <= τ √(a_i a_j)
+    return !(c * c > kOrthogonal * kOrthogonal * a_i * a_j);
+  };
+  bool certified = true;
+  for (int i = 0; i + 1 < Dim; ++i)
+    for (int j = i + 1; j < Dim; ++j) certified = certified && orthogonal(P(i, j), a(i), a(j));
+  if (!certified) {
+    for (int sweep = 0; sweep < 30; ++sweep) {
+      bool rotated = false;
+      for (int i = 0; i + 1 < Dim; ++i)
+        for (int j = i + 1; j < Dim; ++j) {
+          const double c = W.row(i).dot(W.row(j));
+          if (orthogonal(c, a(i), a(j))) continue;
+          rotated = true;
+          // tan θ = t, the smaller root of t² + 2ζt − 1 = 0: rows i, j orthogonal after the rotation
+          const double zeta = (a(j) - a(i)) / (2 * c);
+          const double t = (zeta >= 0 ? 1.0 : -1.0) / (std::abs(zeta) + std::sqrt(1 + zeta * zeta));
+          const double cs = 1 / std::sqrt(1 + t * t), sn = cs * t;
+          for (Eigen::Index m = 0; m < W.cols(); ++m) {
+            const double x = W(i, m), y = W(j, m);
+            W(i, m) = cs * x - sn * y;
+            W(j, m) = sn * x + cs * y;
+          }
+          for (int m = 0; m < Dim; ++m) {
+            const double x = G(m, i), y = G(m, j);
+            G(m, i) = cs * x - sn * y;
+            G(m, j) = sn * x + cs * y;
+          }
+          a(i) = W.row(i).squaredNorm();
+          a(j) = W.row(j).squaredNorm();
+        }
+      if (!rotated) break;
+    }
+  }
+  axes.resize(Dim, Dim);
   radii.resize(Dim);
-  for (int i = 0; i < Dim; ++i) {  // decreasing radii: pick the largest left, Dim <= 3 times
-    Eigen::Index largest = 0;
-    sigma.maxCoeff(&largest);
-    radii(i) = sigma(largest);
-    axes.col(i) = G.col(largest);
-    sigma(largest) = -1;
+  // decreasing radii: the order by insertion (Dim <= 3 entries), then the square roots, which
+  // do not wait on one another
+  int order[Dim];
+  for (int i = 0; i < Dim; ++i) {
+    int j = i;
+    for (; j > 0 && a(order[j - 1]) < a(i); --j) order[j] = order[j - 1];
+    order[j] = i;
   }
-  return axes;
+  for (int i = 0; i < Dim; ++i) {
+    radii(i) = power * std::sqrt(a(order[i]));
+    axes.col(i).template head<Dim>() = G.col(order[i]);  // fixed size: no call to memcpy
+  }
+  return finite;
+}
+
+/// B = A diag(s) / power (power a power of two: exact).
+void scaled_columns(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
+                    ColumnScale scale, double power, Eigen::MatrixXd& B) {
+  for (Eigen::Index j = 0; j < A.cols(); ++j) B.col(j) = (column_factor(s, scale, j) / power) * A.col(j);
+}
+
+/// max |A diag(s)|, in one pass; NaN when an entry is NaN.
+double largest_scaled_entry(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
+                            ColumnScale scale) {
+  double largest = 0;
+  for (Eigen::Index j = 0; j < A.cols(); ++j) {
+    const double x = std::abs(column_factor(s, scale, j)) * A.col(j).cwiseAbs().maxCoeff<Eigen::PropagateNaN>();
+    if (std::isnan(x)) return x;
+    largest = std::max(largest, x);
+  }
+  return largest;
 }
 
 }  // namespace
 
-Eigen::MatrixXd image_of_unit_ball_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, Eigen::VectorXd& radii) {
-  // Far from 1, A Aᵀ and the rotations' squared norms under- or overflow: work on A / 2^k (exact)
-  // and scale the radii back.
-  if (const double scale = unit_power_of_two(A.size() > 0 ? A.cwiseAbs().maxCoeff() : 0.0); scale != 1) {
-    Eigen::MatrixXd axes = image_of_unit_ball_axes_radii(A / scale, radii);
-    radii *= scale;
-    return axes;
+bool image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
+                        ColumnScale scale, Eigen::MatrixXd& axes, Eigen::VectorXd& radii) {
+  const Eigen::Index dim = A.rows(), k = A.cols();
+  if (k <= 8 && dim == 3) return jacobi_axes_radii<3, 8>(A, s, scale, axes, radii);  // an arm's J
+  if (k <= 8 && dim == 2) return jacobi_axes_radii<2, 8>(A, s, scale, axes, radii);
+  if (k <= kMaxFixedColumns && dim == 3) return jacobi_axes_radii<3, Eigen::Dynamic>(A, s, scale, axes, radii);
+  if (k <= kMaxFixedColumns && dim == 2) return jacobi_axes_radii<2, Eigen::Dynamic>(A, s, scale, axes, radii);
+  // Far from 1, B Bᵀ and the squared norms under- or overflow: work on B / 2^k (exact) and scale
+  // the radii back.
+  const double largest = A.size() > 0 ? largest_scaled_entry(A, s, scale) : 0.0;
+  const bool finite = largest <= std::numeric_limits<double>::max();
+  const double power = unit_power_of_two(largest);
+  if (dim == 1) {  // a segment: U = [1], σ = ‖B‖
+    double sum = 0;
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const double b = (column_factor(s, scale, j) / power) * A(0, j);
+      sum += b * b;
+    }
+    axes.setOnes(1, 1);
+    radii.setConstant(1, std::sqrt(sum) * power);
+    return finite;
   }
-  if (A.rows() == 1) {  // a segment: U = [1], σ = ‖A‖
-    radii = Eigen::VectorXd::Constant(1, A.norm());
-    return Eigen::MatrixXd::Ones(1, 1);
+  Eigen::MatrixXd B(dim, k);
+  scaled_columns(A, s, scale, power, B);
+  if (!finite) {  // JacobiSVD does not take non-finite entries: radii NaN, the caller reports
+    axes.setIdentity(dim, dim);
+    radii.setConstant(dim, std::numeric_limits<double>::quiet_NaN());
+    return false;
   }
-  if (A.cols() <= kMaxFixedColumns) {
-    if (A.rows() == 2) return jacobi_axes_radii<2>(A, radii);
-    if (A.rows() == 3) return jacobi_axes_radii<3>(A, radii);
-  }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU);
-  radii = Eigen::VectorXd::Zero(A.rows());
-  radii.head(svd.singularValues().size()) = svd.singularValues();
-  return svd.matrixU();
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU);
+  radii.setZero(dim);
+  radii.head(svd.singularValues().size()) = power * svd.singularValues();
+  axes = svd.matrixU();
+  return true;
 }
 
-Ellipsoid centred_ellipsoid(const std::string& where, Eigen::MatrixXd axes, Eigen::VectorXd radii) {
-  if (!radii.allFinite())
+void reset_to_origin(Ellipsoid& out) {
+  const Eigen::Index dim = EllipsoidAccess::axes(out).rows();
+  EllipsoidAccess::center(out).setZero(dim);
+  EllipsoidAccess::axes(out).setIdentity(dim, dim);
+  EllipsoidAccess::radii(out).setZero(dim);
+}
+
+void centre_at_origin(const std::string& where, Ellipsoid& out) {
+  Eigen::VectorXd& radii = EllipsoidAccess::radii(out);
+  EllipsoidAccess::center(out).setZero(radii.size());
+  if (!radii.allFinite()) {
+    reset_to_origin(out);  // a valid Ellipsoid under the exception
     throw SolverError(where + ": the ellipsoid's radii overflowed (the inputs' scale is too large)");
-  const Eigen::Index dim = axes.rows();
-  return EllipsoidAccess::make(Eigen::VectorXd::Zero(dim), std::move(axes), std::move(radii));
+  }
 }
 
 }  // namespace capkit::detail

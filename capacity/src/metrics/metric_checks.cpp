@@ -1,6 +1,8 @@
 #include "metrics/metric_checks.hpp"
 
 #include <Eigen/Dense>
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "capkit/capacity/checks.hpp"
@@ -15,6 +17,20 @@ void check_jacobian(const std::string& where, const std::string& name,
     checks::fail(where, name, s.str());
   }
   checks::finite(where, name, J);
+}
+
+void check_jacobian_shape_and_limits(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                     const std::string& v_name, const Eigen::Ref<const Eigen::VectorXd>& v,
+                                     bool strict) {
+  // |x| <= max is false for NaN and ±Inf; x >= the least subnormal is x > 0.
+  constexpr double largest = std::numeric_limits<double>::max();
+  const double least = strict ? std::numeric_limits<double>::denorm_min() : 0.0;
+  bool pass = J.rows() >= 1 && J.cols() >= 1 && v.size() == J.cols();
+  for (Eigen::Index j = 0; pass && j < v.size(); ++j) pass = v(j) >= least && v(j) <= largest;
+  if (pass) return;
+  check_jacobian(where, "J", J);  // the check that fails throws its message
+  checks::size(where, v_name, v, J.cols(), "(the columns of J)");
+  checks::limits(where, v_name, v, strict);
 }
 
 Eigen::MatrixXd solve_inertia(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& M,

@@ -27,18 +27,19 @@
 /// the warm start; trackers of one Robot may run in parallel threads.
 ///
 /// Memory: the tracker's own storage (the result, the warm start, the failure maps) is reused from
-/// frame to frame. The evaluation (multibody::evaluate into the previous Evaluation) and the velocity
+/// frame to frame. The evaluation (multibody::evaluate into the previous Evaluation), the velocity
 /// and force polytopes (written into the previous frame's with the tracker's
-/// metrics::robot::RobotPolytopeWorkspace) allocate nothing once their sizes repeat: with only those
-/// two sets on, an update after the first allocates nothing on every frame whose polytopes have the
+/// metrics::robot::RobotPolytopeWorkspace) and the velocity and force ellipsoids (written into the
+/// previous frame's, their arrays kept) allocate nothing once their sizes repeat: with only the two
+/// polytopes on, an update after the first allocates nothing on every frame whose polytopes have the
 /// previous frame's vertex, facet and face counts, and reallocates those matrices (≈ 6) where a count
 /// changes — 27 of the 500 frames of the benchmark's Panda path, 162 allocations in all
-/// (tests/robots/capacity_tracker_test.cpp, ForceAndVelocityPolytopesAllocateNothingAfterTheFirstFrame).
-/// The other sets return new results: with every set on, 862 to 941 allocations an update
-/// (AllocatesOnlyWhatItsComputationsAllocate), which are those of
+/// (tests/robots/capacity_tracker_test.cpp, ForceAndVelocityPolytopesAllocateNothingAfterTheFirstFrame;
+/// EllipsoidsKeepTheirStorageFromFrameToFrame). The other sets return new results: with every set on,
+/// ALLOC_TOTAL allocations an update (AllocatesOnlyWhatItsComputationsAllocate), which are those of
 ///  - HPSM, acceleration polytope (J M⁻¹, generator lists, facet candidates, its Polytope): 73;
-///  - the three ellipsoids (an SVD's work space, axes, radii): 17;
-///  - ICHM, reachable space (its LP tableaux, the triangle hull, the warm start's bases): ≈ 790;
+///  - the acceleration ellipsoid: 1 (J M⁻¹);
+///  - ICHM, reachable space (its LP tableaux, the triangle hull, the warm start's bases): ≈ ALLOC_ICHM;
 ///  - the tracker itself: ≈ 12 (the reachable space's problem, J, M and limits copied into its
 ///    matrices).
 /// They do not grow along a motion.
