@@ -36,10 +36,10 @@
 /// changes — 27 of the 500 frames of the benchmark's Panda path, 162 allocations in all
 /// (tests/robots/capacity_tracker_test.cpp, ForceAndVelocityPolytopesAllocateNothingAfterTheFirstFrame;
 /// EllipsoidsKeepTheirStorageFromFrameToFrame). The other sets return new results: with every set on,
-/// ALLOC_TOTAL allocations an update (AllocatesOnlyWhatItsComputationsAllocate), which are those of
+/// 684 to 708 allocations an update (AllocatesOnlyWhatItsComputationsAllocate), which are those of
 ///  - HPSM, acceleration polytope (J M⁻¹, generator lists, facet candidates, its Polytope): 73;
 ///  - the acceleration ellipsoid: 1 (J M⁻¹);
-///  - ICHM, reachable space (its LP tableaux, the triangle hull, the warm start's bases): ≈ ALLOC_ICHM;
+///  - ICHM, reachable space (its LP tableaux, the triangle hull, the warm start's bases): ≈ 600;
 ///  - the tracker itself: ≈ 12 (the reachable space's problem, J, M and limits copied into its
 ///    matrices).
 /// They do not grow along a motion.
