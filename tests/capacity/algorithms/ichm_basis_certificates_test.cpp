@@ -24,29 +24,13 @@ using capkit::testing::json_matrix;
 using capkit::testing::json_vector;
 using capkit::testing::OriginalLp;
 using capkit::testing::random_matrix;
+using capkit::testing::random_reachable_problem;
 using metrics::robot::ReachableSpaceProblem;
-
-// A 7-joint arm whose torque limits bind within the horizon (the LP has rows, not just a box).
-ReachableSpaceProblem random_arm(std::mt19937& rng) {
-  ReachableSpaceProblem p;
-  p.J = random_matrix(3, 7, rng);
-  const Eigen::MatrixXd R = random_matrix(7, 7, rng);
-  p.M = R * R.transpose() + Eigen::MatrixXd::Identity(7, 7);
-  p.q0 = random_matrix(7, 1, rng, -0.5, 0.5);
-  p.horizon = 0.2;
-  p.t_max = random_matrix(7, 1, rng, 5, 20);
-  p.t_min = -p.t_max;
-  p.dq_max = random_matrix(7, 1, rng, 0.5, 2);
-  p.dq_min = -p.dq_max;
-  p.q_max = Eigen::VectorXd::Constant(7, 0.55);
-  p.q_min = -p.q_max;
-  return p;
-}
 
 std::vector<IchmProblem> problems() {
   std::vector<IchmProblem> out;
   std::mt19937 rng(41);
-  for (int k = 0; k < 6; ++k) out.push_back(metrics::robot::reachable_space_problem(random_arm(rng)));
+  for (int k = 0; k < 6; ++k) out.push_back(metrics::robot::reachable_space_problem(random_reachable_problem(rng, 7)));
   for (int index = 0; index < 3; ++index) {  // the bench cases' arms, when ../shared is there
     char name[64];
     std::snprintf(name, sizeof name, "bench-cases/robot_reachable_space/%03d.json", index);
@@ -110,7 +94,7 @@ TEST(IchmBasisCertificates, BoundOfABasisIsAnUpperBoundAndTightWhereItIsOptimal)
 
 TEST(IchmBasisCertificates, AnEqualBasisAdoptedTwiceIsOneBasis) {
   std::mt19937 rng(8);
-  const IchmProblem p = metrics::robot::reachable_space_problem(random_arm(rng));
+  const IchmProblem p = metrics::robot::reachable_space_problem(random_reachable_problem(rng, 7));
   const Reduction r = reduce(p);
   ASSERT_GT(r.rows.rows(), 0);
   SupportSolver lp(r);

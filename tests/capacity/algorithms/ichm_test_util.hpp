@@ -7,6 +7,7 @@
 #include "capkit/capacity/lp/linear_program.hpp"
 #include "capkit/capacity/geometry/hausdorff_distance.hpp"
 #include "capkit/capacity/geometry/polytope.hpp"
+#include "capkit/capacity/metrics/reachable_space.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -47,6 +48,26 @@ inline Eigen::MatrixXd random_matrix(Eigen::Index rows, Eigen::Index cols, std::
   for (Eigen::Index j = 0; j < cols; ++j)
     for (Eigen::Index i = 0; i < rows; ++i) m(i, j) = u(rng);
   return m;
+}
+
+// A seeded random reachable-space problem: a `joints`-joint arm (J 3 × joints, M = R Rᵀ + I),
+// torque limits ±[5, 20] N m, velocity limits ±[0.5, 2] rad/s, positions within ±0.55 rad, q0 in
+// [−0.5, 0.5], horizon 0.2 s — the torque limits bind within the horizon (the LP has rows, not
+// just a box).
+inline metrics::robot::ReachableSpaceProblem random_reachable_problem(std::mt19937& rng, Eigen::Index joints) {
+  metrics::robot::ReachableSpaceProblem p;
+  p.J = random_matrix(3, joints, rng);
+  const Eigen::MatrixXd R = random_matrix(joints, joints, rng);
+  p.M = R * R.transpose() + Eigen::MatrixXd::Identity(joints, joints);
+  p.q0 = random_matrix(joints, 1, rng, -0.5, 0.5);
+  p.horizon = 0.2;
+  p.t_max = random_matrix(joints, 1, rng, 5, 20);
+  p.t_min = -p.t_max;
+  p.dq_max = random_matrix(joints, 1, rng, 0.5, 2);
+  p.dq_min = -p.dq_max;
+  p.q_max = Eigen::VectorXd::Constant(joints, 0.55);
+  p.q_min = -p.q_max;
+  return p;
 }
 
 inline std::string message_of(const std::function<void()>& f) {

@@ -19,22 +19,7 @@ using capkit::testing::json_matrix;
 using capkit::testing::json_vector;
 using capkit::testing::message_of;
 using capkit::testing::random_matrix;
-
-ReachableSpaceProblem random_robot(std::mt19937& rng) {
-  ReachableSpaceProblem p;
-  p.J = random_matrix(3, 5, rng);
-  const Eigen::MatrixXd R = random_matrix(5, 5, rng);
-  p.M = R * R.transpose() + Eigen::MatrixXd::Identity(5, 5);
-  p.q0 = random_matrix(5, 1, rng, -0.5, 0.5);
-  p.horizon = 0.2;
-  p.t_max = random_matrix(5, 1, rng, 5, 20);
-  p.t_min = -p.t_max;
-  p.dq_max = random_matrix(5, 1, rng, 0.5, 2);
-  p.dq_min = -p.dq_max;
-  p.q_max = Eigen::VectorXd::Constant(5, 0.55);
-  p.q_min = -p.q_max;
-  return p;
-}
+using capkit::testing::random_reachable_problem;
 
 // pycapacity's formulation: y = τ in its box, Δx = J M⁻¹ τ h²/2, velocity/position limits as
 // inequality rows on τ — solved by CLP on the original variables, independent of our Δq form.
@@ -60,7 +45,7 @@ IchmProblem pycapacity_form(const ReachableSpaceProblem& p) {
 TEST(ReachableSpace, FacetGapsAgainstPycapacityFormulation) {
   std::mt19937 rng(21);
   for (int trial = 0; trial < 3; ++trial) {
-    ReachableSpaceProblem p = random_robot(rng);
+    ReachableSpaceProblem p = random_reachable_problem(rng, 5);
     if (trial == 1) p.t_bias = 0.3 * p.t_max.cwiseProduct(random_matrix(5, 1, rng));
     if (trial == 2) {  // a Cartesian wall x ≤ x0 + small
       p.x0 = Eigen::Vector3d(0.4, 0.1, 0.3);
@@ -101,7 +86,7 @@ TEST(ReachableSpace, FacetGapsAgainstPycapacityFormulation) {
 // formulation by CLP; a set that fails leaves the warm start empty.
 TEST(ReachableSpace, WarmStartedAlongAMotion) {
   std::mt19937 rng(22);
-  ReachableSpaceProblem p = random_robot(rng);
+  ReachableSpaceProblem p = random_reachable_problem(rng, 5);
   p.horizon = 0.05;  // the torque rows bind: LPs with bases
   p.x0 = Eigen::Vector3d(0.4, 0.1, 0.3);
   const Eigen::MatrixXd dJ = 0.01 * random_matrix(3, 5, rng), R = random_matrix(5, 5, rng);
@@ -144,7 +129,7 @@ TEST(ReachableSpace, WarmStartedAlongAMotion) {
 // formulation as a cold solve is, within the tolerance of the cold set, and with fewer LPs.
 TEST(ReachableSpace, WarmStartedOverABoxReusesTheCorners) {
   std::mt19937 rng(23);
-  ReachableSpaceProblem p = random_robot(rng);
+  ReachableSpaceProblem p = random_reachable_problem(rng, 5);
   p.t_max *= 1e4;
   p.t_min *= 1e4;
   const Eigen::MatrixXd dJ = 0.01 * random_matrix(3, 5, rng);
@@ -216,7 +201,7 @@ TEST(ReachableSpace, BenchCasesAgainstReference) {
 
 TEST(ReachableSpace, EmptyAndBadInput) {
   std::mt19937 rng(22);
-  const ReachableSpaceProblem good = random_robot(rng);
+  const ReachableSpaceProblem good = random_reachable_problem(rng, 5);
   ReachableSpaceProblem outside = good;
   outside.q0(2) = 0.6;  // beyond q_max = 0.55
   EXPECT_THROW(static_cast<void>(reachable_space_approximation(outside)), EmptySet);
