@@ -289,11 +289,7 @@ TEST(Hpsm, InPlaceWithOneWorkspaceEqualsTheBruteForceOnEveryInput) {
     const Case& c = cases[t];
     hpsm(c.B, c.lo, c.hi, {}, workspace, in_place);
     const ZonotopeResult fresh = hpsm(c.B, c.lo, c.hi);
-    EXPECT_EQ(in_place.polytope.vertices(), fresh.polytope.vertices());
-    EXPECT_EQ(in_place.polytope.H(), fresh.polytope.H());
-    EXPECT_EQ(in_place.polytope.d(), fresh.polytope.d());
-    EXPECT_EQ(in_place.polytope.faces(), fresh.polytope.faces());
-    EXPECT_EQ(in_place.polytope.affine_hull().basis, fresh.polytope.affine_hull().basis);
+    capkit::testing::expect_identical(in_place.polytope, fresh.polytope);
     EXPECT_EQ(in_place.inputs, fresh.inputs);
     EXPECT_EQ(in_place.report.rank, fresh.report.rank);
     EXPECT_EQ(in_place.report.generators, fresh.report.generators);

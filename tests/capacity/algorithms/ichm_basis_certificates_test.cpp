@@ -20,8 +20,6 @@
 namespace capkit::detail::ichm_steps {
 namespace {
 
-using capkit::testing::json_matrix;
-using capkit::testing::json_vector;
 using capkit::testing::OriginalLp;
 using capkit::testing::random_matrix;
 using capkit::testing::random_reachable_problem;
@@ -37,19 +35,7 @@ std::vector<IchmProblem> problems() {
     const std::filesystem::path path = capkit::testing::shared_dir() / name;
     if (!std::filesystem::exists(path)) continue;
     const nlohmann::json c = capkit::testing::load_json(path);
-    const nlohmann::json& in = c.at("inputs");
-    ReachableSpaceProblem p;
-    p.J = json_matrix(in.at("J"));
-    p.M = json_matrix(in.at("M"));
-    p.q0 = json_vector(in.at("q0"));
-    p.t_min = json_vector(in.at("t_min"));
-    p.t_max = json_vector(in.at("t_max"));
-    p.dq_min = json_vector(in.at("dq_min"));
-    p.dq_max = json_vector(in.at("dq_max"));
-    p.q_min = json_vector(in.at("q_min"));
-    p.q_max = json_vector(in.at("q_max"));
-    p.horizon = c.at("options").at("horizon");
-    out.push_back(metrics::robot::reachable_space_problem(p));
+    out.push_back(metrics::robot::reachable_space_problem(capkit::testing::reachable_problem_of_case(c)));
   }
   return out;
 }

@@ -70,6 +70,24 @@ inline metrics::robot::ReachableSpaceProblem random_reachable_problem(std::mt199
   return p;
 }
 
+// The reachable-space problem of a bench case (`bench-cases/robot_reachable_space/NNN.json`: its
+// inputs J, M, q0 and limits, its options' horizon).
+inline metrics::robot::ReachableSpaceProblem reachable_problem_of_case(const nlohmann::json& c) {
+  const nlohmann::json& in = c.at("inputs");
+  metrics::robot::ReachableSpaceProblem p;
+  p.J = json_matrix(in.at("J"));
+  p.M = json_matrix(in.at("M"));
+  p.q0 = json_vector(in.at("q0"));
+  p.t_min = json_vector(in.at("t_min"));
+  p.t_max = json_vector(in.at("t_max"));
+  p.dq_min = json_vector(in.at("dq_min"));
+  p.dq_max = json_vector(in.at("dq_max"));
+  p.q_min = json_vector(in.at("q_min"));
+  p.q_max = json_vector(in.at("q_max"));
+  p.horizon = c.at("options").at("horizon");
+  return p;
+}
+
 inline std::string message_of(const std::function<void()>& f) {
   try {
     f();

@@ -190,12 +190,7 @@ TEST(Vepoli2, InPlaceWithOneWorkspaceEqualsTheBruteForceOnEveryInput) {
     const Case& c = cases[t];
     vepoli2(c.A, c.lo, c.hi, {}, workspace, in_place);
     const Vepoli2Result fresh = vepoli2(c.A, c.lo, c.hi);
-    EXPECT_EQ(in_place.polytope.vertices(), fresh.polytope.vertices());
-    EXPECT_EQ(in_place.polytope.H(), fresh.polytope.H());
-    EXPECT_EQ(in_place.polytope.d(), fresh.polytope.d());
-    EXPECT_EQ(in_place.polytope.faces(), fresh.polytope.faces());
-    EXPECT_EQ(in_place.polytope.boundary(), fresh.polytope.boundary());
-    EXPECT_EQ(in_place.polytope.affine_hull().basis, fresh.polytope.affine_hull().basis);
+    capkit::testing::expect_identical(in_place.polytope, fresh.polytope);
     EXPECT_EQ(in_place.inputs, fresh.inputs);
     EXPECT_EQ(in_place.report.candidates, fresh.report.candidates);
     EXPECT_EQ(in_place.report.feasible, fresh.report.feasible);

@@ -1,5 +1,5 @@
 #pragma once
-// A check shared by the tests of the algorithms that assemble their polytopes themselves.
+// Checks shared by the tests of the algorithms that assemble their polytopes themselves.
 
 #include <gtest/gtest.h>
 
@@ -16,6 +16,17 @@ inline void expect_equals_factory_of_its_parts(const Polytope& P) {
   EXPECT_EQ(P.affine_hull().basis, Q.affine_hull().basis);
   EXPECT_EQ(P.boundary(), Q.boundary());
   EXPECT_EQ(P.faces(), Q.faces());
+}
+
+/// Two computations of one set (in place and by value, one thread and several) give the same
+/// polytope, matrix for matrix: vertices, H, d, faces, boundary and affine hull basis.
+inline void expect_identical(const Polytope& P, const Polytope& Q) {
+  EXPECT_EQ(P.vertices(), Q.vertices());
+  EXPECT_EQ(P.H(), Q.H());
+  EXPECT_EQ(P.d(), Q.d());
+  EXPECT_EQ(P.faces(), Q.faces());
+  EXPECT_EQ(P.boundary(), Q.boundary());
+  EXPECT_EQ(P.affine_hull().basis, Q.affine_hull().basis);
 }
 
 }  // namespace capkit::testing

@@ -13,6 +13,7 @@
 #include "capkit/capacity/lp/clp_solver.hpp"
 #include "capkit/capacity/lp/linear_program.hpp"
 #include "algorithms/zonotope_oracles.hpp"
+#include "geometry/polytope_test_util.hpp"
 #include "random_matrix.hpp"
 #include "error_message.hpp"
 
@@ -334,10 +335,7 @@ TEST(RobotMetrics, InPlacePolytopesEqualTheFunctionsReturningNewResults) {
   CapacityPolytope<HpsmReport> velocity;
   CapacityPolytope<Vepoli2Report> force;
   const auto same = [](const auto& a, const auto& b) {
-    EXPECT_EQ(a.polytope.vertices(), b.polytope.vertices());
-    EXPECT_EQ(a.polytope.H(), b.polytope.H());
-    EXPECT_EQ(a.polytope.d(), b.polytope.d());
-    EXPECT_EQ(a.polytope.faces(), b.polytope.faces());
+    capkit::testing::expect_identical(a.polytope, b.polytope);
     EXPECT_EQ(a.inputs.joint_velocities, b.inputs.joint_velocities);
     EXPECT_EQ(a.inputs.joint_torques, b.inputs.joint_torques);
   };
