@@ -62,14 +62,21 @@ struct MergedGenerators {
   std::vector<int> member_sign;
 };
 
-/// gh: the generators in hull coordinates (k × L), g_length their ambient lengths.
-MergedGenerators merge_parallel_generators(const Eigen::MatrixXd& gh,
-                                           const Eigen::VectorXd& g_length, double scale,
-                                           double tol) {
+/// Parallel generators merged: the columns of gh (k × L, g_length their ambient lengths) longer
+/// than tol·scale grouped by direction (within tol), G's first m columns the sum of each group
+/// (signed to its first member's direction), group[i] the group of column i (−1: too short),
+/// member_sign[i] its sign in the group; reps is scratch (the groups' unit directions). Returns m.
+/// Matrix is Eigen::MatrixXd or a fixed-row Eigen::Matrix3Xd (the 3-D path's workspace).
+template <typename Matrix>
+Eigen::Index merge_parallel_generators(const Matrix& gh, const Eigen::VectorXd& g_length, double scale, double tol,
+                                       Matrix& G, Matrix& reps, std::vector<int>& group,
+                                       std::vector<int>& member_sign) {
   const Eigen::Index k = gh.rows(), L = gh.cols();
-  MergedGenerators out{Eigen::MatrixXd(k, L), std::vector<int>(L, -1), std::vector<int>(L, 1)};
-  Eigen::MatrixXd reps(k, L);  // the unit direction of each group, in its first m columns
-  Eigen::VectorXd u(k);
+  G.resize(k, L);
+  reps.resize(k, L);
+  group.assign(static_cast<std::size_t>(L), -1);
+  member_sign.assign(static_cast<std::size_t>(L), 1);
+  Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1> u(k);
   Eigen::Index m = 0;
   for (Eigen::Index i = 0; i < L && k > 0; ++i) {
     if (g_length(i) <= tol * scale) continue;
@@ -81,13 +88,22 @@ MergedGenerators merge_parallel_generators(const Eigen::MatrixXd& gh,
     }
     if (r == m) {
       reps.col(m) = u;
-      out.G.col(m++).setZero();
+      G.col(m++).setZero();
     }
-    out.member_sign[i] = u.dot(reps.col(r)) >= 0 ? 1 : -1;
-    out.group[i] = static_cast<int>(r);
-    out.G.col(r) += out.member_sign[i] * gh.col(i);
+    member_sign[i] = u.dot(reps.col(r)) >= 0 ? 1 : -1;
+    group[i] = static_cast<int>(r);
+    G.col(r) += member_sign[i] * gh.col(i);
   }
-  out.G.conservativeResize(k, m);
+  return m;
+}
+
+/// The general path's merged generators (G k × m).
+MergedGenerators merge_parallel_generators(const Eigen::MatrixXd& gh, const Eigen::VectorXd& g_length, double scale,
+                                           double tol) {
+  MergedGenerators out;
+  Eigen::MatrixXd reps;
+  const Eigen::Index m = merge_parallel_generators(gh, g_length, scale, tol, out.G, reps, out.group, out.member_sign);
+  out.G.conservativeResize(gh.rows(), m);
   return out;
 }
 
@@ -458,28 +474,7 @@ bool hpsm_3d(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const 
   eigen.computeDirect(gram, Eigen::EigenvaluesOnly);
   if (!(eigen.eigenvalues()(0) > 1e-4 * eigen.eigenvalues()(2))) return false;
 
-  // parallel generators merged (merge_parallel_generators)
-  w.G.resize(3, L);
-  w.reps.resize(3, L);
-  w.group.assign(static_cast<std::size_t>(L), -1);
-  w.member_sign.assign(static_cast<std::size_t>(L), 1);
-  Eigen::Index m = 0;
-  for (Eigen::Index i = 0; i < L; ++i) {
-    if (w.length(i) <= tol * scale) continue;
-    const Eigen::Vector3d u = w.g.col(i) / w.g.col(i).norm();
-    Eigen::Index r = 0;
-    for (; r < m; ++r) {
-      const double dot = u.dot(w.reps.col(r));
-      if ((u - dot * w.reps.col(r)).norm() <= tol) break;
-    }
-    if (r == m) {
-      w.reps.col(m) = u;
-      w.G.col(m++).setZero();
-    }
-    w.member_sign[i] = u.dot(w.reps.col(r)) >= 0 ? 1 : -1;
-    w.group[i] = static_cast<int>(r);
-    w.G.col(r) += w.member_sign[i] * w.g.col(i);
-  }
+  const Eigen::Index m = merge_parallel_generators(w.g, w.length, scale, tol, w.G, w.reps, w.group, w.member_sign);
   result.report.rank = 3;
   result.report.generators = m;
   result.report.facet_candidates = checked_facet_candidates(m, 3, options);
