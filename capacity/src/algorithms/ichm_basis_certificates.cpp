@@ -28,13 +28,14 @@ constexpr double kFeasibility = 1e-9;
 
 inline double slack(double bound) { return kFeasibility * (1.0 + std::abs(bound)); }
 
-// Solves the k × k system E x = rhs (or Eᵀ x = rhs) by Gaussian elimination with partial pivoting
-// on a copy in `work`: false when a pivot falls below 1e-12 of the largest entry (the basis is
-// singular for this problem). k is the LP's row count (a few): no allocation once sized.
-bool solve_square(const Eigen::MatrixXd& E, Eigen::MatrixXd& work, const Eigen::VectorXd& rhs,
-                  Eigen::VectorXd& out, bool transposed) {
+// Solves the k × k system E X = rhs (or Eᵀ X = rhs) by Gaussian elimination with partial pivoting
+// on a copy in `work`, for the right-hand sides in `out` (k × columns; a vector or a matrix), which
+// it overwrites with the solutions: false when a pivot falls below 1e-12 of the largest entry (the
+// basis is singular for this problem; `out` is then unspecified) or a solution is not finite. k is
+// the LP's row count (a few): no allocation once sized.
+template <typename Out>
+bool solve_square(const Eigen::MatrixXd& E, Eigen::MatrixXd& work, Out& out, bool transposed) {
   const Eigen::Index k = E.rows();
-  out = rhs;
   if (k == 0) return true;
   if (transposed)
     work = E.transpose();
@@ -48,20 +49,21 @@ bool solve_square(const Eigen::MatrixXd& E, Eigen::MatrixXd& work, const Eigen::
     if (!(std::abs(work(p, c)) > 1e-12 * largest)) return false;
     if (p != c) {
       work.row(p).swap(work.row(c));
-      std::swap(out(p), out(c));
+      out.row(p).swap(out.row(c));
     }
     for (Eigen::Index r = c + 1; r < k; ++r) {
       const double f = work(r, c) / work(c, c);
       if (f == 0) continue;
       for (Eigen::Index j = c + 1; j < k; ++j) work(r, j) -= f * work(c, j);
-      out(r) -= f * out(c);
+      out.row(r) -= f * out.row(c);
     }
   }
-  for (Eigen::Index c = k - 1; c >= 0; --c) {
-    double v = out(c);
-    for (Eigen::Index j = c + 1; j < k; ++j) v -= work(c, j) * out(j);
-    out(c) = v / work(c, c);
-  }
+  for (Eigen::Index t = 0; t < out.cols(); ++t)
+    for (Eigen::Index c = k - 1; c >= 0; --c) {
+      double v = out(c, t);
+      for (Eigen::Index j = c + 1; j < k; ++j) v -= work(c, j) * out(j, t);
+      out(c, t) = v / work(c, c);
+    }
   return out.allFinite();
 }
 
@@ -87,14 +89,14 @@ bool SupportSolver::point_from_basis(int basis, Optimum& o) {
     // z: Dⱼᵀz = costⱼ for the basic λⱼ, zᵢ = 0 for the basic rows
     if (basic_columns_.size() + basic_rows_.size() != static_cast<std::size_t>(m)) return false;
     system_.setZero(m, m);
-    rhs_.setZero(m);
+    values_.setZero(m);  // the right-hand side, then z
     Eigen::Index row = 0;
     for (Eigen::Index j : basic_columns_) {
       system_.row(row) = r_.D.col(j).transpose();
-      rhs_(row++) = r_.dual_cost(j);
+      values_(row++) = r_.dual_cost(j);
     }
     for (Eigen::Index i : basic_rows_) system_(row++, i) = 1;
-    if (!solve_square(system_, work_, rhs_, values_, false)) return false;
+    if (!solve_square(system_, work_, values_, false)) return false;
     for (Eigen::Index j = 0; j < n; ++j) {
       const double excess = r_.D.col(j).dot(values_) - r_.dual_cost(j);
       const double allowed = slack(r_.dual_cost(j));
@@ -114,16 +116,16 @@ bool SupportSolver::point_from_basis(int basis, Optimum& o) {
     y(j) = st[j] == VariableStatus::at_upper ? r_.y_max(j) : st[j] == VariableStatus::at_lower ? r_.y_min(j) : 0.0;
   const auto k = static_cast<Eigen::Index>(fixed_rows_.size());
   system_.resize(k, k);
-  rhs_.resize(k);
+  values_.resize(k);  // the right-hand side, then the basic ys
   for (Eigen::Index a = 0; a < k; ++a) {
     const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
     double rhs = st[n + i] == VariableStatus::at_upper ? r_.row_upper(i) : r_.row_lower(i);
     for (Eigen::Index j = 0; j < n; ++j)
       if (st[j] != VariableStatus::basic) rhs -= r_.rows(i, j) * y(j);
-    rhs_(a) = rhs;
+    values_(a) = rhs;
     for (Eigen::Index b = 0; b < k; ++b) system_(a, b) = r_.rows(i, basic_columns_[static_cast<std::size_t>(b)]);
   }
-  if (!solve_square(system_, work_, rhs_, values_, false)) return false;
+  if (!solve_square(system_, work_, values_, false)) return false;
   for (Eigen::Index b = 0; b < k; ++b) {
     const Eigen::Index j = basic_columns_[static_cast<std::size_t>(b)];
     const double v = values_(b);
@@ -176,9 +178,9 @@ double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
   if (r_.z_form) {
     // λ_B from the fixed rows of D λ = w; feasible λ gives costᵀλ ≥ h_X(u)
     const OutputVector w = r_.P.transpose() * u;
-    rhs_.resize(k);
-    for (Eigen::Index a = 0; a < k; ++a) rhs_(a) = w(fixed_rows_[static_cast<std::size_t>(a)]);
-    if (!solve_square(system_, work_, rhs_, values_, false)) return kInfinity;
+    values_.resize(k);  // the right-hand side, then λ_B
+    for (Eigen::Index a = 0; a < k; ++a) values_(a) = w(fixed_rows_[static_cast<std::size_t>(a)]);
+    if (!solve_square(system_, work_, values_, false)) return kInfinity;
     double bound = 0;
     for (Eigen::Index b = 0; b < k; ++b) {
       const Eigen::Index j = basic_columns_[static_cast<std::size_t>(b)];
@@ -199,9 +201,9 @@ double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
   // π from the basic columns, then the Lagrangian bound (valid for any π)
   Eigen::VectorXd& c = cost_;
   c.noalias() = r_.C.transpose().lazyProduct(u);
-  rhs_.resize(k);
-  for (Eigen::Index b = 0; b < k; ++b) rhs_(b) = c(basic_columns_[static_cast<std::size_t>(b)]);
-  if (!solve_square(system_, work_, rhs_, multipliers_, true)) multipliers_.setZero(k);
+  multipliers_.resize(k);  // c_B, then π
+  for (Eigen::Index b = 0; b < k; ++b) multipliers_(b) = c(basic_columns_[static_cast<std::size_t>(b)]);
+  if (!solve_square(system_, work_, multipliers_, true)) multipliers_.setZero(k);
   double bound = u.dot(r_.c0);
   Eigen::VectorXd& d = c;  // the reduced costs c − Rᵀπ, in place
   for (Eigen::Index a = 0; a < k; ++a) {
@@ -234,52 +236,17 @@ const SupportSolver::BoundFactor& SupportSolver::bound_factor(int basis) {
   double* lower = bound_data_.data() + f.begin;
   double* upper = lower + k;
   Eigen::Map<Eigen::MatrixXd> M(upper + k, k, dim), D(upper + k + k * dim, n, dim);
-  // [R[fixed, basic]ᵀ | C[:, basic]ᵀ] (k × (k + dim), row-major in factor_work_), eliminated with
-  // partial pivoting as solve_square() does, the dim right-hand sides at once
-  const Eigen::Index w = k + dim;
-  std::vector<double>& T = factor_work_;
-  T.resize(static_cast<std::size_t>(k * w));
-  const auto at = [&](Eigen::Index r, Eigen::Index c) -> double& { return T[static_cast<std::size_t>(r * w + c)]; };
-  double largest = 0;
+  // M from R[fixed, basic]ᵀ M = C[:, basic]ᵀ, the dim right-hand sides at once
+  system_.resize(k, k);
   for (Eigen::Index a = 0; a < k; ++a) {
     const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
     lower[a] = r_.row_lower(i);
     upper[a] = r_.row_upper(i);
-    for (Eigen::Index c = 0; c < k; ++c) {
-      at(c, a) = r_.rows(i, basic_columns_[static_cast<std::size_t>(c)]);
-      largest = std::max(largest, std::abs(at(c, a)));
-    }
+    for (Eigen::Index c = 0; c < k; ++c) system_(a, c) = r_.rows(i, basic_columns_[static_cast<std::size_t>(c)]);
   }
   for (Eigen::Index c = 0; c < k; ++c)
-    for (Eigen::Index t = 0; t < dim; ++t) at(c, k + t) = r_.C(t, basic_columns_[static_cast<std::size_t>(c)]);
-  bool singular = false;
-  for (Eigen::Index c = 0; c < k; ++c) {
-    Eigen::Index p = c;
-    for (Eigen::Index r = c + 1; r < k; ++r)
-      if (std::abs(at(r, c)) > std::abs(at(p, c))) p = r;
-    if (!(std::abs(at(p, c)) > 1e-12 * largest)) {
-      singular = true;
-      break;
-    }
-    if (p != c)
-      for (Eigen::Index j = c; j < w; ++j) std::swap(at(p, j), at(c, j));
-    for (Eigen::Index r = c + 1; r < k; ++r) {
-      const double factor = at(r, c) / at(c, c);
-      if (factor == 0) continue;
-      for (Eigen::Index j = c + 1; j < w; ++j) at(r, j) -= factor * at(c, j);
-    }
-  }
-  if (singular) {
-    M.setZero();
-  } else {
-    for (Eigen::Index t = 0; t < dim; ++t)
-      for (Eigen::Index c = k - 1; c >= 0; --c) {
-        double v = at(c, k + t);
-        for (Eigen::Index j = c + 1; j < k; ++j) v -= at(c, j) * M(j, t);
-        M(c, t) = v / at(c, c);
-      }
-    if (!M.allFinite()) M.setZero();
-  }
+    for (Eigen::Index t = 0; t < dim; ++t) M(c, t) = r_.C(t, basic_columns_[static_cast<std::size_t>(c)]);
+  if (!solve_square(system_, work_, M, true)) M.setZero();
   for (Eigen::Index j = 0; j < n; ++j)
     for (Eigen::Index t = 0; t < dim; ++t) {
       double v = r_.C(t, j);

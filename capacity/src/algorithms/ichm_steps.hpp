@@ -140,7 +140,7 @@ class SupportSolver {
   const VariableStatus* partition(int basis);
   // point_from_basis() / bound_from_basis() workspace
   std::vector<Eigen::Index> basic_columns_, fixed_rows_, basic_rows_;
-  Eigen::VectorXd values_, rhs_, multipliers_;
+  Eigen::VectorXd values_, multipliers_;
   Eigen::MatrixXd work_;
   // The y-form's bound of a basis is linear in u up to its max terms (π = M u, d = D u, see
   // bound_from_basis()): for a basis of this solve's LPs, M, D and the fixed rows' bounds are
@@ -153,7 +153,7 @@ class SupportSolver {
   const BoundFactor& bound_factor(int basis);
   std::vector<int> bound_factor_of_;  // by basis: index into bound_factors_, or −1 (not yet)
   std::vector<BoundFactor> bound_factors_;
-  std::vector<double> bound_data_, factor_work_;
+  std::vector<double> bound_data_;
   std::vector<std::pair<std::uint64_t, int>> adopted_;  // adopt(): (hash, basis) of each adopted
   std::vector<int> adopted_table_;                       // and their hash table (into adopted_)
   std::vector<char> adopted_flag_;                       // by basis: adopted (else an LP's)
