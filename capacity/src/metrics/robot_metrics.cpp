@@ -63,12 +63,9 @@ CapacityPolytope<HpsmReport> velocity_polytope(const Eigen::Ref<const Eigen::Mat
                                       const Eigen::Ref<const Eigen::VectorXd>& dq_min,
                                       const Eigen::Ref<const Eigen::VectorXd>& dq_max,
                                       const HpsmOptions& options) {
-  const std::string where = "velocity_polytope";
-  check_jacobian(where, "J", J);
-  checks::bounds(where, "dq_min", dq_min, "dq_max", dq_max, J.cols(), "(the columns of J)");
-  ZonotopeResult z = hpsm(J, dq_min, dq_max, options);
-  CapacityPolytope<HpsmReport> r{std::move(z.polytope), {}, z.report, {}};
-  r.inputs.joint_velocities = std::move(z.inputs);
+  RobotPolytopeWorkspace workspace;
+  CapacityPolytope<HpsmReport> r;
+  velocity_polytope(J, dq_min, dq_max, options, workspace, r);
   return r;
 }
 
@@ -92,11 +89,9 @@ CapacityPolytope<Vepoli2Report> force_polytope(const Eigen::Ref<const Eigen::Mat
                                    const Eigen::Ref<const Eigen::VectorXd>& t_max,
                                    const Eigen::Ref<const Eigen::VectorXd>& t_bias,
                                    const Vepoli2Options& options) {
-  const std::string where = "force_polytope";
-  const ArmLimits a = arm_limits(where, J, "J", t_min, "t_min", t_max, "t_max", t_bias, "t_bias");
-  Vepoli2Result s = force_section(where, J.transpose(), a.lo, a.hi, "argument 'J'", options);
-  CapacityPolytope<Vepoli2Report> r{std::move(s.polytope), {}, s.report, {}};
-  r.inputs.joint_torques = s.inputs.colwise() + a.bias;
+  RobotPolytopeWorkspace workspace;
+  CapacityPolytope<Vepoli2Report> r;
+  force_polytope(J, t_min, t_max, t_bias, options, workspace, r);
   return r;
 }
 

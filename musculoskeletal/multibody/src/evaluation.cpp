@@ -89,16 +89,6 @@ Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Kine
   return evaluation_at(w, w.owner->target(end_effector.frame), end_effector.offset, options);
 }
 
-Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& q,
-                    const EndEffector& end_effector, const EvaluationOptions& options) {
-  Workspace::Data& w = workspace.memory(evaluator, "evaluate");
-  evaluator.check_posture("evaluate", q);
-  check_offset(end_effector);
-  const Impl::Target& target = w.owner->target(end_effector.frame);  // reported before any work
-  w.compute_kinematics(q);
-  return evaluation_at(w, target, end_effector.offset, options);
-}
-
 void evaluate(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& q,
               const EndEffector& end_effector, const EvaluationOptions& options, Evaluation& out) {
   Workspace::Data& w = workspace.memory(evaluator, "evaluate");
@@ -107,6 +97,13 @@ void evaluate(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref
   const Impl::Target& target = w.owner->target(end_effector.frame);  // reported before any work
   w.compute_kinematics(q);
   evaluation_at(w, target, end_effector.offset, options, out);
+}
+
+Evaluation evaluate(const Evaluator& evaluator, Workspace& workspace, const Eigen::Ref<const Eigen::VectorXd>& q,
+                    const EndEffector& end_effector, const EvaluationOptions& options) {
+  Evaluation out;
+  evaluate(evaluator, workspace, q, end_effector, options, out);
+  return out;
 }
 
 Evaluation evaluate(const Evaluator& evaluator, const Eigen::Ref<const Eigen::VectorXd>& q,
