@@ -79,31 +79,21 @@ void IncrementalHull::neighbours(std::vector<int>& first, std::vector<int>& adja
   first.push_back(static_cast<int>(adjacent.size()));
 }
 
-std::vector<HullFacet> IncrementalHull::facets() {
+void IncrementalHull::rings(IndexLists& out) {
+  out.clear();
   if (!qhull_) {
     merge();
-    std::vector<HullFacet> out;
-    out.reserve(facet_count_);
     for (std::size_t g = 0; g < facet_count_; ++g) {
-      const MeshFacet& f = mesh_facets_[g];
-      const Range ring = ring_of(f);
-      out.push_back(HullFacet{plane_of(f), std::vector<int>(ring.begin(), ring.end())});
-      for (int& c : out.back().ring) c = ids_[static_cast<std::size_t>(c)];
+      for (int c : ring_of(mesh_facets_[g])) out.items.push_back(ids_[static_cast<std::size_t>(c)]);
+      out.end_list();
     }
-    return out;
+    return;
   }
-  qhull_->facets(facets_);
-  std::vector<std::vector<int>> rings;
-  if (k_ == 3) rings = qhull_->facet_vertices(true);
-  std::vector<HullFacet> out;
-  out.reserve(facets_.size());
-  for (std::size_t f = 0; f < facets_.size(); ++f) {
-    out.push_back(HullFacet{plane_of(facets_[f]), {}});
-    if (k_ != 3) continue;
-    for (int& number : rings[f]) number = ids_[static_cast<std::size_t>(number)];
-    out.back().ring = std::move(rings[f]);
+  const std::vector<std::vector<int>> rings = qhull_->facet_vertices(true);
+  for (const std::vector<int>& ring : rings) {
+    for (int number : ring) out.items.push_back(ids_[static_cast<std::size_t>(number)]);
+    out.end_list();
   }
-  return out;
 }
 
 std::vector<int> IncrementalHull::vertices() {
@@ -124,21 +114,16 @@ std::vector<int> IncrementalHull::vertices() {
   return out;
 }
 
-std::vector<std::vector<int>> IncrementalHull::facet_points() {
+void IncrementalHull::facet_points(IndexLists& out) {
   if (!qhull_) {
-    merge();
-    std::vector<std::vector<int>> out;
-    for (std::size_t g = 0; g < facet_count_; ++g) {
-      const Range ring = ring_of(mesh_facets_[g]);
-      out.emplace_back(ring.begin(), ring.end());
-      for (int& c : out.back()) c = ids_[static_cast<std::size_t>(c)];
-    }
-    return out;
+    rings(out);  // the rings are the facets' vertices
+    return;
   }
-  std::vector<std::vector<int>> out = qhull_->facet_vertices(false);
-  for (std::vector<int>& facet : out)
-    for (int& number : facet) number = ids_[static_cast<std::size_t>(number)];
-  return out;
+  out.clear();
+  for (const std::vector<int>& facet : qhull_->facet_vertices(false)) {
+    for (int number : facet) out.items.push_back(ids_[static_cast<std::size_t>(number)]);
+    out.end_list();
+  }
 }
 
 IncrementalHull::MeshFacet& IncrementalHull::new_facet() {

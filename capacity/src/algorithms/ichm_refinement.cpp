@@ -113,8 +113,8 @@ class Refinement {
     fresh_facet_.clear();
     certificate_.assign(facets_.size(), -1);
     if (certificates_ && first_round_) {  // the facets that were facets before: their bases
-      const std::vector<std::vector<int>> points = hull.facet_points();
-      for (std::size_t f = 0; f < facets_.size(); ++f) certificate_[f] = certificates_->basis_for(points[f]);
+      hull.facet_points(facet_points_);
+      for (std::size_t f = 0; f < facets_.size(); ++f) certificate_[f] = certificates_->basis_for(facet_points_[f]);
     }
     first_round_ = false;
     for (std::size_t f = 0; f < facets_.size(); ++f) measure(f);
@@ -209,6 +209,7 @@ class Refinement {
   IchmReport& report_;
   bool first_round_ = true;
   std::vector<int> certificate_;  // by facet of this round: a warm start's basis for it, or −1
+  IndexLists facet_points_;       // the first round's facets' vertices (for certificate_)
   bool budget_hit_ = false;
   std::vector<MeasuredFacet> gap_of_;  // measured facet gaps by Qhull facet id (ids are small)
   std::vector<FacetPlane> facets_;
@@ -225,7 +226,7 @@ class Refinement {
 
 // An upper bound on the gaps of the facets left unmeasured (`unknown`): the support of the outer
 // polytope (the half-spaces found, in the affine hull) along each one's normal, minus its offset.
-double bound_unmeasured(const Supports& s, const Frame& frame, const std::vector<HullFacet>& facets,
+double bound_unmeasured(const Supports& s, const Frame& frame, const std::vector<FacetPlane>& facets,
                         const std::vector<bool>& unknown) {
   const Eigen::Index kdim = frame.Q.cols();
   Eigen::MatrixXd Hr(static_cast<Eigen::Index>(s.directions.size()), kdim);
@@ -246,7 +247,7 @@ double bound_unmeasured(const Supports& s, const Frame& frame, const std::vector
   double reached = 0;
   for (std::size_t f = 0; f < facets.size(); ++f) {
     if (!unknown[f]) continue;
-    const FacetPlane& plane = facets[f].plane;
+    const FacetPlane& plane = facets[f];
     reached = std::max(reached, support(outer_reduced, plane.normal) - plane.offset);
   }
   return reached;
@@ -286,15 +287,11 @@ Inner refine(Supports& s, const Frame& frame, double tol, int max_lps, IchmRepor
   do ++report.rounds;
   while (refinement.round(hull));
   inner.vertices = hull.vertices();
-  inner.facets = hull.facets();
+  hull.planes(inner.facets);
+  if (kdim == 3) hull.rings(inner.rings);
   inner.facet_basis.reserve(inner.facets.size());
-  for (const HullFacet& f : inner.facets) inner.facet_basis.push_back(refinement.basis_of(f.plane));
-  if (keep_facet_points && kdim == 3) {  // the rings are the facets' vertices
-    inner.facet_points.reserve(inner.facets.size());
-    for (const HullFacet& f : inner.facets) inner.facet_points.push_back(f.ring);
-  } else if (keep_facet_points) {
-    inner.facet_points = hull.facet_points();
-  }
+  for (const FacetPlane& f : inner.facets) inner.facet_basis.push_back(refinement.basis_of(f));
+  if (keep_facet_points && kdim != 3) hull.facet_points(inner.facet_points);  // (3-D: the rings)
   inner.budget_hit = refinement.budget_hit();
   for (double g : refinement.gaps()) inner.reached = std::max(inner.reached, g);
   const std::vector<bool>& unknown = refinement.unknown();
@@ -306,10 +303,10 @@ Inner refine(Supports& s, const Frame& frame, double tol, int max_lps, IchmRepor
 namespace {
 
 // A full-dimensional inner polytope (dim >= 2) with vertices V (the optima `vertices`) and the
-// facets of the hull, each 3-D facet a fan over its ordered ring, turned outward.
+// facets of the hull, each 3-D facet a fan over its ordered ring (`rings`), turned outward.
 Polytope with_hull_facets(const Eigen::MatrixXd& V, const std::vector<int>& vertices,
                           std::size_t point_count, const Frame& frame,
-                          const std::vector<HullFacet>& facets) {
+                          const std::vector<FacetPlane>& facets, const IndexLists& rings) {
   const Eigen::Index dim = V.rows();
   std::vector<int> index_of(point_count, -1);
   for (std::size_t j = 0; j < vertices.size(); ++j)
@@ -319,14 +316,16 @@ Polytope with_hull_facets(const Eigen::MatrixXd& V, const std::vector<int>& vert
   std::vector<Eigen::Vector3i> triangles;
   for (std::size_t f = 0; f < facets.size(); ++f) {
     const auto row = static_cast<Eigen::Index>(f);
-    const HullFacet& facet = facets[f];
-    const OutputVector u = frame.Q * facet.plane.normal;
+    const FacetPlane& plane = facets[f];
+    const OutputVector u = frame.Q * plane.normal;
     H.row(row) = u.transpose() / u.norm();
-    d(row) = (facet.plane.offset + u.dot(frame.origin)) / u.norm();
-    for (std::size_t i = 1; i + 1 < facet.ring.size(); ++i) {
-      Eigen::Vector3i t(index_of[static_cast<std::size_t>(facet.ring[0])],
-                        index_of[static_cast<std::size_t>(facet.ring[i])],
-                        index_of[static_cast<std::size_t>(facet.ring[i + 1])]);
+    d(row) = (plane.offset + u.dot(frame.origin)) / u.norm();
+    if (f >= rings.size()) continue;  // (not 3-D: no rings)
+    const IndexSpan ring = rings[f];
+    for (std::size_t i = 1; i + 1 < ring.size(); ++i) {
+      Eigen::Vector3i t(index_of[static_cast<std::size_t>(ring[0])],
+                        index_of[static_cast<std::size_t>(ring[i])],
+                        index_of[static_cast<std::size_t>(ring[i + 1])]);
       const Eigen::Vector3d a = V.col(t(0)), b = V.col(t(1)), c = V.col(t(2));
       const Eigen::Vector3d n = H.row(row).transpose();
       if ((b - a).cross(c - a).dot(n) < 0) std::swap(t(1), t(2));
@@ -355,7 +354,7 @@ void set_inner(IchmResult& result, const Supports& s, const Frame& frame, const 
     s.lp.z_of(o, Y.col(j), Z.col(j));
   }
   if (frame.Q.cols() == dim && dim >= 2) {
-    result.polytope = with_hull_facets(V, inner.vertices, s.points.size(), frame, inner.facets);
+    result.polytope = with_hull_facets(V, inner.vertices, s.points.size(), frame, inner.facets, inner.rings);
     result.inputs.y = std::move(Y);
     result.inputs.z = std::move(Z);
     return;

@@ -217,9 +217,36 @@ struct FacetPlane {
   int slot = -1;          // the triangle hull's slot of this facet (−1 under Qhull)
 };
 
-struct HullFacet {
-  FacetPlane plane;
-  std::vector<int> ring;  // 3-D: the point indices of its vertices in order around it
+// [first, last) of ints: a list inside an IndexLists or another flat array.
+struct IndexSpan {
+  const int* first = nullptr;
+  const int* last = nullptr;
+  [[nodiscard]] const int* begin() const { return first; }
+  [[nodiscard]] const int* end() const { return last; }
+  [[nodiscard]] std::size_t size() const { return static_cast<std::size_t>(last - first); }
+  [[nodiscard]] int front() const { return *first; }
+  [[nodiscard]] int operator[](std::size_t i) const { return first[i]; }
+};
+
+// Lists of point indices one after another in one array (e.g. each facet's vertices): list i is
+// items[begin[i], begin[i + 1]). Cleared and refilled solve after solve without allocating.
+struct IndexLists {
+  std::vector<int> begin{0};
+  std::vector<int> items;
+  void clear() {
+    begin.assign(1, 0);
+    items.clear();
+  }
+  void end_list() { begin.push_back(static_cast<int>(items.size())); }  // closes the list being filled
+  template <typename Iterator>
+  void push_list(Iterator first, Iterator last) {
+    items.insert(items.end(), first, last);
+    end_list();
+  }
+  [[nodiscard]] std::size_t size() const { return begin.size() - 1; }
+  [[nodiscard]] IndexSpan operator[](std::size_t i) const {
+    return {items.data() + begin[i], items.data() + begin[i + 1]};
+  }
 };
 class IncrementalHull {
  public:
@@ -251,16 +278,17 @@ class IncrementalHull {
   // planes().
   void neighbours(std::vector<int>& first, std::vector<int>& adjacent);
 
-  // The current facets with (3-D) their ordered rings of vertices.
-  [[nodiscard]] std::vector<HullFacet> facets();
+  // 3-D: the point indices of each current facet's vertices in order around it (facets in the
+  // order of planes()), into `out`.
+  void rings(IndexLists& out);
 
   [[nodiscard]] std::vector<int> vertices();
 
   // Is the hull the triangle hull (3-D) rather than Qhull?
   [[nodiscard]] bool triangle_hull() const { return !qhull_; }
 
-  // The point indices of each current facet's vertices, facets in the order of planes().
-  [[nodiscard]] std::vector<std::vector<int>> facet_points();
+  // The point indices of each current facet's vertices, facets in the order of planes(), into `out`.
+  void facet_points(IndexLists& out);
 
  private:
   static std::string merge_option(double merge_distance);
@@ -275,14 +303,7 @@ class IncrementalHull {
     double offset = 0;
     unsigned id = 0;  // the smallest id of its triangles
   };
-  struct Range {  // [first, last) of ints
-    const int* first;
-    const int* last;
-    [[nodiscard]] const int* begin() const { return first; }
-    [[nodiscard]] const int* end() const { return last; }
-    [[nodiscard]] std::size_t size() const { return static_cast<std::size_t>(last - first); }
-    [[nodiscard]] int front() const { return *first; }
-  };
+  using Range = IndexSpan;
   [[nodiscard]] Range triangles_of(const MeshFacet& f) const {
     const int* first = facet_triangles_.data() + f.triangles_begin;
     return {first, first + f.triangles_count};
@@ -348,9 +369,10 @@ struct Frame {
 // outer polytope where the LP budget ran out) and whether it ran out.
 struct Inner {
   std::vector<int> vertices;
-  std::vector<HullFacet> facets;
-  std::vector<int> facet_basis;                // per facet: the basis that certified it, or −1
-  std::vector<std::vector<int>> facet_points;  // per facet its vertices (when asked for)
+  std::vector<FacetPlane> facets;
+  IndexLists rings;             // 3-D: per facet its vertices in order around it
+  std::vector<int> facet_basis;  // per facet: the basis that certified it, or −1
+  IndexLists facet_points;       // per facet its vertices (when asked for; in 3-D they are `rings`)
   double reached = 0;
   bool budget_hit = false;
 };
@@ -365,7 +387,7 @@ struct WarmCertificates {
   std::vector<std::array<int, 3>> triangles;  // 3-D: the previous hull's triangles, as point indices
   std::vector<int> moved;  // the points re-solved by LP (they may have moved onto others)
   // The basis certifying the facet with these vertices (point indices) before, or −1.
-  [[nodiscard]] int basis_for(const std::vector<int>& vertex_points) const;
+  [[nodiscard]] int basis_for(IndexSpan vertex_points) const;
   mutable std::vector<int> scratch;  // basis_for()'s workspace
 };
 

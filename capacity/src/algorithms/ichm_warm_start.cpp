@@ -27,7 +27,7 @@ std::uint64_t facet_key(std::vector<int>& identities) {
   return key;
 }
 
-int WarmCertificates::basis_for(const std::vector<int>& vertex_points) const {
+int WarmCertificates::basis_for(IndexSpan vertex_points) const {
   if (keys == nullptr) return -1;
   std::vector<int>& ids = scratch;
   ids.clear();
@@ -165,8 +165,10 @@ void WarmStartAccess::keep(IchmWarmStart& warm, const Reduction& r, const Suppor
   // keyed with its facet's certifying basis (the next hull's facets are these triangles)
   const bool three = r.dim == 3;
   std::vector<int> ids;
-  for (std::size_t f = 0; f < inner.facet_points.size(); ++f) {
-    const std::vector<int>& ring = three ? inner.facets[f].ring : inner.facet_points[f];
+  std::vector<int> set;
+  const std::size_t facets = three ? inner.rings.size() : inner.facet_points.size();
+  for (std::size_t f = 0; f < facets; ++f) {
+    const IndexSpan ring = three ? inner.rings[f] : inner.facet_points[f];
     ids.clear();
     for (int p : ring) ids.push_back(position[static_cast<std::size_t>(p)]);
     if (std::find(ids.begin(), ids.end(), -1) != ids.end()) {
@@ -174,14 +176,15 @@ void WarmStartAccess::keep(IchmWarmStart& warm, const Reduction& r, const Suppor
       return;  // not a facet of the vertices (cannot happen): no certificates rather than wrong ones
     }
     const int basis = size == 0 ? -1 : inner.facet_basis[f];
-    const auto key_with_basis = [&](std::vector<int> set) {
+    const auto key_with_basis = [&]() {  // the facet of the vertices in `set`
       if (basis < 0) return;  // left unmeasured (the LP budget ran out), or no LP over a box
       warm.facet_keys_.emplace_back(facet_key(set), static_cast<int>(warm.facet_keys_.size()));
       const VariableStatus* st = lp.statuses(basis);
       warm.facet_bases_.insert(warm.facet_bases_.end(), st, st + static_cast<std::ptrdiff_t>(size));
     };
     if (!three) {
-      key_with_basis(ids);
+      set = ids;
+      key_with_basis();
       continue;
     }
     // outward: the ring's area vector (Newell's: Σ pᵢ × pᵢ₊₁, robust to collinear vertices) along
@@ -192,11 +195,12 @@ void WarmStartAccess::keep(IchmWarmStart& warm, const Reduction& r, const Suppor
       const Eigen::Vector3d q = s.points[static_cast<std::size_t>(ring[(i + 1) % ring.size()])].x;
       area += p.cross(q);
     }
-    const Eigen::Vector3d normal = frame.Q * inner.facets[f].plane.normal;
+    const Eigen::Vector3d normal = frame.Q * inner.facets[f].normal;
     if (area.dot(normal) < 0) std::reverse(ids.begin(), ids.end());
     for (std::size_t i = 1; i + 1 < ids.size(); ++i) {
       warm.triangles_.push_back({ids[0], ids[i], ids[i + 1]});
-      key_with_basis({ids[0], ids[i], ids[i + 1]});
+      set.assign({ids[0], ids[i], ids[i + 1]});
+      key_with_basis();
     }
   }
   std::sort(warm.facet_keys_.begin(), warm.facet_keys_.end());
