@@ -1,6 +1,7 @@
 #include "capkit/capacity/algorithms/ichm.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <sstream>
 
 #include "algorithms/ichm_steps.hpp"
@@ -71,15 +72,46 @@ IchmResult solve_at_unit_scale(const IchmProblem& problem, const IchmOptions& op
   return r;
 }
 
+// The workspace of a solve (ichm_steps.hpp): the warm start's, else this thread's; a solve nested
+// in another on the same workspace (none does today) gets one of its own.
+class WorkspaceLease {
+ public:
+  explicit WorkspaceLease(IchmWarmStart* warm) {
+    using detail::ichm_steps::Workspace;
+    thread_local Workspace thread_workspace;
+    Workspace& w = warm != nullptr ? detail::ichm_steps::WarmStartAccess::workspace(*warm) : thread_workspace;
+    if (w.in_use) {
+      own_ = std::make_unique<Workspace>();
+      workspace_ = own_.get();
+    } else {
+      workspace_ = &w;
+    }
+    workspace_->in_use = true;
+  }
+  ~WorkspaceLease() { workspace_->in_use = false; }
+  WorkspaceLease(const WorkspaceLease&) = delete;
+  WorkspaceLease& operator=(const WorkspaceLease&) = delete;
+  detail::ichm_steps::Workspace& operator*() const { return *workspace_; }
+
+ private:
+  std::unique_ptr<detail::ichm_steps::Workspace> own_;
+  detail::ichm_steps::Workspace* workspace_ = nullptr;
+};
+
 IchmResult solve(const IchmProblem& problem, const IchmOptions& options, IchmWarmStart* warm) {
   using namespace detail::ichm_steps;
+  const WorkspaceLease lease(warm);
+  Workspace& w = *lease;
   const Reduction r = reduce(problem);
-  SupportSolver lp(r);
-  Supports s(lp);
+  SupportSolver& lp = w.lp;
+  lp.reset(r);
+  Supports& s = w.supports;
+  s.clear();
   IchmReport report;
   report.tolerance_requested = options.tolerance;
   Frame frame;
-  WarmCertificates certificates;
+  WarmCertificates& certificates = w.certificates;
+  certificates.clear();
   bool warm_started = false;
   if (warm != nullptr && !warm->empty()) {
     std::string why;
@@ -90,10 +122,7 @@ IchmResult solve(const IchmProblem& problem, const IchmOptions& options, IchmWar
       report.start = IchmStart::cold_fallback;
       report.start_note = why;
       report.vertices_from_bases = 0;
-      s.points.clear();
-      s.directions.clear();
-      s.values.clear();
-      s.supporting.clear();
+      s.clear();
     }
   }
   if (!warm_started) frame = affine_hull_of_x(s, r.dim, options.relative_tolerance);

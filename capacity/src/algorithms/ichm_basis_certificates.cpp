@@ -85,26 +85,28 @@ const VariableStatus* SupportSolver::partition(int basis) {
 bool SupportSolver::point_from_basis(int basis, Optimum& o) {
   const VariableStatus* st = partition(basis);
   const Eigen::Index n = lp_columns(), m = lp_rows();
-  if (r_.z_form) {
+  if (r_->z_form) {
     // z: Dⱼᵀz = costⱼ for the basic λⱼ, zᵢ = 0 for the basic rows
     if (basic_columns_.size() + basic_rows_.size() != static_cast<std::size_t>(m)) return false;
     system_.setZero(m, m);
     values_.setZero(m);  // the right-hand side, then z
     Eigen::Index row = 0;
     for (Eigen::Index j : basic_columns_) {
-      system_.row(row) = r_.D.col(j).transpose();
-      values_(row++) = r_.dual_cost(j);
+      system_.row(row) = r_->D.col(j).transpose();
+      values_(row++) = r_->dual_cost(j);
     }
     for (Eigen::Index i : basic_rows_) system_(row++, i) = 1;
     if (!solve_square(system_, work_, values_, false)) return false;
     for (Eigen::Index j = 0; j < n; ++j) {
-      const double excess = r_.D.col(j).dot(values_) - r_.dual_cost(j);
-      const double allowed = slack(r_.dual_cost(j));
-      if (excess > allowed || (r_.dual_lower(j) == -kInfinity && excess < -allowed)) return false;
+      const double excess = r_->D.col(j).dot(values_) - r_->dual_cost(j);
+      const double allowed = slack(r_->dual_cost(j));
+      if (excess > allowed || (r_->dual_lower(j) == -kInfinity && excess < -allowed)) return false;
     }
     o.z = values_;
-    o.y = r_.Yz * o.z + r_.y0;
-    o.x = r_.P * o.z;
+    o.y.noalias() = r_->Yz * o.z;
+    o.y += r_->y0;
+    o.x.noalias() = r_->P * o.z;
+    o.has_y = true;
     o.basis = basis;
     return true;
   }
@@ -113,38 +115,39 @@ bool SupportSolver::point_from_basis(int basis, Optimum& o) {
   Eigen::VectorXd& y = o.y;
   y.resize(n);
   for (Eigen::Index j = 0; j < n; ++j)
-    y(j) = st[j] == VariableStatus::at_upper ? r_.y_max(j) : st[j] == VariableStatus::at_lower ? r_.y_min(j) : 0.0;
+    y(j) = st[j] == VariableStatus::at_upper ? r_->y_max(j) : st[j] == VariableStatus::at_lower ? r_->y_min(j) : 0.0;
   const auto k = static_cast<Eigen::Index>(fixed_rows_.size());
   system_.resize(k, k);
   values_.resize(k);  // the right-hand side, then the basic ys
   for (Eigen::Index a = 0; a < k; ++a) {
     const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
-    double rhs = st[n + i] == VariableStatus::at_upper ? r_.row_upper(i) : r_.row_lower(i);
+    double rhs = st[n + i] == VariableStatus::at_upper ? r_->row_upper(i) : r_->row_lower(i);
     for (Eigen::Index j = 0; j < n; ++j)
-      if (st[j] != VariableStatus::basic) rhs -= r_.rows(i, j) * y(j);
+      if (st[j] != VariableStatus::basic) rhs -= r_->rows(i, j) * y(j);
     values_(a) = rhs;
-    for (Eigen::Index b = 0; b < k; ++b) system_(a, b) = r_.rows(i, basic_columns_[static_cast<std::size_t>(b)]);
+    for (Eigen::Index b = 0; b < k; ++b) system_(a, b) = r_->rows(i, basic_columns_[static_cast<std::size_t>(b)]);
   }
   if (!solve_square(system_, work_, values_, false)) return false;
   for (Eigen::Index b = 0; b < k; ++b) {
     const Eigen::Index j = basic_columns_[static_cast<std::size_t>(b)];
     const double v = values_(b);
-    if (v < r_.y_min(j) - slack(r_.y_min(j)) || v > r_.y_max(j) + slack(r_.y_max(j))) return false;
-    y(j) = std::clamp(v, r_.y_min(j), r_.y_max(j));
+    if (v < r_->y_min(j) - slack(r_->y_min(j)) || v > r_->y_max(j) + slack(r_->y_max(j))) return false;
+    y(j) = std::clamp(v, r_->y_min(j), r_->y_max(j));
   }
   for (Eigen::Index i : basic_rows_) {
-    const double v = r_.rows.row(i).dot(y);
-    if (v < r_.row_lower(i) - slack(r_.row_lower(i)) || v > r_.row_upper(i) + slack(r_.row_upper(i))) return false;
+    const double v = r_->rows.row(i).dot(y);
+    if (v < r_->row_lower(i) - slack(r_->row_lower(i)) || v > r_->row_upper(i) + slack(r_->row_upper(i))) return false;
   }
-  o.x.noalias() = r_.C.lazyProduct(y);
-  o.x += r_.c0;
+  o.x.noalias() = r_->C.lazyProduct(y);
+  o.x += r_->c0;
+  o.has_y = true;
   o.basis = basis;
   return true;
 }
 
 double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
   const bool adopted = static_cast<std::size_t>(basis) < adopted_flag_.size() && adopted_flag_[static_cast<std::size_t>(basis)] != 0;
-  if (!r_.z_form && !adopted) {
+  if (!r_->z_form && !adopted) {
     // y-form, a basis of this solve's LPs (asked again round after round): the Lagrangian bound
     // of its multipliers π = M u, reduced costs d = D u
     const BoundFactor& f = bound_factor(basis);
@@ -153,14 +156,14 @@ double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
     const double* lower = bound_data_.data() + f.begin;
     const double* upper = lower + k;
     const Eigen::Map<const Eigen::MatrixXd> M(upper + k, k, dim), D(upper + k + k * dim, n, dim);
-    double bound = u.dot(r_.c0);
+    double bound = u.dot(r_->c0);
     for (Eigen::Index a = 0; a < k; ++a) {
       const double pi = M.row(a).dot(u);
       if (pi != 0) bound += pi > 0 ? pi * upper[a] : pi * lower[a];
     }
     for (Eigen::Index j = 0; j < n; ++j) {
       const double d = D.row(j).dot(u);
-      bound += d >= 0 ? d * r_.y_max(j) : d * r_.y_min(j);
+      bound += d >= 0 ? d * r_->y_max(j) : d * r_->y_min(j);
     }
     return std::isfinite(bound) ? bound : kInfinity;
   }
@@ -173,26 +176,26 @@ double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
     for (Eigen::Index b = 0; b < k; ++b) {
       const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
       const Eigen::Index j = basic_columns_[static_cast<std::size_t>(b)];
-      system_(a, b) = r_.z_form ? r_.D(i, j) : r_.rows(i, j);
+      system_(a, b) = r_->z_form ? r_->D(i, j) : r_->rows(i, j);
     }
-  if (r_.z_form) {
+  if (r_->z_form) {
     // λ_B from the fixed rows of D λ = w; feasible λ gives costᵀλ ≥ h_X(u)
-    const OutputVector w = r_.P.transpose() * u;
+    const OutputVector w = r_->P.transpose() * u;
     values_.resize(k);  // the right-hand side, then λ_B
     for (Eigen::Index a = 0; a < k; ++a) values_(a) = w(fixed_rows_[static_cast<std::size_t>(a)]);
     if (!solve_square(system_, work_, values_, false)) return kInfinity;
     double bound = 0;
     for (Eigen::Index b = 0; b < k; ++b) {
       const Eigen::Index j = basic_columns_[static_cast<std::size_t>(b)];
-      if (r_.dual_lower(j) == 0 && values_(b) < 0) {
+      if (r_->dual_lower(j) == 0 && values_(b) < 0) {
         if (values_(b) < -slack(0)) return kInfinity;
         continue;  // 0 within the slack
       }
-      bound += r_.dual_cost(j) * values_(b);
+      bound += r_->dual_cost(j) * values_(b);
     }
     for (Eigen::Index i : basic_rows_) {  // a basic row must hold at w too
       double v = 0;
-      for (Eigen::Index b = 0; b < k; ++b) v += r_.D(i, basic_columns_[static_cast<std::size_t>(b)]) * values_(b);
+      for (Eigen::Index b = 0; b < k; ++b) v += r_->D(i, basic_columns_[static_cast<std::size_t>(b)]) * values_(b);
       if (std::abs(v - w(i)) > slack(w(i))) return kInfinity;
     }
     return bound;
@@ -200,20 +203,20 @@ double SupportSolver::bound_from_basis(int basis, const OutputVector& u) {
   // y-form, a warm start's basis (asked once or twice a solve, where a factor would cost more):
   // π from the basic columns, then the Lagrangian bound (valid for any π)
   Eigen::VectorXd& c = cost_;
-  c.noalias() = r_.C.transpose().lazyProduct(u);
+  c.noalias() = r_->C.transpose().lazyProduct(u);
   multipliers_.resize(k);  // c_B, then π
   for (Eigen::Index b = 0; b < k; ++b) multipliers_(b) = c(basic_columns_[static_cast<std::size_t>(b)]);
   if (!solve_square(system_, work_, multipliers_, true)) multipliers_.setZero(k);
-  double bound = u.dot(r_.c0);
+  double bound = u.dot(r_->c0);
   Eigen::VectorXd& d = c;  // the reduced costs c − Rᵀπ, in place
   for (Eigen::Index a = 0; a < k; ++a) {
     const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
     const double pi = multipliers_(a);
     if (pi == 0) continue;
-    d.noalias() -= pi * r_.rows.row(i).transpose();
-    bound += pi > 0 ? pi * r_.row_upper(i) : pi * r_.row_lower(i);
+    d.noalias() -= pi * r_->rows.row(i).transpose();
+    bound += pi > 0 ? pi * r_->row_upper(i) : pi * r_->row_lower(i);
   }
-  for (Eigen::Index j = 0; j < n; ++j) bound += d(j) >= 0 ? d(j) * r_.y_max(j) : d(j) * r_.y_min(j);
+  for (Eigen::Index j = 0; j < n; ++j) bound += d(j) >= 0 ? d(j) * r_->y_max(j) : d(j) * r_->y_min(j);
   return std::isfinite(bound) ? bound : kInfinity;
 }
 
@@ -228,7 +231,7 @@ const SupportSolver::BoundFactor& SupportSolver::bound_factor(int basis) {
   BoundFactor& f = bound_factors_.emplace_back();
   partition(basis);
   if (basic_columns_.size() != fixed_rows_.size()) return f;  // k = −1: no bound
-  const Eigen::Index n = lp_columns(), dim = r_.dim;
+  const Eigen::Index n = lp_columns(), dim = r_->dim;
   const auto k = static_cast<Eigen::Index>(fixed_rows_.size());
   f.k = k;
   f.begin = bound_data_.size();
@@ -240,17 +243,17 @@ const SupportSolver::BoundFactor& SupportSolver::bound_factor(int basis) {
   system_.resize(k, k);
   for (Eigen::Index a = 0; a < k; ++a) {
     const Eigen::Index i = fixed_rows_[static_cast<std::size_t>(a)];
-    lower[a] = r_.row_lower(i);
-    upper[a] = r_.row_upper(i);
-    for (Eigen::Index c = 0; c < k; ++c) system_(a, c) = r_.rows(i, basic_columns_[static_cast<std::size_t>(c)]);
+    lower[a] = r_->row_lower(i);
+    upper[a] = r_->row_upper(i);
+    for (Eigen::Index c = 0; c < k; ++c) system_(a, c) = r_->rows(i, basic_columns_[static_cast<std::size_t>(c)]);
   }
   for (Eigen::Index c = 0; c < k; ++c)
-    for (Eigen::Index t = 0; t < dim; ++t) M(c, t) = r_.C(t, basic_columns_[static_cast<std::size_t>(c)]);
+    for (Eigen::Index t = 0; t < dim; ++t) M(c, t) = r_->C(t, basic_columns_[static_cast<std::size_t>(c)]);
   if (!solve_square(system_, work_, M, true)) M.setZero();
   for (Eigen::Index j = 0; j < n; ++j)
     for (Eigen::Index t = 0; t < dim; ++t) {
-      double v = r_.C(t, j);
-      for (Eigen::Index a = 0; a < k; ++a) v -= r_.rows(fixed_rows_[static_cast<std::size_t>(a)], j) * M(a, t);
+      double v = r_->C(t, j);
+      for (Eigen::Index a = 0; a < k; ++a) v -= r_->rows(fixed_rows_[static_cast<std::size_t>(a)], j) * M(a, t);
       D(j, t) = v;
     }
   return f;

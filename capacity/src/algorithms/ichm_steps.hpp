@@ -67,18 +67,21 @@ using OutputVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
 
 struct Optimum {
   OutputVector x;
-  Eigen::VectorXd y, z;  // y empty over a box (see SupportSolver::y_of) but at a warm start's corner; z
-                         // only in the z-form (z_of)
-  double value = 0;  // uᵀx
-  int basis = -1;    // index into SupportSolver::bases (-1: no basis, the LP has no rows)
+  Eigen::VectorXd y, z;  // z only in the z-form (z_of)
+  bool has_y = true;     // false over a box but at a warm start's corner (see SupportSolver::y_of)
+  double value = 0;      // uᵀx
+  int basis = -1;        // index into SupportSolver::bases (-1: no basis, the LP has no rows)
 };
 
 class SupportSolver {
  public:
-  explicit SupportSolver(const Reduction& r);
+  // For the LPs of `r` (kept by reference until the next reset), with no basis kept: the state of
+  // a new solver, in the storage of the last one.
+  void reset(const Reduction& r);
 
-  // The LP in direction u (dim), warm-started from the basis of optimum `warm` when warm >= 0.
-  Optimum maximize(const OutputVector& u, int warm);
+  // The LP in direction u (dim), warm-started from the basis of optimum `warm` when warm >= 0, into
+  // `o` (its arrays reused).
+  void maximize(const OutputVector& u, int warm, Optimum& o);
 
   // The warm start's two uses of a basis kept from an earlier solve (ichm_basis_certificates.cpp),
   // each one m × m solve and no simplex:
@@ -120,13 +123,13 @@ class SupportSolver {
   const LpBasis* warm_start(int warm);
   int keep(const LpBasis& basis);
 
-  Optimum maximize_y(const OutputVector& u, int warm);
+  void maximize_y(const OutputVector& u, int warm, Optimum& o);
 
   // The dual min costᵀλ, D λ = w = Pᵀu; z is its row multiplier, from the optimal basis: every
   // basic λⱼ makes its row active (Dⱼᵀ z = costⱼ), every basic row slack has zero multiplier.
-  Optimum maximize_z(const OutputVector& u, int warm);
+  void maximize_z(const OutputVector& u, int warm, Optimum& o);
 
-  const Reduction& r_;
+  const Reduction* r_ = nullptr;
   std::unique_ptr<LpEngine> solver_;
   LpResult result_;                    // reused by every solve
   Eigen::VectorXd cost_;               // the LP's objective (y-form) or right-hand side (z-form)
@@ -134,6 +137,7 @@ class SupportSolver {
   int stored_ = 0;
   LpBasis warm_;
   Eigen::MatrixXd system_;
+  Eigen::VectorXd dual_rhs_;  // maximize_z(): the right-hand side of z's system
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   // The statuses of kept basis `basis`, its basic columns, basic rows and fixed (nonbasic) rows into
   // the workspace below.
@@ -163,33 +167,49 @@ class SupportSolver {
 // Every LP optimum found (the candidate vertices) and every direction solved, with its support
 // value (the outer half-spaces).
 struct Supports {
-  explicit Supports(SupportSolver& solver) : lp(solver) {
-    points.reserve(256);
-    directions.reserve(256);
-    values.reserve(256);
+  explicit Supports(SupportSolver& solver) : lp(solver) {}
+  // No points: those of the last solve keep their arrays for the next ones (spare_).
+  void clear() {
+    for (Optimum& o : points) spare_.push_back(std::move(o));
+    points.clear();
+    directions.clear();
+    values.clear();
+    supporting.clear();
   }
   // The optimum in direction u (valid until the next solve).
   const Optimum& solve(const OutputVector& u, int warm) {
-    points.push_back(lp.maximize(u, warm));
+    Optimum& o = new_point();
+    lp.maximize(u, warm, o);
     directions.push_back(u);
-    values.push_back(points.back().value);
+    values.push_back(o.value);
     supporting.push_back(true);
-    return points.back();
+    return o;
   }
-  // The optimum in direction u into entry `index` (a placeholder of add_point), in place.
+  // The optimum in direction u into entry `index` (a placeholder of new_point()), in place.
   void solve_into(std::size_t index, const OutputVector& u, int warm) {
-    points[index] = lp.maximize(u, warm);
+    lp.maximize(u, warm, points[index]);
     directions[index] = u;
     values[index] = points[index].value;
     supporting[index] = true;
   }
-  // A point of X that is not an optimum (a warm start's vertex, re-solved from its basis), with the
-  // direction it was once the optimum of: no supporting half-space.
-  void add_point(Optimum o, const OutputVector& u) {
+  // A new point, to be filled by the caller (its arrays those of a spare point, if any) and then
+  // given its direction by add_point().
+  Optimum& new_point() {
+    if (spare_.empty()) {
+      points.emplace_back();
+    } else {
+      points.push_back(std::move(spare_.back()));
+      spare_.pop_back();
+    }
+    return points.back();
+  }
+  // The last new_point(), a point of X that is not an optimum (a warm start's vertex, re-solved
+  // from its basis), with the direction it was once the optimum of: no supporting half-space.
+  void add_point(const OutputVector& u) {
+    Optimum& o = points.back();
     o.value = u.dot(o.x);
-    points.push_back(std::move(o));
     directions.push_back(u);
-    values.push_back(points.back().value);
+    values.push_back(o.value);
     supporting.push_back(false);
   }
   [[nodiscard]] int last_basis() const { return points.back().basis; }
@@ -199,6 +219,9 @@ struct Supports {
   std::vector<OutputVector> directions;
   std::vector<double> values;
   std::vector<bool> supporting;  // values[i] = h_X(directions[i]) (an LP optimum), else a point only
+
+ private:
+  std::vector<Optimum> spare_;  // points of earlier solves, for their arrays
 };
 // ------------------------------------------------------------------------------------------------
 // The inner hull, kept alive across rounds: new vertices are added to it one by one, so it is
@@ -389,6 +412,13 @@ struct WarmCertificates {
   // The basis certifying the facet with these vertices (point indices) before, or −1.
   [[nodiscard]] int basis_for(IndexSpan vertex_points) const;
   mutable std::vector<int> scratch;  // basis_for()'s workspace
+  void clear() {
+    identity.clear();
+    keys = nullptr;
+    facet_basis.clear();
+    triangles.clear();
+    moved.clear();
+  }
 };
 
 // The key of a facet from the identities of its vertices (any order).
@@ -416,6 +446,8 @@ Polytope outer_polytope(const Supports& s, Eigen::Index dim, double relative_tol
 // ------------------------------------------------------------------------------------------------
 
 struct WarmStartAccess {
+  // The storage of the warm start's solves.
+  static Workspace& workspace(IchmWarmStart& warm) { return warm.workspace_.get(); }
   // The points of the previous solve re-solved for this problem (into s), the frame they span and
   // the certificates of the previous facets; false, with the reason in `why`, when the warm start
   // does not fit (a cold solve follows).
@@ -424,6 +456,18 @@ struct WarmStartAccess {
   // This solve's vertices and facets (a full-dimensional inner polytope), for the next.
   static void keep(IchmWarmStart& warm, const Reduction& r, const Supports& s, const Inner& inner,
                    const Frame& frame);
+};
+
+// ------------------------------------------------------------------------------------------------
+// The storage of a solve, reused by the next (ichm.cpp): one per warm start (IchmWarmStart's
+// WorkspaceSlot), one per thread for cold solves. Each solve resets what it uses: no value carries
+// over, only the arrays' capacity.
+// ------------------------------------------------------------------------------------------------
+struct Workspace {
+  SupportSolver lp;
+  Supports supports{lp};
+  WarmCertificates certificates;
+  bool in_use = false;  // a solve is running on it (a nested solve takes another)
 };
 
 }  // namespace capkit::detail::ichm_steps

@@ -11,9 +11,29 @@
 
 namespace capkit {
 
-void IchmWarmStart::clear() { *this = IchmWarmStart{}; }
+// (the workspace is kept: its arrays serve the next solve)
+void IchmWarmStart::clear() {
+  z_form_ = false;
+  dim_ = lp_columns_ = lp_rows_ = 0;
+  vertex_directions_.resize(0, 0);
+  vertex_bases_.clear();
+  facet_keys_.clear();
+  facet_bases_.clear();
+  triangles_.clear();
+}
 
 namespace detail::ichm_steps {
+
+WorkspaceSlot::WorkspaceSlot() = default;
+WorkspaceSlot::WorkspaceSlot(const WorkspaceSlot&) {}
+WorkspaceSlot::WorkspaceSlot(WorkspaceSlot&&) noexcept = default;
+WorkspaceSlot& WorkspaceSlot::operator=(const WorkspaceSlot&) { return *this; }
+WorkspaceSlot& WorkspaceSlot::operator=(WorkspaceSlot&&) noexcept = default;
+WorkspaceSlot::~WorkspaceSlot() = default;
+Workspace& WorkspaceSlot::get() {
+  if (!workspace_) workspace_ = std::make_unique<Workspace>();
+  return *workspace_;
+}
 
 // FNV-1a over the sorted identities: equal sets, equal keys. (Two sets with one key would only
 // offer a facet another facet's basis: its bound is still an upper bound, merely a loose one.)
@@ -64,11 +84,11 @@ bool WarmStartAccess::start(const IchmWarmStart& warm, Supports& s, const Reduct
   // 1. each vertex from its basis, or (when it left it) by LP from that basis: point k is vertex k
   std::vector<int> moved_basis;  // the bases of certificates.moved
   certificates.identity.reserve(static_cast<std::size_t>(V));
-  Optimum o;
   const auto L = static_cast<std::size_t>(r.y_min.size());
   for (Eigen::Index k = 0; k < V; ++k) {
     const OutputVector u = warm.vertex_directions_.col(k);
     certificates.identity.push_back(static_cast<int>(k));
+    Optimum& o = s.new_point();
     if (!bases) {  // over a box a vertex is a corner of it: the same corner is a point of X now
       const VariableStatus* corner = warm.vertex_bases_.data() + static_cast<std::size_t>(k) * L;
       o.y.resize(r.y_min.size());
@@ -78,19 +98,20 @@ bool WarmStartAccess::start(const IchmWarmStart& warm, Supports& s, const Reduct
       }
       o.x.noalias() = r.C * o.y;
       o.x += r.c0;
+      o.has_y = true;
       o.basis = -1;
-      s.add_point(o, u);
+      s.add_point(u);
       ++report.vertices_from_bases;
       continue;
     }
     const int basis = lp.adopt(warm.vertex_bases_.data() + static_cast<std::size_t>(k) * size);
     if (lp.point_from_basis(basis, o)) {
-      s.add_point(o, u);
+      s.add_point(u);
       ++report.vertices_from_bases;
       continue;
     }
     o.x = OutputVector::Zero(r.dim);
-    s.add_point(o, u);  // a placeholder, solved below unless this is a jump
+    s.add_point(u);  // a placeholder, solved below unless this is a jump
     certificates.moved.push_back(static_cast<int>(k));
     moved_basis.push_back(basis);
   }

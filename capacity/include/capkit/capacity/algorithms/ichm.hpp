@@ -63,6 +63,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -75,7 +76,23 @@ namespace capkit {
 
 namespace detail::ichm_steps {
 struct WarmStartAccess;
-}
+struct Workspace;
+// The storage an ICHM solve leaves to the next (its arrays, none of its values): made at first
+// use. A copy starts without one, so that copies used on two threads share nothing.
+class WorkspaceSlot {
+ public:
+  WorkspaceSlot();
+  WorkspaceSlot(const WorkspaceSlot&);
+  WorkspaceSlot(WorkspaceSlot&&) noexcept;
+  WorkspaceSlot& operator=(const WorkspaceSlot&);  // keeps its own
+  WorkspaceSlot& operator=(WorkspaceSlot&&) noexcept;
+  ~WorkspaceSlot();
+  Workspace& get();
+
+ private:
+  std::unique_ptr<Workspace> workspace_;
+};
+}  // namespace detail::ichm_steps
 
 /// The general form of the set (see the file comment). Empty P, b, G_in/h_in, G_eq/h_eq mean
 /// "absent" (P = identity, b = 0, no rows).
@@ -156,7 +173,9 @@ using IchmResult = PolytopeResult<IchmInputs, IchmReport>;
 
 /// What a solve leaves for the next solve of a nearby problem (see the file comment): filled by
 /// ichm(problem, options, warm_start), read by the next such call. Default: empty (a cold solve).
-/// Holds no pointer into the problem: a copy may seed another sequence (one per thread).
+/// Holds no pointer into the problem: a copy may seed another sequence (one per thread). It also
+/// keeps the solve's working storage, so that a sequence of solves stops allocating it (a cold
+/// ichm() reuses its thread's); the storage carries no values from solve to solve.
 class IchmWarmStart {
  public:
   /// True before the first solve, after clear(), and after a solve that failed.
@@ -169,6 +188,7 @@ class IchmWarmStart {
 
  private:
   friend struct detail::ichm_steps::WarmStartAccess;
+  detail::ichm_steps::WorkspaceSlot workspace_;
   bool z_form_ = false;
   Eigen::Index dim_ = 0, lp_columns_ = 0, lp_rows_ = 0;      // the LP's shape
   Eigen::MatrixXd vertex_directions_;                         // dim × V: each vertex's LP direction
