@@ -129,8 +129,8 @@ IchmResult solve(const IchmProblem& problem, const IchmOptions& options, IchmWar
   const double tol = std::max(options.tolerance, frame.eps);
   report.affine_dimension = static_cast<int>(frame.Q.cols());
   const bool full = frame.Q.cols() == r.dim && r.dim >= 2;
-  const Inner inner = refine(s, frame, tol, options.max_lps, report, warm_started ? &certificates : nullptr,
-                             warm != nullptr && full);
+  const Inner& inner = refine(w, frame, tol, options.max_lps, report, warm_started ? &certificates : nullptr,
+                              warm != nullptr && full);
 
   IchmResult result;
   set_inner(result, s, frame, inner, problem, options.relative_tolerance);

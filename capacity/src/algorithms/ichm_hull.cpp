@@ -12,22 +12,35 @@
 
 namespace capkit::detail::ichm_steps {
 
-IncrementalHull::IncrementalHull(const Eigen::MatrixXd& points, const std::vector<int>& ids,
-                                 double merge_distance, double scale)
-    : k_(static_cast<int>(points.rows())), scale_(scale), merge_distance_(merge_distance), ids_(ids) {
-  const Eigen::MatrixXd scaled = points / scale;
-  merge_coplanar_ = true;
-  if (k_ != 3 || !mesh_.build(scaled, merge_distance / scale)) build_qhull(scaled);
+void IncrementalHull::reset(int k, const std::vector<int>& ids, double merge_distance, double scale) {
+  k_ = k;
+  scale_ = scale;
+  merge_distance_ = merge_distance;
+  qhull_.reset();
+  mesh_.clear();
+  merge_coplanar_ = false;
+  merged_ = false;
+  facet_count_ = 0;
+  pair_tests_.clear();  // (their ids are the new mesh's)
+  ids_ = ids;
 }
 
-IncrementalHull::IncrementalHull(const Eigen::MatrixXd& points, const std::vector<int>& ids,
-                                 const std::vector<std::array<int, 3>>& triangles,
-                                 const std::vector<int>& moved, double merge_distance, double scale)
-    : k_(static_cast<int>(points.rows())), scale_(scale), merge_distance_(merge_distance), ids_(ids) {
-  const Eigen::MatrixXd scaled = points / scale;
-  if (k_ != 3 || (!mesh_.assign(scaled, triangles, moved, merge_distance / scale) &&
-                  !mesh_.build(scaled, merge_distance / scale)))
-    build_qhull(scaled);
+void IncrementalHull::build(const Eigen::MatrixXd& points, const std::vector<int>& ids, double merge_distance,
+                            double scale) {
+  reset(static_cast<int>(points.rows()), ids, merge_distance, scale);
+  scaled_ = points / scale;
+  merge_coplanar_ = true;
+  if (k_ != 3 || !mesh_.build(scaled_, merge_distance / scale)) build_qhull(scaled_);
+}
+
+void IncrementalHull::build(const Eigen::MatrixXd& points, const std::vector<int>& ids,
+                            const std::vector<std::array<int, 3>>& triangles, const std::vector<int>& moved,
+                            double merge_distance, double scale) {
+  reset(static_cast<int>(points.rows()), ids, merge_distance, scale);
+  scaled_ = points / scale;
+  if (k_ != 3 || (!mesh_.assign(scaled_, triangles, moved, merge_distance / scale) &&
+                  !mesh_.build(scaled_, merge_distance / scale)))
+    build_qhull(scaled_);
 }
 
 void IncrementalHull::build_qhull(const Eigen::MatrixXd& scaled_points) {

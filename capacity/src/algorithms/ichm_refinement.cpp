@@ -82,22 +82,19 @@ Frame affine_hull_of_x(Supports& s, Eigen::Index dim, double relative_tolerance)
 namespace {
 
 
-struct MeasuredFacet {
-  HullVector normal;
-  double offset = 0;
-  double gap = 0;  // h_X(normal) − offset, or an upper bound on it (a warm start's certificate)
-  int basis = -1;  // the basis of its LP optimum or of the certificate
-  bool measured = false;
-};
-
 // 2. Refinement in the coordinates ξ = Qᵀ(x − origin) of the affine hull (dimension >= 2): each
 //    round measures the gap h_X(n) − d of every facet of the hull and adds the LP optima whose gap
 //    exceeds the tolerance, until no facet has one.
 class Refinement {
  public:
   Refinement(Supports& s, const Frame& frame, double tol, int max_lps, const WarmCertificates* certificates,
-             IchmReport& report)
-      : s_(s), frame_(frame), tol_(tol), max_lps_(max_lps), certificates_(certificates), report_(report) {}
+             IchmReport& report, RefinementStorage& storage)
+      : s_(s), frame_(frame), tol_(tol), max_lps_(max_lps), certificates_(certificates), report_(report),
+        solve_(++storage.solve), certificate_(storage.certificate), facet_points_(storage.facet_points),
+        gap_of_(storage.gap_of), facets_(storage.facets), gaps_(storage.gaps), unknown_(storage.unknown),
+        fresh_(storage.fresh), fresh_xi_(storage.fresh_xi), fresh_facet_(storage.fresh_facet),
+        doomed_(storage.doomed), first_neighbour_(storage.first_neighbour), neighbours_(storage.neighbours),
+        visited_(storage.visited), walk_stack_(storage.walk_stack) {}
 
   // One round over the facets of `hull`; false when no new vertex was found (gaps() and unknown()
   // then describe the hull's facets, in the order of its facets()).
@@ -129,7 +126,7 @@ class Refinement {
   [[nodiscard]] bool budget_hit() const { return budget_hit_; }
   // The basis that certified facet `plane` (its LP's or its certificate's), or −1.
   [[nodiscard]] int basis_of(const FacetPlane& plane) const {
-    return plane.id < gap_of_.size() && gap_of_[plane.id].measured ? gap_of_[plane.id].basis : -1;
+    return plane.id < gap_of_.size() && gap_of_[plane.id].solve == solve_ ? gap_of_[plane.id].basis : -1;
   }
 
  private:
@@ -139,7 +136,7 @@ class Refinement {
     const FacetPlane& facet = facets_[f];
     if (facet.id >= gap_of_.size()) gap_of_.resize(2 * facet.id + 64);
     const MeasuredFacet& cached = gap_of_[facet.id];  // the same facet, if its plane is unchanged
-    if (cached.measured && cached.offset == facet.offset && cached.normal == facet.normal) {
+    if (cached.solve == solve_ && cached.offset == facet.offset && cached.normal == facet.normal) {
       gaps_[f] = cached.gap;
       return;
     }
@@ -157,7 +154,7 @@ class Refinement {
       const double bound_gap = s_.lp.bound_from_basis(certificate, u) - u.dot(frame_.origin) - facet.offset;
       if (bound_gap <= tol_) {
         gaps_[f] = bound_gap;
-        gap_of_[facet.id] = MeasuredFacet{facet.normal, facet.offset, bound_gap, certificate, true};
+        gap_of_[facet.id] = MeasuredFacet{facet.normal, facet.offset, bound_gap, certificate, solve_};
         ++report_.facets_certified_by_bounds;
         return;
       }
@@ -166,7 +163,7 @@ class Refinement {
     const Optimum& o = s_.solve(u, warm);
     const double gap = o.value - u.dot(frame_.origin) - facet.offset;
     gaps_[f] = gap;
-    gap_of_[facet.id] = MeasuredFacet{facet.normal, facet.offset, gap, o.basis, true};
+    gap_of_[facet.id] = MeasuredFacet{facet.normal, facet.offset, gap, o.basis, solve_};
     if (gap > tol_) {
       fresh_.push_back(static_cast<int>(s_.points.size()) - 1);
       fresh_xi_.push_back(frame_.Q.transpose() * (o.x - frame_.origin));
@@ -208,20 +205,24 @@ class Refinement {
   const WarmCertificates* certificates_;
   IchmReport& report_;
   bool first_round_ = true;
-  std::vector<int> certificate_;  // by facet of this round: a warm start's basis for it, or −1
-  IndexLists facet_points_;       // the first round's facets' vertices (for certificate_)
   bool budget_hit_ = false;
-  std::vector<MeasuredFacet> gap_of_;  // measured facet gaps by Qhull facet id (ids are small)
-  std::vector<FacetPlane> facets_;
-  std::vector<double> gaps_;
-  std::vector<bool> unknown_;
-  std::vector<int> fresh_;            // this round's new vertices (indices into points)
-  std::vector<HullVector> fresh_xi_;  // and their hull coordinates
-  std::vector<int> fresh_facet_;      // and the facets they were found beyond
-  std::vector<bool> doomed_;          // by facet: seen from one of fresh_
-  std::vector<int> first_neighbour_, neighbours_;  // the facets' neighbours (IncrementalHull::neighbours)
-  std::vector<int> visited_, walk_stack_;          // doom_facets_seen_from()' workspace
   int walk_ = 0;
+  std::uint64_t solve_;  // this solve's number: an entry of gap_of_ from another solve is not a measure
+  // the arrays, in the workspace (see RefinementStorage)
+  std::vector<int>& certificate_;
+  IndexLists& facet_points_;
+  std::vector<MeasuredFacet>& gap_of_;
+  std::vector<FacetPlane>& facets_;
+  std::vector<double>& gaps_;
+  std::vector<bool>& unknown_;
+  std::vector<int>& fresh_;
+  std::vector<HullVector>& fresh_xi_;
+  std::vector<int>& fresh_facet_;
+  std::vector<bool>& doomed_;
+  std::vector<int>& first_neighbour_;
+  std::vector<int>& neighbours_;
+  std::vector<int>& visited_;
+  std::vector<int>& walk_stack_;
 };
 
 // An upper bound on the gaps of the facets left unmeasured (`unknown`): the support of the outer
@@ -256,10 +257,12 @@ double bound_unmeasured(const Supports& s, const Frame& frame, const std::vector
 }  // namespace
 
 // The refinement from the optima found so far (a segment's two ends are exact; a point is itself).
-Inner refine(Supports& s, const Frame& frame, double tol, int max_lps, IchmReport& report,
-             const WarmCertificates* certificates, bool keep_facet_points) {
+const Inner& refine(Workspace& w, const Frame& frame, double tol, int max_lps, IchmReport& report,
+                    const WarmCertificates* certificates, bool keep_facet_points) {
+  Supports& s = w.supports;
   const Eigen::Index kdim = frame.Q.cols();
-  Inner inner;
+  Inner& inner = w.inner;
+  inner.clear();
   if (kdim == 1) {
     const Eigen::VectorXd q = frame.Q.col(0);
     s.solve(q, s.last_basis());
@@ -279,11 +282,13 @@ Inner refine(Supports& s, const Frame& frame, double tol, int max_lps, IchmRepor
     ids[j] = static_cast<int>(j);
   }
   const double scale = frame.diagonal > 0 ? frame.diagonal : 1.0;
-  IncrementalHull hull = certificates != nullptr && !certificates->triangles.empty()
-                             ? IncrementalHull(Xi, ids, certificates->triangles, certificates->moved, frame.eps, scale)
-                             : IncrementalHull(Xi, ids, frame.eps, scale);
+  IncrementalHull& hull = w.hull;
+  if (certificates != nullptr && !certificates->triangles.empty())
+    hull.build(Xi, ids, certificates->triangles, certificates->moved, frame.eps, scale);
+  else
+    hull.build(Xi, ids, frame.eps, scale);
   ++report.hull_computations;
-  Refinement refinement(s, frame, tol, max_lps, certificates, report);
+  Refinement refinement(s, frame, tol, max_lps, certificates, report, w.refinement);
   do ++report.rounds;
   while (refinement.round(hull));
   inner.vertices = hull.vertices();

@@ -280,15 +280,15 @@ class IncrementalHull {
   // the units; offsets are returned in the units of the points. In 3-D the hull is a triangle
   // hull (cheaper an addition than Qhull's) whose coplanar triangles are merged the same
   // way; Qhull takes over where the triangle hull cannot settle a configuration.
-  IncrementalHull(const Eigen::MatrixXd& points, const std::vector<int>& ids, double merge_distance,
-                  double scale);
+  // (Each build starts afresh, in the storage of the last hull.)
+  void build(const Eigen::MatrixXd& points, const std::vector<int>& ids, double merge_distance, double scale);
   // 3-D, from a warm start's triangles (outward, as column numbers of `points`): kept as a
   // TriangleHull while every edge stays convex, else (and whenever that hull cannot settle an
   // addition) built by Qhull as above. Its facets are triangles (coplanar ones not merged).
   // The columns `moved` are vertices re-solved by LP (they may have moved onto others).
-  IncrementalHull(const Eigen::MatrixXd& points, const std::vector<int>& ids,
-                  const std::vector<std::array<int, 3>>& triangles, const std::vector<int>& moved,
-                  double merge_distance, double scale);
+  void build(const Eigen::MatrixXd& points, const std::vector<int>& ids,
+             const std::vector<std::array<int, 3>>& triangles, const std::vector<int>& moved,
+             double merge_distance, double scale);
 
   // Adds point ξ with index `id`, found beyond facet `beyond` (a plane of planes(), or null);
   // false if it lies inside the current hull.
@@ -337,6 +337,8 @@ class IncrementalHull {
   }
   FacetPlane plane_of(const MeshFacet& f) const;
   void build_qhull(const Eigen::MatrixXd& scaled_points);
+  // The state of a new hull of k-D points (scaled by `scale`), before its first points.
+  void reset(int k, const std::vector<int>& ids, double merge_distance, double scale);
   // The triangle hull's facets (mesh_facets_, facet_of_) from its triangles, once after each change:
   // with merge_coplanar_, neighbours whose far corners lie within the merge distance of each
   // other's plane are one facet, as Qhull merges them (its plane the area-weighted normal through
@@ -347,9 +349,10 @@ class IncrementalHull {
   void singleton_facets();
   MeshFacet& new_facet();  // the next of mesh_facets_, emptied
 
-  int k_;
-  double scale_;
-  double merge_distance_;
+  int k_ = 0;
+  double scale_ = 1;
+  double merge_distance_ = 0;
+  Eigen::MatrixXd scaled_;  // build()'s points over the scale
   std::unique_ptr<detail::Qhull> qhull_;  // null while the triangle hull holds
   detail::TriangleHull mesh_;
   bool merge_coplanar_ = false;  // the cold path: facets as Qhull would merge them
@@ -391,6 +394,15 @@ struct Frame {
 // hull of dimension >= 2, its facets; the largest facet gap (measured, or bounded through the
 // outer polytope where the LP budget ran out) and whether it ran out.
 struct Inner {
+  void clear() {
+    vertices.clear();
+    facets.clear();
+    rings.clear();
+    facet_basis.clear();
+    facet_points.clear();
+    reached = 0;
+    budget_hit = false;
+  }
   std::vector<int> vertices;
   std::vector<FacetPlane> facets;
   IndexLists rings;             // 3-D: per facet its vertices in order around it
@@ -427,12 +439,40 @@ std::uint64_t facet_key(std::vector<int>& identities);
 // 1. The bounding box, then the affine hull of X (see ichm_refinement.cpp).
 Frame affine_hull_of_x(Supports& s, Eigen::Index dim, double relative_tolerance);
 
-// 2. The refinement from the optima found so far (a segment's two ends are exact; a point is
-//    itself).
+// A facet's measured gap, kept while its plane is unchanged (ichm_refinement.cpp).
+struct MeasuredFacet {
+  HullVector normal;
+  double offset = 0;
+  double gap = 0;      // h_X(normal) − offset, or an upper bound on it (a warm start's certificate)
+  int basis = -1;      // the basis of its LP optimum or of the certificate
+  std::uint64_t solve = 0;  // the solve that measured it (RefinementStorage::solve; 0: none)
+};
+
+// The refinement's arrays (ichm_refinement.cpp), kept from solve to solve in the Workspace.
+struct RefinementStorage {
+  std::uint64_t solve = 0;  // the number of the last solve
+  std::vector<int> certificate;   // by facet of the first round: a warm start's basis for it, or −1
+  IndexLists facet_points;        // the first round's facets' vertices (for certificate)
+  std::vector<MeasuredFacet> gap_of;  // by facet id (ids are small)
+  std::vector<FacetPlane> facets;     // this round's
+  std::vector<double> gaps;
+  std::vector<bool> unknown;
+  std::vector<int> fresh;             // this round's new vertices (indices into points)
+  std::vector<HullVector> fresh_xi;   // and their hull coordinates
+  std::vector<int> fresh_facet;       // and the facets they were found beyond
+  std::vector<bool> doomed;           // by facet: seen from one of fresh
+  std::vector<int> first_neighbour, neighbours;  // the facets' neighbours (IncrementalHull::neighbours)
+  std::vector<int> visited, walk_stack;          // the walk over the facets a new vertex sees
+};
+
+struct Workspace;
+
+// 2. The refinement from the optima found so far in w.supports (a segment's two ends are exact; a
+//    point is itself), into w.inner.
 //    With `certificates` (a warm start), the first hull's facets are certified by their bases where
 //    they can be; with keep_facet_points, Inner::facet_points is filled.
-Inner refine(Supports& s, const Frame& frame, double tol, int max_lps, IchmReport& report,
-             const WarmCertificates* certificates = nullptr, bool keep_facet_points = false);
+const Inner& refine(Workspace& w, const Frame& frame, double tol, int max_lps, IchmReport& report,
+                    const WarmCertificates* certificates = nullptr, bool keep_facet_points = false);
 
 // 3. The result: the inner polytope with the y and z of its vertices.
 void set_inner(IchmResult& result, const Supports& s, const Frame& frame, const Inner& inner,
@@ -467,6 +507,9 @@ struct Workspace {
   SupportSolver lp;
   Supports supports{lp};
   WarmCertificates certificates;
+  IncrementalHull hull;
+  RefinementStorage refinement;
+  Inner inner;
   bool in_use = false;  // a solve is running on it (a nested solve takes another)
 };
 

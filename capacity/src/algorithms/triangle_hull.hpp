@@ -34,6 +34,14 @@ class TriangleHull {
   // triangles and their four neighbours (a few flips, as a perturbed convex mesh needs). False,
   // leaving *this unusable, when a removal or flip cannot be made, an edge is not shared by exactly
   // two triangles, a triangle is degenerate, or an edge stays reflex by more than `eps`.
+  // No points and no triangles: the state of a new hull (its arrays kept for the next).
+  void clear() {
+    count_ = 0;
+    triangles_.clear();
+    eps_ = 0;
+    next_id_ = 0;
+  }
+
   bool assign(const Eigen::Matrix3Xd& points, const std::vector<std::array<int, 3>>& triangles,
               const std::vector<int>& moved, double eps);
 
