@@ -53,12 +53,14 @@ TEST(IchmBasisCertificates, BoundOfABasisIsAnUpperBoundAndTightWhereItIsOptimal)
     ASSERT_FALSE(r.z_form);
     if (r.rows.rows() == 0) continue;  // a box: no basis, no bound
     ++with_rows;
-    SupportSolver lp(r);
+    SupportSolver lp;
+    lp.reset(r);
     OriginalLp clp(p);
     std::vector<int> bases;
     for (int k = 0; k < 12; ++k) {
       const OutputVector u = unit_direction(rng);
-      const Optimum o = lp.maximize(u, bases.empty() ? -1 : bases.back());
+      Optimum o;
+      lp.maximize(u, bases.empty() ? -1 : bases.back(), o);
       ASSERT_GE(o.basis, 0);
       bases.push_back(o.basis);
       const double h = clp.support(u);
@@ -83,9 +85,14 @@ TEST(IchmBasisCertificates, AnEqualBasisAdoptedTwiceIsOneBasis) {
   const IchmProblem p = metrics::robot::reachable_space_problem(random_reachable_problem(rng, 7));
   const Reduction r = reduce(p);
   ASSERT_GT(r.rows.rows(), 0);
-  SupportSolver lp(r);
+  SupportSolver lp;
+  lp.reset(r);
   std::vector<int> found;
-  for (int k = 0; k < 40; ++k) found.push_back(lp.maximize(unit_direction(rng), -1).basis);
+  Optimum o;
+  for (int k = 0; k < 40; ++k) {
+    lp.maximize(unit_direction(rng), -1, o);
+    found.push_back(o.basis);
+  }
   const std::size_t size = lp.basis_size();
   std::vector<std::vector<VariableStatus>> statuses;
   for (int b : found) statuses.emplace_back(lp.statuses(b), lp.statuses(b) + size);

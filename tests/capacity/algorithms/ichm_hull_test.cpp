@@ -37,38 +37,48 @@ std::set<int> qhull_vertices(const Eigen::MatrixXd& P, const Polytope& q) {
 }
 
 // The volume of the facets' rings (fans), by the divergence theorem, outward from the normals.
-double ring_volume(const Eigen::MatrixXd& P, const std::vector<HullFacet>& facets) {
+double ring_volume(const Eigen::MatrixXd& P, const std::vector<FacetPlane>& facets, const IndexLists& rings) {
   double v = 0;
-  for (const HullFacet& f : facets)
-    for (std::size_t i = 1; i + 1 < f.ring.size(); ++i) {
-      const Eigen::Vector3d a = P.col(f.ring[0]), b = P.col(f.ring[i]), c = P.col(f.ring[i + 1]);
+  for (std::size_t f = 0; f < facets.size(); ++f)
+    for (std::size_t i = 1; i + 1 < rings[f].size(); ++i) {
+      const IndexSpan ring = rings[f];
+      const Eigen::Vector3d a = P.col(ring[0]), b = P.col(ring[i]), c = P.col(ring[i + 1]);
       const double signed_volume = a.dot(b.cross(c)) / 6;
-      const Eigen::Vector3d n = f.plane.normal.head<3>();
+      const Eigen::Vector3d n = facets[f].normal.head<3>();
       v += (b - a).cross(c - a).dot(n) >= 0 ? signed_volume : -signed_volume;
     }
   return v;
 }
 
 // The cold hull of P (all at once when `incremental` is false, else its first 6 columns and then
-// one point after another), against Qhull.
-void expect_as_qhull(const Eigen::MatrixXd& P, bool incremental) {
+// one point after another), against Qhull; built in `hull` (whatever it held before).
+void expect_as_qhull(const Eigen::MatrixXd& P, bool incremental, IncrementalHull& hull) {
   const double scale = diagonal(P), eps = kRelative * scale;
   const Eigen::Index first = incremental ? 6 : P.cols();
   std::vector<int> ids(static_cast<std::size_t>(first));
   for (std::size_t j = 0; j < ids.size(); ++j) ids[j] = static_cast<int>(j);
-  IncrementalHull hull(P.leftCols(first), ids, eps, scale);
+  hull.build(P.leftCols(first), ids, eps, scale);
   for (Eigen::Index j = first; j < P.cols(); ++j) hull.add(P.col(j), static_cast<int>(j));
   EXPECT_TRUE(hull.triangle_hull());  // not Qhull's fallback
   const Polytope q = Polytope::from_vertices(P);
   const std::vector<int> v = hull.vertices();
   EXPECT_EQ(std::set<int>(v.begin(), v.end()), qhull_vertices(P, q));
-  const std::vector<HullFacet> facets = hull.facets();
+  std::vector<FacetPlane> facets;
+  IndexLists rings;
+  hull.planes(facets);
+  hull.rings(rings);
+  ASSERT_EQ(rings.size(), facets.size());
   EXPECT_EQ(static_cast<Eigen::Index>(facets.size()), q.H().rows());
-  EXPECT_NEAR(ring_volume(P, facets), volume(q), 1e-9 * volume(q));
-  for (const HullFacet& f : facets) {  // every ring on its plane, every point below it
-    for (int c : f.ring) EXPECT_NEAR(f.plane.normal.dot(P.col(c)), f.plane.offset, 2 * eps);
-    EXPECT_LE((f.plane.normal.transpose() * P).maxCoeff() - f.plane.offset, 2 * eps);
+  EXPECT_NEAR(ring_volume(P, facets, rings), volume(q), 1e-9 * volume(q));
+  for (std::size_t f = 0; f < facets.size(); ++f) {  // every ring on its plane, every point below it
+    for (int c : rings[f]) EXPECT_NEAR(facets[f].normal.dot(P.col(c)), facets[f].offset, 2 * eps);
+    EXPECT_LE((facets[f].normal.transpose() * P).maxCoeff() - facets[f].offset, 2 * eps);
   }
+}
+
+void expect_as_qhull(const Eigen::MatrixXd& P, bool incremental) {
+  IncrementalHull hull;
+  expect_as_qhull(P, incremental, hull);
 }
 
 // Points of a box's lattice: its corners, points inside its faces and on its edges (coplanar and
@@ -110,9 +120,23 @@ TEST(IchmHull, ColdTriangleHullMergesCoplanarPointsAsQhullDoes) {
       for (std::size_t j = 0; j < out.size(); ++j) out[j] = static_cast<int>(j);
       return out;
     }();
-    IncrementalHull hull(P, ids, kRelative * diagonal(P), diagonal(P));
+    IncrementalHull hull;
+    hull.build(P, ids, kRelative * diagonal(P), diagonal(P));
     EXPECT_EQ(hull.vertices().size(), 8U);
-    EXPECT_EQ(hull.facets().size(), 6U);
+    std::vector<FacetPlane> facets;
+    hull.planes(facets);
+    EXPECT_EQ(facets.size(), 6U);
+  }
+}
+
+// One hull object built again and again (as ICHM's workspace keeps it from solve to solve): each
+// build is that of a new hull, whatever the one before was (another size, incremental or not,
+// coplanar merges or a sphere).
+TEST(IchmHull, AHullBuiltAgainIsANewHull) {
+  IncrementalHull reused;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    expect_as_qhull(box_lattice(seed), seed % 2 == 0, reused);
+    expect_as_qhull(gaussian_points(40 + 10 * static_cast<int>(seed), 400 + seed), seed % 2 == 1, reused);
   }
 }
 

@@ -7,9 +7,12 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <random>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "algorithms/ichm_test_util.hpp"
+#include "geometry/polytope_test_util.hpp"
 #include "capkit/capacity/algorithms/ichm.hpp"
 #include "capkit/capacity/errors.hpp"
 #include "capkit/capacity/geometry/hausdorff_distance.hpp"
@@ -236,6 +239,41 @@ TEST(IchmWarmStart, TheSameInputGivesTheSameOutput) {
     EXPECT_EQ(ra.polytope.vertices(), rc.polytope.vertices());
     EXPECT_EQ(ra.report.lp_count, rb.report.lp_count);
   }
+}
+
+// A solve reuses the storage of the one before on its thread (or its warm start's): never a value.
+// Every problem solved after others of other shapes, after a failed solve, and warm-started
+// sequences interleaved with it, gives exactly what it gives as the first solve of a new thread.
+TEST(IchmWarmStart, SolvesShareStorageButNoValues) {
+  const ForceMotion a = force_motion(3, 7, 30, 21, true), b = force_motion(2, 5, 12, 22, false);
+  const ForceMotion c = force_motion(3, 7, 40, 23, false);
+  std::vector<std::pair<IchmProblem, IchmOptions>> cases = {
+      {a.at(0.1), IchmOptions{0.05}}, {b.at(0.2), IchmOptions{0.01}}, {velocity_problem(c, 0.3), IchmOptions{0.02}},
+      {c.at(0.4), IchmOptions{0.0}}, {a.at(0.5), IchmOptions{0.2}}};
+  cases.back().second.max_lps = 12;  // the budget runs out
+  std::vector<IchmResult> first;  // each the first solve of its own thread
+  for (const auto& [p, o] : cases)
+    std::thread([&first, &p = p, &o = o] { first.push_back(ichm(p, o)); }).join();
+  IchmProblem empty = a.at(0);  // Σ y = −1 with y ≥ 0: EmptySet, thrown mid-solve
+  empty.G_eq = Eigen::MatrixXd::Ones(1, empty.B.cols());
+  empty.h_eq = -Eigen::VectorXd::Ones(1);
+  IchmWarmStart warm;
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      const std::size_t k = pass == 0 ? i : cases.size() - 1 - i;
+      static_cast<void>(ichm(a.at(0.01 * static_cast<double>(i)), IchmOptions{0.05}, warm));  // warm, between
+      if (k == 2) {
+        EXPECT_THROW(static_cast<void>(ichm(empty)), EmptySet);
+      }
+      const IchmResult again = ichm(cases[k].first, cases[k].second);
+      SCOPED_TRACE("case " + std::to_string(k) + ", pass " + std::to_string(pass));
+      testing::expect_identical(again.polytope, first[k].polytope);
+      EXPECT_EQ(again.inputs.y, first[k].inputs.y);
+      EXPECT_EQ(again.report.lp_count, first[k].report.lp_count);
+      EXPECT_EQ(again.report.simplex_iterations, first[k].report.simplex_iterations);
+      EXPECT_EQ(again.report.tolerance_reached, first[k].report.tolerance_reached);
+      EXPECT_EQ(again.report.lp_budget_exhausted, first[k].report.lp_budget_exhausted);
+    }
 }
 
 TEST(IchmWarmStart, AFailedSolveEmptiesTheWarmStart) {
