@@ -144,8 +144,14 @@ class SupportSolver {
   const VariableStatus* partition(int basis);
   // point_from_basis() / bound_from_basis() workspace
   std::vector<Eigen::Index> basic_columns_, fixed_rows_, basic_rows_;
-  Eigen::VectorXd values_, multipliers_;
-  Eigen::MatrixXd work_;
+  Eigen::VectorXd values_;
+  std::vector<double> square_;  // a basis' square system, row-major (solve_square)
+  Eigen::VectorXd row_values_;  // one value per LP row (or [u; −π], see bound_from_basis())
+  // y-form: [Cᵀ Rᵀ] (n × (dim + m)), the columns of C and of the LP's rows R as rows: products
+  // with y and with [u; −π] are contiguous dots and axpys
+  Eigen::MatrixXd RCt_;
+  Eigen::VectorXd reduced_;  // the reduced costs d of a bound
+  [[nodiscard]] double box_term_added(double bound) const;
   // The y-form's bound of a basis is linear in u up to its max terms (π = M u, d = D u, see
   // bound_from_basis()): for a basis of this solve's LPs, M, D and the fixed rows' bounds are
   // computed when it first gives a bound and kept here (the facets around one vertex share its

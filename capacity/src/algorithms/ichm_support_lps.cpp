@@ -37,10 +37,12 @@ void SupportSolver::reset(const Reduction& r) {
   if (r.z_form) {
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(r.D.rows());
     solver_ = std::make_unique<LpEngine>(LinearProgram(r.D, zero, zero, r.dual_lower, r.dual_upper));
-    lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(r.D.rows());
   } else if (r.rows.rows() > 0) {
     solver_ = std::make_unique<LpEngine>(LinearProgram(r.rows, r.row_lower, r.row_upper, r.y_min,
                                                        r.y_max));
+    RCt_.resize(r.rows.cols(), r.dim + r.rows.rows());
+    RCt_.leftCols(r.dim) = r.C.transpose();
+    RCt_.rightCols(r.rows.rows()) = r.rows.transpose();
   }
 }
 
