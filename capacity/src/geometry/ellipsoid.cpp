@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -16,33 +17,70 @@
 
 namespace capkit {
 
-Ellipsoid::Ellipsoid(Eigen::VectorXd center, Eigen::MatrixXd axes, Eigen::VectorXd radii)
-    : center_(std::move(center)), axes_(std::move(axes)), radii_(std::move(radii)) {
+Ellipsoid::Ellipsoid(const Eigen::Ref<const Eigen::VectorXd>& center, const Eigen::Ref<const Eigen::MatrixXd>& axes,
+                     const Eigen::Ref<const Eigen::VectorXd>& radii) {
   // The texts of the checks are made once (the closed-form metrics construct millions of these).
   static const std::string where = "Ellipsoid", axes_shape = "(dim x dim, dim = size of 'center')",
                            radii_size = "(the size of 'center')";
-  if (center_.size() < 1) checks::fail(where, "center", "is empty, expected dimension >= 1");
-  checks::finite(where, "center", center_);
-  const Eigen::Index n = center_.size();
-  checks::shape(where, "axes", axes_, n, n, axes_shape);
-  checks::finite(where, "axes", axes_);
-  checks::size(where, "radii", radii_, n, radii_size);
-  checks::finite(where, "radii", radii_);
+  if (center.size() < 1) checks::fail(where, "center", "is empty, expected dimension >= 1");
+  checks::finite(where, "center", center);
+  const Eigen::Index n = center.size();
+  checks::shape(where, "axes", axes, n, n, axes_shape);
+  checks::finite(where, "axes", axes);
+  checks::size(where, "radii", radii, n, radii_size);
+  checks::finite(where, "radii", radii);
   for (Eigen::Index i = 0; i < n; ++i)
-    if (radii_(i) < 0) {
+    if (radii(i) < 0) {
       std::ostringstream s;
-      s << "has " << radii_(i) << " at index " << i << ", expected radii >= 0";
+      s << "has " << radii(i) << " at index " << i << ", expected radii >= 0";
       checks::fail(where, "radii", s.str());
     }
   double error = 0;  // max |RᵀR − I|, without a temporary
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j <= i; ++j)
-      error = std::max(error, std::abs(axes_.col(i).dot(axes_.col(j)) - (i == j ? 1.0 : 0.0)));
+      error = std::max(error, std::abs(axes.col(i).dot(axes.col(j)) - (i == j ? 1.0 : 0.0)));
   if (error > 1e-8) {
     std::ostringstream s;
     s << "is not orthonormal (max |R^T R - I| = " << error << "), expected unit orthogonal columns";
     checks::fail(where, "axes", s.str());
   }
+  set_dim(n);
+  EllipsoidAccess::center(*this) = center;
+  EllipsoidAccess::axes(*this) = axes;
+  EllipsoidAccess::radii(*this) = radii;
+}
+
+Ellipsoid::Ellipsoid(const Ellipsoid& other) : dim_(other.dim_), heap_(other.heap_) {
+  if (dim_ <= kInlineDim) std::copy_n(other.inline_, Layout::storage_size(dim_), inline_);
+}
+
+Ellipsoid::Ellipsoid(Ellipsoid&& other) noexcept : dim_(other.dim_), heap_(std::move(other.heap_)) {
+  if (dim_ <= kInlineDim) std::copy_n(other.inline_, Layout::storage_size(dim_), inline_);
+  other.dim_ = 0;  // other.heap_ is empty
+}
+
+Ellipsoid& Ellipsoid::operator=(const Ellipsoid& other) {
+  if (this == &other) return *this;
+  set_dim(other.dim_);  // keeps the heap block of the same size: no allocation
+  std::copy_n(other.data(), Layout::storage_size(dim_), data());
+  return *this;
+}
+
+Ellipsoid& Ellipsoid::operator=(Ellipsoid&& other) noexcept {
+  if (this == &other) return *this;
+  dim_ = other.dim_;
+  heap_.swap(other.heap_);  // noexcept; this block is released with other's
+  if (dim_ <= kInlineDim) std::copy_n(other.inline_, Layout::storage_size(dim_), inline_);
+  other.dim_ = 0;
+  other.heap_.resize(0);
+  return *this;
+}
+
+void Ellipsoid::size_heap_block(Eigen::Index dim) {
+  const Eigen::Index heap_size = dim > kInlineDim ? Layout::storage_size(dim) : 0;
+  if (heap_.size() == heap_size) return;
+  Eigen::VectorXd block(heap_size);  // allocated first: on bad_alloc this Ellipsoid is unchanged
+  heap_.swap(block);
 }
 
 Ellipsoid Ellipsoid::from_shape_matrix(const Eigen::Ref<const Eigen::VectorXd>& center,
@@ -73,11 +111,11 @@ Ellipsoid Ellipsoid::from_shape_matrix(const Eigen::Ref<const Eigen::VectorXd>& 
     radii(i) = std::sqrt(std::max(lambda, 0.0));
     axes.col(i) = eig.eigenvectors().col(n - 1 - i);
   }
-  return Ellipsoid(center, std::move(axes), std::move(radii));
+  return Ellipsoid(center, axes, radii);
 }
 
 Eigen::MatrixXd Ellipsoid::shape_matrix() const {
-  return axes_ * radii_.array().square().matrix().asDiagonal() * axes_.transpose();
+  return axes() * radii().array().square().matrix().asDiagonal() * axes().transpose();
 }
 
 namespace {
@@ -202,10 +240,11 @@ double column_factor(const Eigen::Ref<const Eigen::VectorXd>& s, ColumnScale sca
 /// eigenvalues of B Bᵀ give only to ~1e-8 σ_max; a B Bᵀ that overflowed) sweeps of rotations bring
 /// W's rows there. B and W are row-major, in storage of Cols columns (k <= Cols = 8: fixed size,
 /// the columns past k zero, which changes neither B Bᵀ nor W Wᵀ, and every product unrolled and
-/// vectorised) or of k columns (Cols = Dynamic, k <= kMaxFixedColumns); never on the heap.
+/// vectorised) or of k columns (Cols = Dynamic, k <= kMaxFixedColumns); never on the heap. G and σ
+/// are written to out's axes and radii (out of dimension Dim).
 template <int Dim, int Cols>
 bool jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
-                       ColumnScale scale, Eigen::MatrixXd& axes, Eigen::VectorXd& radii) {
+                       ColumnScale scale, Ellipsoid& out) {
   using Square = Eigen::Matrix<double, Dim, Dim>;
   using Block = std::conditional_t<Cols == Eigen::Dynamic, Rows<Dim>, Eigen::Matrix<double, Dim, Cols, Eigen::RowMajor>>;
   const Eigen::Index k = A.cols();
@@ -291,8 +330,6 @@ bool jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::
       if (!rotated) break;
     }
   }
-  axes.resize(Dim, Dim);
-  radii.resize(Dim);
   // decreasing radii: the order by insertion (Dim <= 3 entries), then the square roots, which
   // do not wait on one another
   int order[Dim];
@@ -301,9 +338,11 @@ bool jacobi_axes_radii(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::
     for (; j > 0 && a(order[j - 1]) < a(i); --j) order[j] = order[j - 1];
     order[j] = i;
   }
+  EllipsoidAccess::MatrixMap<Dim> axes = EllipsoidAccess::axes<Dim>(out);  // fixed size: no call to memcpy
+  EllipsoidAccess::VectorMap<Dim> radii = EllipsoidAccess::radii<Dim>(out);
   for (int i = 0; i < Dim; ++i) {
     radii(i) = power * std::sqrt(a(order[i]));
-    axes.col(i).template head<Dim>() = G.col(order[i]);  // fixed size: no call to memcpy
+    axes.col(i) = G.col(order[i]);
   }
   return finite;
 }
@@ -329,12 +368,15 @@ double largest_scaled_entry(const Eigen::Ref<const Eigen::MatrixXd>& A, const Ei
 }  // namespace
 
 bool image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
-                        ColumnScale scale, Eigen::MatrixXd& axes, Eigen::VectorXd& radii) {
+                        ColumnScale scale, Ellipsoid& out) {
   const Eigen::Index dim = A.rows(), k = A.cols();
-  if (k <= 8 && dim == 3) return jacobi_axes_radii<3, 8>(A, s, scale, axes, radii);  // an arm's J
-  if (k <= 8 && dim == 2) return jacobi_axes_radii<2, 8>(A, s, scale, axes, radii);
-  if (k <= kMaxFixedColumns && dim == 3) return jacobi_axes_radii<3, Eigen::Dynamic>(A, s, scale, axes, radii);
-  if (k <= kMaxFixedColumns && dim == 2) return jacobi_axes_radii<2, Eigen::Dynamic>(A, s, scale, axes, radii);
+  EllipsoidAccess::set_dim(out, dim);
+  if (k <= 8 && dim == 3) return jacobi_axes_radii<3, 8>(A, s, scale, out);  // an arm's J
+  if (k <= 8 && dim == 2) return jacobi_axes_radii<2, 8>(A, s, scale, out);
+  if (k <= kMaxFixedColumns && dim == 3) return jacobi_axes_radii<3, Eigen::Dynamic>(A, s, scale, out);
+  if (k <= kMaxFixedColumns && dim == 2) return jacobi_axes_radii<2, Eigen::Dynamic>(A, s, scale, out);
+  EllipsoidAccess::Matrix axes = EllipsoidAccess::axes(out);
+  EllipsoidAccess::Vector radii = EllipsoidAccess::radii(out);
   // Far from 1, B Bᵀ and the squared norms under- or overflow: work on B / 2^k (exact) and scale
   // the radii back.
   const double largest = A.size() > 0 ? largest_scaled_entry(A, s, scale) : 0.0;
@@ -346,35 +388,34 @@ bool image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen:
       const double b = (column_factor(s, scale, j) / power) * A(0, j);
       sum += b * b;
     }
-    axes.setOnes(1, 1);
-    radii.setConstant(1, std::sqrt(sum) * power);
+    axes.setOnes();
+    radii.setConstant(std::sqrt(sum) * power);
     return finite;
   }
   Eigen::MatrixXd B(dim, k);
   scaled_columns(A, s, scale, power, B);
   if (!finite) {  // JacobiSVD does not take non-finite entries: radii NaN, the caller reports
-    axes.setIdentity(dim, dim);
-    radii.setConstant(dim, std::numeric_limits<double>::quiet_NaN());
+    axes.setIdentity();
+    radii.setConstant(std::numeric_limits<double>::quiet_NaN());
     return false;
   }
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(B, Eigen::ComputeFullU);
-  radii.setZero(dim);
+  radii.setZero();
   radii.head(svd.singularValues().size()) = power * svd.singularValues();
   axes = svd.matrixU();
   return true;
 }
 
 void reset_to_origin(Ellipsoid& out) {
-  const Eigen::Index dim = EllipsoidAccess::axes(out).rows();
-  EllipsoidAccess::center(out).setZero(dim);
-  EllipsoidAccess::axes(out).setIdentity(dim, dim);
-  EllipsoidAccess::radii(out).setZero(dim);
+  EllipsoidAccess::center(out).setZero();
+  EllipsoidAccess::axes(out).setIdentity();
+  EllipsoidAccess::radii(out).setZero();
 }
 
 void centre_at_origin(const std::string& where, Ellipsoid& out) {
-  Eigen::VectorXd& radii = EllipsoidAccess::radii(out);
-  EllipsoidAccess::center(out).setZero(radii.size());
-  if (!radii.allFinite()) {
+  EllipsoidAccess::Vector center = EllipsoidAccess::center(out);
+  std::fill_n(center.data(), center.size(), 0.0);  // one memset (Eigen's setZero: two, its packets and tail)
+  if (!EllipsoidAccess::radii(out).allFinite()) {
     reset_to_origin(out);  // a valid Ellipsoid under the exception
     throw SolverError(where + ": the ellipsoid's radii overflowed (the inputs' scale is too large)");
   }

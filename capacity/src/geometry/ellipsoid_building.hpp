@@ -11,14 +11,33 @@
 namespace capkit {
 
 /// The metrics in capacity/src, whose parts are valid by construction: an Ellipsoid without the
-/// public constructor's checks, and its arrays to write in place (valid again when they return).
+/// public constructor's checks, and views of its storage to write in place (valid again when they
+/// return).
 struct EllipsoidAccess {
-  static Ellipsoid make(Eigen::VectorXd center, Eigen::MatrixXd axes, Eigen::VectorXd radii) {
-    return Ellipsoid(Ellipsoid::Unchecked{}, std::move(center), std::move(axes), std::move(radii));
+  template <int Dim>
+  using VectorMap = Eigen::Map<Eigen::Matrix<double, Dim, 1>, Eigen::AlignedMax>;
+  template <int Dim>
+  using MatrixMap = Eigen::Map<Eigen::Matrix<double, Dim, Dim>, Eigen::AlignedMax>;
+  using Vector = VectorMap<Eigen::Dynamic>;
+  using Matrix = MatrixMap<Eigen::Dynamic>;
+  /// An Ellipsoid of dimension dim whose numbers the caller writes (no allocation for dim <= 6).
+  static Ellipsoid of_dim(Eigen::Index dim) { return Ellipsoid(dim); }
+  /// Gives E the dimension dim, its numbers unspecified until written: its storage kept when it
+  /// has that dimension already, no allocation for dim <= 6.
+  static void set_dim(Ellipsoid& E, Eigen::Index dim) { E.set_dim(dim); }
+  /// Views of E's c, R and r to write, of size Dim (= E.dim(), fixed) or of E.dim() (Dynamic).
+  template <int Dim = Eigen::Dynamic>
+  static VectorMap<Dim> center(Ellipsoid& E) {
+    return VectorMap<Dim>(E.data(), E.dim_);
   }
-  static Eigen::VectorXd& center(Ellipsoid& E) { return E.center_; }
-  static Eigen::MatrixXd& axes(Ellipsoid& E) { return E.axes_; }
-  static Eigen::VectorXd& radii(Ellipsoid& E) { return E.radii_; }
+  template <int Dim = Eigen::Dynamic>
+  static MatrixMap<Dim> axes(Ellipsoid& E) {
+    return MatrixMap<Dim>(E.data() + Ellipsoid::Layout::axes_offset(E.dim_), E.dim_, E.dim_);
+  }
+  template <int Dim = Eigen::Dynamic>
+  static VectorMap<Dim> radii(Ellipsoid& E) {
+    return VectorMap<Dim>(E.data() + Ellipsoid::Layout::radii_offset(E.dim_), E.dim_);
+  }
 };
 
 }  // namespace capkit
@@ -29,10 +48,11 @@ namespace capkit::detail {
 enum class ColumnScale { times, divided_by };
 
 /// The ellipsoid {B u | ‖u‖ <= 1} of B = A diag(s) (A dim × k; s k finite entries, > 0 for
-/// divided_by, or empty: B = A): with the SVD B = U Σ Vᵀ its axes are U (written to `axes`, dim ×
-/// dim, orthonormal columns) and its radii the singular values σ (written to `radii`, dim,
-/// decreasing; zero where B has rank < dim, e.g. k < dim). `axes` and `radii` keep their storage
-/// when their sizes are already these (no allocation).
+/// divided_by, or empty: B = A): with the SVD B = U Σ Vᵀ its axes are U (written to out's axes, dim
+/// × dim, orthonormal columns) and its radii the singular values σ (written to out's radii, dim,
+/// decreasing; zero where B has rank < dim, e.g. k < dim); out's centre is left unwritten (the
+/// caller's, e.g. centre_at_origin). `out` is given dimension dim (EllipsoidAccess::set_dim: no
+/// allocation for dim <= 6 or when it has dimension dim already).
 /// dim = 1: U = [1], σ = ‖B‖. dim = 2, 3 (and k <= 128), in fixed-size storage, B never formed on
 /// the heap: one-sided Jacobi rotations of B's rows (Hestenes 1958) started from the closed-form
 /// eigenvectors of B Bᵀ (computeDirect), to the tolerance 16 ε of orthogonality of the rows — every
@@ -45,7 +65,7 @@ enum class ColumnScale { times, divided_by };
 /// @returns whether every entry of B is finite (when not, the radii are not finite either, or NaN:
 ///          the caller tells a non-finite A from an overflow).
 bool image_of_unit_ball(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& s,
-                        ColumnScale scale, Eigen::MatrixXd& axes, Eigen::VectorXd& radii);
+                        ColumnScale scale, Ellipsoid& out);
 
 /// Makes `out` the point {0} of its axes' dimension (centre 0, axes I, radii 0): what a metric
 /// writing in place leaves under an exception thrown after it wrote (a valid Ellipsoid).

@@ -43,9 +43,9 @@ Eigen::MatrixXd inverse_square_root_factor(const std::string& where, const std::
 /// The ellipsoid {A diag(s) u | ‖u‖ <= 1} centred at 0 (s empty: {A u}).
 Ellipsoid centred_image_of_unit_ball(const std::string& where, const Eigen::Ref<const Eigen::MatrixXd>& A,
                                      const Eigen::Ref<const Eigen::VectorXd>& s) {
-  Ellipsoid E = EllipsoidAccess::make(Eigen::VectorXd(), Eigen::MatrixXd(), Eigen::VectorXd());
+  Ellipsoid E = EllipsoidAccess::of_dim(A.rows());
   // A's entries are checked: non-finite B would be an overflow, which centre_at_origin reports
-  static_cast<void>(image_of_unit_ball(A, s, ColumnScale::times, EllipsoidAccess::axes(E), EllipsoidAccess::radii(E)));
+  static_cast<void>(image_of_unit_ball(A, s, ColumnScale::times, E));
   centre_at_origin(where, E);
   return E;
 }
@@ -128,14 +128,14 @@ Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
   check_positive(where, "F_max", F_max, N.cols(), true);
   const Eigen::MatrixXd factor = inverse_square_root_factor(
       where, "some joint torque no muscle produces", N * F_max.asDiagonal());
-  Eigen::VectorXd sigma;
-  Eigen::MatrixXd axes;
-  static_cast<void>(image_of_unit_ball(J * factor, Eigen::VectorXd(), ColumnScale::times, axes, sigma));
-  if (numerical_rank(sigma, ellipsoid_rank_tolerance) < J.rows())
+  Ellipsoid E = EllipsoidAccess::of_dim(J.rows());
+  static_cast<void>(image_of_unit_ball(J * factor, Eigen::VectorXd(), ColumnScale::times, E));  // radii = σ
+  EllipsoidAccess::Vector radii = EllipsoidAccess::radii(E);
+  if (numerical_rank(radii, ellipsoid_rank_tolerance) < J.rows())
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
                        std::to_string(J.rows()) +
                        " (its rows), so a force in its left null space costs no joint torque");
-  Ellipsoid E = EllipsoidAccess::make(Eigen::VectorXd(), std::move(axes), sigma.cwiseInverse());
+  radii = radii.cwiseInverse();  // 1/σ, in place
   centre_at_origin(where, E);
   return E;
 }

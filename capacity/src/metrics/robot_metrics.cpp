@@ -225,7 +225,7 @@ void velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen:
                         Ellipsoid& out) {
   static const std::string where = "velocity_ellipsoid";  // static: no allocation per call
   check_jacobian_shape_and_limits(where, J, "dq_max", dq_max, false);
-  if (!image_of_unit_ball(J, dq_max, ColumnScale::times, EllipsoidAccess::axes(out), EllipsoidAccess::radii(out)))
+  if (!image_of_unit_ball(J, dq_max, ColumnScale::times, out))
     refuse_non_finite(where, J, out);  // J diag(dq_max) not finite: J's entries, or an overflow (below)
   centre_at_origin(where, out);
 }
@@ -236,8 +236,7 @@ void acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Ei
   check_jacobian_shape_and_limits(where, J, "t_max", t_max, false);
   checks::finite(where, "J", J);
   const Eigen::MatrixXd B = jacobian_inverse_inertia(where, J, M);  // J M⁻¹
-  static_cast<void>(image_of_unit_ball(B, t_max, ColumnScale::times, EllipsoidAccess::axes(out),
-                                       EllipsoidAccess::radii(out)));  // not finite: an overflow (below)
+  static_cast<void>(image_of_unit_ball(B, t_max, ColumnScale::times, out));  // not finite: an overflow (below)
   centre_at_origin(where, out);
 }
 
@@ -245,9 +244,9 @@ void force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Re
                      Ellipsoid& out) {
   static const std::string where = "force_ellipsoid";  // static: no allocation per call
   check_jacobian_shape_and_limits(where, J, "t_max", t_max, true);
-  Eigen::VectorXd& radii = EllipsoidAccess::radii(out);
-  if (!image_of_unit_ball(J, t_max, ColumnScale::divided_by, EllipsoidAccess::axes(out), radii))  // radii = σ
+  if (!image_of_unit_ball(J, t_max, ColumnScale::divided_by, out))  // radii = σ
     refuse_non_finite(where, J, out);  // J diag(t_max)⁻¹ not finite: J's entries, or an overflow
+  EllipsoidAccess::Vector radii = EllipsoidAccess::radii(out);
   if (numerical_rank(radii, ellipsoid_rank_tolerance) < J.rows()) {
     reset_to_origin(out);  // a valid Ellipsoid under the exception
     throw UnboundedSet(where + ": the force ellipsoid is unbounded: argument 'J' has rank < " +
@@ -258,18 +257,9 @@ void force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Re
   centre_at_origin(where, out);
 }
 
-namespace {
-
-/// An Ellipsoid for the in-place metrics to write into: its arrays of `dim` allocated, no more.
-Ellipsoid storage_for(Eigen::Index dim) {
-  return EllipsoidAccess::make(Eigen::VectorXd(dim), Eigen::MatrixXd(dim, dim), Eigen::VectorXd(dim));
-}
-
-}  // namespace
-
 Ellipsoid velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
                              const Eigen::Ref<const Eigen::VectorXd>& dq_max) {
-  Ellipsoid E = storage_for(J.rows());
+  Ellipsoid E = EllipsoidAccess::of_dim(J.rows());  // no allocation up to 6 rows
   velocity_ellipsoid(J, dq_max, E);
   return E;
 }
@@ -277,14 +267,14 @@ Ellipsoid velocity_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
 Ellipsoid acceleration_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
                                  const Eigen::Ref<const Eigen::MatrixXd>& M,
                                  const Eigen::Ref<const Eigen::VectorXd>& t_max) {
-  Ellipsoid E = storage_for(J.rows());
+  Ellipsoid E = EllipsoidAccess::of_dim(J.rows());  // no allocation up to 6 rows
   acceleration_ellipsoid(J, M, t_max, E);
   return E;
 }
 
 Ellipsoid force_ellipsoid(const Eigen::Ref<const Eigen::MatrixXd>& J,
                           const Eigen::Ref<const Eigen::VectorXd>& t_max) {
-  Ellipsoid E = storage_for(J.rows());
+  Ellipsoid E = EllipsoidAccess::of_dim(J.rows());  // no allocation up to 6 rows
   force_ellipsoid(J, t_max, E);
   return E;
 }

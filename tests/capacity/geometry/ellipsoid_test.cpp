@@ -108,6 +108,61 @@ TEST(Ellipsoid, DegenerateRadiiGiveAFlatSet) {
   EXPECT_EQ(support_point(point, Eigen::Vector3d(1, 0, 0)), Eigen::VectorXd(c));
 }
 
+// An Ellipsoid keeps c, R and r in one block, inside the object up to dimension 6 and on the heap
+// beyond: for dimensions 1 to 9, its views show what the constructor took; a copy (constructed or
+// assigned, into an ellipsoid of the same, a smaller or a larger dimension, or itself) equals its
+// source and is independent of it (the source overwritten in place, the copy keeps its numbers); a
+// move gives the same numbers and leaves the source of dimension 0.
+TEST(Ellipsoid, CopiesAreIndependentValuesAtEveryStorage) {
+  std::mt19937 rng(9);
+  const auto same = [](const Ellipsoid& a, const Eigen::VectorXd& c, const Eigen::MatrixXd& R, const Eigen::VectorXd& r) {
+    return a.dim() == c.size() && a.center() == c && a.axes() == R && a.radii() == r;
+  };
+  const auto inside = [](const Ellipsoid& E, const double* p) {  // p within the object's own bytes
+    const auto* begin = reinterpret_cast<const char*>(&E);
+    const auto* q = reinterpret_cast<const char*>(p);
+    return q >= begin && q < begin + sizeof(Ellipsoid);
+  };
+  for (Eigen::Index n = 1; n <= 9; ++n) {
+    SCOPED_TRACE(::testing::Message() << "dim " << n);
+    const Ellipsoid E = random_ellipsoid(n, rng);
+    const Eigen::VectorXd c = E.center(), r = E.radii();
+    const Eigen::MatrixXd R = E.axes();
+    EXPECT_EQ(inside(E, E.center().data()), n <= 6);
+    EXPECT_EQ(inside(E, E.radii().data()), n <= 6);
+    Ellipsoid copy = E;
+    EXPECT_TRUE(same(copy, c, R, r));
+    EXPECT_NE(copy.axes().data(), E.axes().data());
+    // written in place (a 7-joint velocity ellipsoid of n rows), the copy keeps its numbers
+    Eigen::MatrixXd J(n, 7);
+    for (Eigen::Index i = 0; i < J.size(); ++i) J(i) = std::normal_distribution<double>()(rng);
+    metrics::robot::velocity_ellipsoid(J, Eigen::VectorXd::Ones(7), copy);
+    EXPECT_TRUE(same(E, c, R, r));
+    EXPECT_FALSE(same(copy, c, R, r));
+    const Ellipsoid written = copy;
+    for (const Eigen::Index m : {Eigen::Index(1), n, Eigen::Index(8)}) {  // assigned over another dimension
+      Ellipsoid other = random_ellipsoid(m, rng);
+      other = E;
+      EXPECT_TRUE(same(other, c, R, r)) << "over dim " << m;
+      other = written;
+      EXPECT_TRUE(same(E, c, R, r)) << "over dim " << m;
+      EXPECT_TRUE(same(other, written.center(), written.axes(), written.radii())) << "over dim " << m;
+      const Ellipsoid& alias = other;
+      other = alias;  // self-assignment
+      EXPECT_TRUE(same(other, written.center(), written.axes(), written.radii())) << "over dim " << m;
+    }
+    Ellipsoid moved = std::move(copy);
+    EXPECT_TRUE(same(moved, written.center(), written.axes(), written.radii()));
+    EXPECT_EQ(copy.dim(), 0);  // NOLINT(bugprone-use-after-move): the documented moved-from state
+    Ellipsoid target = random_ellipsoid(n == 1 ? 8 : 1, rng);
+    target = std::move(moved);
+    EXPECT_TRUE(same(target, written.center(), written.axes(), written.radii()));
+    EXPECT_EQ(moved.dim(), 0);  // NOLINT(bugprone-use-after-move)
+    copy = E;  // a moved-from ellipsoid takes a value again
+    EXPECT_TRUE(same(copy, c, R, r));
+  }
+}
+
 TEST(Ellipsoid, FromShapeMatrixRecoversRadiiAndAxes) {
   std::mt19937 rng(4);
   const Ellipsoid E = random_ellipsoid(4, rng);
