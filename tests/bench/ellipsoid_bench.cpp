@@ -4,8 +4,13 @@
 // computeDirect (radii √λ, axes the eigenvectors): no checks, no accuracy repair, no allocation.
 // capkit's velocity_ellipsoid checks its inputs, certifies computeDirect's axes on J diag(q̇_max)
 // (W = Gᵀ J diag(q̇_max) with orthogonal rows: every radius to relative accuracy, not only the
-// largest; one-sided Jacobi rotations where that fails, none on this arm) and returns an Ellipsoid that owns its arrays (three allocations a call, and their release); the
-// in-place overloads write into an existing Ellipsoid's arrays instead (none).
+// largest; one-sided Jacobi rotations where that fails, none on this arm) and returns an Ellipsoid,
+// whose centre, axes and radii are one block inside the object up to dimension 6 (no allocation); the
+// in-place overloads write into an existing Ellipsoid's block instead. Last measured (CPU-time
+// medians of --benchmark_repetitions=5, load 2.3): bare 116 ns, velocity_ellipsoid 216 ns (1.86×),
+// force_ellipsoid 225 ns (1.94×), in place 214 ns (1.84×) and 226 ns (1.95×); with the former three
+// heap arrays the value functions read 241 and 252 ns (2.08×, 2.17×). docs/algorithms.md ("Against a
+// bare fixed-size computation") has the history and callgrind's counts.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Eigenvalues>
