@@ -194,7 +194,8 @@ void build_dual(const Eigen::MatrixXd& R, const Eigen::VectorXd& lower, const Ei
 }
 
 // The SVD of A (k × m): its rank, the singular vectors V1 (m × rank), U1 (k × rank) of its range
-// and U2 (k × (k − rank)) of the range's complement, the singular values.
+// and, with `complement`, U2 (k × (k − rank)) of the range's complement (the y-form's rows; the
+// full U of a tall A costs k × k, which the z-form does without), the singular values.
 // @throws UnboundedSet when P maps A's null space to nonzero x (x is then not determined by y).
 struct RangeOfA {
   Eigen::Index rank = 0;
@@ -202,7 +203,7 @@ struct RangeOfA {
   Eigen::VectorXd sigma;
 };
 
-RangeOfA range_of(const Eigen::MatrixXd& A, const Eigen::MatrixXd& P) {
+RangeOfA range_of(const Eigen::MatrixXd& A, const Eigen::MatrixXd& P, bool complement) {
   const Eigen::Index k = A.rows(), m = A.cols();
   RangeOfA range{0, Eigen::MatrixXd(m, 0), Eigen::MatrixXd(k, 0), Eigen::MatrixXd::Identity(k, k),
                  Eigen::VectorXd()};
@@ -211,13 +212,14 @@ RangeOfA range_of(const Eigen::MatrixXd& A, const Eigen::MatrixXd& P) {
       throw UnboundedSet("ichm: the set is unbounded: A has no rows, so z (and x = P z) is free");
     return range;
   }
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(
+      A, (complement ? Eigen::ComputeFullU : Eigen::ComputeThinU) | Eigen::ComputeFullV);
   range.sigma = svd.singularValues();
   range.rank = numerical_rank(range.sigma);
   const Eigen::Index rank = range.rank;
   range.V1 = svd.matrixV().leftCols(rank);
   range.U1 = svd.matrixU().leftCols(rank);
-  range.U2 = svd.matrixU().rightCols(k - rank);
+  range.U2 = complement ? Eigen::MatrixXd(svd.matrixU().rightCols(k - rank)) : Eigen::MatrixXd(k, 0);
   const Eigen::MatrixXd V2 = svd.matrixV().rightCols(m - rank);
   const double leak = (P * V2).norm();
   if (m > rank && leak > 1e-9 * P.norm()) {
@@ -241,16 +243,22 @@ struct RangedRows {
 bool reduce_to_z_form(const IchmProblem& p, const Eigen::MatrixXd& P, const Eigen::VectorXd& b,
                       const RangedRows& in, Reduction& r) {
   const Eigen::Index k = p.A.rows(), m = p.A.cols(), L = p.B.cols();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd_b(p.B, Eigen::ComputeFullU | Eigen::ComputeThinV);
-  const Eigen::VectorXd sb = svd_b.singularValues();
-  if (numerical_rank(sb) != L) return false;
+  Eigen::MatrixXd UB2(k, 0);
+  if (k == L && p.B.isIdentity(0.0)) {  // (the velocity polytope's B: y = A z − b, no SVD needed)
+    r.Yz = p.A;
+    r.y0 = -b;
+  } else {
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd_b(p.B, Eigen::ComputeFullU | Eigen::ComputeThinV);
+    const Eigen::VectorXd sb = svd_b.singularValues();
+    if (numerical_rank(sb) != L) return false;
+    const Eigen::MatrixXd B_pinv = svd_b.matrixV() * sb.cwiseInverse().asDiagonal() *
+                                   svd_b.matrixU().leftCols(L).transpose();
+    r.Yz = B_pinv * p.A;
+    r.y0 = -B_pinv * b;
+    UB2 = svd_b.matrixU().rightCols(k - L);
+  }
   r.z_form = true;
   r.P = P;
-  const Eigen::MatrixXd B_pinv = svd_b.matrixV() * sb.cwiseInverse().asDiagonal() *
-                                 svd_b.matrixU().leftCols(L).transpose();
-  r.Yz = B_pinv * p.A;
-  r.y0 = -B_pinv * b;
-  const Eigen::MatrixXd UB2 = svd_b.matrixU().rightCols(k - L);
   const Eigen::Index s = p.G_eq.rows(), q = in.rows.rows();
   Eigen::MatrixXd R(L + (k - L) + s + q, m);
   Eigen::VectorXd lower(R.rows()), upper(R.rows());
@@ -344,13 +352,14 @@ Reduction reduce(const IchmProblem& p) {
   const Eigen::VectorXd b = p.b.size() > 0 ? p.b : Eigen::VectorXd::Zero(k);
   Reduction r;
   r.dim = P.rows();
-  const RangeOfA range = range_of(p.A, P);
   RangedRows in;
   merge_inequalities(p.G_in, p.h_in, in.rows, in.lower, in.upper);
   drop_sides_implied_by_the_box(p.y_min, p.y_max, in.rows, in.lower, in.upper);
-  const Eigen::Index y_form_rows = (k - range.rank) + p.G_eq.rows() + in.rows.rows();
-  if (range.rank == m && m < y_form_rows && reduce_to_z_form(p, P, b, in, r)) return r;
-  reduce_to_y_form(p, P, b, range, in, r);
+  // the z-form needs A's rank only; the y-form also the complement of its range
+  const RangeOfA thin = range_of(p.A, P, false);
+  const Eigen::Index y_form_rows = (k - thin.rank) + p.G_eq.rows() + in.rows.rows();
+  if (thin.rank == m && m < y_form_rows && reduce_to_z_form(p, P, b, in, r)) return r;
+  reduce_to_y_form(p, P, b, k > thin.rank ? range_of(p.A, P, true) : thin, in, r);
   return r;
 }
 
