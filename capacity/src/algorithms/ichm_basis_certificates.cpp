@@ -103,8 +103,10 @@ bool SupportSolver::point_from_basis(int basis, Optimum& o) {
     }
     for (Eigen::Index i : basic_rows_) E[row++ * m + i] = 1;
     if (!solve_square(m, E, values_.data())) return false;
+    Eigen::VectorXd& Dz = reduced_;  // Dᵀz, one product
+    Dz.noalias() = r.D.transpose() * values_;
     for (Eigen::Index j = 0; j < n; ++j) {
-      const double excess = r.D.col(j).dot(values_) - r.dual_cost(j);
+      const double excess = Dz(j) - r.dual_cost(j);
       const double allowed = slack(r.dual_cost(j));
       if (excess > allowed || (r.dual_lower(j) == -kInfinity && excess < -allowed)) return false;
     }

@@ -93,9 +93,11 @@ class SupportSolver {
   bool point_from_basis(int basis, Optimum& o);
   double bound_from_basis(int basis, const OutputVector& u);
 
-  // Stores a basis given as (columns + rows) statuses (a warm start's), returns its index (that of
-  // an equal basis adopted before, if any).
+  // Stores a basis given as (columns + rows) statuses (a warm start's, which stores each once),
+  // returns its index.
   int adopt(const VariableStatus* statuses);
+  // The bases kept so far (an LP's optimal basis or an adopted one each).
+  [[nodiscard]] int basis_count() const { return stored_; }
   // The statuses of kept basis `basis` (basis_size() of them).
   [[nodiscard]] const VariableStatus* statuses(int basis) const;
   // columns + rows of the LP (0 over a box, where there is no LP and no basis).
@@ -164,9 +166,7 @@ class SupportSolver {
   std::vector<int> bound_factor_of_;  // by basis: index into bound_factors_, or −1 (not yet)
   std::vector<BoundFactor> bound_factors_;
   std::vector<double> bound_data_;
-  std::vector<std::pair<std::uint64_t, int>> adopted_;  // adopt(): (hash, basis) of each adopted
-  std::vector<int> adopted_table_;                       // and their hash table (into adopted_)
-  std::vector<char> adopted_flag_;                       // by basis: adopted (else an LP's)
+  std::vector<char> adopted_flag_;  // by basis: adopted (else an LP's)
 };
 
 
@@ -425,6 +425,7 @@ struct WarmCertificates {
   std::vector<int> identity;  // by point index
   const std::vector<std::pair<std::uint64_t, int>>* keys = nullptr;  // the previous facets'
   std::vector<int> facet_basis;  // previous facet → its basis, adopted by the SupportSolver
+  std::vector<int> adopted;      // the previous solve's distinct bases → their index in the solver
   std::vector<std::array<int, 3>> triangles;  // 3-D: the previous hull's triangles, as point indices
   std::vector<int> moved;  // the points re-solved by LP (they may have moved onto others)
   // The basis certifying the facet with these vertices (point indices) before, or −1.

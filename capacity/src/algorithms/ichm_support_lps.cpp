@@ -2,7 +2,6 @@
 // optimum (ichm_steps.hpp).
 #include <Eigen/LU>
 #include <algorithm>
-#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,8 +29,6 @@ void SupportSolver::reset(const Reduction& r) {
   bound_factor_of_.clear();
   bound_factors_.clear();
   bound_data_.clear();
-  adopted_.clear();
-  adopted_table_.clear();
   adopted_flag_.clear();
   solver_.reset();
   if (r.z_form) {
@@ -100,34 +97,10 @@ int SupportSolver::keep(const LpBasis& basis) {
   return stored_++;
 }
 
-// An adopted basis equal to one adopted before is that one (a warm start offers each vertex's
-// basis, and facets certified by their vertices' bases offer them again): its bound factor is
-// then computed once. Open addressing over FNV-1a hashes of the statuses.
 int SupportSolver::adopt(const VariableStatus* statuses) {
-  const std::size_t size = basis_size();
-  std::uint64_t hash = 1469598103934665603ULL;
-  for (std::size_t i = 0; i < size; ++i) {
-    hash ^= static_cast<std::uint64_t>(statuses[i]);
-    hash *= 1099511628211ULL;
-  }
-  if (2 * (adopted_.size() + 1) > adopted_table_.size()) {  // grow and re-insert
-    adopted_table_.assign(std::max<std::size_t>(64, 4 * adopted_.size()), -1);
-    for (std::size_t a = 0; a < adopted_.size(); ++a) {
-      std::size_t slot = adopted_[a].first & (adopted_table_.size() - 1);
-      while (adopted_table_[slot] >= 0) slot = (slot + 1) & (adopted_table_.size() - 1);
-      adopted_table_[slot] = static_cast<int>(a);
-    }
-  }
-  std::size_t slot = hash & (adopted_table_.size() - 1);
-  for (; adopted_table_[slot] >= 0; slot = (slot + 1) & (adopted_table_.size() - 1)) {
-    const std::pair<std::uint64_t, int>& a = adopted_[static_cast<std::size_t>(adopted_table_[slot])];
-    if (a.first == hash && std::equal(statuses, statuses + size, this->statuses(a.second))) return a.second;
-  }
-  bases_.insert(bases_.end(), statuses, statuses + static_cast<std::ptrdiff_t>(size));
+  bases_.insert(bases_.end(), statuses, statuses + static_cast<std::ptrdiff_t>(basis_size()));
   adopted_flag_.resize(static_cast<std::size_t>(stored_) + 1, 0);
   adopted_flag_[static_cast<std::size_t>(stored_)] = 1;
-  adopted_table_[slot] = static_cast<int>(adopted_.size());
-  adopted_.emplace_back(hash, stored_);
   return stored_++;
 }
 

@@ -16,9 +16,10 @@ void IchmWarmStart::clear() {
   z_form_ = false;
   dim_ = lp_columns_ = lp_rows_ = 0;
   vertex_directions_.resize(0, 0);
-  vertex_bases_.clear();
+  bases_.clear();
+  vertex_basis_.clear();
   facet_keys_.clear();
-  facet_bases_.clear();
+  facet_basis_.clear();
   triangles_.clear();
 }
 
@@ -77,10 +78,15 @@ bool WarmStartAccess::start(const IchmWarmStart& warm, Supports& s, const Reduct
   const Eigen::Index V = warm.vertex_directions_.cols();
   const std::size_t size = lp.basis_size();
   const bool bases = size > 0;
-  if (!bases && warm.vertex_bases_.size() != static_cast<std::size_t>(V * r.y_min.size())) {
+  if (!bases && warm.bases_.size() != static_cast<std::size_t>(V * r.y_min.size())) {
     why = "the warm start's corners are of a box of another size";
     return false;
   }
+  // the previous solve's distinct bases, kept by the solver
+  std::vector<int>& adopted = certificates.adopted;
+  adopted.clear();
+  if (bases)
+    for (std::size_t b = 0; b < warm.bases_.size() / size; ++b) adopted.push_back(lp.adopt(warm.bases_.data() + b * size));
   // 1. each vertex from its basis, or (when it left it) by LP from that basis: point k is vertex k
   std::vector<int> moved_basis;  // the bases of certificates.moved
   certificates.identity.reserve(static_cast<std::size_t>(V));
@@ -90,7 +96,7 @@ bool WarmStartAccess::start(const IchmWarmStart& warm, Supports& s, const Reduct
     certificates.identity.push_back(static_cast<int>(k));
     Optimum& o = s.new_point();
     if (!bases) {  // over a box a vertex is a corner of it: the same corner is a point of X now
-      const VariableStatus* corner = warm.vertex_bases_.data() + static_cast<std::size_t>(k) * L;
+      const VariableStatus* corner = warm.bases_.data() + static_cast<std::size_t>(k) * L;
       o.y.resize(r.y_min.size());
       for (std::size_t j = 0; j < L; ++j) {
         const auto i = static_cast<Eigen::Index>(j);
@@ -104,7 +110,7 @@ bool WarmStartAccess::start(const IchmWarmStart& warm, Supports& s, const Reduct
       ++report.vertices_from_bases;
       continue;
     }
-    const int basis = lp.adopt(warm.vertex_bases_.data() + static_cast<std::size_t>(k) * size);
+    const int basis = adopted[static_cast<std::size_t>(warm.vertex_basis_[static_cast<std::size_t>(k)])];
     if (lp.point_from_basis(basis, o)) {
       s.add_point(u);
       ++report.vertices_from_bases;
@@ -147,7 +153,7 @@ bool WarmStartAccess::start(const IchmWarmStart& warm, Supports& s, const Reduct
     const std::size_t facets = warm.facet_keys_.size();
     certificates.facet_basis.reserve(facets);
     for (std::size_t f = 0; f < facets; ++f)
-      certificates.facet_basis.push_back(lp.adopt(warm.facet_bases_.data() + f * size));
+      certificates.facet_basis.push_back(adopted[static_cast<std::size_t>(warm.facet_basis_[f])]);
   } else {
     certificates.keys = nullptr;  // over a box an LP costs what a bound does
   }
@@ -165,8 +171,19 @@ void WarmStartAccess::keep(IchmWarmStart& warm, const Reduction& r, const Suppor
   warm.lp_columns_ = lp.lp_columns();
   warm.lp_rows_ = lp.lp_rows();
   warm.vertex_directions_.resize(r.dim, V);
-  warm.vertex_bases_.reserve(static_cast<std::size_t>(V) * size);
   std::vector<int> position(s.points.size(), -1);
+  // each of the solver's bases stored once (by its index: an LP's optimal basis is shared by the
+  // facets around its vertex)
+  std::vector<int> stored(static_cast<std::size_t>(lp.basis_count()), -1);
+  const auto store = [&](int basis) {
+    int& b = stored[static_cast<std::size_t>(basis)];
+    if (b < 0) {
+      b = static_cast<int>(warm.bases_.size() / size);
+      const VariableStatus* st = lp.statuses(basis);
+      warm.bases_.insert(warm.bases_.end(), st, st + static_cast<std::ptrdiff_t>(size));
+    }
+    return b;
+  };
   Eigen::VectorXd y(size == 0 ? r.y_min.size() : 0);  // over a box: a vertex's corner
   for (Eigen::Index j = 0; j < V; ++j) {
     const auto point = static_cast<std::size_t>(inner.vertices[static_cast<std::size_t>(j)]);
@@ -175,12 +192,11 @@ void WarmStartAccess::keep(IchmWarmStart& warm, const Reduction& r, const Suppor
     if (size == 0) {  // over a box: its corner
       lp.y_of(s.points[point], s.directions[point], y);
       for (Eigen::Index i = 0; i < y.size(); ++i)
-        warm.vertex_bases_.push_back(y(i) == r.y_max(i) && r.y_max(i) != r.y_min(i) ? VariableStatus::at_upper
-                                                                                    : VariableStatus::at_lower);
+        warm.bases_.push_back(y(i) == r.y_max(i) && r.y_max(i) != r.y_min(i) ? VariableStatus::at_upper
+                                                                             : VariableStatus::at_lower);
       continue;
     }
-    const VariableStatus* st = lp.statuses(s.points[point].basis);
-    warm.vertex_bases_.insert(warm.vertex_bases_.end(), st, st + static_cast<std::ptrdiff_t>(size));
+    warm.vertex_basis_.push_back(store(s.points[point].basis));
   }
   // 3-D: the facets as triangles (a fan over each ring), for the next solve's hull; each triangle is
   // keyed with its facet's certifying basis (the next hull's facets are these triangles)
@@ -200,8 +216,7 @@ void WarmStartAccess::keep(IchmWarmStart& warm, const Reduction& r, const Suppor
     const auto key_with_basis = [&]() {  // the facet of the vertices in `set`
       if (basis < 0) return;  // left unmeasured (the LP budget ran out), or no LP over a box
       warm.facet_keys_.emplace_back(facet_key(set), static_cast<int>(warm.facet_keys_.size()));
-      const VariableStatus* st = lp.statuses(basis);
-      warm.facet_bases_.insert(warm.facet_bases_.end(), st, st + static_cast<std::ptrdiff_t>(size));
+      warm.facet_basis_.push_back(store(basis));
     };
     if (!three) {
       set = ids;

@@ -6,6 +6,8 @@
 // torque rows, and on the bench cases' arms when ../shared is there.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <Eigen/Core>
 #include <cstdio>
 #include <filesystem>
@@ -80,7 +82,9 @@ TEST(IchmBasisCertificates, BoundOfABasisIsAnUpperBoundAndTightWhereItIsOptimal)
   EXPECT_GT(with_rows, 0);
 }
 
-TEST(IchmBasisCertificates, AnEqualBasisAdoptedTwiceIsOneBasis) {
+// An adopted basis (a warm start's, stored as statuses) is the basis found: the same statuses, its
+// basic solution that optimum, and the same bound in every direction.
+TEST(IchmBasisCertificates, AnAdoptedBasisIsTheBasisFound) {
   std::mt19937 rng(8);
   const IchmProblem p = metrics::robot::reachable_space_problem(random_reachable_problem(rng, 7));
   const Reduction r = reduce(p);
@@ -96,18 +100,19 @@ TEST(IchmBasisCertificates, AnEqualBasisAdoptedTwiceIsOneBasis) {
   const std::size_t size = lp.basis_size();
   std::vector<std::vector<VariableStatus>> statuses;
   for (int b : found) statuses.emplace_back(lp.statuses(b), lp.statuses(b) + size);
-  std::vector<int> adopted;
-  for (const std::vector<VariableStatus>& s : statuses) adopted.push_back(lp.adopt(s.data()));
   for (std::size_t i = 0; i < statuses.size(); ++i) {
-    EXPECT_EQ(lp.adopt(statuses[i].data()), adopted[i]);  // again: the same basis
-    for (std::size_t j = 0; j < statuses.size(); ++j)
-      EXPECT_EQ(adopted[i] == adopted[j], statuses[i] == statuses[j]) << i << ", " << j;
-    // the adopted basis is the one found: its basic solution is that optimum
+    const int adopted = lp.adopt(statuses[i].data());
+    EXPECT_EQ(adopted, lp.basis_count() - 1);
+    EXPECT_TRUE(std::equal(statuses[i].begin(), statuses[i].end(), lp.statuses(adopted)));
     Optimum from_basis;
-    ASSERT_TRUE(lp.point_from_basis(adopted[i], from_basis));
+    ASSERT_TRUE(lp.point_from_basis(adopted, from_basis));
     Optimum original;
     ASSERT_TRUE(lp.point_from_basis(found[i], original));
     EXPECT_LE((from_basis.x - original.x).cwiseAbs().maxCoeff(), 1e-12);
+    // the direct bound of the adopted basis and the factored one of the LP's agree
+    const OutputVector u = unit_direction(rng);
+    const double direct = lp.bound_from_basis(adopted, u), factored = lp.bound_from_basis(found[i], u);
+    EXPECT_NEAR(direct, factored, 1e-9 * (1 + std::abs(factored)));
   }
 }
 

@@ -192,10 +192,11 @@ class IchmWarmStart {
   bool z_form_ = false;
   Eigen::Index dim_ = 0, lp_columns_ = 0, lp_rows_ = 0;      // the LP's shape
   Eigen::MatrixXd vertex_directions_;                         // dim × V: each vertex's LP direction
-  std::vector<VariableStatus> vertex_bases_;                  // V × (columns + rows) statuses,
-                                                              // over a box V × L: each vertex's corner
+  std::vector<VariableStatus> bases_;  // the distinct bases of the vertices and facets, B × (columns +
+                                       // rows) statuses; over a box V × L: each vertex's corner
+  std::vector<int> vertex_basis_;      // per vertex its basis (into bases_)
   std::vector<std::pair<std::uint64_t, int>> facet_keys_;     // (vertex-set key, facet), sorted
-  std::vector<VariableStatus> facet_bases_;                   // per facet its certifying basis
+  std::vector<int> facet_basis_;                              // per facet its certifying basis (into bases_)
   std::vector<std::array<int, 3>> triangles_;                 // 3-D: the hull's triangles (vertices)
 };
 
