@@ -11,8 +11,10 @@
 /// The result of a frame depends only on (q, the previous frames since the last reset): the same
 /// sequence gives the same sets. One tracker per thread (it holds the warm starts); trackers of one
 /// Evaluator may run in parallel threads. Memory: each update allocates what an evaluation and
-/// ICHM's hulls need (Eigen matrices, Qhull's where the triangle hull falls back to it); the warm
-/// starts' storage is reused, and so is the result's: the tracker keeps the last two results and
+/// each ICHM solve's LP solver, reduction and result need (Eigen matrices, Qhull's where the
+/// triangle hull falls back to it; ≈ 340 allocations a warm force polytope of the bundled arm); the
+/// warm starts' storage, with each solve's working storage (hull, bases, refinement), is reused,
+/// and so is the result's: the tracker keeps the last two results and
 /// writes each update into one that nobody else holds (shared_current), so a loop that keeps one
 /// frame's result at a time neither allocates nor frees one per frame (the frees of a result's
 /// members happen in update, in C++, not where the holder lets it go).

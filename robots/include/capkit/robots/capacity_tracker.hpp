@@ -36,10 +36,11 @@
 /// changes — 27 of the 500 frames of the benchmark's Panda path, 162 allocations in all
 /// (tests/robots/capacity_tracker_test.cpp, ForceAndVelocityPolytopesAllocateNothingAfterTheFirstFrame;
 /// EllipsoidsKeepTheirStorageFromFrameToFrame). The other sets return new results: with every set on,
-/// 684 to 708 allocations an update (AllocatesOnlyWhatItsComputationsAllocate), which are those of
-///  - HPSM, acceleration polytope (J M⁻¹, generator lists, facet candidates, its Polytope): 73;
+/// 338 to 366 allocations an update (AllocatesOnlyWhatItsComputationsAllocate), which are those of
+///  - HPSM, acceleration polytope (J M⁻¹, generator lists, facet candidates, its Polytope): 72;
 ///  - the acceleration ellipsoid: 1 (J M⁻¹);
-///  - ICHM, reachable space (its LP tableaux, the triangle hull, the warm start's bases): ≈ 600;
+///  - ICHM, reachable space: ≈ 280 (its LP solver and reduction, built per solve, and its result;
+///    the solve's working storage is the warm start's and is reused);
 ///  - the tracker itself: ≈ 12 (the reachable space's problem, J, M and limits copied into its
 ///    matrices).
 /// They do not grow along a motion.
