@@ -33,17 +33,22 @@ inline double slack(double bound) { return kFeasibility * (1.0 + std::abs(bound)
 // (overwritten with X): false when a pivot falls below 1e-12 of the largest entry of A (the basis is
 // singular for this problem; B is then unspecified) or a solution is not finite. Plain arrays: k is
 // the LP's row count (a few), where Eigen's dynamic-size expressions cost more than the arithmetic.
-bool solve_square(Eigen::Index k, double* a, double* b, Eigen::Index q, Eigen::Index row_stride,
-                  Eigen::Index col_stride) {
+// `Rhs` reads and writes B: one vector (the common case, contiguous) or strided columns.
+template <typename Rhs>
+bool eliminate(Eigen::Index k, double* a, Rhs B, Eigen::Index q) {
   if (k == 0) return true;
   double largest = 0;
   for (Eigen::Index i = 0; i < k * k; ++i) largest = std::max(largest, std::abs(a[i]));
-  const auto B = [&](Eigen::Index r, Eigen::Index t) -> double& { return b[r * row_stride + t * col_stride]; };
+  const double tiny = 1e-12 * largest;
   for (Eigen::Index c = 0; c < k; ++c) {
     Eigen::Index p = c;
+    double best = std::abs(a[c * k + c]);
     for (Eigen::Index r = c + 1; r < k; ++r)
-      if (std::abs(a[r * k + c]) > std::abs(a[p * k + c])) p = r;
-    if (!(std::abs(a[p * k + c]) > 1e-12 * largest)) return false;
+      if (std::abs(a[r * k + c]) > best) {
+        best = std::abs(a[r * k + c]);
+        p = r;
+      }
+    if (!(best > tiny)) return false;
     if (p != c) {
       std::swap_ranges(a + p * k, a + p * k + k, a + c * k);
       for (Eigen::Index t = 0; t < q; ++t) std::swap(B(p, t), B(c, t));
@@ -68,8 +73,15 @@ bool solve_square(Eigen::Index k, double* a, double* b, Eigen::Index q, Eigen::I
   return finite;
 }
 
+bool solve_square(Eigen::Index k, double* a, double* b, Eigen::Index q, Eigen::Index row_stride,
+                  Eigen::Index col_stride) {
+  return eliminate(k, a, [&](Eigen::Index r, Eigen::Index t) -> double& { return b[r * row_stride + t * col_stride]; }, q);
+}
+
 // The same for one right-hand side, the vector b.
-bool solve_square(Eigen::Index k, double* a, double* b) { return solve_square(k, a, b, 1, 1, 0); }
+bool solve_square(Eigen::Index k, double* a, double* b) {
+  return eliminate(k, a, [b](Eigen::Index r, Eigen::Index) -> double& { return b[r]; }, 1);
+}
 
 }  // namespace
 

@@ -243,6 +243,7 @@ struct RangedRows {
 bool reduce_to_z_form(const IchmProblem& p, const Eigen::MatrixXd& P, const Eigen::VectorXd& b,
                       const RangedRows& in, Reduction& r) {
   const Eigen::Index k = p.A.rows(), m = p.A.cols(), L = p.B.cols();
+  if (L > k) return false;  // (rank B ≤ k: e.g. the force polytope's N, more muscles than joints)
   Eigen::MatrixXd UB2(k, 0);
   if (k == L && p.B.isIdentity(0.0)) {  // (the velocity polytope's B: y = A z − b, no SVD needed)
     r.Yz = p.A;
