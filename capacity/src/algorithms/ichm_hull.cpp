@@ -116,7 +116,7 @@ std::vector<int> IncrementalHull::vertices() {
   } else {
     merge();
     for (std::size_t g = 0; g < facet_count_; ++g) {
-      const Range ring = ring_of(mesh_facets_[g]);
+      const IndexSpan ring = ring_of(mesh_facets_[g]);
       out.insert(out.end(), ring.begin(), ring.end());
     }
     std::sort(out.begin(), out.end());
@@ -284,7 +284,7 @@ bool IncrementalHull::merge_facets() {
   std::vector<std::pair<int, int>>& boundary = boundary_;
   for (std::size_t g = 0; g < facet_count_; ++g) {
     MeshFacet& f = mesh_facets_[g];
-    const Range triangles = triangles_of(f);
+    const IndexSpan triangles = triangles_of(f);
     f.ring_begin = facet_rings_.size();
     if (triangles.size() == 1) {  // a triangle: its plane, its corners
       const detail::TriangleHull::Triangle& t = slots[static_cast<std::size_t>(triangles.front())];
@@ -368,7 +368,7 @@ FacetPlane IncrementalHull::plane_of(const MeshFacet& f) const {
   p.offset = f.offset * scale_;
   // the newest of its vertices (as Qhull's first vertex is): the LPs of the facets around a new
   // vertex then start from one basis, whose factorisation the LP solver keeps
-  const Range ring = ring_of(f);
+  const IndexSpan ring = ring_of(f);
   p.first_vertex = ids_[static_cast<std::size_t>(*std::max_element(ring.begin(), ring.end()))];
   p.slot = triangles_of(f).front();
   return p;

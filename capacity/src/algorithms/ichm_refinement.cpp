@@ -90,71 +90,67 @@ class Refinement {
   Refinement(Supports& s, const Frame& frame, double tol, int max_lps, const WarmCertificates* certificates,
              IchmReport& report, RefinementStorage& storage)
       : s_(s), frame_(frame), tol_(tol), max_lps_(max_lps), certificates_(certificates), report_(report),
-        solve_(++storage.solve), certificate_(storage.certificate), facet_points_(storage.facet_points),
-        gap_of_(storage.gap_of), facets_(storage.facets), gaps_(storage.gaps), unknown_(storage.unknown),
-        fresh_(storage.fresh), fresh_xi_(storage.fresh_xi), fresh_facet_(storage.fresh_facet),
-        doomed_(storage.doomed), first_neighbour_(storage.first_neighbour), neighbours_(storage.neighbours),
-        visited_(storage.visited), walk_stack_(storage.walk_stack) {}
+        solve_(++storage.solve), st_(storage) {}
 
   // One round over the facets of `hull`; false when no new vertex was found (gaps() and unknown()
   // then describe the hull's facets, in the order of its facets()).
   bool round(IncrementalHull& hull) {
-    hull.planes(facets_);
-    hull.neighbours(first_neighbour_, neighbours_);
-    gaps_.assign(facets_.size(), 0.0);
-    unknown_.assign(facets_.size(), false);
-    doomed_.assign(facets_.size(), false);
-    visited_.assign(facets_.size(), 0);
-    fresh_.clear();
-    fresh_xi_.clear();
-    fresh_facet_.clear();
-    certificate_.assign(facets_.size(), -1);
+    hull.planes(st_.facets);
+    hull.neighbours(st_.first_neighbour, st_.neighbours);
+    st_.gaps.assign(st_.facets.size(), 0.0);
+    st_.unknown.assign(st_.facets.size(), false);
+    st_.doomed.assign(st_.facets.size(), false);
+    st_.visited.assign(st_.facets.size(), 0);
+    st_.fresh.clear();
+    st_.fresh_xi.clear();
+    st_.fresh_facet.clear();
+    st_.certificate.assign(st_.facets.size(), -1);
     if (certificates_ && first_round_) {  // the facets that were facets before: their bases
-      hull.facet_points(facet_points_);
-      for (std::size_t f = 0; f < facets_.size(); ++f) certificate_[f] = certificates_->basis_for(facet_points_[f]);
+      hull.facet_points(st_.facet_points);
+      for (std::size_t f = 0; f < st_.facets.size(); ++f) st_.certificate[f] = certificates_->basis_for(st_.facet_points[f]);
     }
     first_round_ = false;
-    for (std::size_t f = 0; f < facets_.size(); ++f) measure(f);
-    if (fresh_.empty()) return false;
+    for (std::size_t f = 0; f < st_.facets.size(); ++f) measure(f);
+    if (st_.fresh.empty()) return false;
     // a point found twice, or swallowed, is skipped
-    for (std::size_t i = 0; i < fresh_.size(); ++i)
-      hull.add(fresh_xi_[i], fresh_[i], &facets_[static_cast<std::size_t>(fresh_facet_[i])]);
+    for (std::size_t i = 0; i < st_.fresh.size(); ++i)
+      hull.add(st_.fresh_xi[i], st_.fresh[i], &st_.facets[static_cast<std::size_t>(st_.fresh_facet[i])]);
     return true;
   }
-  [[nodiscard]] const std::vector<double>& gaps() const { return gaps_; }
-  [[nodiscard]] const std::vector<bool>& unknown() const { return unknown_; }
+  [[nodiscard]] const std::vector<double>& gaps() const { return st_.gaps; }
+  [[nodiscard]] const std::vector<bool>& unknown() const { return st_.unknown; }
   [[nodiscard]] bool budget_hit() const { return budget_hit_; }
   // The basis that certified facet `plane` (its LP's or its certificate's), or −1.
   [[nodiscard]] int basis_of(const FacetPlane& plane) const {
-    return plane.id < gap_of_.size() && gap_of_[plane.id].solve == solve_ ? gap_of_[plane.id].basis : -1;
+    return plane.id < st_.gap_of.size() && st_.gap_of[plane.id].solve == solve_ ? st_.gap_of[plane.id].basis : -1;
   }
 
  private:
   // The gap of facet f: remembered when its plane is unchanged, unknown once the budget ran out,
   // else by LP (warm-started from the basis of one of its vertices).
   void measure(std::size_t f) {
-    const FacetPlane& facet = facets_[f];
-    if (facet.id >= gap_of_.size()) gap_of_.resize(2 * facet.id + 64);
-    const MeasuredFacet& cached = gap_of_[facet.id];  // the same facet, if its plane is unchanged
+    const FacetPlane& facet = st_.facets[f];
+    if (facet.id >= st_.gap_of.size()) st_.gap_of.resize(2 * facet.id + 64);
+    const MeasuredFacet& cached = st_.gap_of[facet.id];  // the same facet, if its plane is unchanged
     if (cached.solve == solve_ && cached.offset == facet.offset && cached.normal == facet.normal) {
-      gaps_[f] = cached.gap;
+      st_.gaps[f] = cached.gap;
       return;
     }
     if (s_.lp.lp_count >= max_lps_) {
       budget_hit_ = true;
-      unknown_[f] = true;
+      st_.unknown[f] = true;
       return;
     }
-    if (doomed_[f]) return;
+    if (st_.doomed[f]) return;
     const OutputVector u = frame_.Q * facet.normal;
     int warm = s_.points[static_cast<std::size_t>(facet.first_vertex)].basis;
-    int certificate = certificate_[f] >= 0 ? certificate_[f] : warm;
+    int certificate = st_.certificate[f] >= 0 ? st_.certificate[f] : warm;
     if (certificate >= 0) {
       // weak duality: h_X(u) ≤ bound, so the facet is within the tolerance without an LP
       const double bound_gap = s_.lp.bound_from_basis(certificate, u) - u.dot(frame_.origin) - facet.offset;
       if (bound_gap <= tol_) {
-        gaps_[f] = bound_gap;
-        gap_of_[facet.id] = MeasuredFacet{facet.normal, facet.offset, bound_gap, certificate, solve_};
+        st_.gaps[f] = bound_gap;
+        st_.gap_of[facet.id] = MeasuredFacet{facet.normal, facet.offset, bound_gap, certificate, solve_};
         ++report_.facets_certified_by_bounds;
         return;
       }
@@ -162,13 +158,13 @@ class Refinement {
     }
     const Optimum& o = s_.solve(u, warm);
     const double gap = o.value - u.dot(frame_.origin) - facet.offset;
-    gaps_[f] = gap;
-    gap_of_[facet.id] = MeasuredFacet{facet.normal, facet.offset, gap, o.basis, solve_};
+    st_.gaps[f] = gap;
+    st_.gap_of[facet.id] = MeasuredFacet{facet.normal, facet.offset, gap, o.basis, solve_};
     if (gap > tol_) {
-      fresh_.push_back(static_cast<int>(s_.points.size()) - 1);
-      fresh_xi_.push_back(frame_.Q.transpose() * (o.x - frame_.origin));
-      fresh_facet_.push_back(static_cast<int>(f));
-      doom_facets_seen_from(f, fresh_xi_.back());
+      st_.fresh.push_back(static_cast<int>(s_.points.size()) - 1);
+      st_.fresh_xi.push_back(frame_.Q.transpose() * (o.x - frame_.origin));
+      st_.fresh_facet.push_back(static_cast<int>(f));
+      doom_facets_seen_from(f, st_.fresh_xi.back());
     }
   }
   // A facet that one of this round's new vertices sees (by more than eps) is deleted when that
@@ -181,19 +177,19 @@ class Refinement {
     // Visits facet g once: doomed when ξ is above it by more than eps; walked on when above at all
     // (f itself always: ξ was found beyond it).
     const auto visit = [&](std::size_t g, bool start) {
-      visited_[g] = walk_;
-      const double above = facets_[g].normal.dot(xi) - facets_[g].offset;
-      if (above > frame_.eps) doomed_[g] = true;
-      if (start || above > 0) walk_stack_.push_back(static_cast<int>(g));
+      st_.visited[g] = walk_;
+      const double above = st_.facets[g].normal.dot(xi) - st_.facets[g].offset;
+      if (above > frame_.eps) st_.doomed[g] = true;
+      if (start || above > 0) st_.walk_stack.push_back(static_cast<int>(g));
     };
-    walk_stack_.clear();
+    st_.walk_stack.clear();
     visit(f, true);
-    while (!walk_stack_.empty()) {
-      const auto g = static_cast<std::size_t>(walk_stack_.back());
-      walk_stack_.pop_back();
-      for (int k = first_neighbour_[g]; k < first_neighbour_[g + 1]; ++k) {
-        const auto h = static_cast<std::size_t>(neighbours_[static_cast<std::size_t>(k)]);
-        if (visited_[h] != walk_) visit(h, false);
+    while (!st_.walk_stack.empty()) {
+      const auto g = static_cast<std::size_t>(st_.walk_stack.back());
+      st_.walk_stack.pop_back();
+      for (int k = st_.first_neighbour[g]; k < st_.first_neighbour[g + 1]; ++k) {
+        const auto h = static_cast<std::size_t>(st_.neighbours[static_cast<std::size_t>(k)]);
+        if (st_.visited[h] != walk_) visit(h, false);
       }
     }
   }
@@ -207,22 +203,8 @@ class Refinement {
   bool first_round_ = true;
   bool budget_hit_ = false;
   int walk_ = 0;
-  std::uint64_t solve_;  // this solve's number: an entry of gap_of_ from another solve is not a measure
-  // the arrays, in the workspace (see RefinementStorage)
-  std::vector<int>& certificate_;
-  IndexLists& facet_points_;
-  std::vector<MeasuredFacet>& gap_of_;
-  std::vector<FacetPlane>& facets_;
-  std::vector<double>& gaps_;
-  std::vector<bool>& unknown_;
-  std::vector<int>& fresh_;
-  std::vector<HullVector>& fresh_xi_;
-  std::vector<int>& fresh_facet_;
-  std::vector<bool>& doomed_;
-  std::vector<int>& first_neighbour_;
-  std::vector<int>& neighbours_;
-  std::vector<int>& visited_;
-  std::vector<int>& walk_stack_;
+  std::uint64_t solve_;  // this solve's number: an entry of st_.gap_of from another solve is not a measure
+  RefinementStorage& st_;  // the arrays, in the workspace
 };
 
 // An upper bound on the gaps of the facets left unmeasured (`unknown`): the support of the outer

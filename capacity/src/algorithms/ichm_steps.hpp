@@ -267,11 +267,6 @@ struct IndexLists {
     items.clear();
   }
   void end_list() { begin.push_back(static_cast<int>(items.size())); }  // closes the list being filled
-  template <typename Iterator>
-  void push_list(Iterator first, Iterator last) {
-    items.insert(items.end(), first, last);
-    end_list();
-  }
   [[nodiscard]] std::size_t size() const { return begin.size() - 1; }
   [[nodiscard]] IndexSpan operator[](std::size_t i) const {
     return {items.data() + begin[i], items.data() + begin[i + 1]};
@@ -332,12 +327,11 @@ class IncrementalHull {
     double offset = 0;
     unsigned id = 0;  // the smallest id of its triangles
   };
-  using Range = IndexSpan;
-  [[nodiscard]] Range triangles_of(const MeshFacet& f) const {
+  [[nodiscard]] IndexSpan triangles_of(const MeshFacet& f) const {
     const int* first = facet_triangles_.data() + f.triangles_begin;
     return {first, first + f.triangles_count};
   }
-  [[nodiscard]] Range ring_of(const MeshFacet& f) const {
+  [[nodiscard]] IndexSpan ring_of(const MeshFacet& f) const {
     const int* first = facet_rings_.data() + f.ring_begin;
     return {first, first + f.ring_count};
   }
