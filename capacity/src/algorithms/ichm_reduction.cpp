@@ -243,7 +243,6 @@ struct RangedRows {
 bool reduce_to_z_form(const IchmProblem& p, const Eigen::MatrixXd& P, const Eigen::VectorXd& b,
                       const RangedRows& in, Reduction& r) {
   const Eigen::Index k = p.A.rows(), m = p.A.cols(), L = p.B.cols();
-  if (L > k) return false;  // (rank B ≤ k: e.g. the force polytope's N, more muscles than joints)
   Eigen::MatrixXd UB2(k, 0);
   if (k == L && p.B.isIdentity(0.0)) {  // (the velocity polytope's B: y = A z − b, no SVD needed)
     r.Yz = p.A;
@@ -356,11 +355,17 @@ Reduction reduce(const IchmProblem& p) {
   RangedRows in;
   merge_inequalities(p.G_in, p.h_in, in.rows, in.lower, in.upper);
   drop_sides_implied_by_the_box(p.y_min, p.y_max, in.rows, in.lower, in.upper);
-  // the z-form needs A's rank only; the y-form also the complement of its range
-  const RangeOfA thin = range_of(p.A, P, false);
-  const Eigen::Index y_form_rows = (k - thin.rank) + p.G_eq.rows() + in.rows.rows();
-  if (thin.rank == m && m < y_form_rows && reduce_to_z_form(p, P, b, in, r)) return r;
-  reduce_to_y_form(p, P, b, k > thin.rank ? range_of(p.A, P, true) : thin, in, r);
+  // The z-form needs A's rank only, the y-form also the complement of its range. B of full column
+  // rank (the z-form's other condition) needs no more columns than rows: otherwise (the force
+  // polytope's N, more muscles than joints) the y-form follows, and A's SVD is the full one at once.
+  const bool z_form_possible = p.B.cols() <= k;
+  RangeOfA range = range_of(p.A, P, !z_form_possible);
+  if (z_form_possible) {
+    const Eigen::Index y_form_rows = (k - range.rank) + p.G_eq.rows() + in.rows.rows();
+    if (range.rank == m && m < y_form_rows && reduce_to_z_form(p, P, b, in, r)) return r;
+    if (k > range.rank) range = range_of(p.A, P, true);
+  }
+  reduce_to_y_form(p, P, b, range, in, r);
   return r;
 }
 
