@@ -213,14 +213,14 @@ void WarmStartAccess::keep(IchmWarmStart& warm, const Reduction& r, const Suppor
       return;  // not a facet of the vertices (cannot happen): no certificates rather than wrong ones
     }
     const int basis = size == 0 ? -1 : inner.facet_basis[f];
-    const auto key_with_basis = [&]() {  // the facet of the vertices in `set`
+    const auto key_with_basis = [&](std::vector<int>& vertices) {  // (sorts them)
       if (basis < 0) return;  // left unmeasured (the LP budget ran out), or no LP over a box
-      warm.facet_keys_.emplace_back(facet_key(set), static_cast<int>(warm.facet_keys_.size()));
+      warm.facet_keys_.emplace_back(facet_key(vertices), static_cast<int>(warm.facet_keys_.size()));
       warm.facet_basis_.push_back(store(basis));
     };
     if (!three) {
       set = ids;
-      key_with_basis();
+      key_with_basis(set);
       continue;
     }
     // outward: the ring's area vector (Newell's: Σ pᵢ × pᵢ₊₁, robust to collinear vertices) along
@@ -236,7 +236,7 @@ void WarmStartAccess::keep(IchmWarmStart& warm, const Reduction& r, const Suppor
     for (std::size_t i = 1; i + 1 < ids.size(); ++i) {
       warm.triangles_.push_back({ids[0], ids[i], ids[i + 1]});
       set.assign({ids[0], ids[i], ids[i + 1]});
-      key_with_basis();
+      key_with_basis(set);
     }
   }
   std::sort(warm.facet_keys_.begin(), warm.facet_keys_.end());
